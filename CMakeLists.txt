@@ -1,0 +1,55 @@
+cmake_minimum_required(VERSION 3.20)
+project(dynav VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DYNAV_BUILD_TESTS "Build the unit tests" ON)
+option(DYNAV_BUILD_BENCH "Build the Google Benchmark suite" ON)
+option(DYNAV_BUILD_RENDER "Build the OSMesa renderer" ON)
+
+find_package(box2d CONFIG REQUIRED)
+find_package(Eigen3 CONFIG REQUIRED)
+find_package(yaml-cpp CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+
+# The simulation core: world files, physics, planning, metrics, reports.
+# Each folder under src/ is one stage of the data flow (see docs/ARCHITECTURE.md).
+file(GLOB_RECURSE DYNAV_CORE_SOURCES CONFIGURE_DEPENDS
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
+list(FILTER DYNAV_CORE_SOURCES EXCLUDE REGEX "/src/cli/")
+add_library(dynav_core STATIC ${DYNAV_CORE_SOURCES})
+add_library(dynav::core ALIAS dynav_core)
+target_include_directories(dynav_core
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(dynav_core
+  PUBLIC Eigen3::Eigen Threads::Threads
+  PRIVATE box2d::box2d yaml-cpp)
+target_compile_options(dynav_core PRIVATE -Wall -Wextra)
+
+if(DYNAV_BUILD_RENDER)
+  add_subdirectory(render)
+endif()
+
+file(GLOB DYNAV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cc)
+add_executable(dynav ${DYNAV_CLI_SOURCES})
+target_include_directories(dynav PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(dynav PRIVATE dynav::core)
+if(TARGET dynav::render)
+  target_link_libraries(dynav PRIVATE dynav::render)
+  target_compile_definitions(dynav PRIVATE DYNAV_HAVE_RENDER=1)
+endif()
+target_compile_options(dynav PRIVATE -Wall -Wextra)
+
+if(DYNAV_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(DYNAV_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

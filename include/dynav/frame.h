@@ -1,0 +1,51 @@
+// A plain picture of one moment of a run, built by the simulation and drawn
+// by render/. It holds copies, never the physics world, so building frames
+// needs no GL and drawing them needs no Box2D.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dynav/geometry.h"
+
+namespace dynav {
+
+struct FrameObstacle {
+  Vec2 position = Vec2::Zero();
+  double radius = 1.5;
+  std::vector<Vec2> trail;  // earlier centres, oldest first
+  bool on_collision_course = false;  // B's test fired for it this tick
+};
+
+struct FrameSnapshot {
+  // Arena and static cells (row-major, y up: static_cells[y * width + x]).
+  int width = 100;
+  int height = 100;
+  std::vector<std::uint8_t> static_cells;  // empty: no static cells
+
+  std::vector<FrameObstacle> obstacles;
+
+  // Robot: its path so far (cell centres, start first) and its disk now.
+  std::vector<Vec2> robot_path;
+  Vec2 robot_position = Vec2::Zero();
+  double robot_radius = 0.5;
+  Cell start;
+  Cell goal;
+
+  // The robot's local scope (cells reachable this tick, Chebyshev radius
+  // v_max around it) and the cells algorithm B shaded with repulsion.
+  int scope_radius = 1;
+  std::vector<Cell> repulsion_cells;
+  // The plan of this tick, robot cell first (may be empty).
+  std::vector<Cell> planned_path;
+
+  // Labels.
+  std::string world_name;
+  std::string planner_name;
+  int run = 0;
+  int tick = 0;
+  std::string outcome;  // "running", "reached", "crashed" or "timeout"
+};
+
+}  // namespace dynav

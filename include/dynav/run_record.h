@@ -1,0 +1,39 @@
+// What one run of one planner produced (SPEC section 4).
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+
+namespace dynav {
+
+enum class Outcome { kReached, kCrashed, kTimeout };
+
+// "reached", "crashed", "timeout".
+const char* OutcomeName(Outcome outcome);
+// Inverse of OutcomeName; returns false for an unknown name.
+bool ParseOutcome(const std::string& name, Outcome* outcome);
+
+struct RunRecord {
+  std::string world;    // WorldDef::name
+  std::string planner;  // PlannerDef::name
+  int run = 0;          // run index, 0-based
+  std::uint64_t seed = 0;  // the run's own seed, derived from (world seed, run)
+  Outcome outcome = Outcome::kTimeout;
+  int crashed = 0;      // 1 when outcome is kCrashed
+  int iterations = 0;   // the paper's count: moves + 2 when reached, moves + 1 otherwise
+  int moves = 0;        // ticks whose motion completed, waits included
+  int ticks = 0;        // ticks simulated, a crashing one included
+  double distance = 0.0;  // sum of completed move lengths
+  // Smallest robot-to-obstacle surface distance over continuous time;
+  // infinity when the run had no obstacles.
+  double min_clearance = std::numeric_limits<double>::infinity();
+  // Time of the first contact in ticks (tick index + fraction); -1 when none.
+  double crash_time = -1.0;
+  int repulsion_ticks = 0;  // ticks in which B's repulsion was active
+  // Wall-clock planning cost. Not deterministic, so kept out of runs.csv.
+  double plan_us_mean = 0.0;
+  double plan_us_max = 0.0;
+};
+
+}  // namespace dynav

@@ -1,0 +1,114 @@
+// The definition of a world: what a world file says, read once, then read-only.
+//
+// Every field has the default a world file gets when it leaves the key out;
+// units are arena units (1 = one grid cell) and ticks (1 = one planning
+// iteration). docs/WORLD_FORMAT.md describes the YAML keys one by one.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dynav/geometry.h"
+
+namespace dynav {
+
+struct ArenaDef {
+  int width = 100;   // cells
+  int height = 100;  // cells
+  // MovingAI map that supplies static cells; empty for an open arena.
+  // Stored as given in the world file and resolved against its folder.
+  std::string map_path;
+  std::string map_resolved_path;
+  // Static (blocked) cells, row-major with y up: blocked[y * width + x].
+  // Empty when there is no map.
+  std::vector<std::uint8_t> blocked;
+
+  bool IsBlocked(Cell c) const {
+    return !blocked.empty() && blocked[static_cast<size_t>(c.y) * width + c.x] != 0;
+  }
+  bool Contains(Cell c) const { return c.x >= 0 && c.y >= 0 && c.x < width && c.y < height; }
+};
+
+struct RobotDef {
+  Cell start{1, 1};
+  Cell goal{98, 98};
+  int max_speed = 1;       // v_max: cells per tick along each axis
+  double radius = 0.5;     // r_r
+  // Reached when the distance to the goal cell centre is below this.
+  // A negative value means "v_max" (the paper's convention).
+  double goal_tolerance = -1.0;
+
+  double EffectiveGoalTolerance() const {
+    return goal_tolerance < 0.0 ? static_cast<double>(max_speed) : goal_tolerance;
+  }
+};
+
+// One explicitly placed obstacle.
+struct ObstacleSpec {
+  Vec2 position = Vec2::Zero();  // centre, arena units
+  Vec2 velocity = Vec2::Zero();  // units per tick
+  double radius = 1.5;
+};
+
+enum class SpeedMode { kFixed, kUniform };
+
+struct ObstaclesDef {
+  int count = 5;                 // random obstacles (ignored when list is given)
+  double radius = 1.5;           // r_o
+  double max_speed = 1.0;        // units per tick
+  SpeedMode speed = SpeedMode::kFixed;
+  double spawn_clearance = 3.0;  // keep-out disk around start and goal centres
+  bool has_list = false;         // true: use list instead of random placement
+  std::vector<ObstacleSpec> list;
+};
+
+struct PhysicsDef {
+  int substeps = 4;  // Box2D steps per tick
+};
+
+enum class PlannerType { kAstar, kAstarApf };
+enum class Heuristic { kEuclidean, kOctile };
+
+struct PlannerDef {
+  std::string name;  // key in the world file, e.g. "A"
+  PlannerType type = PlannerType::kAstar;
+  Heuristic heuristic = Heuristic::kEuclidean;
+  double safety_margin = 0.5;    // added to r_o + r_r when marking cells
+  double sensing_radius = 15.0;  // obstacles farther than this are not seen
+  // Algorithm B only.
+  double influence_radius = 8.0;  // collision-course test radius
+  double repulsion_gain = 4.0;    // eta in eta (1/rho - 1/rho0)^2
+  double repulsion_radius = 6.0;  // rho0: repulsion reaches this far from the obstacle
+  double opposite_discount = 0.5; // cost factor (0, 1] of cells on the robot's far side
+};
+
+// The paper's published numbers for one planner in one table.
+struct ReferenceRow {
+  std::string planner;
+  double iterations = 0.0;
+  double distance = 0.0;
+  double failure_rate = 0.0;
+  int runs = 20;  // the paper ran 20 simulations per table
+};
+
+struct ReferenceDef {
+  std::string table;  // "I".."IV"; empty when the world has no reference
+  std::vector<ReferenceRow> rows;
+};
+
+struct WorldDef {
+  std::string name = "world";  // output folder name
+  std::string source_path;     // the world file it was read from
+  std::uint64_t seed = 1;
+  int runs = 20;
+  int max_ticks = 2000;
+  ArenaDef arena;
+  RobotDef robot;
+  ObstaclesDef obstacles;
+  PhysicsDef physics;
+  std::vector<PlannerDef> planners;  // in file order
+  ReferenceDef reference;
+};
+
+}  // namespace dynav
