@@ -1,0 +1,70 @@
+// The planner interface (SPEC section 3): one call per tick from what the
+// robot senses to a velocity command. New planners implement Planner and are
+// added to CreatePlanner.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "dynav/astar.h"
+#include "dynav/cost_layer.h"
+#include "dynav/geometry.h"
+#include "dynav/planning_grid.h"
+#include "dynav/world_def.h"
+
+namespace dynav {
+
+// An obstacle as the robot senses it at the start of a tick.
+struct SensedObstacle {
+  int id = 0;                    // obstacle index in the world
+  Vec2 position = Vec2::Zero();  // centre
+  Vec2 velocity = Vec2::Zero();  // units per tick
+  double radius = 0.0;
+};
+
+struct RobotState {
+  Cell cell;          // the robot sits at this cell's centre
+  int max_speed = 1;  // v_max, cells per tick along each axis
+  double radius = 0.5;
+};
+
+// An integer velocity (paper eqs. 1-2): the robot moves from its cell to
+// cell + (vx, vy) in one tick. (0, 0) waits.
+struct MoveCommand {
+  int vx = 0;
+  int vy = 0;
+};
+
+struct PlanOutput {
+  MoveCommand command;
+  std::vector<Cell> path;        // the A* path of this tick, robot cell first
+  SearchStatus status = SearchStatus::kNoPath;
+  int expanded = 0;              // A* nodes expanded
+  bool repulsion_active = false; // B: some obstacle was on a collision course
+  std::vector<int> collision_course_ids;  // B: those obstacles' ids
+};
+
+class Planner {
+ public:
+  virtual ~Planner() = default;
+
+  // grid holds the static cells and the margins of the sensed obstacles;
+  // cost is this planner's own layer, which it may reshape each tick (it is
+  // reset by the planner, and read afterwards to draw the shaded cells).
+  virtual PlanOutput Plan(const PlanningGrid& grid, const RobotState& robot,
+                          const std::vector<SensedObstacle>& obstacles, Cell goal,
+                          CostLayer* cost) = 0;
+};
+
+// A planner for def.type: kAstar is the paper's algorithm A, kAstarApf its
+// algorithm B.
+std::unique_ptr<Planner> CreatePlanner(const PlannerDef& def);
+
+// The move along path to its farthest cell that the robot can reach this
+// tick: the longest prefix of path inside the Chebyshev ball of radius
+// max_speed around path[0], shortened while the straight segment to it
+// crosses a blocked cell. (0, 0) when path has fewer than two cells.
+MoveCommand FarthestReachableMove(const PlanningGrid& grid, const std::vector<Cell>& path,
+                                  int max_speed);
+
+}  // namespace dynav

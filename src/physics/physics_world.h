@@ -1,0 +1,66 @@
+// The Box2D side of a run: walls, static cells, obstacles and the robot.
+//
+// Box2D types stay inside physics_world.cc; the rest of dynav sees obstacle
+// ids (indices) and plain geometry.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "dynav/geometry.h"
+#include "dynav/world_def.h"
+
+namespace dynav {
+
+struct ObstacleState {
+  Vec2 position = Vec2::Zero();
+  Vec2 velocity = Vec2::Zero();  // units per tick
+  double radius = 0.0;
+};
+
+class PhysicsWorld {
+ public:
+  // Builds the arena walls, the map's static cells (merged into rectangles),
+  // one dynamic circle per obstacle and the robot (a kinematic sensor at the
+  // start cell centre).
+  PhysicsWorld(const WorldDef& world, const std::vector<ObstacleSpec>& obstacles);
+  ~PhysicsWorld();
+  PhysicsWorld(const PhysicsWorld&) = delete;
+  PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+
+  int obstacle_count() const;
+  // Positions and velocities of every obstacle, in id order.
+  void GetObstacles(std::vector<ObstacleState>* out) const;
+
+  // Places the robot at position moving with velocity (units per tick) for
+  // the steps that follow.
+  void SetRobot(const Vec2& position, const Vec2& velocity);
+  Vec2 robot_position() const;
+
+  // Advances Box2D by dt ticks (one substep).
+  void Step(double dt);
+
+  // Whether Box2D reports the robot sensor overlapping any obstacle now.
+  bool RobotTouchingObstacle() const;
+
+  // Total kinetic energy of the obstacles (density 1, so mass = pi r^2).
+  double ObstacleKineticEnergy() const;
+
+  // Number of static rectangles the map's blocked cells were merged into.
+  int static_block_count() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// A rectangle of blocked cells [x0, x1) x [y0, y1).
+struct CellRect {
+  int x0, y0, x1, y1;
+};
+
+// Covers the blocked cells with few non-overlapping rectangles: runs along each
+// row, merged with identical runs of the rows above.
+std::vector<CellRect> MergeBlockedCells(const ArenaDef& arena);
+
+}  // namespace dynav

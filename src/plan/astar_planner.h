@@ -1,0 +1,29 @@
+// Algorithm A of the paper: A* from the robot's cell to the goal every tick
+// on the planning grid, then one move to the farthest reachable path cell.
+#pragma once
+
+#include "dynav/planner.h"
+
+namespace dynav {
+
+class AstarPlanner : public Planner {
+ public:
+  explicit AstarPlanner(const PlannerDef& def);
+  PlanOutput Plan(const PlanningGrid& grid, const RobotState& robot,
+                  const std::vector<SensedObstacle>& obstacles, Cell goal,
+                  CostLayer* cost) override;
+
+ protected:
+  // Searches grid (with cost, when it holds factors) and turns the path into
+  // a move. When the goal is unreachable the robot heads for the reachable
+  // cell nearest the goal; when that is its own cell it waits.
+  PlanOutput SearchAndMove(const PlanningGrid& grid, const RobotState& robot, Cell goal,
+                           const CostLayer* cost);
+
+  const PlannerDef def_;
+
+ private:
+  AstarSearch search_;
+};
+
+}  // namespace dynav

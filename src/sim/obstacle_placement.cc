@@ -1,0 +1,72 @@
+// Initial obstacles of a run: the explicit list, or seeded random placement.
+#include <algorithm>
+#include <cmath>
+
+#include "dynav/input_error.h"
+#include "dynav/simulation.h"
+#include "sim/random.h"
+
+namespace dynav {
+namespace {
+
+constexpr int kPlacementAttempts = 100000;
+constexpr double kTwoPi = 6.283185307179586;
+
+// Whether a disk overlaps any blocked cell of the arena.
+bool OverlapsStaticCell(const ArenaDef& arena, const Vec2& centre, double radius) {
+  if (arena.blocked.empty()) return false;
+  const int x0 = std::max(0, static_cast<int>(std::floor(centre.x() - radius)));
+  const int x1 = std::min(arena.width - 1, static_cast<int>(std::floor(centre.x() + radius)));
+  const int y0 = std::max(0, static_cast<int>(std::floor(centre.y() - radius)));
+  const int y1 = std::min(arena.height - 1, static_cast<int>(std::floor(centre.y() + radius)));
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      if (!arena.IsBlocked(Cell{x, y})) continue;
+      // Nearest point of the cell square to the centre.
+      const double nx = std::clamp(centre.x(), double(x), double(x + 1));
+      const double ny = std::clamp(centre.y(), double(y), double(y + 1));
+      if ((Vec2(nx, ny) - centre).squaredNorm() < radius * radius) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+std::vector<ObstacleSpec> PlaceObstacles(const WorldDef& world, int run_index) {
+  const ObstaclesDef& def = world.obstacles;
+  if (def.has_list) return def.list;
+
+  Random random(RunSeed(world.seed, static_cast<std::uint64_t>(run_index)));
+  const double r = def.radius;
+  const double keep_out = def.spawn_clearance + r;
+  const Vec2 start = CellCentre(world.robot.start), goal = CellCentre(world.robot.goal);
+  std::vector<ObstacleSpec> placed;
+  for (int i = 0; i < def.count; ++i) {
+    bool found = false;
+    for (int attempt = 0; attempt < kPlacementAttempts && !found; ++attempt) {
+      const Vec2 p(random.Uniform(r, world.arena.width - r), random.Uniform(r, world.arena.height - r));
+      if ((p - start).norm() < keep_out || (p - goal).norm() < keep_out) continue;
+      if (OverlapsStaticCell(world.arena, p, r)) continue;
+      found = std::none_of(placed.begin(), placed.end(), [&](const ObstacleSpec& o) {
+        return (o.position - p).norm() < o.radius + r;
+      });
+      if (found) placed.push_back(ObstacleSpec{p, Vec2::Zero(), r});
+    }
+    if (!found) {
+      throw InputError(world.source_path,
+                       "cannot place obstacle " + std::to_string(i + 1) + " of " +
+                           std::to_string(def.count) + " (radius " + std::to_string(r) +
+                           ") in free space for run " + std::to_string(run_index) +
+                           ": too many or too large obstacles for the arena");
+    }
+    const double heading = kTwoPi * random.Uniform();
+    // Uniform speeds lie in (0, max_speed]: 1 - U is in (0, 1].
+    const double speed =
+        def.speed == SpeedMode::kFixed ? def.max_speed : def.max_speed * (1.0 - random.Uniform());
+    placed.back().velocity = speed * Vec2(std::cos(heading), std::sin(heading));
+  }
+  return placed;
+}
+
+}  // namespace dynav
