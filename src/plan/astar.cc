@@ -1,0 +1,237 @@
+#include "dynav/astar.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cassert>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+
+#include "dynav/cost_layer.h"
+#include "plan/astar_testing.h"
+#include "plan/open_list.h"
+
+namespace dynav {
+namespace {
+
+constexpr double kSqrt2 = 1.41421356237309504880;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// Node::flags: the low bits hold the direction of the move that entered the
+// cell (kNoParent at the start), the high bit says the cell is closed.
+constexpr std::uint8_t kClosed = 0x80;
+constexpr std::uint8_t kDirectionMask = 0x0F;
+constexpr std::uint8_t kNoParent = 0x0F;
+
+// Moves 0-3 are straight, 4-7 diagonal.
+constexpr int kDx[8] = {1, -1, 0, 0, 1, -1, 1, -1};
+constexpr int kDy[8] = {0, 0, 1, -1, 1, 1, -1, -1};
+constexpr bool IsDiagonal(int direction) { return direction >= 4; }
+
+// Per-cell search state; valid only when stamp equals the current query's.
+struct Node {
+  double g;
+  std::uint32_t stamp;
+  std::uint8_t flags;
+};
+static_assert(sizeof(Node) <= AstarSearch::kBytesPerCell, "per-cell state over budget");
+
+std::atomic<std::uint32_t> first_query_stamp{0};
+
+template <Heuristic kHeuristic>
+double BaseHeuristic(int dx, int dy) {
+  const double ax = std::abs(dx);
+  const double ay = std::abs(dy);
+  if constexpr (kHeuristic == Heuristic::kEuclidean) {
+    return std::sqrt(ax * ax + ay * ay);
+  } else {
+    return ax > ay ? ax + (kSqrt2 - 1.0) * ay : ay + (kSqrt2 - 1.0) * ax;
+  }
+}
+
+// One query's inputs, flattened for the inner loop.
+struct Query {
+  int width;
+  int height;
+  const CellState* cells;
+  int start;
+  int goal;
+  int goal_x;
+  int goal_y;
+  double heuristic_scale;  // min cost factor, so the heuristic stays admissible
+  const float* factors;    // null: every factor is 1
+  bool partial;
+};
+
+}  // namespace
+
+void SetFirstQueryStampForTesting(std::uint32_t stamp) { first_query_stamp = stamp; }
+
+struct AstarSearch::Impl {
+  std::vector<Node> nodes;
+  std::uint32_t stamp = first_query_stamp.load();
+  OpenList open;
+
+  // Starts a query on a grid of size cells without clearing the nodes: a new
+  // stamp invalidates them all, except when the counter wraps.
+  void BeginQuery(int size) {
+    if (nodes.size() != static_cast<size_t>(size)) nodes.assign(size, Node{0.0, 0, 0});
+    if (++stamp == 0) {
+      for (Node& n : nodes) n.stamp = 0;
+      stamp = 1;
+    }
+    open.Clear();
+  }
+
+  Node& Touch(int index) {
+    Node& n = nodes[index];
+    if (n.stamp != stamp) {
+      n.stamp = stamp;
+      n.g = kInfinity;
+      n.flags = 0;
+    }
+    return n;
+  }
+
+  // Runs the search; returns the cell the path ends at (the goal, the nearest
+  // expanded cell for a partial path) or -1.
+  template <Heuristic kHeuristic, bool kWeighted>
+  int Search(const Query& q, int* expanded) {
+    const int w = q.width;
+    auto heuristic = [&](int x, int y) {
+      return q.heuristic_scale * BaseHeuristic<kHeuristic>(q.goal_x - x, q.goal_y - y);
+    };
+    auto is_free = [&](int index) { return q.cells[index] == CellState::kFree || index == q.start; };
+
+    Node& start = Touch(q.start);
+    start.g = 0.0;
+    start.flags = kNoParent;
+    open.Push(heuristic(q.start % w, q.start / w), 0.0, q.start);
+
+    int nearest = -1;
+    std::int64_t nearest_d2 = std::numeric_limits<std::int64_t>::max();
+    double nearest_g = kInfinity;
+    int count = 0;
+    while (!open.empty()) {
+      const OpenEntry entry = open.Pop();
+      Node& node = nodes[entry.index];
+      if (node.flags & kClosed) continue;  // a stale duplicate
+      node.flags |= kClosed;
+      ++count;
+      if (entry.index == q.goal) {
+        *expanded = count;
+        return q.goal;
+      }
+      const int x = entry.index % w;
+      const int y = entry.index / w;
+      const double g = node.g;
+      if (q.partial) {
+        const std::int64_t dx = q.goal_x - x, dy = q.goal_y - y;
+        const std::int64_t d2 = dx * dx + dy * dy;
+        if (d2 < nearest_d2 || (d2 == nearest_d2 && g < nearest_g)) {
+          nearest = entry.index;
+          nearest_d2 = d2;
+          nearest_g = g;
+        }
+      }
+
+      auto relax = [&](int direction, double step) {
+        const int nx = x + kDx[direction];
+        const int ny = y + kDy[direction];
+        const int next = entry.index + kDx[direction] + kDy[direction] * w;
+        Node& n = Touch(next);
+        if (n.flags & kClosed) return;
+        double new_g;
+        if constexpr (kWeighted) {
+          new_g = g + step * static_cast<double>(q.factors[next]);
+        } else {
+          new_g = g + step;
+        }
+        if (new_g < n.g) {
+          n.g = new_g;
+          n.flags = static_cast<std::uint8_t>(direction);
+          open.Push(new_g + heuristic(nx, ny), new_g, next);
+        }
+      };
+      const bool east = x + 1 < w && is_free(entry.index + 1);
+      const bool west = x > 0 && is_free(entry.index - 1);
+      const bool north = y + 1 < q.height && is_free(entry.index + w);
+      const bool south = y > 0 && is_free(entry.index - w);
+      if (east) relax(0, 1.0);
+      if (west) relax(1, 1.0);
+      if (north) relax(2, 1.0);
+      if (south) relax(3, 1.0);
+      // No corner cutting: a diagonal needs both orthogonal neighbours free.
+      if (north && east && is_free(entry.index + w + 1)) relax(4, kSqrt2);
+      if (north && west && is_free(entry.index + w - 1)) relax(5, kSqrt2);
+      if (south && east && is_free(entry.index - w + 1)) relax(6, kSqrt2);
+      if (south && west && is_free(entry.index - w - 1)) relax(7, kSqrt2);
+    }
+    *expanded = count;
+    return nearest;
+  }
+
+  template <bool kWeighted>
+  int Dispatch(Heuristic heuristic, const Query& q, int* expanded) {
+    return heuristic == Heuristic::kOctile ? Search<Heuristic::kOctile, kWeighted>(q, expanded)
+                                           : Search<Heuristic::kEuclidean, kWeighted>(q, expanded);
+  }
+
+  // Walks the parent directions back from end and fills cells and length.
+  void TracePath(const PlanningGrid& grid, int end, PathResult* result) const {
+    int straight = 0;
+    int diagonal = 0;
+    int index = end;
+    for (;;) {
+      result->cells.push_back(grid.CellOf(index));
+      const int direction = nodes[index].flags & kDirectionMask;
+      if (direction == kNoParent) break;
+      (IsDiagonal(direction) ? diagonal : straight)++;
+      index -= kDx[direction] + kDy[direction] * grid.width();
+    }
+    std::reverse(result->cells.begin(), result->cells.end());
+    result->length = straight + diagonal * kSqrt2;
+  }
+};
+
+AstarSearch::AstarSearch() : impl_(std::make_unique<Impl>()) {}
+AstarSearch::~AstarSearch() = default;
+AstarSearch::AstarSearch(AstarSearch&&) noexcept = default;
+AstarSearch& AstarSearch::operator=(AstarSearch&&) noexcept = default;
+
+PathResult AstarSearch::Find(const PlanningGrid& grid, Cell start, Cell goal,
+                             const SearchOptions& options, const CostLayer* cost) {
+  PathResult result;
+  if (!grid.Contains(start) || !grid.Contains(goal)) {
+    result.status = SearchStatus::kInvalid;
+    return result;
+  }
+  const bool weighted = cost != nullptr && !cost->empty();
+  assert(cost == nullptr || cost->factors().size() == static_cast<size_t>(grid.size()));
+  assert(!weighted || cost->min_factor() >= 0.0f);
+
+  Query q;
+  q.width = grid.width();
+  q.height = grid.height();
+  q.cells = grid.cells().data();
+  q.start = grid.Index(start);
+  q.goal = grid.Index(goal);
+  q.goal_x = goal.x;
+  q.goal_y = goal.y;
+  q.heuristic_scale = weighted ? static_cast<double>(cost->min_factor()) : 1.0;
+  q.factors = weighted ? cost->factors().data() : nullptr;
+  q.partial = options.partial_when_unreachable;
+  const bool goal_enterable = !grid.IsBlocked(q.goal) || q.goal == q.start;
+  if (!goal_enterable && !q.partial) return result;  // kNoPath without searching
+
+  impl_->BeginQuery(grid.size());
+  const int end = weighted ? impl_->Dispatch<true>(options.heuristic, q, &result.expanded)
+                           : impl_->Dispatch<false>(options.heuristic, q, &result.expanded);
+  if (end < 0) return result;
+  result.status = end == q.goal ? SearchStatus::kFound : SearchStatus::kPartial;
+  result.cost = impl_->nodes[end].g;
+  impl_->TracePath(grid, end, &result);
+  return result;
+}
+
+}  // namespace dynav
