@@ -1,0 +1,51 @@
+// Worlds built in code for the simulation tests: one place for the scenes
+// that several test files share.
+#pragma once
+
+#include "dynav/world_def.h"
+
+namespace dynav::testing {
+
+// The paper's arena: 100 x 100, start (1,1), goal (98,98), planners A and B
+// with the paper worlds' shared parameters, no obstacles.
+inline WorldDef OpenArena(int robot_speed = 1) {
+  WorldDef world;
+  world.name = "test-open";
+  world.source_path = "test-open.yaml";
+  world.robot.max_speed = robot_speed;
+  world.obstacles.count = 0;
+  PlannerDef a;
+  a.name = "A";
+  a.type = PlannerType::kAstar;
+  PlannerDef b = a;
+  b.name = "B";
+  b.type = PlannerType::kAstarApf;
+  world.planners = {a, b};
+  return world;
+}
+
+// A robot driving right along y = 50.5 from cell (10, 50) to (90, 50) that
+// senses nothing (so it never swerves), and one obstacle given explicitly.
+inline WorldDef CorridorScene(const Vec2& obstacle_position, const Vec2& obstacle_velocity,
+                              int substeps = 4) {
+  WorldDef world = OpenArena();
+  world.name = "test-corridor";
+  world.robot.start = Cell{10, 50};
+  world.robot.goal = Cell{90, 50};
+  world.obstacles.has_list = true;
+  world.obstacles.list = {ObstacleSpec{obstacle_position, obstacle_velocity, 1.5}};
+  world.physics.substeps = substeps;
+  for (PlannerDef& p : world.planners) p.sensing_radius = 1e-9;
+  return world;
+}
+
+// The paper's Table I world: 5 obstacles of radius 1.5 at speed 1.
+inline WorldDef TableOneLike() {
+  WorldDef world = OpenArena();
+  world.name = "test-table1";
+  world.seed = 7;
+  world.obstacles.count = 5;
+  return world;
+}
+
+}  // namespace dynav::testing
