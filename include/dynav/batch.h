@@ -1,0 +1,39 @@
+// Running many paired runs of a world, on several threads, optionally as one
+// shard of a larger batch.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "dynav/run_record.h"
+#include "dynav/world_def.h"
+
+namespace dynav {
+
+struct BatchOptions {
+  int runs = 20;                      // run indices 0 .. runs-1
+  std::vector<std::string> planners;  // names to run; empty means all
+  int jobs = 1;                       // worker threads
+  // Run only the indices i with i mod shard_count == shard_index - 1.
+  int shard_index = 1;
+  int shard_count = 1;
+  bool trace = false;  // also produce trace.csv rows
+  // Called after each finished run index (from worker threads, serialised).
+  std::function<void(int done, int total)> progress;
+};
+
+struct BatchResult {
+  std::vector<RunRecord> records;  // sorted by (planner, run)
+  std::string trace_csv;           // with header; empty unless options.trace
+};
+
+// The planners of world named in names (all when names is empty), in the
+// world's order. Throws InputError for an unknown name.
+std::vector<PlannerDef> SelectPlanners(const WorldDef& world, const std::vector<std::string>& names);
+
+// Runs every selected planner on every run index of the shard. The result is
+// the same whatever options.jobs is.
+BatchResult RunBatch(const WorldDef& world, const BatchOptions& options);
+
+}  // namespace dynav

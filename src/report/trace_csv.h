@@ -1,0 +1,26 @@
+// trace.csv (SPEC section 5): every body at the start of each tick and at the
+// end of every substep.
+#pragma once
+
+#include <string>
+
+#include "dynav/simulation.h"
+
+namespace dynav {
+
+inline constexpr const char* kTraceCsvHeader = "planner,run,tick,substep,kind,id,x,y,vx,vy,radius\n";
+
+// Appends the rows of each tick of one run to a string.
+class TraceCsvWriter : public RunObserver {
+ public:
+  TraceCsvWriter(std::string planner, int run) : planner_(std::move(planner)), run_(run) {}
+  void OnTick(const TickView& view) override;
+  std::string& text() { return text_; }
+
+ private:
+  std::string planner_;
+  int run_;
+  std::string text_;
+};
+
+}  // namespace dynav

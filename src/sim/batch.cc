@@ -1,0 +1,93 @@
+#include "dynav/batch.h"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "dynav/input_error.h"
+#include "dynav/simulation.h"
+#include "report/trace_csv.h"
+
+namespace dynav {
+
+std::vector<PlannerDef> SelectPlanners(const WorldDef& world, const std::vector<std::string>& names) {
+  if (names.empty()) return world.planners;
+  std::vector<PlannerDef> selected;
+  for (const PlannerDef& p : world.planners)
+    if (std::find(names.begin(), names.end(), p.name) != names.end()) selected.push_back(p);
+  for (const std::string& name : names) {
+    const bool known = std::any_of(world.planners.begin(), world.planners.end(),
+                                   [&](const PlannerDef& p) { return p.name == name; });
+    if (!known) {
+      std::string list;
+      for (const PlannerDef& p : world.planners) list += (list.empty() ? "" : ", ") + p.name;
+      throw InputError(world.source_path, "world '" + world.name + "' has no planner '" + name +
+                                              "' (it has " + list + ")");
+    }
+  }
+  return selected;
+}
+
+BatchResult RunBatch(const WorldDef& world, const BatchOptions& options) {
+  const std::vector<PlannerDef> planners = SelectPlanners(world, options.planners);
+  std::vector<int> run_indices;
+  for (int i = options.shard_index - 1; i < options.runs; i += options.shard_count)
+    run_indices.push_back(i);
+
+  // Slot [task][planner]: each worker writes only its own slots, so the
+  // result does not depend on scheduling.
+  const size_t np = planners.size();
+  std::vector<RunRecord> records(run_indices.size() * np);
+  std::vector<std::string> traces(options.trace ? records.size() : 0);
+  std::atomic<size_t> next{0};
+  std::mutex report_mutex;
+  int done = 0;
+  std::exception_ptr failure;
+
+  auto worker = [&] {
+    for (size_t task = next++; task < run_indices.size(); task = next++) {
+      try {
+        for (size_t p = 0; p < np; ++p) {
+          const size_t slot = task * np + p;
+          if (options.trace) {
+            TraceCsvWriter trace(planners[p].name, run_indices[task]);
+            records[slot] = SimulateRun(world, planners[p], run_indices[task], &trace);
+            traces[slot] = std::move(trace.text());
+          } else {
+            records[slot] = SimulateRun(world, planners[p], run_indices[task]);
+          }
+        }
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(report_mutex);
+        if (!failure) failure = std::current_exception();
+        next = run_indices.size();  // stop the other workers early
+        return;
+      }
+      std::lock_guard<std::mutex> lock(report_mutex);
+      ++done;
+      if (options.progress) options.progress(done, static_cast<int>(run_indices.size()));
+    }
+  };
+  const int threads = std::max(1, std::min<int>(options.jobs, static_cast<int>(run_indices.size())));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+
+  // Planner-major order: (planner, run).
+  BatchResult result;
+  result.records.reserve(records.size());
+  if (options.trace) result.trace_csv = kTraceCsvHeader;
+  for (size_t p = 0; p < np; ++p) {
+    for (size_t task = 0; task < run_indices.size(); ++task) {
+      result.records.push_back(records[task * np + p]);
+      if (options.trace) result.trace_csv += traces[task * np + p];
+    }
+  }
+  return result;
+}
+
+}  // namespace dynav
