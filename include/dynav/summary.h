@@ -1,0 +1,65 @@
+// Per-world statistics over the runs of every planner (SPEC section 4).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dynav/run_record.h"
+#include "dynav/statistics.h"
+#include "dynav/world_def.h"
+
+namespace dynav {
+
+// The paper's published numbers for one planner, beside ours.
+struct PaperComparison {
+  double iterations = 0.0;
+  double distance = 0.0;
+  double failure_rate = 0.0;
+  int runs = 20;
+  Interval failure_interval;  // Wilson 95% of the paper's failures / runs
+  bool failure_rate_inside = false;  // ours lies inside failure_interval
+};
+
+struct PlannerSummary {
+  std::string planner;
+  std::int64_t runs = 0;
+  std::int64_t reached = 0;
+  std::int64_t crashed = 0;
+  std::int64_t timeouts = 0;  // neither reached nor crashed; not failures
+  double failure_rate = 0.0;  // crashed / runs
+  Interval failure_interval;  // Wilson 95%
+  MeanSd iterations_all;      // over all runs, as the paper averages
+  MeanSd distance_all;
+  MeanSd iterations_reached;  // over reached runs only
+  MeanSd distance_reached;
+  // Over runs with a finite clearance (runs without obstacles have none);
+  // n == 0 when no run had one.
+  MeanSd min_clearance;
+  double mean_repulsion_ticks = 0.0;
+  bool has_paper = false;
+  PaperComparison paper;
+};
+
+// Paired crash outcomes of two planners over the run indices both have.
+struct PairSummary {
+  std::string first;
+  std::string second;
+  std::int64_t paired_runs = 0;
+  std::int64_t first_only_crashed = 0;   // discordant: first crashed, second did not
+  std::int64_t second_only_crashed = 0;  // discordant: second crashed, first did not
+  double mcnemar_p = 1.0;                // exact two-sided
+};
+
+struct WorldSummary {
+  std::string world;
+  std::string reference_table;  // the paper's table, empty when none
+  std::vector<PlannerSummary> planners;
+  std::vector<PairSummary> pairs;  // every pair (i < j) in planner order
+};
+
+// Planner order: world.planners first (those that have records), then any
+// other planner in the records by name. Independent of the records' order.
+WorldSummary Summarize(const WorldDef& world, const std::vector<RunRecord>& records);
+
+}  // namespace dynav

@@ -1,0 +1,135 @@
+#include "dynav/summary.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace dynav {
+namespace {
+
+// Planner names in summary order (see Summarize).
+std::vector<std::string> PlannerOrder(const WorldDef& world,
+                                      const std::vector<RunRecord>& records) {
+  std::set<std::string> present;
+  for (const RunRecord& r : records) present.insert(r.planner);
+  std::vector<std::string> order;
+  for (const PlannerDef& p : world.planners) {
+    if (present.erase(p.name) > 0) order.push_back(p.name);
+  }
+  order.insert(order.end(), present.begin(), present.end());  // std::set: by name
+  return order;
+}
+
+const ReferenceRow* FindReference(const WorldDef& world, const std::string& planner) {
+  for (const ReferenceRow& row : world.reference.rows) {
+    if (row.planner == planner) return &row;
+  }
+  return nullptr;
+}
+
+PaperComparison ComparePaper(const ReferenceRow& row, double our_failure_rate) {
+  PaperComparison paper;
+  paper.iterations = row.iterations;
+  paper.distance = row.distance;
+  paper.failure_rate = row.failure_rate;
+  paper.runs = row.runs;
+  // The paper reports rates of whole runs (10/20), so recover the count.
+  const auto failures = static_cast<std::int64_t>(std::llround(row.failure_rate * row.runs));
+  paper.failure_interval = WilsonInterval(failures, row.runs);
+  paper.failure_rate_inside = paper.failure_interval.Contains(our_failure_rate);
+  return paper;
+}
+
+// records: one planner's runs, sorted by run index.
+PlannerSummary SummarizePlanner(const WorldDef& world, const std::string& planner,
+                                const std::vector<const RunRecord*>& records) {
+  PlannerSummary s;
+  s.planner = planner;
+  s.runs = static_cast<std::int64_t>(records.size());
+  std::vector<double> iterations_all, distance_all, iterations_reached, distance_reached,
+      clearance;
+  double repulsion_sum = 0.0;
+  for (const RunRecord* r : records) {
+    switch (r->outcome) {
+      case Outcome::kReached:
+        ++s.reached;
+        iterations_reached.push_back(r->iterations);
+        distance_reached.push_back(r->distance);
+        break;
+      case Outcome::kCrashed:
+        ++s.crashed;
+        break;
+      case Outcome::kTimeout:
+        ++s.timeouts;
+        break;
+    }
+    iterations_all.push_back(r->iterations);
+    distance_all.push_back(r->distance);
+    if (std::isfinite(r->min_clearance)) clearance.push_back(r->min_clearance);
+    repulsion_sum += r->repulsion_ticks;
+  }
+  s.failure_rate = s.runs > 0 ? static_cast<double>(s.crashed) / s.runs : 0.0;
+  s.failure_interval = WilsonInterval(s.crashed, s.runs);
+  s.iterations_all = DescribeSample(iterations_all);
+  s.distance_all = DescribeSample(distance_all);
+  s.iterations_reached = DescribeSample(iterations_reached);
+  s.distance_reached = DescribeSample(distance_reached);
+  s.min_clearance = DescribeSample(clearance);
+  s.mean_repulsion_ticks = s.runs > 0 ? repulsion_sum / s.runs : 0.0;
+  if (const ReferenceRow* row = FindReference(world, planner)) {
+    s.has_paper = true;
+    s.paper = ComparePaper(*row, s.failure_rate);
+  }
+  return s;
+}
+
+using CrashByRun = std::map<int, bool>;
+
+PairSummary SummarizePair(const std::string& first, const CrashByRun& first_crashes,
+                          const std::string& second, const CrashByRun& second_crashes) {
+  PairSummary pair;
+  pair.first = first;
+  pair.second = second;
+  for (const auto& [run, first_crashed] : first_crashes) {
+    const auto other = second_crashes.find(run);
+    if (other == second_crashes.end()) continue;
+    ++pair.paired_runs;
+    if (first_crashed && !other->second) ++pair.first_only_crashed;
+    if (!first_crashed && other->second) ++pair.second_only_crashed;
+  }
+  pair.mcnemar_p = McNemarExactP(pair.first_only_crashed, pair.second_only_crashed);
+  return pair;
+}
+
+}  // namespace
+
+WorldSummary Summarize(const WorldDef& world, const std::vector<RunRecord>& records) {
+  WorldSummary summary;
+  summary.world = world.name;
+  summary.reference_table = world.reference.table;
+  const std::vector<std::string> order = PlannerOrder(world, records);
+
+  // Group per planner in run order so sums do not depend on record order.
+  std::map<std::string, std::vector<const RunRecord*>> by_planner;
+  for (const RunRecord& r : records) by_planner[r.planner].push_back(&r);
+  std::map<std::string, CrashByRun> crashes;
+  for (auto& [planner, runs] : by_planner) {
+    std::stable_sort(runs.begin(), runs.end(),
+                     [](const RunRecord* a, const RunRecord* b) { return a->run < b->run; });
+    for (const RunRecord* r : runs) crashes[planner][r->run] = r->outcome == Outcome::kCrashed;
+  }
+
+  for (const std::string& planner : order) {
+    summary.planners.push_back(SummarizePlanner(world, planner, by_planner[planner]));
+  }
+  for (size_t i = 0; i < order.size(); ++i) {
+    for (size_t j = i + 1; j < order.size(); ++j) {
+      summary.pairs.push_back(
+          SummarizePair(order[i], crashes[order[i]], order[j], crashes[order[j]]));
+    }
+  }
+  return summary;
+}
+
+}  // namespace dynav
