@@ -4,17 +4,20 @@ namespace dynav {
 
 const char* OutcomeName(Outcome outcome) {
   switch (outcome) {
-    case Outcome::kReached: return "reached";
-    case Outcome::kCrashed: return "crashed";
-    case Outcome::kTimeout: return "timeout";
+    case Outcome::kReached:
+      return "reached";
+    case Outcome::kCrashed:
+      return "crashed";
+    case Outcome::kTimeout:
+      return "timeout";
   }
-  return "unknown";
+  return "timeout";  // unreachable; keeps -Wreturn-type quiet
 }
 
 bool ParseOutcome(const std::string& name, Outcome* outcome) {
-  for (Outcome o : {Outcome::kReached, Outcome::kCrashed, Outcome::kTimeout}) {
-    if (name == OutcomeName(o)) {
-      *outcome = o;
+  for (Outcome candidate : {Outcome::kReached, Outcome::kCrashed, Outcome::kTimeout}) {
+    if (name == OutcomeName(candidate)) {
+      *outcome = candidate;
       return true;
     }
   }
