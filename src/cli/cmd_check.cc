@@ -1,0 +1,56 @@
+// dynav check: validate world files without running them.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "cli/arg_parser.h"
+#include "cli/command.h"
+#include "dynav/input_error.h"
+#include "dynav/world_loader.h"
+
+namespace dynav::cli {
+namespace {
+
+// "100x100", or the map's name while its size is not known yet.
+std::string SizeText(const ArenaDef& arena) {
+  if (!arena.map_path.empty() && arena.blocked.empty()) return "map " + arena.map_path;
+  return std::to_string(arena.width) + "x" + std::to_string(arena.height);
+}
+
+std::string Summary(const WorldDef& world) {
+  const size_t obstacles = world.obstacles.has_list ? world.obstacles.list.size()
+                                                    : static_cast<size_t>(world.obstacles.count);
+  std::string planners;
+  for (const PlannerDef& planner : world.planners)
+    planners += (planners.empty() ? "" : ",") + planner.name;
+  return world.name + ", " + SizeText(world.arena) + ", " + std::to_string(obstacles) +
+         " obstacles, planners " + planners;
+}
+
+int RunCheck(const Args& args) {
+  ArgParser parser("check WORLD.yaml...",
+                   "Reads and validates each world file without running it: prints\n"
+                   "`OK FILE (summary)` for a valid file and FILE:LINE:COL: error: ... for\n"
+                   "a bad one. Exits 2 when any file is bad.");
+  std::vector<std::string> files;
+  if (!parser.Parse(args, &files)) return kExitOk;
+  if (files.empty()) throw InputError("dynav", "check needs at least one WORLD.yaml (see dynav check --help)");
+  bool all_valid = true;
+  for (const std::string& file : files) {
+    try {
+      const WorldDef world = LoadWorld(file);
+      std::printf("OK %s (%s)\n", file.c_str(), Summary(world).c_str());
+    } catch (const InputError& e) {
+      std::fflush(stdout);
+      std::fprintf(stderr, "%s\n", e.what());
+      all_valid = false;
+    }
+  }
+  return all_valid ? kExitOk : kExitBadInput;
+}
+
+const CommandRegistration kRegistration(
+    {"check", "validate world files without running them", RunCheck});
+
+}  // namespace
+}  // namespace dynav::cli

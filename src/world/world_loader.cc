@@ -1,0 +1,360 @@
+// The world file schema: which keys exist, their types, defaults and ranges,
+// and the checks that involve several keys (placement inside the arena,
+// speeds that Box2D can represent).
+#include "dynav/world_loader.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "dynav/input_error.h"
+#include "world/yaml_document.h"
+#include "world/yaml_message.h"
+#include "world/yaml_value.h"
+
+namespace dynav {
+namespace {
+
+using yaml::Mapping;
+using yaml::Range;
+using yaml::Value;
+
+constexpr int kMaxSide = 4096;             // cells per arena side
+constexpr int kMaxRuns = 1'000'000;
+constexpr int kMaxTicks = 1'000'000;
+constexpr int kMaxSubsteps = 64;
+constexpr int kMaxRobotSpeed = 10;         // cells per tick along each axis
+constexpr int kMaxObstacleCount = 100'000;
+constexpr size_t kMaxListedObstacles = 10'000;  // the overlap check is pairwise
+constexpr std::uintmax_t kMaxFileBytes = 16u << 20;
+// Box2D 2.4 clamps any body's motion to b2_maxTranslation = 2 units per step
+// and keeps the clamped velocity, so a faster obstacle would silently slow down.
+constexpr double kMaxUnitsPerStep = 2.0;
+
+// Names become folder names and CSV fields.
+bool IsSafeName(const std::string& name) {
+  if (name.empty() || name.size() > 255 || name[0] == '.') return false;
+  for (char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '.' || c == '_' || c == '-';
+    if (!ok) return false;
+  }
+  return true;
+}
+
+const char* kSafeNameRule =
+    "is not a safe name (use letters, digits, '.', '_' and '-', not starting with '.')";
+
+std::string ReadSafeName(const Value& value) {
+  const std::string name = value.AsString();
+  if (!IsSafeName(name)) value.Fail(yaml::Quote(name) + " " + kSafeNameRule);
+  return name;
+}
+
+std::string CellText(Cell c) { return "[" + std::to_string(c.x) + ", " + std::to_string(c.y) + "]"; }
+
+std::string ArenaText(const ArenaDef& arena) {
+  return std::to_string(arena.width) + " x " + std::to_string(arena.height) + " arena";
+}
+
+// The arena's size is final for width/height; for a map only once the map
+// has been parsed into blocked cells. Until then placement is not checked.
+bool ArenaKnown(const ArenaDef& arena) { return arena.map_path.empty() || !arena.blocked.empty(); }
+
+void ReadArena(const Value& value, const std::string& world_folder, ArenaDef* arena) {
+  const Mapping map = value.AsMapping();
+  map.AllowOnly({"width", "height", "map"});
+  if (const auto path = map.Get("map")) {
+    for (const char* key : {"width", "height"})
+      if (map.Has(key))
+        map.FailKey(key, std::string("arena.") + key +
+                             " cannot be given with arena.map: the map sets the arena's size");
+    arena->map_path = path->AsString();
+    if (arena->map_path.empty()) path->Fail("expected a map file path, got an empty string");
+    const std::filesystem::path given(arena->map_path);
+    arena->map_resolved_path =
+        (given.is_absolute() ? given : std::filesystem::path(world_folder) / given)
+            .lexically_normal()
+            .string();
+    std::error_code error;
+    const bool is_directory = std::filesystem::is_directory(arena->map_resolved_path, error);
+    std::ifstream file(arena->map_resolved_path, std::ios::binary);
+    if (is_directory || !file)
+      path->Fail("cannot read map file '" + arena->map_resolved_path +
+                 "': " + (is_directory ? "it is a folder" : std::strerror(errno)));
+    // MovingAI parsing (width, height, blocked) belongs here, before any
+    // placement check reads the arena's size.
+    return;
+  }
+  if (const auto v = map.Get("width")) arena->width = v->AsInt(1, kMaxSide);
+  if (const auto v = map.Get("height")) arena->height = v->AsInt(1, kMaxSide);
+}
+
+void ReadPhysics(const Value& value, PhysicsDef* physics) {
+  const Mapping map = value.AsMapping();
+  map.AllowOnly({"substeps"});
+  if (const auto v = map.Get("substeps")) physics->substeps = v->AsInt(1, kMaxSubsteps);
+}
+
+Cell ReadCellInArena(const Value& value, const ArenaDef& arena) {
+  const Cell cell = value.AsCell();
+  if (ArenaKnown(arena)) {
+    if (!arena.Contains(cell))
+      value.Fail(CellText(cell) + " lies outside the " + ArenaText(arena) + " (cells 0.." +
+                 std::to_string(arena.width - 1) + " x 0.." + std::to_string(arena.height - 1) +
+                 ")");
+    if (arena.IsBlocked(cell)) value.Fail(CellText(cell) + " is a blocked cell of the map");
+  }
+  return cell;
+}
+
+void ReadRobot(const Value& value, const ArenaDef& arena, RobotDef* robot) {
+  const Mapping map = value.AsMapping();
+  map.AllowOnly({"start", "goal", "max_speed", "radius", "goal_tolerance"});
+  if (const auto v = map.Get("start")) robot->start = ReadCellInArena(*v, arena);
+  if (const auto v = map.Get("goal")) robot->goal = ReadCellInArena(*v, arena);
+  if (robot->start == robot->goal) {
+    const Value at = map.Get("goal") ? *map.Get("goal") : value;
+    at.Fail("the goal " + CellText(robot->goal) + " equals the start");
+  }
+  if (const auto v = map.Get("max_speed")) robot->max_speed = v->AsInt(1, kMaxRobotSpeed);
+  if (const auto v = map.Get("radius")) robot->radius = v->AsDouble(Range::Positive());
+  if (const auto v = map.Get("goal_tolerance")) robot->goal_tolerance = v->AsDouble(Range::AtLeast(0));
+}
+
+void CheckSpeedForPhysics(const Value& value, double speed, const PhysicsDef& physics) {
+  const double limit = kMaxUnitsPerStep * physics.substeps;
+  if (speed > limit)
+    value.Fail("speed " + yaml::FormatNumber(speed) + " exceeds " + yaml::FormatNumber(limit) +
+               " units per tick, the most Box2D moves a body in " +
+               std::to_string(physics.substeps) +
+               " substeps (2 units per step); raise physics.substeps");
+}
+
+ObstacleSpec ReadListedObstacle(const Value& value, double default_radius) {
+  const Mapping map = value.AsMapping();
+  map.AllowOnly({"position", "velocity", "radius"});
+  ObstacleSpec obstacle;
+  obstacle.radius = default_radius;
+  obstacle.position = map.Require("position").AsVec2(Range::AtLeast(-1e300));
+  if (const auto v = map.Get("velocity")) obstacle.velocity = v->AsVec2(Range::AtLeast(-1e300));
+  if (const auto v = map.Get("radius")) obstacle.radius = v->AsDouble(Range::Positive());
+  return obstacle;
+}
+
+// Explicit obstacles must start wholly inside the arena, apart from each
+// other and from the robot: Box2D would otherwise push them apart at t = 0.
+void CheckListedPlacement(const std::vector<Value>& items, const WorldDef& world) {
+  const ArenaDef& arena = world.arena;
+  const std::vector<ObstacleSpec>& list = world.obstacles.list;
+  const Vec2 start = CellCentre(world.robot.start);
+  for (size_t i = 0; i < list.size(); ++i) {
+    const ObstacleSpec& o = list[i];
+    const double r = o.radius;
+    if (o.position.x() < r || o.position.y() < r || o.position.x() > arena.width - r ||
+        o.position.y() > arena.height - r)
+      items[i].Fail("the disk of radius " + yaml::FormatNumber(r) + " at (" +
+                    yaml::FormatNumber(o.position.x()) + ", " + yaml::FormatNumber(o.position.y()) +
+                    ") does not lie inside the " + ArenaText(arena));
+    if ((o.position - start).norm() < r + world.robot.radius)
+      items[i].Fail("overlaps the robot at its start " + CellText(world.robot.start));
+    for (size_t j = 0; j < i; ++j)
+      if ((o.position - list[j].position).norm() < r + list[j].radius)
+        items[i].Fail("overlaps " + items[j].path());
+  }
+}
+
+void ReadObstacles(const Value& value, WorldDef* world) {
+  ObstaclesDef& obstacles = world->obstacles;
+  const Mapping map = value.AsMapping();
+  map.AllowOnly({"count", "radius", "max_speed", "speed", "spawn_clearance", "list"});
+  if (map.Has("count") && map.Has("list")) {
+    // Report at whichever of the two comes second.
+    const auto& entries = map.entries();
+    std::string second;
+    for (const auto& entry : entries)
+      if (entry.key == "count" || entry.key == "list") second = entry.key;
+    map.FailKey(second, "obstacles.count and obstacles.list exclude each other: give the "
+                        "number of random obstacles or list them, not both");
+  }
+  if (const auto v = map.Get("count")) obstacles.count = v->AsInt(0, kMaxObstacleCount);
+  if (const auto v = map.Get("radius")) {
+    obstacles.radius = v->AsDouble(Range::Positive());
+    const ArenaDef& arena = world->arena;
+    if (ArenaKnown(arena) && 2 * obstacles.radius > std::min(arena.width, arena.height))
+      v->Fail("a disk of radius " + yaml::FormatNumber(obstacles.radius) + " does not fit in the " +
+              ArenaText(arena));
+  }
+  if (const auto v = map.Get("max_speed")) {
+    obstacles.max_speed = v->AsDouble(Range::AtLeast(0));
+    CheckSpeedForPhysics(*v, obstacles.max_speed, world->physics);
+  }
+  if (const auto v = map.Get("speed"))
+    obstacles.speed = v->AsChoice<SpeedMode>({{"fixed", SpeedMode::kFixed},
+                                              {"uniform", SpeedMode::kUniform}});
+  if (const auto v = map.Get("spawn_clearance"))
+    obstacles.spawn_clearance = v->AsDouble(Range::AtLeast(0));
+  const auto list = map.Get("list");
+  if (!list) return;
+  const std::vector<Value> items = list->AsSequence();
+  if (items.size() > kMaxListedObstacles)
+    list->Fail("lists " + std::to_string(items.size()) + " obstacles, at most " +
+               std::to_string(kMaxListedObstacles) + " are allowed (use count for more)");
+  obstacles.has_list = true;
+  for (const Value& item : items) {
+    obstacles.list.push_back(ReadListedObstacle(item, obstacles.radius));
+    CheckSpeedForPhysics(item, obstacles.list.back().velocity.norm(), world->physics);
+  }
+  if (ArenaKnown(world->arena)) CheckListedPlacement(items, *world);
+}
+
+// Keys that only algorithm B reads.
+const std::vector<std::string> kApfOnlyKeys = {"influence_radius", "repulsion_gain",
+                                               "repulsion_radius", "opposite_discount"};
+
+PlannerDef ReadPlanner(const std::string& name, const Value& value) {
+  const Mapping map = value.AsMapping();
+  std::vector<std::string> keys = {"type", "heuristic", "safety_margin", "sensing_radius"};
+  keys.insert(keys.end(), kApfOnlyKeys.begin(), kApfOnlyKeys.end());
+  map.AllowOnly(keys);
+  PlannerDef planner;
+  planner.name = name;
+  planner.type = map.Require("type").AsChoice<PlannerType>(
+      {{"astar", PlannerType::kAstar}, {"astar-apf", PlannerType::kAstarApf}});
+  if (planner.type == PlannerType::kAstar)
+    for (const std::string& key : kApfOnlyKeys)
+      if (map.Has(key))
+        map.FailKey(key, "planners." + name + "." + key + " applies to type astar-apf only, and " +
+                             "planner " + name + " has type astar");
+  if (const auto v = map.Get("heuristic"))
+    planner.heuristic = v->AsChoice<Heuristic>({{"euclidean", Heuristic::kEuclidean},
+                                                {"octile", Heuristic::kOctile}});
+  if (const auto v = map.Get("safety_margin")) planner.safety_margin = v->AsDouble(Range::AtLeast(0));
+  if (const auto v = map.Get("sensing_radius")) planner.sensing_radius = v->AsDouble(Range::Positive());
+  if (const auto v = map.Get("influence_radius"))
+    planner.influence_radius = v->AsDouble(Range::Positive());
+  if (const auto v = map.Get("repulsion_gain")) planner.repulsion_gain = v->AsDouble(Range::AtLeast(0));
+  if (const auto v = map.Get("repulsion_radius"))
+    planner.repulsion_radius = v->AsDouble(Range::Positive());
+  if (const auto v = map.Get("opposite_discount"))
+    planner.opposite_discount = v->AsDouble(Range::LeftOpen(0, 1));
+  return planner;
+}
+
+std::vector<PlannerDef> DefaultPlanners() {
+  PlannerDef a;
+  a.name = "A";
+  PlannerDef b;
+  b.name = "B";
+  b.type = PlannerType::kAstarApf;
+  return {a, b};
+}
+
+std::vector<PlannerDef> ReadPlanners(const Value& value) {
+  const Mapping map = value.AsMapping();
+  if (map.entries().empty()) value.Fail("lists no planner");
+  std::vector<PlannerDef> planners;
+  for (const Mapping::Entry& entry : map.entries()) {
+    if (!IsSafeName(entry.key))
+      map.FailKey(entry.key, "planner name " + yaml::Quote(entry.key) + " " + kSafeNameRule);
+    planners.push_back(ReadPlanner(entry.key, entry.value));
+  }
+  return planners;
+}
+
+ReferenceRow ReadReferenceRow(const std::string& planner, const Value& value) {
+  const Mapping map = value.AsMapping();
+  map.AllowOnly({"iterations", "distance", "failure_rate", "runs"});
+  ReferenceRow row;
+  row.planner = planner;
+  row.iterations = map.Require("iterations").AsDouble(Range::AtLeast(0));
+  row.distance = map.Require("distance").AsDouble(Range::AtLeast(0));
+  row.failure_rate = map.Require("failure_rate").AsDouble(Range::Closed(0, 1));
+  if (const auto v = map.Get("runs")) row.runs = v->AsInt(1, kMaxRuns);
+  return row;
+}
+
+// Every key but `table` names one of the world's planners.
+ReferenceDef ReadReference(const Value& value, const std::vector<PlannerDef>& planners) {
+  const Mapping map = value.AsMapping();
+  std::vector<std::string> keys = {"table"};
+  for (const PlannerDef& planner : planners) keys.push_back(planner.name);
+  for (const Mapping::Entry& entry : map.entries())
+    if (std::find(keys.begin(), keys.end(), entry.key) == keys.end())
+      map.FailKey(entry.key, "reference." + entry.key + " names no planner of this world" +
+                                 " (reference holds table and rows for: " +
+                                 yaml::JoinNames({keys.begin() + 1, keys.end()}) + ")");
+  ReferenceDef reference;
+  const Value table = map.Require("table");
+  reference.table = table.AsString();
+  if (reference.table.empty()) table.Fail("expected a table name such as I, got an empty string");
+  for (const Mapping::Entry& entry : map.entries())
+    if (entry.key != "table") reference.rows.push_back(ReadReferenceRow(entry.key, entry.value));
+  return reference;
+}
+
+WorldDef ReadWorld(const Mapping& root, const std::string& source) {
+  root.AllowOnly({"name", "seed", "runs", "max_ticks", "arena", "robot", "obstacles", "physics",
+                  "planners", "reference"});
+  WorldDef world;
+  world.source_path = source;
+  if (const auto v = root.Get("name")) world.name = ReadSafeName(*v);
+  if (const auto v = root.Get("seed")) world.seed = v->AsUint64();
+  if (const auto v = root.Get("runs")) world.runs = v->AsInt(1, kMaxRuns);
+  if (const auto v = root.Get("max_ticks")) world.max_ticks = v->AsInt(1, kMaxTicks);
+  // Order matters: placement checks read the arena, speed checks the physics.
+  if (const auto v = root.Get("arena"))
+    ReadArena(*v, std::filesystem::path(source).parent_path().string(), &world.arena);
+  if (const auto v = root.Get("physics")) ReadPhysics(*v, &world.physics);
+  if (const auto v = root.Get("robot")) {
+    ReadRobot(*v, world.arena, &world.robot);
+  } else if (ArenaKnown(world.arena)) {
+    // The default start and goal must fit a smaller arena too.
+    const Value at(YAML::Node(), "robot", source, {1, 1});
+    for (const Cell c : {world.robot.start, world.robot.goal})
+      if (!world.arena.Contains(c))
+        at.Fail("the default start [1, 1] and goal [98, 98] do not fit the " +
+                ArenaText(world.arena) + "; give robot.start and robot.goal");
+  }
+  if (const auto v = root.Get("obstacles")) ReadObstacles(*v, &world);
+  world.planners = root.Has("planners") ? ReadPlanners(*root.Get("planners")) : DefaultPlanners();
+  if (const auto v = root.Get("reference")) world.reference = ReadReference(*v, world.planners);
+  return world;
+}
+
+}  // namespace
+
+WorldDef LoadWorldFromString(const std::string& yaml_text, const std::string& source_name) {
+  const YAML::Node document = yaml::ParseDocument(yaml_text, source_name);
+  if (!document.IsDefined() || document.IsNull())
+    throw InputError(source_name, "the world file is empty; expected a map of keys such as "
+                                  "name, arena, robot and obstacles");
+  try {
+    return ReadWorld(Mapping(Value(document, "", source_name, {1, 1})), source_name);
+  } catch (const YAML::Exception& e) {
+    // Only reached on yaml-cpp surprises; the checks above throw InputError.
+    const yaml::Where at = yaml::WhereOf(e.mark);
+    throw InputError(source_name, at.line, at.column, e.msg);
+  }
+}
+
+WorldDef LoadWorld(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error))
+    throw InputError(path, "cannot read world file: it is a folder");
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw InputError(path, std::string("cannot read world file: ") + std::strerror(errno));
+  const std::uintmax_t size = std::filesystem::file_size(path, error);
+  if (!error && size > kMaxFileBytes)
+    throw InputError(path, "world file is " + std::to_string(size) + " bytes, more than the " +
+                               std::to_string(kMaxFileBytes) + " allowed");
+  std::ostringstream text;
+  text << file.rdbuf();
+  return LoadWorldFromString(text.str(), path);
+}
+
+}  // namespace dynav

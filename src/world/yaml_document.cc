@@ -1,0 +1,127 @@
+#include "world/yaml_document.h"
+
+#include <cstdio>
+#include <unordered_map>
+
+#include <yaml-cpp/exceptions.h>
+#include <yaml-cpp/depthguard.h>
+
+#include "dynav/input_error.h"
+#include "world/yaml_message.h"
+#include "world/yaml_value.h"
+
+namespace dynav::yaml {
+namespace {
+
+// Aliases can make a small file expand to a huge tree; real worlds stay far
+// below this.
+constexpr long kMaxNodes = 2'000'000;
+
+// Length of the UTF-8 sequence starting at text[i], or 0 when it is invalid.
+size_t Utf8Length(const std::string& text, size_t i) {
+  const auto byte = [&](size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char lead = byte(i);
+  size_t length = 0;
+  unsigned min_code = 0;
+  if (lead < 0x80) return 1;
+  if ((lead & 0xE0) == 0xC0) {
+    length = 2;
+    min_code = 0x80;
+  } else if ((lead & 0xF0) == 0xE0) {
+    length = 3;
+    min_code = 0x800;
+  } else if ((lead & 0xF8) == 0xF0) {
+    length = 4;
+    min_code = 0x10000;
+  } else {
+    return 0;
+  }
+  if (i + length > text.size()) return 0;
+  unsigned code = lead & (0x7F >> length);
+  for (size_t k = 1; k < length; ++k) {
+    if ((byte(i + k) & 0xC0) != 0x80) return 0;
+    code = (code << 6) | (byte(i + k) & 0x3F);
+  }
+  // Overlong forms, surrogates and values past U+10FFFF are not text.
+  if (code < min_code || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return 0;
+  return length;
+}
+
+// Rejects control bytes and invalid UTF-8 before yaml-cpp sees them: it
+// would otherwise read binary garbage as one long scalar.
+void CheckText(const std::string& text, const std::string& file) {
+  int line = 1;
+  int column = 1;
+  for (size_t i = 0; i < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    const size_t length = Utf8Length(text, i);
+    const bool control = c < 0x20 && c != '\t' && c != '\n' && c != '\r';
+    if (length == 0 || control || c == 0x7F) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", c);
+      throw InputError(file, line, column,
+                       std::string("not a YAML text file: byte ") + hex +
+                           " is not printable UTF-8 text");
+    }
+    if (c == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+    i += length;
+  }
+}
+
+// yaml-cpp keeps every pair of a map, so a repeated key is still visible
+// here (node["key"] would silently return the first one).
+void CheckKeys(const YAML::Node& node, const std::string& file, long* visited) {
+  if (++*visited > kMaxNodes)
+    throw InputError(file, "the document expands to more than " + std::to_string(kMaxNodes) +
+                               " nodes (aliases?)");
+  if (node.IsSequence()) {
+    for (const YAML::Node& item : node) CheckKeys(item, file, visited);
+    return;
+  }
+  if (!node.IsMap()) return;
+  std::unordered_map<std::string, Where> seen;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const Where where = WhereOf(it->first);
+    if (!it->first.IsScalar())
+      throw InputError(file, where.line, where.column, "keys must be plain names");
+    const auto [first, inserted] = seen.emplace(it->first.Scalar(), where);
+    if (!inserted)
+      throw InputError(file, where.line, where.column,
+                       "duplicate key " + Quote(it->first.Scalar()) + " (first given at line " +
+                           std::to_string(first->second.line) + ", column " +
+                           std::to_string(first->second.column) + ")");
+    CheckKeys(it->second, file, visited);
+  }
+}
+
+}  // namespace
+
+YAML::Node ParseDocument(const std::string& text, const std::string& file) {
+  CheckText(text, file);
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::DeepRecursion& e) {
+    const Where where = WhereOf(e.mark);
+    throw InputError(file, where.line, where.column, "nesting is too deep");
+  } catch (const YAML::Exception& e) {
+    const Where where = WhereOf(e.mark);
+    throw InputError(file, where.line, where.column, "YAML syntax: " + e.msg);
+  }
+  if (documents.empty()) return YAML::Node();
+  if (documents.size() > 1) {
+    const Where where = WhereOf(documents[1]);
+    throw InputError(file, where.line, where.column,
+                     "a world file holds one YAML document, this is the second");
+  }
+  long visited = 0;
+  CheckKeys(documents[0], file, &visited);
+  return documents[0];
+}
+
+}  // namespace dynav::yaml
