@@ -1,0 +1,66 @@
+// The files of a world's output folder (SPEC section 5): runs.csv,
+// timings.csv, summary.md, summary.json, and the console summary.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dynav/atomic_file.h"
+#include "dynav/run_record.h"
+#include "dynav/summary.h"
+#include "dynav/world_def.h"
+
+namespace dynav {
+
+// The paper-style table in summary.md lists at most this many runs.
+constexpr int kPaperTableMaxRows = 100;
+
+// Sorts by (planner, run), then world, the order of every report file.
+void SortRecords(std::vector<RunRecord>* records);
+
+// runs.csv: header world,planner,run,seed,outcome,crashed,iterations,moves,
+// ticks,distance,min_clearance,crash_time,repulsion_ticks; rows sorted (the
+// records may come in any order); floats with %.10g, infinity as inf.
+// Identical records give identical bytes.
+std::string FormatRunsCsv(const std::vector<RunRecord>& records);
+
+// Reads runs.csv text back; file_name is used in messages. Malformed rows,
+// inconsistent crashed/outcome and duplicate (world, planner, run) throw
+// InputError at file:line:column. Timings are left at 0.
+std::vector<RunRecord> ParseRunsCsv(const std::string& text, const std::string& file_name);
+
+// timings.csv: planner,run,plan_us_mean,plan_us_max, sorted like runs.csv.
+// Wall-clock figures differ between runs, so they stay out of runs.csv.
+std::string FormatTimingsCsv(const std::vector<RunRecord>& records);
+
+// Reads timings.csv text into the matching (planner, run) of records; a row
+// with no matching record is an InputError.
+void ParseTimingsCsv(const std::string& text, const std::string& file_name,
+                     std::vector<RunRecord>* records);
+
+// summary.md: statistics per planner, McNemar lines, paper vs dynav (when the
+// world has a reference) and the paper-style table of the first
+// kPaperTableMaxRows runs with MEAN/AVERAGE over all runs.
+std::string FormatSummaryMarkdown(const WorldDef& world, const WorldSummary& summary,
+                                  const std::vector<RunRecord>& records);
+
+// summary.json: the same statistics as summary.md, deterministic.
+std::string FormatSummaryJson(const WorldDef& world, const WorldSummary& summary);
+
+// A few lines per world for the console.
+std::string FormatSummaryText(const WorldDef& world, const WorldSummary& summary);
+
+// Everything `dynav run` and `dynav merge` write for one world: runs.csv,
+// timings.csv, summary.md, summary.json. The summaries are computed from the
+// records as runs.csv stores them, so a merge of shards reproduces an
+// unsharded run byte for byte.
+std::vector<NamedFile> FormatWorldReport(const WorldDef& world,
+                                         const std::vector<RunRecord>& records);
+
+// Joins the records of shards; shard_names (when given, one per shard) name
+// them in messages. The same (world, planner, run) in two shards is an
+// InputError. The result is sorted like runs.csv.
+std::vector<RunRecord> MergeRecords(const std::vector<std::vector<RunRecord>>& shards,
+                                    const std::vector<std::string>& shard_names = {});
+
+}  // namespace dynav

@@ -1,0 +1,95 @@
+#include "report/json_writer.h"
+
+#include <cassert>
+#include <cmath>
+#include <cstdio>
+
+#include "report/number_format.h"
+
+namespace dynav::report {
+
+void JsonWriter::Indent() {
+  out_ += '\n';
+  out_.append(2 * counts_.size(), ' ');
+}
+
+void JsonWriter::BeforeValue() {
+  if (after_key_) {
+    after_key_ = false;
+    return;
+  }
+  if (counts_.empty()) return;  // the top-level value
+  if (counts_.back()++ > 0) out_ += ',';
+  Indent();
+}
+
+void JsonWriter::Open(char bracket) {
+  BeforeValue();
+  out_ += bracket;
+  counts_.push_back(0);
+}
+
+void JsonWriter::Close(char bracket) {
+  assert(!counts_.empty() && !after_key_);
+  const bool empty = counts_.back() == 0;
+  counts_.pop_back();
+  if (!empty) Indent();
+  out_ += bracket;
+}
+
+void JsonWriter::BeginObject() { Open('{'); }
+void JsonWriter::EndObject() { Close('}'); }
+void JsonWriter::BeginArray() { Open('['); }
+void JsonWriter::EndArray() { Close(']'); }
+
+void JsonWriter::Key(const std::string& name) {
+  String(name);
+  out_ += ": ";
+  after_key_ = true;
+}
+
+void JsonWriter::String(const std::string& value) {
+  BeforeValue();
+  out_ += '"';
+  for (unsigned char c : value) {
+    switch (c) {
+      case '"': out_ += "\\\""; break;
+      case '\\': out_ += "\\\\"; break;
+      case '\n': out_ += "\\n"; break;
+      case '\r': out_ += "\\r"; break;
+      case '\t': out_ += "\\t"; break;
+      default:
+        if (c < 0x20) {
+          char escaped[8];
+          std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
+          out_ += escaped;
+        } else {
+          out_ += static_cast<char>(c);  // UTF-8 passes through
+        }
+    }
+  }
+  out_ += '"';
+}
+
+void JsonWriter::Number(double value) {
+  if (!std::isfinite(value)) return Null();
+  BeforeValue();
+  out_ += FormatG10(value);
+}
+
+void JsonWriter::Integer(std::int64_t value) {
+  BeforeValue();
+  out_ += std::to_string(value);
+}
+
+void JsonWriter::Bool(bool value) {
+  BeforeValue();
+  out_ += value ? "true" : "false";
+}
+
+void JsonWriter::Null() {
+  BeforeValue();
+  out_ += "null";
+}
+
+}  // namespace dynav::report

@@ -1,0 +1,127 @@
+// runs.csv and timings.csv.
+#include <algorithm>
+#include <limits>
+#include <map>
+#include <set>
+#include <tuple>
+
+#include "dynav/input_error.h"
+#include "dynav/report_files.h"
+#include "report/csv.h"
+#include "report/number_format.h"
+
+namespace dynav {
+namespace {
+
+using report::CsvField;
+using report::CsvRow;
+using report::FormatG10;
+
+constexpr char kRunsHeader[] =
+    "world,planner,run,seed,outcome,crashed,iterations,moves,ticks,distance,min_clearance,"
+    "crash_time,repulsion_ticks";
+constexpr char kTimingsHeader[] = "planner,run,plan_us_mean,plan_us_max";
+constexpr std::int64_t kIntMax = std::numeric_limits<int>::max();
+
+std::vector<std::string> SplitHeader(const std::string& header) {
+  std::vector<std::string> names;
+  size_t start = 0;
+  for (size_t comma; (comma = header.find(',', start)) != std::string::npos; start = comma + 1)
+    names.push_back(header.substr(start, comma - start));
+  names.push_back(header.substr(start));
+  return names;
+}
+
+std::vector<RunRecord> Sorted(const std::vector<RunRecord>& records) {
+  std::vector<RunRecord> sorted = records;
+  SortRecords(&sorted);
+  return sorted;
+}
+
+RunRecord ParseRunRow(const CsvRow& row) {
+  RunRecord r;
+  r.world = row.Text(0);
+  r.planner = row.Text(1);
+  if (r.planner.empty()) row.Fail(1, "expected a planner name");
+  r.run = static_cast<int>(row.Int(2, 0, kIntMax));
+  r.seed = row.UInt64(3);
+  if (!ParseOutcome(row.Text(4), &r.outcome)) row.Fail(4, "expected reached, crashed or timeout");
+  r.crashed = static_cast<int>(row.Int(5, 0, 1));
+  if ((r.crashed == 1) != (r.outcome == Outcome::kCrashed))
+    row.Fail(5, "crashed must be 1 exactly when outcome is crashed");
+  r.iterations = static_cast<int>(row.Int(6, 0, kIntMax));
+  r.moves = static_cast<int>(row.Int(7, 0, kIntMax));
+  r.ticks = static_cast<int>(row.Int(8, 0, kIntMax));
+  r.distance = row.Double(9);
+  r.min_clearance = row.Double(10);
+  r.crash_time = row.Double(11);
+  r.repulsion_ticks = static_cast<int>(row.Int(12, 0, kIntMax));
+  return r;
+}
+
+}  // namespace
+
+void SortRecords(std::vector<RunRecord>* records) {
+  std::stable_sort(records->begin(), records->end(), [](const RunRecord& a, const RunRecord& b) {
+    return std::tie(a.planner, a.run, a.world) < std::tie(b.planner, b.run, b.world);
+  });
+}
+
+std::string FormatRunsCsv(const std::vector<RunRecord>& records) {
+  std::string out = std::string(kRunsHeader) + "\n";
+  for (const RunRecord& r : Sorted(records)) {
+    out += CsvField(r.world) + "," + CsvField(r.planner) + "," + std::to_string(r.run) + "," +
+           std::to_string(r.seed) + "," + OutcomeName(r.outcome) + "," +
+           std::to_string(r.crashed) + "," + std::to_string(r.iterations) + "," +
+           std::to_string(r.moves) + "," + std::to_string(r.ticks) + "," +
+           FormatG10(r.distance) + "," + FormatG10(r.min_clearance) + "," +
+           FormatG10(r.crash_time) + "," + std::to_string(r.repulsion_ticks) + "\n";
+  }
+  return out;
+}
+
+std::vector<RunRecord> ParseRunsCsv(const std::string& text, const std::string& file_name) {
+  const std::vector<std::string> header = SplitHeader(kRunsHeader);
+  const std::vector<std::string> lines = report::CsvDataLines(text, file_name, kRunsHeader);
+  std::vector<RunRecord> records;
+  std::map<std::tuple<std::string, std::string, int>, int> first_line;
+  for (size_t i = 0; i < lines.size(); ++i) {
+    const CsvRow row(file_name, static_cast<int>(i) + 2, header, lines[i]);
+    records.push_back(ParseRunRow(row));
+    const RunRecord& r = records.back();
+    const auto [at, fresh] = first_line.emplace(std::tie(r.world, r.planner, r.run), row.line());
+    if (!fresh)
+      throw InputError(file_name, row.line(), 1,
+                       "duplicate row for planner " + r.planner + " run " +
+                           std::to_string(r.run) + " (first at line " +
+                           std::to_string(at->second) + ")");
+  }
+  return records;
+}
+
+std::string FormatTimingsCsv(const std::vector<RunRecord>& records) {
+  std::string out = std::string(kTimingsHeader) + "\n";
+  for (const RunRecord& r : Sorted(records)) {
+    out += CsvField(r.planner) + "," + std::to_string(r.run) + "," + FormatG10(r.plan_us_mean) +
+           "," + FormatG10(r.plan_us_max) + "\n";
+  }
+  return out;
+}
+
+void ParseTimingsCsv(const std::string& text, const std::string& file_name,
+                     std::vector<RunRecord>* records) {
+  std::map<std::pair<std::string, int>, RunRecord*> by_key;
+  for (RunRecord& r : *records) by_key[{r.planner, r.run}] = &r;
+  const std::vector<std::string> header = SplitHeader(kTimingsHeader);
+  const std::vector<std::string> lines = report::CsvDataLines(text, file_name, kTimingsHeader);
+  for (size_t i = 0; i < lines.size(); ++i) {
+    const CsvRow row(file_name, static_cast<int>(i) + 2, header, lines[i]);
+    const int run = static_cast<int>(row.Int(1, 0, kIntMax));
+    const auto match = by_key.find({row.Text(0), run});
+    if (match == by_key.end()) row.Fail(0, "no run of this planner and index in runs.csv");
+    match->second->plan_us_mean = row.Double(2);
+    match->second->plan_us_max = row.Double(3);
+  }
+}
+
+}  // namespace dynav
