@@ -80,7 +80,8 @@ struct PlannerDef {
   double influence_radius = 8.0;  // collision-course test radius
   double repulsion_gain = 4.0;    // eta in eta (1/rho - 1/rho0)^2
   double repulsion_radius = 6.0;  // rho0: repulsion reaches this far from the obstacle
-  double opposite_discount = 0.5; // cost factor (0, 1] of cells on the robot's far side
+  // Cost of the away cells relative to the rest of the robot's surroundings, (0, 1].
+  double opposite_discount = 0.5;
 };
 
 // The paper's published numbers for one planner in one table.

@@ -36,18 +36,20 @@ bool OnCollisionCourse(const SensedObstacle& o, const Vec2& robot_centre, double
 
 void ShapeRepulsion(const PlannerDef& def, const PlanningGrid& grid, const Vec2& robot_centre,
                     const std::vector<const SensedObstacle*>& on_course, CostLayer* cost) {
-  // Cheaper cells away from each threat: where Algorithm 2 sends the robot.
-  for (const SensedObstacle* o : on_course) {
-    const Vec2 away = (robot_centre - o->position).normalized();
-    ForCellsWithin(grid, robot_centre, def.influence_radius, [&](int index, const Vec2& c) {
-      const Vec2 offset = c - robot_centre;
-      const double length = offset.norm();
-      if (length > 0.0 && offset.dot(away) >= kOppositeConeCos * length &&
-          !grid.IsBlocked(index)) {
-        cost->SetFactor(index, static_cast<float>(def.opposite_discount));
-      }
+  // Cells away from the threats are cheaper than the rest of the robot's
+  // surroundings (Algorithm 2's "opposite direction"). The rest is made
+  // dearer rather than the away cells cheaper, so no factor drops below 1 and
+  // A*'s heuristic keeps its full strength.
+  const float surroundings_factor = static_cast<float>(1.0 / def.opposite_discount);
+  ForCellsWithin(grid, robot_centre, def.influence_radius, [&](int index, const Vec2& c) {
+    if (grid.IsBlocked(index)) return;
+    const Vec2 offset = c - robot_centre;
+    const double length = offset.norm();
+    const bool away = std::any_of(on_course.begin(), on_course.end(), [&](const SensedObstacle* o) {
+      return length > 0.0 && offset.dot((robot_centre - o->position).normalized()) >= kOppositeConeCos * length;
     });
-  }
+    if (!away) cost->SetFactor(index, surroundings_factor);
+  });
   // Repulsion near each threat, added on top.
   const double rho0 = def.repulsion_radius;
   for (const SensedObstacle* o : on_course) {

@@ -19,10 +19,12 @@ class ApfPlanner : public AstarPlanner {
 // closer than influence_radius.
 bool OnCollisionCourse(const SensedObstacle& o, const Vec2& robot_centre, double influence_radius);
 
-// Shapes cost for the obstacles on a collision course: cells on the robot's
-// far side from each (a 90-degree cone within influence_radius) get the
-// opposite_discount factor, and cells within repulsion_radius of an
-// obstacle's surface gain repulsion_gain (1/rho - 1/rho0)^2.
+// Shapes cost for the obstacles on a collision course. Within
+// influence_radius of the robot, cells outside every obstacle's "away" cone
+// (90 degrees, pointing from the obstacle through the robot) cost
+// 1 / opposite_discount, so the away cells are relatively cheaper; cells
+// within repulsion_radius of an obstacle's surface gain
+// repulsion_gain (1/rho - 1/rho0)^2.
 void ShapeRepulsion(const PlannerDef& def, const PlanningGrid& grid, const Vec2& robot_centre,
                     const std::vector<const SensedObstacle*>& on_course, CostLayer* cost);
 
