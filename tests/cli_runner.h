@@ -1,0 +1,55 @@
+// Runs the dynav executable from a test and captures what it prints.
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace dynav::testing {
+
+struct CliResult {
+  int status = -1;  // exit status
+  std::string out;  // stdout
+  std::string err;  // stderr
+};
+
+inline std::string ReadFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// A fresh empty folder under the system's temporary folder.
+inline std::filesystem::path FreshTempDir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("dynav-test-" + name + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// Runs `dynav ARGS` (ARGS already shell-quoted as needed) from the source tree.
+inline CliResult RunDynav(const std::string& args) {
+  const auto err_path = std::filesystem::temp_directory_path() /
+                        ("dynav-test-stderr-" + std::to_string(::getpid()));
+  const std::string command = std::string("cd '" DYNAV_SOURCE_DIR "' && '" DYNAV_EXE "' ") + args +
+                              " 2>'" + err_path.string() + "'";
+  CliResult result;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  char buffer[4096];
+  for (size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) result.out.append(buffer, n);
+  const int raw = ::pclose(pipe);
+  result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  result.err = ReadFile(err_path);
+  std::filesystem::remove(err_path);
+  return result;
+}
+
+}  // namespace dynav::testing

@@ -1,0 +1,175 @@
+// `dynav run` end to end: outputs, --trace checked by an independent
+// recomputation, --jobs and --shard invariance, bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <tuple>
+
+#include "cli_runner.h"
+
+namespace dynav {
+namespace {
+
+using testing::FreshTempDir;
+using testing::ReadFile;
+using testing::RunDynav;
+
+std::vector<std::vector<std::string>> ParseCsv(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> fields;
+    std::istringstream fields_in(line);
+    for (std::string f; std::getline(fields_in, f, ',');) fields.push_back(f);
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
+struct TraceBody {
+  double x, y, radius;
+};
+// (planner, run) -> tick -> substep -> bodies (robot at index 0).
+using Trace = std::map<std::pair<std::string, int>, std::map<int, std::map<int, std::vector<TraceBody>>>>;
+
+Trace ParseTrace(const std::string& text) {
+  const auto rows = ParseCsv(text);
+  EXPECT_EQ(rows.at(0).size(), 11u);
+  Trace trace;
+  for (size_t i = 1; i < rows.size(); ++i) {
+    const auto& r = rows[i];
+    auto& bodies = trace[{r[0], std::stoi(r[1])}][std::stoi(r[2])][std::stoi(r[3])];
+    const TraceBody body{std::stod(r[6]), std::stod(r[7]), std::stod(r[10])};
+    if (r[4] == "robot") bodies.insert(bodies.begin(), body);
+    else bodies.push_back(body);
+  }
+  return trace;
+}
+
+// Smallest centre distance minus contact distance of two linear motions over
+// t in [0, 1], by golden-section search on the convex squared distance (a
+// method independent of the simulator's closed form).
+double MinGap(const TraceBody& a0, const TraceBody& a1, const TraceBody& b0, const TraceBody& b1) {
+  auto dist2 = [&](double t) {
+    const double dx = (a0.x + t * (a1.x - a0.x)) - (b0.x + t * (b1.x - b0.x));
+    const double dy = (a0.y + t * (a1.y - a0.y)) - (b0.y + t * (b1.y - b0.y));
+    return dx * dx + dy * dy;
+  };
+  double lo = 0.0, hi = 1.0;
+  const double phi = 0.6180339887498949;
+  for (int k = 0; k < 100; ++k) {
+    const double m1 = hi - phi * (hi - lo), m2 = lo + phi * (hi - lo);
+    if (dist2(m1) < dist2(m2)) {
+      hi = m2;
+    } else {
+      lo = m1;
+    }
+  }
+  const double best = std::min({dist2(0.0), dist2(1.0), dist2(0.5 * (lo + hi))});
+  return std::sqrt(best) - (a0.radius + b0.radius);
+}
+
+TEST(RunCommandTest, CrashedColumnMatchesAnIndependentRecomputationFromTheTrace) {
+  const auto out = FreshTempDir("trace");
+  // Table II: obstacles twice as fast as the robot, so crashes are common.
+  const auto r = RunDynav("run worlds/paper/table2-fast-obstacles.yaml --runs 12 --trace --quiet --out '" +
+                          out.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto runs = ParseCsv(ReadFile(out / "table2-fast-obstacles" / "runs.csv"));
+  const Trace trace = ParseTrace(ReadFile(out / "table2-fast-obstacles" / "trace.csv"));
+  ASSERT_EQ(runs[0][5], "crashed");
+  ASSERT_EQ(runs[0][8], "ticks");
+  int crashes = 0;
+  for (size_t i = 1; i < runs.size(); ++i) {
+    const std::string planner = runs[i][1];
+    const int run = std::stoi(runs[i][2]);
+    const int crashed = std::stoi(runs[i][5]);
+    const int ticks = std::stoi(runs[i][8]);
+    const auto& ticks_of_run = trace.at({planner, run});
+    ASSERT_EQ(static_cast<int>(ticks_of_run.size()), ticks);
+    double min_gap = 1e9;
+    int first_overlap_tick = -1;
+    for (const auto& [tick, substeps] : ticks_of_run) {
+      for (auto it = std::next(substeps.begin()); it != substeps.end(); ++it) {
+        const auto& before = std::prev(it)->second;
+        const auto& after = it->second;
+        for (size_t o = 1; o < after.size(); ++o) {
+          const double gap = MinGap(before[0], after[0], before[o], after[o]);
+          min_gap = std::min(min_gap, gap);
+          if (gap < -1e-9 && first_overlap_tick < 0) first_overlap_tick = tick;
+        }
+      }
+    }
+    crashes += crashed;
+    EXPECT_EQ(crashed, first_overlap_tick >= 0 ? 1 : 0) << planner << " run " << run << " gap " << min_gap;
+    if (crashed) EXPECT_EQ(first_overlap_tick, ticks - 1) << planner << " run " << run;
+    else EXPECT_NEAR(std::stod(runs[i][10]), min_gap, 1e-6) << planner << " run " << run;
+  }
+  EXPECT_GT(crashes, 0);  // the check above was exercised on crashes too
+}
+
+TEST(RunCommandTest, TraceShowsRobotOnCellCentresAndObstaclesInside) {
+  const auto out = FreshTempDir("trace2");
+  const auto r = RunDynav("run worlds/paper/table3-fast-robot.yaml --runs 4 --trace --quiet --out '" +
+                          out.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Trace trace = ParseTrace(ReadFile(out / "table3-fast-robot" / "trace.csv"));
+  for (const auto& [key, ticks] : trace) {
+    double last_x = -1, last_y = -1;
+    for (const auto& [tick, substeps] : ticks) {
+      const TraceBody robot = substeps.at(0)[0];
+      EXPECT_DOUBLE_EQ(robot.x - std::floor(robot.x), 0.5);
+      EXPECT_DOUBLE_EQ(robot.y - std::floor(robot.y), 0.5);
+      if (last_x >= 0) {
+        EXPECT_LE(std::abs(robot.x - last_x), 2.0);  // v_max 2 in Table III
+        EXPECT_LE(std::abs(robot.y - last_y), 2.0);
+      }
+      last_x = robot.x;
+      last_y = robot.y;
+      for (const auto& [s, bodies] : substeps) {
+        for (size_t o = 1; o < bodies.size(); ++o) {
+          EXPECT_GE(bodies[o].x, bodies[o].radius - 0.01);
+          EXPECT_LE(bodies[o].x, 100 - bodies[o].radius + 0.01);
+          EXPECT_GE(bodies[o].y, bodies[o].radius - 0.01);
+          EXPECT_LE(bodies[o].y, 100 - bodies[o].radius + 0.01);
+        }
+      }
+    }
+  }
+}
+
+TEST(RunCommandTest, OutputIsTheSameForEveryJobCount) {
+  const auto one = FreshTempDir("jobs1"), two = FreshTempDir("jobs2");
+  ASSERT_EQ(RunDynav("run worlds/paper/table4-dense.yaml --runs 10 --jobs 1 --quiet --out '" + one.string() + "'").status, 0);
+  ASSERT_EQ(RunDynav("run worlds/paper/table4-dense.yaml --runs 10 --jobs 2 --quiet --out '" + two.string() + "'").status, 0);
+  for (const char* file : {"runs.csv", "summary.md", "summary.json"}) {
+    EXPECT_EQ(ReadFile(one / "table4-dense" / file), ReadFile(two / "table4-dense" / file)) << file;
+  }
+}
+
+TEST(RunCommandTest, ImpossiblePlacementFailsWithExitTwoAndWritesNothing) {
+  const auto dir = FreshTempDir("crowded");
+  std::string world = ReadFile(DYNAV_SOURCE_DIR "/worlds/paper/table1-sparse.yaml");
+  world.replace(world.find("count: 5"), 8, "count: 3000");
+  { std::ofstream(dir / "crowded.yaml") << world; }
+  const auto out = dir / "out";
+  const auto r = RunDynav("run '" + (dir / "crowded.yaml").string() + "' --quiet --out '" + out.string() + "'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("crowded.yaml: error: cannot place obstacle"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(RunCommandTest, BadUsageExitsTwo) {
+  EXPECT_EQ(RunDynav("run").status, 2);
+  EXPECT_EQ(RunDynav("run worlds/paper/table1-sparse.yaml --runs 0").status, 2);
+  EXPECT_EQ(RunDynav("run worlds/paper/table1-sparse.yaml --shard 3/2").status, 2);
+  EXPECT_EQ(RunDynav("run worlds/paper/table1-sparse.yaml --planners C").status, 2);
+  EXPECT_EQ(RunDynav("run worlds/paper/table1-sparse.yaml --bogus").status, 2);
+  EXPECT_EQ(RunDynav("run --help").status, 0);
+  EXPECT_EQ(RunDynav("--help").status, 0);
+}
+
+}  // namespace
+}  // namespace dynav
