@@ -130,9 +130,9 @@ void CheckSpeedForPhysics(const Value& value, double speed, const PhysicsDef& ph
   const double limit = kMaxUnitsPerStep * physics.substeps;
   if (speed > limit)
     value.Fail("speed " + yaml::FormatNumber(speed) + " exceeds " + yaml::FormatNumber(limit) +
-               " units per tick, the most Box2D moves a body in " +
-               std::to_string(physics.substeps) +
-               " substeps (2 units per step); raise physics.substeps");
+               " units per tick: Box2D moves a body at most 2 units per step and "
+               "physics.substeps is " + std::to_string(physics.substeps) +
+               "; raise physics.substeps");
 }
 
 ObstacleSpec ReadListedObstacle(const Value& value, double default_radius) {

@@ -1,0 +1,130 @@
+// dynav check, run as a program: every malformed world is one clear error
+// line and exit status 2; the paper worlds pass.
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int status = -1;
+  std::string output;
+};
+
+// Runs `dynav ARGS` in a shell; redirect decides which stream is captured.
+Result RunDynav(const std::string& args, const std::string& redirect) {
+  const std::string command = std::string("'") + DYNAV_EXE + "' " + args + " " + redirect;
+  Result result;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return result;
+  char buffer[4096];
+  size_t n;
+  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
+  const int status = pclose(pipe);
+  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return result;
+}
+
+Result Stderr(const std::string& args) { return RunDynav(args, "2>&1 1>/dev/null"); }
+Result Stdout(const std::string& args) { return RunDynav(args, "2>/dev/null"); }
+
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+std::vector<fs::path> Files(const fs::path& folder, const std::string& extension) {
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(folder))
+    if (entry.path().extension() == extension) files.push_back(entry.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// A malformed world may say what its error is: "# expect: :LINE:COL: error: ..."
+// on its first line, the text that follows the file name.
+std::string ExpectedError(const fs::path& file) {
+  std::ifstream in(file);
+  std::string first;
+  std::getline(in, first);
+  const std::string marker = "# expect: ";
+  return first.rfind(marker, 0) == 0 ? first.substr(marker.size()) : "";
+}
+
+const fs::path kMalformed = fs::path(DYNAV_SOURCE_DIR) / "tests" / "malformed";
+const fs::path kPaper = fs::path(DYNAV_SOURCE_DIR) / "worlds" / "paper";
+
+TEST(CheckCommand, EveryMalformedWorldIsOneErrorLine) {
+  const std::vector<fs::path> files = Files(kMalformed, ".yaml");
+  ASSERT_GE(files.size(), 20u);
+  for (const fs::path& file : files) {
+    SCOPED_TRACE(file.filename().string());
+    const Result result = Stderr("check '" + file.string() + "'");
+    EXPECT_EQ(result.status, 2);
+    const std::vector<std::string> lines = Lines(result.output);
+    ASSERT_EQ(lines.size(), 1u) << result.output;
+    EXPECT_EQ(lines[0].rfind(file.string(), 0), 0u) << lines[0];
+    EXPECT_NE(lines[0].find(": error: "), std::string::npos) << lines[0];
+    const std::string expected = ExpectedError(file);
+    if (!expected.empty()) EXPECT_EQ(lines[0].rfind(file.string() + expected, 0), 0u) << lines[0];
+  }
+}
+
+TEST(CheckCommand, MalformedWorldsPrintNothingOnStdout) {
+  const Result result = Stdout("check '" + (kMalformed / "unknown_key.yaml").string() + "'");
+  EXPECT_EQ(result.status, 2);
+  EXPECT_EQ(result.output, "");
+}
+
+TEST(CheckCommand, PaperWorldsPass) {
+  std::string args = "check";
+  const std::vector<fs::path> files = Files(kPaper, ".yaml");
+  ASSERT_EQ(files.size(), 4u);
+  for (const fs::path& file : files) args += " '" + file.string() + "'";
+  const Result result = Stdout(args);
+  EXPECT_EQ(result.status, 0);
+  const std::vector<std::string> lines = Lines(result.output);
+  ASSERT_EQ(lines.size(), 4u) << result.output;
+  EXPECT_EQ(lines[0], "OK " + files[0].string() +
+                          " (table1-sparse, 100x100, 5 obstacles, planners A,B)");
+  EXPECT_NE(lines[3].find("table4-dense, 100x100, 10 obstacles"), std::string::npos);
+}
+
+TEST(CheckCommand, ChecksEveryFileAndFailsIfAnyIsBad) {
+  const std::string good = (kPaper / "table1-sparse.yaml").string();
+  const std::string bad = (kMalformed / "nan_radius.yaml").string();
+  const std::string args = "check '" + bad + "' '" + good + "'";
+  const Result out = Stdout(args);
+  EXPECT_EQ(out.status, 2);
+  EXPECT_EQ(out.output.rfind("OK " + good, 0), 0u) << out.output;
+  const Result err = Stderr(args);
+  EXPECT_EQ(Lines(err.output).size(), 1u) << err.output;
+}
+
+TEST(CheckCommand, UnreadableFile) {
+  const Result result = Stderr("check /nonexistent/world.yaml");
+  EXPECT_EQ(result.status, 2);
+  EXPECT_EQ(result.output,
+            "/nonexistent/world.yaml: error: cannot read world file: No such file or directory\n");
+}
+
+TEST(CheckCommand, UsageAndHelp) {
+  EXPECT_EQ(Stderr("check").status, 2);
+  const Result help = Stdout("check --help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.output.find("usage: dynav check WORLD.yaml..."), std::string::npos);
+}
+
+}  // namespace

@@ -1,0 +1,2 @@
+# expect: :2:11: error: planners: lists no planner
+planners: {}

@@ -1,0 +1,3 @@
+# expect: :3:13: error: planners.A.type: unknown value 'dijkstra' (expected one of: astar, astar-apf)
+planners:
+  A: {type: dijkstra}
