@@ -318,6 +318,7 @@ TEST(WorldLoaderErrors, Placement) {
   ExpectError("arena: {width: 50}\nrobot: {goal: [60, 10]}\n", 2, 15, "outside the 50 x 100 arena");
   ExpectError("robot:\n  start: [4, 4]\n  goal: [4, 4]\n", 3, 9, "the goal [4, 4] equals the start");
   ExpectError("arena: {width: 20, height: 20}\n", 1, 1, "do not fit the 20 x 20 arena");
+  ExpectError("arena: {width: 1, height: 20}\nrobot: {goal: [0, 5]}\n", 1, 1, "do not fit the 1 x 20 arena");
   ExpectError("obstacles:\n  list:\n    - {position: [1, 50], radius: 1.5}\n", 3, 7,
               "obstacles.list[0]: the disk of radius 1.5 at (1, 50) does not lie inside");
   ExpectError("obstacles:\n  list:\n    - {position: [1.5, 1.5], radius: 1}\n", 3, 7,

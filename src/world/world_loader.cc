@@ -140,8 +140,8 @@ ObstacleSpec ReadListedObstacle(const Value& value, double default_radius) {
   map.AllowOnly({"position", "velocity", "radius"});
   ObstacleSpec obstacle;
   obstacle.radius = default_radius;
-  obstacle.position = map.Require("position").AsVec2(Range::AtLeast(-1e300));
-  if (const auto v = map.Get("velocity")) obstacle.velocity = v->AsVec2(Range::AtLeast(-1e300));
+  obstacle.position = map.Require("position").AsVec2(Range::Finite());
+  if (const auto v = map.Get("velocity")) obstacle.velocity = v->AsVec2(Range::Finite());
   if (const auto v = map.Get("radius")) obstacle.radius = v->AsDouble(Range::Positive());
   return obstacle;
 }
@@ -310,16 +310,12 @@ WorldDef ReadWorld(const Mapping& root, const std::string& source) {
   if (const auto v = root.Get("arena"))
     ReadArena(*v, std::filesystem::path(source).parent_path().string(), &world.arena);
   if (const auto v = root.Get("physics")) ReadPhysics(*v, &world.physics);
-  if (const auto v = root.Get("robot")) {
-    ReadRobot(*v, world.arena, &world.robot);
-  } else if (ArenaKnown(world.arena)) {
-    // The default start and goal must fit a smaller arena too.
-    const Value at(YAML::Node(), "robot", source, {1, 1});
-    for (const Cell c : {world.robot.start, world.robot.goal})
-      if (!world.arena.Contains(c))
-        at.Fail("the default start [1, 1] and goal [98, 98] do not fit the " +
-                ArenaText(world.arena) + "; give robot.start and robot.goal");
-  }
+  if (const auto v = root.Get("robot")) ReadRobot(*v, world.arena, &world.robot);
+  // Given cells were checked where they stand; this catches the defaults.
+  if (ArenaKnown(world.arena) &&
+      !(world.arena.Contains(world.robot.start) && world.arena.Contains(world.robot.goal)))
+    root.Fail("robot.start and robot.goal default to [1, 1] and [98, 98], which do not fit the " +
+              ArenaText(world.arena) + "; give both");
   if (const auto v = root.Get("obstacles")) ReadObstacles(*v, &world);
   world.planners = root.Has("planners") ? ReadPlanners(*root.Get("planners")) : DefaultPlanners();
   if (const auto v = root.Get("reference")) world.reference = ReadReference(*v, world.planners);

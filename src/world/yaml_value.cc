@@ -65,6 +65,7 @@ Where WhereOf(const YAML::Mark& mark) {
 
 Where WhereOf(const YAML::Node& node) { return WhereOf(node.Mark()); }
 
+Range Range::Finite() { return {-kInfinity, kInfinity}; }
 Range Range::AtLeast(double min) { return {min, kInfinity}; }
 Range Range::Positive() { return {0.0, kInfinity, false, true}; }
 Range Range::Closed(double min, double max) { return {min, max}; }
@@ -77,6 +78,7 @@ bool Range::Contains(double x) const {
 }
 
 std::string Range::Describe() const {
+  if (min == -kInfinity && max == kInfinity) return "";
   if (max == kInfinity) return (min_inclusive ? ">= " : "> ") + FormatNumber(min);
   return std::string("in ") + (min_inclusive ? "[" : "(") + FormatNumber(min) + ", " +
          FormatNumber(max) + (max_inclusive ? "]" : ")");
@@ -132,11 +134,13 @@ std::uint64_t Value::AsUint64() const {
 
 double Value::AsDouble(const Range& range) const {
   const Number number = ParseNumber(PlainScalar("a number"));
+  const std::string expected = range.Describe().empty() ? "a finite number"
+                                                        : "a finite number " + range.Describe();
   switch (number.kind) {
     case Number::kNaN:
-      Fail("NaN is not allowed (expected a finite number " + range.Describe() + ")");
+      Fail("NaN is not allowed (expected " + expected + ")");
     case Number::kInfinity:
-      Fail("infinity is not allowed (expected a finite number " + range.Describe() + ")");
+      Fail("infinity is not allowed (expected " + expected + ")");
     case Number::kNotANumber:
       Fail("expected a number, got " + Describe());
     case Number::kInteger:

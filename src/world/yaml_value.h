@@ -33,13 +33,14 @@ struct Range {
   bool min_inclusive = true;
   bool max_inclusive = true;
 
+  static Range Finite();                         // any finite number
   static Range AtLeast(double min);
   static Range Positive();                       // (0, inf)
   static Range Closed(double min, double max);   // [min, max]
   static Range LeftOpen(double min, double max); // (min, max]
 
   bool Contains(double x) const;
-  std::string Describe() const;  // e.g. ">= 0", "in (0, 1]"
+  std::string Describe() const;  // e.g. ">= 0", "in (0, 1]"; "" for Finite()
 };
 
 class Mapping;
@@ -53,7 +54,6 @@ class Value {
   const std::string& path() const { return path_; }
   const std::string& file() const { return file_; }
   Where where() const;
-  bool IsMap() const { return node_.IsMap(); }
 
   int AsInt(int min, int max) const;
   std::uint64_t AsUint64() const;
