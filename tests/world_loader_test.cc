@@ -289,7 +289,7 @@ TEST(WorldLoaderErrors, NanAndInfinity) {
   ExpectError("obstacles:\n  radius: .nan\n", 2, 11, "obstacles.radius: NaN is not allowed");
   ExpectError("obstacles: {radius: NaN}\n", 1, 21, "NaN is not allowed");
   ExpectError("obstacles: {max_speed: -.inf}\n", 1, 24, "infinity is not allowed");
-  ExpectError("robot: {radius: 1e999}\n", 1, 17, "number is too large");
+  ExpectError("robot: {radius: 1e999}\n", 1, 17, "out of the range of a double");
   ExpectError("obstacles: {list: [{position: [.nan, 3]}]}\n", 1, 32,
               "obstacles.list[0].position[0]: NaN is not allowed");
 }

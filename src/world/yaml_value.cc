@@ -148,7 +148,7 @@ double Value::AsDouble(const Range& range) const {
       break;
   }
   if (number.overflow || !std::isfinite(number.real))
-    Fail("number is too large, got " + Quote(node_.Scalar()));
+    Fail("number is out of the range of a double, got " + Quote(node_.Scalar()));
   if (!range.Contains(number.real))
     Fail("must be " + range.Describe() + ", got " + node_.Scalar());
   return number.real;
