@@ -56,9 +56,8 @@ TEST(MergeRecordsTest, ThreeShardsGiveTheUnshardedFiles) {
 }
 
 TEST(MergeRecordsTest, SortsLikeRunsCsv) {
-  const std::vector<RunRecord> merged =
-      MergeRecords({ShardThroughFiles(TableOneRecords(), 2, 2),
-                    ShardThroughFiles(TableOneRecords(), 1, 2), {}});
+  const std::vector<RunRecord> merged = MergeRecords(
+      {ShardThroughFiles(TableOneRecords(), 2, 2), ShardThroughFiles(TableOneRecords(), 1, 2), {}});
   ASSERT_EQ(merged.size(), 40u);
   for (size_t i = 0; i < merged.size(); ++i) {
     EXPECT_EQ(merged[i].planner, i < 20 ? "A" : "B");

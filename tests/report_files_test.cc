@@ -64,8 +64,8 @@ TEST(RunsCsvTest, SortsRunsNumericallyAndPlannersByName) {
   std::vector<std::string> keys;
   for (const RunRecord& r : ParseRunsCsv(FormatRunsCsv(records), "x"))
     keys.push_back(r.planner + "/" + std::to_string(r.run));
-  EXPECT_EQ(keys, (std::vector<std::string>{"A/1", "A/2", "A/10", "A10/1", "A10/2", "A10/10",
-                                            "B/1", "B/2", "B/10"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"A/1", "A/2", "A/10", "A10/1", "A10/2", "A10/10", "B/1",
+                                            "B/2", "B/10"}));
 }
 
 TEST(RunsCsvTest, ByteIdenticalWhateverTheInputOrder) {
@@ -165,18 +165,21 @@ TEST(SummaryMarkdownTest, PaperStyleTableWithMeanRow) {
     return std::find(lines.begin(), lines.end(), line) != lines.end();
   };
   EXPECT_EQ(lines[0], "# dynav summary: table1");
-  EXPECT_TRUE(has("| Simulation_No | A_Iterations | A_Distance | A_Crashed | B_Iterations | "
-                  "B_Distance | B_Crashed |"));
+  EXPECT_TRUE(
+      has("| Simulation_No | A_Iterations | A_Distance | A_Crashed | B_Iterations | "
+          "B_Distance | B_Crashed |"));
   EXPECT_TRUE(has("| 1 | 75 | 98.0244 | 1 | 126 | 165.8356 | 0 |"));
   EXPECT_TRUE(has("| 14 | 67 | 91.2670 | 1 | 176 | 217.4924 | 0 |"));
   // The paper's own MEAN/AVERAGE row of Table I.
   EXPECT_TRUE(has("| MEAN/AVERAGE | 81.6 | 106.6925 | 0.5 | 131.35 | 174.6321 | 0.05 |"));
-  EXPECT_TRUE(has("| A | 20 | 10 | 10 | 0 | 0.5000 [0.2993, 0.7007] | 81.60 ± 40.46 | "
-                  "106.6925 ± 45.9078 | 113.20 ± 28.33 | 145.7040 ± 16.6474 | 0.1730 ± 0.1820 | "
-                  "0.00 |"));
+  EXPECT_TRUE(
+      has("| A | 20 | 10 | 10 | 0 | 0.5000 [0.2993, 0.7007] | 81.60 ± 40.46 | "
+          "106.6925 ± 45.9078 | 113.20 ± 28.33 | 145.7040 ± 16.6474 | 0.1730 ± 0.1820 | "
+          "0.00 |"));
   EXPECT_TRUE(has("- A vs B: 20 paired runs; only A crashed in 9, only B in 0; p = 0.003906"));
-  EXPECT_TRUE(has("| B | 0.0500 | 0.0500 | [0.0089, 0.2361] | yes | 131.35 | 131.35 | "
-                  "174.6321 | 174.6321 |"));
+  EXPECT_TRUE(
+      has("| B | 0.0500 | 0.0500 | [0.0089, 0.2361] | yes | 131.35 | 131.35 | "
+          "174.6321 | 174.6321 |"));
   EXPECT_EQ(md.find("are listed"), std::string::npos);
 }
 

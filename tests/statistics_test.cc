@@ -13,9 +13,8 @@ TEST(WilsonIntervalTest, MatchesPaperTableGoldens) {
     int successes;
     double lo, hi;
   };
-  for (const Case& c : {Case{10, 0.2993, 0.7007}, Case{1, 0.0089, 0.2361},
-                        Case{13, 0.4329, 0.8188}, Case{0, 0.0, 0.1611},
-                        Case{18, 0.6990, 0.9721}}) {
+  for (const Case& c : {Case{10, 0.2993, 0.7007}, Case{1, 0.0089, 0.2361}, Case{13, 0.4329, 0.8188},
+                        Case{0, 0.0, 0.1611}, Case{18, 0.6990, 0.9721}}) {
     const Interval interval = WilsonInterval(c.successes, 20);
     EXPECT_NEAR(interval.lo, c.lo, 5e-5) << c.successes << "/20";
     EXPECT_NEAR(interval.hi, c.hi, 5e-5) << c.successes << "/20";
@@ -62,12 +61,12 @@ TEST(McNemarExactPTest, StableForAMillionPairs) {
 TEST(DescribeSampleTest, PaperTableOneColumns) {
   // Table I, A_Iterations and A_Distance; the paper's MEAN row says 81.6 and
   // 106.6925. Standard deviations from python3 statistics.stdev.
-  const std::vector<double> iterations = {75, 99, 69, 102, 106, 32,  139, 14, 24, 55,
-                                          99, 102, 101, 67, 60, 99, 186, 62, 99, 42};
-  const std::vector<double> distance = {
-      98.0244,  137.1787, 92.4386,  139.3503, 141.6934, 43.4264,  160.6102,
-      17.9706,  32.5269,  75.5391,  137.1787, 139.3503, 138.7645, 91.267,
-      82.6102,  137.1787, 188.5563, 85.8528,  137.1787, 57.1543};
+  const std::vector<double> iterations = {75, 99,  69,  102, 106, 32, 139, 14, 24, 55,
+                                          99, 102, 101, 67,  60,  99, 186, 62, 99, 42};
+  const std::vector<double> distance = {98.0244,  137.1787, 92.4386,  139.3503, 141.6934,
+                                        43.4264,  160.6102, 17.9706,  32.5269,  75.5391,
+                                        137.1787, 139.3503, 138.7645, 91.267,   82.6102,
+                                        137.1787, 188.5563, 85.8528,  137.1787, 57.1543};
   const MeanSd it = DescribeSample(iterations);
   EXPECT_EQ(it.n, 20);
   EXPECT_NEAR(it.mean, 81.6, 1e-12);

@@ -17,7 +17,7 @@ struct PaperComparison {
   double distance = 0.0;
   double failure_rate = 0.0;
   int runs = 20;
-  Interval failure_interval;  // Wilson 95% of the paper's failures / runs
+  Interval failure_interval;         // Wilson 95% of the paper's failures / runs
   bool failure_rate_inside = false;  // ours lies inside failure_interval
 };
 

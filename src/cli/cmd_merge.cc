@@ -83,8 +83,8 @@ std::vector<NamedFile> MergeWorld(const std::string& name, const std::vector<fs:
     shards.push_back(ParseRunsCsv(ReadText(runs_path), runs_path.string()));
     for (const RunRecord& r : shards.back()) {
       if (r.world != name)
-        throw InputError(runs_path.string(), "holds runs of world '" + r.world + "', not '" +
-                                                 name + "'");
+        throw InputError(runs_path.string(),
+                         "holds runs of world '" + r.world + "', not '" + name + "'");
     }
     if (fs::exists(folder / "timings.csv")) {
       const fs::path timings_path = folder / "timings.csv";
@@ -108,8 +108,8 @@ std::vector<NamedFile> MergeWorld(const std::string& name, const std::vector<fs:
     throw std::runtime_error("this dynav was built without the world loader");
   const WorldDef world = LoadWorld(world_path.string());
   if (world.name != name)
-    throw InputError(world_path.string(), "names world '" + world.name + "' but its folder is '" +
-                                              name + "'");
+    throw InputError(world_path.string(),
+                     "names world '" + world.name + "' but its folder is '" + name + "'");
   std::vector<NamedFile> files = FormatWorldReport(world, merged);
   files.push_back({kWorldFile, world_text});
   *console_summary += FormatSummaryText(world, Summarize(world, merged));
@@ -134,7 +134,8 @@ int RunMerge(const Args& args) {
   std::string console_summary;
   for (const auto& [name, folders] : FindWorldFolders(shard_dirs))
     outputs[name] = MergeWorld(name, folders, &console_summary);
-  for (const auto& [name, files] : outputs) WriteFilesAtomic((fs::path(out) / name).string(), files);
+  for (const auto& [name, files] : outputs)
+    WriteFilesAtomic((fs::path(out) / name).string(), files);
   std::fputs(console_summary.c_str(), stdout);
   return kExitOk;
 }

@@ -27,9 +27,9 @@ std::string FolderOf(const std::string& path) {
 // name. Removes the temporary and throws on any failure.
 std::string WriteTemporary(const std::string& path, const std::string& content) {
   const std::filesystem::path target(path);
-  std::string temp = (std::filesystem::path(FolderOf(path)) /
-                      ("." + target.filename().string() + ".tmp.XXXXXX"))
-                         .string();
+  std::string temp =
+      (std::filesystem::path(FolderOf(path)) / ("." + target.filename().string() + ".tmp.XXXXXX"))
+          .string();
   const int fd = mkstemp(temp.data());
   if (fd < 0) ThrowSystemError("create a temporary file for", path, errno);
   int error = 0;
@@ -38,8 +38,10 @@ std::string WriteTemporary(const std::string& path, const std::string& content) 
   for (size_t done = 0; error == 0 && done < content.size();) {
     const ssize_t n = write(fd, content.data() + done, content.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0) error = errno;
-    else done += static_cast<size_t>(n);
+    if (n < 0)
+      error = errno;
+    else
+      done += static_cast<size_t>(n);
   }
   if (error == 0 && fsync(fd) != 0) error = errno;
   if (close(fd) != 0 && error == 0) error = errno;

@@ -60,9 +60,9 @@ CsvRow::CsvRow(const std::string& file, int line, const std::vector<std::string>
 const std::string& CsvRow::Text(size_t index) const { return fields_.at(index); }
 
 void CsvRow::Fail(size_t index, const std::string& message) const {
-  throw InputError(file_, line_, columns_.at(index),
-                   "column '" + header_.at(index) + "': " + message + ", got '" +
-                       fields_.at(index) + "'");
+  throw InputError(
+      file_, line_, columns_.at(index),
+      "column '" + header_.at(index) + "': " + message + ", got '" + fields_.at(index) + "'");
 }
 
 std::int64_t CsvRow::Int(size_t index, std::int64_t min_value, std::int64_t max_value) const {

@@ -8,9 +8,12 @@ namespace {
 
 // Non-finite values spelled the same way on every platform.
 bool FormatNonFinite(double x, std::string* out) {
-  if (std::isnan(x)) *out = "nan";
-  else if (std::isinf(x)) *out = x > 0 ? "inf" : "-inf";
-  else return false;
+  if (std::isnan(x))
+    *out = "nan";
+  else if (std::isinf(x))
+    *out = x > 0 ? "inf" : "-inf";
+  else
+    return false;
   return true;
 }
 

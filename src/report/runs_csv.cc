@@ -71,11 +71,11 @@ std::string FormatRunsCsv(const std::vector<RunRecord>& records) {
   std::string out = std::string(kRunsHeader) + "\n";
   for (const RunRecord& r : Sorted(records)) {
     out += CsvField(r.world) + "," + CsvField(r.planner) + "," + std::to_string(r.run) + "," +
-           std::to_string(r.seed) + "," + OutcomeName(r.outcome) + "," +
-           std::to_string(r.crashed) + "," + std::to_string(r.iterations) + "," +
-           std::to_string(r.moves) + "," + std::to_string(r.ticks) + "," +
-           FormatG10(r.distance) + "," + FormatG10(r.min_clearance) + "," +
-           FormatG10(r.crash_time) + "," + std::to_string(r.repulsion_ticks) + "\n";
+           std::to_string(r.seed) + "," + OutcomeName(r.outcome) + "," + std::to_string(r.crashed) +
+           "," + std::to_string(r.iterations) + "," + std::to_string(r.moves) + "," +
+           std::to_string(r.ticks) + "," + FormatG10(r.distance) + "," +
+           FormatG10(r.min_clearance) + "," + FormatG10(r.crash_time) + "," +
+           std::to_string(r.repulsion_ticks) + "\n";
   }
   return out;
 }
@@ -92,9 +92,8 @@ std::vector<RunRecord> ParseRunsCsv(const std::string& text, const std::string& 
     const auto [at, fresh] = first_line.emplace(std::tie(r.world, r.planner, r.run), row.line());
     if (!fresh)
       throw InputError(file_name, row.line(), 1,
-                       "duplicate row for planner " + r.planner + " run " +
-                           std::to_string(r.run) + " (first at line " +
-                           std::to_string(at->second) + ")");
+                       "duplicate row for planner " + r.planner + " run " + std::to_string(r.run) +
+                           " (first at line " + std::to_string(at->second) + ")");
   }
   return records;
 }

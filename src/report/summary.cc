@@ -47,8 +47,7 @@ PlannerSummary SummarizePlanner(const WorldDef& world, const std::string& planne
   PlannerSummary s;
   s.planner = planner;
   s.runs = static_cast<std::int64_t>(records.size());
-  std::vector<double> iterations_all, distance_all, iterations_reached, distance_reached,
-      clearance;
+  std::vector<double> iterations_all, distance_all, iterations_reached, distance_reached, clearance;
   double repulsion_sum = 0.0;
   for (const RunRecord* r : records) {
     switch (r->outcome) {

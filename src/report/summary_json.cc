@@ -1,4 +1,6 @@
 // summary.json
+#include <limits>
+
 #include "dynav/report_files.h"
 #include "report/json_writer.h"
 
@@ -21,12 +23,12 @@ void WriteSample(JsonWriter* json, const std::string& key, const MeanSd& sample)
   json->BeginObject();
   json->Key("n");
   json->Integer(sample.n);
+  // An empty sample has no mean: NaN, which Number writes as null.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
   json->Key("mean");
-  if (sample.n > 0) json->Number(sample.mean);
-  else json->Null();
+  json->Number(sample.n > 0 ? sample.mean : nan);
   json->Key("sd");
-  if (sample.n > 0) json->Number(sample.sd);
-  else json->Null();
+  json->Number(sample.n > 0 ? sample.sd : nan);
   json->EndObject();
 }
 
@@ -98,8 +100,10 @@ std::string FormatSummaryJson(const WorldDef& world, const WorldSummary& summary
   json.Key("world");
   json.String(world.name);
   json.Key("reference_table");
-  if (summary.reference_table.empty()) json.Null();
-  else json.String(summary.reference_table);
+  if (summary.reference_table.empty())
+    json.Null();
+  else
+    json.String(summary.reference_table);
   json.Key("planners");
   json.BeginArray();
   for (const PlannerSummary& p : summary.planners) WritePlanner(&json, p);

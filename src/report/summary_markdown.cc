@@ -37,10 +37,9 @@ std::string Rate(double rate, const Interval& interval) {
 
 std::string StatisticsSection(const WorldSummary& summary) {
   std::string md = "## Statistics\n\n";
-  md += TableHead({"planner", "runs", "reached", "crashed", "timeouts",
-                   "failure rate [95% Wilson]", "iterations, all", "distance, all",
-                   "iterations, reached", "distance, reached", "min clearance",
-                   "repulsion ticks"});
+  md += TableHead({"planner", "runs", "reached", "crashed", "timeouts", "failure rate [95% Wilson]",
+                   "iterations, all", "distance, all", "iterations, reached", "distance, reached",
+                   "min clearance", "repulsion ticks"});
   for (const PlannerSummary& p : summary.planners) {
     md += Row({p.planner, std::to_string(p.runs), std::to_string(p.reached),
                std::to_string(p.crashed), std::to_string(p.timeouts),
@@ -49,8 +48,9 @@ std::string StatisticsSection(const WorldSummary& summary) {
                MeanPlusSd(p.distance_reached, kDistanceDecimals), MeanPlusSd(p.min_clearance, 4),
                FormatFixed(p.mean_repulsion_ticks, 2)});
   }
-  md += "\nMeans ± sample standard deviations; \"all\" averages every run as the paper does, "
-        "\"reached\" only the runs that reached the goal. Timeouts are not failures.\n\n";
+  md +=
+      "\nMeans ± sample standard deviations; \"all\" averages every run as the paper does, "
+      "\"reached\" only the runs that reached the goal. Timeouts are not failures.\n\n";
   return md;
 }
 
@@ -76,9 +76,9 @@ std::string PaperSection(const WorldSummary& summary) {
   std::string md = "## Paper vs dynav";
   if (!summary.reference_table.empty()) md += " (Table " + summary.reference_table + ")";
   md += "\n\n";
-  md += TableHead({"planner", "failure rate, dynav", "failure rate, paper",
-                   "paper's 95% Wilson", "inside", "iterations, dynav", "iterations, paper",
-                   "distance, dynav", "distance, paper"});
+  md += TableHead({"planner", "failure rate, dynav", "failure rate, paper", "paper's 95% Wilson",
+                   "inside", "iterations, dynav", "iterations, paper", "distance, dynav",
+                   "distance, paper"});
   for (const PlannerSummary& p : summary.planners) {
     if (!p.has_paper) continue;
     const PaperComparison& paper = p.paper;
@@ -90,8 +90,7 @@ std::string PaperSection(const WorldSummary& summary) {
                FormatFixed(paper.distance, kDistanceDecimals)});
   }
   return md + "\nThe interval is the paper's failure rate over its " +
-         std::to_string(first->paper.runs) +
-         " runs; \"inside\" says whether ours lies in it.\n\n";
+         std::to_string(first->paper.runs) + " runs; \"inside\" says whether ours lies in it.\n\n";
 }
 
 // Simulation_No, then P_Iterations, P_Distance, P_Crashed per planner.
@@ -119,9 +118,9 @@ std::string PaperStyleTable(const WorldSummary& summary, const std::vector<RunRe
         continue;
       }
       const RunRecord& r = *found->second;
-      row.insert(row.end(), {std::to_string(r.iterations),
-                             FormatFixed(r.distance, kDistanceDecimals),
-                             std::to_string(r.outcome == Outcome::kCrashed ? 1 : 0)});
+      row.insert(row.end(),
+                 {std::to_string(r.iterations), FormatFixed(r.distance, kDistanceDecimals),
+                  std::to_string(r.outcome == Outcome::kCrashed ? 1 : 0)});
     }
     md += Row(row);
   }

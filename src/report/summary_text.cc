@@ -25,8 +25,8 @@ std::string FormatSummaryText(const WorldDef& world, const WorldSummary& summary
             FormatFixed(p.distance_all.mean, 4) + "\n";
   }
   for (const PairSummary& pair : summary.pairs) {
-    text += "  " + pair.first + " vs " + pair.second + ": exact McNemar p = " +
-            FormatSignificant(pair.mcnemar_p, 4) + " (" +
+    text += "  " + pair.first + " vs " + pair.second +
+            ": exact McNemar p = " + FormatSignificant(pair.mcnemar_p, 4) + " (" +
             std::to_string(pair.first_only_crashed) + " vs " +
             std::to_string(pair.second_only_crashed) + " discordant of " +
             std::to_string(pair.paired_runs) + " pairs)\n";
