@@ -149,6 +149,24 @@ TEST(RunCommandTest, OutputIsTheSameForEveryJobCount) {
   }
 }
 
+TEST(RunCommandTest, ThreeShardsMergedEqualTheUnshardedRun) {
+  const auto dir = FreshTempDir("shards");
+  const std::string world = "worlds/paper/table1-sparse.yaml --runs 10 --quiet";
+  ASSERT_EQ(RunDynav("run " + world + " --out '" + (dir / "whole").string() + "'").status, 0);
+  std::string shard_dirs;
+  for (int k = 1; k <= 3; ++k) {
+    const auto shard = dir / ("shard" + std::to_string(k));
+    ASSERT_EQ(RunDynav("run " + world + " --shard " + std::to_string(k) + "/3 --out '" + shard.string() + "'").status, 0);
+    shard_dirs += " '" + shard.string() + "'";
+  }
+  const auto merged = RunDynav("merge --out '" + (dir / "merged").string() + "'" + shard_dirs);
+  ASSERT_EQ(merged.status, 0) << merged.err;
+  for (const char* file : {"runs.csv", "summary.md", "summary.json", "world.yaml"}) {
+    EXPECT_EQ(ReadFile(dir / "whole" / "table1-sparse" / file),
+              ReadFile(dir / "merged" / "table1-sparse" / file)) << file;
+  }
+}
+
 TEST(RunCommandTest, ImpossiblePlacementFailsWithExitTwoAndWritesNothing) {
   const auto dir = FreshTempDir("crowded");
   std::string world = ReadFile(DYNAV_SOURCE_DIR "/worlds/paper/table1-sparse.yaml");

@@ -15,13 +15,6 @@
 #include "dynav/report_files.h"
 #include "dynav/world_loader.h"
 
-namespace dynav {
-// Weak until the world loader is linked in (another module implements it);
-// once cmd_run/cmd_check use LoadWorld the real one is always there and this
-// redeclaration can go.
-WorldDef LoadWorld(const std::string& path) __attribute__((weak));
-}  // namespace dynav
-
 namespace dynav::cli {
 namespace {
 
@@ -104,8 +97,6 @@ std::vector<NamedFile> MergeWorld(const std::string& name, const std::vector<fs:
   const std::vector<RunRecord> merged = MergeRecords(shards, shard_names);
   WarnAboutGaps(name, merged);
 
-  if (&LoadWorld == nullptr)
-    throw std::runtime_error("this dynav was built without the world loader");
   const WorldDef world = LoadWorld(world_path.string());
   if (world.name != name)
     throw InputError(world_path.string(),
