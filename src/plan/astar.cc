@@ -106,7 +106,7 @@ struct AstarSearch::Impl {
     Node& start = Touch(q.start);
     start.g = 0.0;
     start.flags = kNoParent;
-    open.Push(heuristic(q.start % w, q.start / w), 0.0, q.start);
+    open.Push(heuristic(q.start % w, q.start / w), 0.0, q.start, q.start / w);
 
     int nearest = -1;
     std::int64_t nearest_d2 = std::numeric_limits<std::int64_t>::max();
@@ -122,8 +122,8 @@ struct AstarSearch::Impl {
         *expanded = count;
         return q.goal;
       }
-      const int x = entry.index % w;
-      const int y = entry.index / w;
+      const int y = entry.y;
+      const int x = entry.index - y * w;
       const double g = node.g;
       if (q.partial) {
         const std::int64_t dx = q.goal_x - x, dy = q.goal_y - y;
@@ -150,7 +150,7 @@ struct AstarSearch::Impl {
         if (new_g < n.g) {
           n.g = new_g;
           n.flags = static_cast<std::uint8_t>(direction);
-          open.Push(new_g + heuristic(nx, ny), new_g, next);
+          open.Push(new_g + heuristic(nx, ny), new_g, next, ny);
         }
       };
       const bool east = x + 1 < w && is_free(entry.index + 1);

@@ -11,6 +11,7 @@ struct OpenEntry {
   double f;
   double g;
   std::int32_t index;
+  std::int32_t y;  // the cell's row, carried along to spare a division
 };
 
 class OpenList {
@@ -19,8 +20,8 @@ class OpenList {
   bool empty() const { return heap_.empty(); }
   size_t size() const { return heap_.size(); }
 
-  void Push(double f, double g, std::int32_t index) {
-    heap_.push_back(OpenEntry{f, g, index});
+  void Push(double f, double g, std::int32_t index, std::int32_t y) {
+    heap_.push_back(OpenEntry{f, g, index, y});
     SiftUp(heap_.size() - 1);
   }
 
