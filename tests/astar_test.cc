@@ -71,21 +71,19 @@ double PathCost(const PlanningGrid& grid, const std::vector<Cell>& cells, const 
   return total;
 }
 
+std::int64_t SquaredDistance(Cell a, Cell b) {
+  return std::int64_t(a.x - b.x) * (a.x - b.x) + std::int64_t(a.y - b.y) * (a.y - b.y);
+}
+
 // The reachable cell nearest the goal (squared distance), ties to smaller g.
 std::pair<std::int64_t, double> NearestReachable(const PlanningGrid& grid,
                                                  const std::vector<double>& dist, Cell goal) {
   std::pair<std::int64_t, double> best{std::numeric_limits<std::int64_t>::max(), 0.0};
   for (int i = 0; i < grid.size(); ++i) {
     if (std::isinf(dist[i])) continue;
-    const Cell c = grid.CellOf(i);
-    const std::int64_t d2 = std::int64_t(c.x - goal.x) * (c.x - goal.x) + std::int64_t(c.y - goal.y) * (c.y - goal.y);
-    best = std::min(best, {d2, dist[i]});
+    best = std::min(best, {SquaredDistance(grid.CellOf(i), goal), dist[i]});
   }
   return best;
-}
-
-std::int64_t SquaredDistance(Cell a, Cell b) {
-  return std::int64_t(a.x - b.x) * (a.x - b.x) + std::int64_t(a.y - b.y) * (a.y - b.y);
 }
 
 TEST(AstarSearchTest, UnobstructedDiagonalMatchesThePaper) {

@@ -7,12 +7,12 @@
 #include <string>
 
 #include "dynav/input_error.h"
+#include "movingai_files.h"
 
 namespace dynav {
 namespace {
 
 const std::string kMapsDir = std::string(DYNAV_SOURCE_DIR) + "/worlds/maps/";
-const std::string kScenDir = std::string(DYNAV_SOURCE_DIR) + "/tests/data/movingai/";
 
 // Row 0 (the top): x=1 and x=3 blocked; row 2 (the bottom): x=0 blocked.
 constexpr const char* kSmallMap =
@@ -187,19 +187,10 @@ TEST(MovingAiScenarioTest, BadInstancesNameTheLine) {
 }
 
 TEST(MovingAiScenarioTest, ProjectScenariosLoad) {
-  const std::pair<const char*, const char*> files[] = {
-      {"arena", "arena.map.scen"},
-      {"random-64-64-10", "random-64-64-10-random-1.scen"},
-      {"room-64-64-8", "room-64-64-8-random-1.scen"},
-      {"den312d", "den312d-random-1.scen"},
-      {"maze-128-128-2", "maze-128-128-2-random-1.scen"},
-      {"Berlin_1_256", "Berlin_1_256-random-1.scen"},
-      {"brc202d", "brc202d-random-1.scen"}};
-  for (const auto& [map_name, scen_name] : files) {
-    SCOPED_TRACE(scen_name);
-    const MovingAiMap map = LoadMovingAiMap(kMapsDir + map_name + ".map");
-    const auto instances = LoadMovingAiScenario(kScenDir + scen_name, map);
-    EXPECT_EQ(instances.size(), std::string(map_name) == "arena" ? 160u : 1000u);
+  for (const testing::MovingAiFiles& f : testing::kMovingAiFiles) {
+    SCOPED_TRACE(f.scen);
+    const MovingAiMap map = LoadMovingAiMap(testing::MovingAiMapPath(f));
+    EXPECT_EQ(LoadMovingAiScenario(testing::MovingAiScenPath(f), map).size(), static_cast<size_t>(f.instances));
   }
 }
 

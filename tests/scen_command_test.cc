@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "grid_oracle.h"
+#include "movingai_files.h"
 
 namespace dynav {
 namespace {
@@ -64,20 +65,10 @@ class TempDir {
 void WriteFile(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
 TEST(ScenCommandTest, ProjectScenariosAreAllOptimal) {
-  const std::string root = DYNAV_SOURCE_DIR;
-  const std::pair<const char*, const char*> files[] = {
-      {"arena", "arena.map.scen"},
-      {"random-64-64-10", "random-64-64-10-random-1.scen"},
-      {"room-64-64-8", "room-64-64-8-random-1.scen"},
-      {"den312d", "den312d-random-1.scen"},
-      {"maze-128-128-2", "maze-128-128-2-random-1.scen"},
-      {"Berlin_1_256", "Berlin_1_256-random-1.scen"},
-      {"brc202d", "brc202d-random-1.scen"}};
-  for (const auto& [map_name, scen_name] : files) {
-    SCOPED_TRACE(scen_name);
-    const CommandOutput r = RunDynav("scen " + root + "/worlds/maps/" + map_name + ".map " + root +
-                                "/tests/data/movingai/" + scen_name);
-    const std::string n = std::string(map_name) == "arena" ? "160" : "1000";
+  for (const testing::MovingAiFiles& f : testing::kMovingAiFiles) {
+    SCOPED_TRACE(f.scen);
+    const CommandOutput r = RunDynav("scen " + testing::MovingAiMapPath(f) + " " + testing::MovingAiScenPath(f));
+    const std::string n = std::to_string(f.instances);
     EXPECT_EQ(r.status, 0);
     EXPECT_EQ(LastLine(r.out), n + " of " + n + " optimal");
     EXPECT_EQ(r.out.substr(0, r.out.find('\n')), "id,sx,sy,gx,gy,optimal,found,expanded,us");
@@ -85,9 +76,9 @@ TEST(ScenCommandTest, ProjectScenariosAreAllOptimal) {
 }
 
 TEST(ScenCommandTest, LimitAndOctileHeuristic) {
-  const std::string root = DYNAV_SOURCE_DIR;
-  const CommandOutput r = RunDynav("scen " + root + "/worlds/maps/brc202d.map " + root +
-                              "/tests/data/movingai/brc202d-random-1.scen --limit 50 --heuristic octile");
+  const testing::MovingAiFiles& brc202d = testing::kMovingAiFiles[6];
+  const CommandOutput r = RunDynav("scen " + testing::MovingAiMapPath(brc202d) + " " +
+                                   testing::MovingAiScenPath(brc202d) + " --limit 50 --heuristic octile");
   EXPECT_EQ(r.status, 0);
   EXPECT_EQ(LastLine(r.out), "50 of 50 optimal");
 }
