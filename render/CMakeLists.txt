@@ -1,2 +1,20 @@
 # Off-screen rendering of FrameSnapshots (OSMesa, libpng, giflib, FreeType).
-# Filled in by the rendering work (issue 5).
+# GL, png, gif and FreeType types stay inside this folder; include/dynav/render.h
+# is the whole public surface.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(PNG REQUIRED)
+find_package(GIF 5 REQUIRED)
+find_package(Freetype REQUIRED)
+
+file(GLOB DYNAV_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_library(dynav_render STATIC ${DYNAV_RENDER_SOURCES})
+add_library(dynav::render ALIAS dynav_render)
+target_include_directories(dynav_render
+  PUBLIC ${PROJECT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# OSMesa exports the gl* entry points itself: no OpenGL::GL.
+target_link_libraries(dynav_render
+  PUBLIC dynav::core
+  PRIVATE PkgConfig::OSMESA PNG::PNG GIF::GIF Freetype::Freetype)
+target_compile_options(dynav_render PRIVATE -Wall -Wextra)

@@ -1,0 +1,130 @@
+#include "frame_labels.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace dynav {
+namespace {
+
+enum class Swatch { kDisk, kLine, kDashedLine, kSquare, kOutline, kShade };
+
+struct LegendEntry {
+  Swatch swatch;
+  Rgba colour;
+  const char* label;
+};
+
+constexpr LegendEntry kLegend[] = {
+    {Swatch::kDisk, kRobotColour, "robot"},
+    {Swatch::kLine, kRobotPathColour, "path"},
+    {Swatch::kDashedLine, kPlannedPathColour, "plan"},
+    {Swatch::kDisk, kObstacleColour, "obstacle + trail"},
+    {Swatch::kSquare, kStartColour, "start"},
+    {Swatch::kSquare, kGoalColour, "goal"},
+    {Swatch::kOutline, kScopeColour, "local scope"},
+    {Swatch::kShade, kRepulsionColour, "repulsion"},
+    {Swatch::kSquare, kStaticCellColour, "static"},
+};
+
+constexpr Rgba kLabelKeyColour{96, 96, 96, 255};
+
+void PutPixel(int x, int y, Rgba colour, Image* image) {
+  if (x < 0 || y < 0 || x >= image->width || y >= image->height) return;
+  std::uint8_t* p = &image->pixels[(static_cast<std::size_t>(y) * image->width + x) * 4];
+  p[0] = colour.r;
+  p[1] = colour.g;
+  p[2] = colour.b;
+  p[3] = 255;
+}
+
+void FillRect(int x0, int y0, int x1, int y1, Rgba colour, Image* image) {
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) PutPixel(x, y, colour, image);
+  }
+}
+
+// Draws the swatch into the box [x, x + side) x [top, top + side); lines are
+// twice as wide. Returns the swatch's width.
+int DrawSwatch(Swatch swatch, Rgba colour, int x, int top, int side, Image* image) {
+  const int thick = std::max(2, side / 4);
+  const int mid = top + side / 2;
+  switch (swatch) {
+    case Swatch::kDisk: {
+      const double r = side / 2.0;
+      for (int y = 0; y < side; ++y) {
+        for (int i = 0; i < side; ++i) {
+          if (std::hypot(i + 0.5 - r, y + 0.5 - r) < r) PutPixel(x + i, top + y, colour, image);
+        }
+      }
+      break;
+    }
+    case Swatch::kLine:
+      FillRect(x, mid - thick / 2, x + 2 * side, mid - thick / 2 + thick, colour, image);
+      return 2 * side;
+    case Swatch::kDashedLine:
+      for (int i = 0; i < 2 * side; i += 2 * thick) {
+        FillRect(x + i, mid - thick / 2, x + std::min(2 * side, i + thick), mid - thick / 2 + thick,
+                 colour, image);
+      }
+      return 2 * side;
+    case Swatch::kSquare:
+      FillRect(x, top, x + side, top + side, colour, image);
+      break;
+    case Swatch::kOutline:
+      FillRect(x, top, x + side, top + thick, colour, image);
+      FillRect(x, top + side - thick, x + side, top + side, colour, image);
+      FillRect(x, top, x + thick, top + side, colour, image);
+      FillRect(x + side - thick, top, x + side, top + side, colour, image);
+      break;
+    case Swatch::kShade:
+      FillRect(x, top, x + side, top + side, BlendOver(colour, kBackgroundColour), image);
+      break;
+  }
+  return side;
+}
+
+}  // namespace
+
+Rgba OutcomeColour(const std::string& outcome) {
+  if (outcome == "reached") return kReachedColour;
+  if (outcome == "crashed") return kCrashedColour;
+  if (outcome == "timeout") return kTimeoutColour;
+  return kTextColour;
+}
+
+void DrawLabels(const FrameSnapshot& frame, const FrameLayout& layout, TextDrawer* title,
+                TextDrawer* legend, Image* image) {
+  // First line: key/value pairs on the left, the outcome on the right.
+  const int left = layout.padding * 2;
+  const int right = layout.size - layout.padding * 2;
+  const int title_baseline = layout.padding + title->ascender();
+  const std::string pairs[][2] = {
+      {"world ", frame.world_name.empty() ? "-" : frame.world_name},
+      {"planner ", frame.planner_name.empty() ? "-" : frame.planner_name},
+      {"run ", std::to_string(frame.run)},
+      {"iteration ", std::to_string(frame.tick)},
+  };
+  const int gap = title->Measure("    ");
+  int x = left;
+  for (const auto& pair : pairs) {
+    x = title->Draw(pair[0], x, title_baseline, kLabelKeyColour, image);
+    x = title->Draw(pair[1], x, title_baseline, kTextColour, image) + gap;
+  }
+  const std::string outcome = frame.outcome.empty() ? "running" : frame.outcome;
+  title->Draw(outcome, std::max(x, right - title->Measure(outcome)), title_baseline,
+              OutcomeColour(outcome), image);
+
+  // Second line: the legend.
+  const int legend_baseline =
+      title_baseline + (title->line_height() - title->ascender()) + layout.padding + legend->ascender();
+  const int side = std::max(5, layout.legend_font_px * 3 / 4);
+  const int swatch_gap = std::max(2, side / 2);
+  x = left;
+  for (const LegendEntry& entry : kLegend) {
+    x += DrawSwatch(entry.swatch, entry.colour, x, legend_baseline - side, side, image);
+    x = legend->Draw(entry.label, x + swatch_gap, legend_baseline, kTextColour, image) + side;
+  }
+}
+
+}  // namespace dynav

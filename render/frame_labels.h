@@ -1,0 +1,19 @@
+// The label strip of a figure: world, planner, run, iteration and outcome on
+// the first line, a legend of the picture's elements on the second. Drawn on
+// the CPU into the image after the GL read-back.
+#pragma once
+
+#include "dynav/frame.h"
+#include "dynav/render.h"
+#include "frame_layout.h"
+#include "text_drawer.h"
+
+namespace dynav {
+
+// The colour in which an outcome ("reached", "crashed", "timeout") is written.
+Rgba OutcomeColour(const std::string& outcome);
+
+void DrawLabels(const FrameSnapshot& frame, const FrameLayout& layout, TextDrawer* title,
+                TextDrawer* legend, Image* image);
+
+}  // namespace dynav

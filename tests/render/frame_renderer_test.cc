@@ -1,0 +1,152 @@
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "dynav/render.h"
+#include "render/example_frames.h"
+
+namespace dynav {
+namespace {
+
+// A frame whose elements sit far enough apart that each one's centre pixel
+// shows its own colour.
+FrameSnapshot KnownFrame() {
+  FrameSnapshot frame;
+  frame.width = 40;
+  frame.height = 40;
+  frame.static_cells.assign(40 * 40, 0);
+  frame.static_cells[30 * 40 + 5] = 1;  // cell (5, 30)
+  FrameObstacle obstacle;
+  obstacle.position = Vec2(30.0, 10.0);
+  obstacle.radius = 1.5;
+  obstacle.trail = {Vec2(34, 6), Vec2(33, 7), Vec2(32, 8)};
+  frame.obstacles.push_back(obstacle);
+  for (int i = 2; i < 15; ++i) frame.robot_path.push_back(Vec2(i + 0.5, i + 0.5));
+  frame.robot_position = Vec2(15.5, 15.5);
+  frame.robot_radius = 0.5;
+  frame.start = Cell{2, 2};
+  frame.goal = Cell{35, 35};
+  frame.scope_radius = 2;
+  frame.repulsion_cells = {Cell{16, 16}, Cell{17, 16}};
+  frame.planned_path = {Cell{15, 15}, Cell{15, 16}, Cell{15, 17}};
+  frame.world_name = "known";
+  frame.planner_name = "B";
+  frame.run = 2;
+  frame.tick = 17;
+  frame.outcome = "crashed";
+  return frame;
+}
+
+Rgba ColourAt(FrameRenderer& renderer, const FrameSnapshot& frame, const Image& image, Vec2 p) {
+  const Pixel pixel = renderer.PixelAt(frame, p);
+  return image.At(pixel.x, pixel.y);
+}
+
+::testing::AssertionResult Near(Rgba actual, Rgba expected, int tolerance) {
+  const bool close = std::abs(actual.r - expected.r) <= tolerance &&
+                     std::abs(actual.g - expected.g) <= tolerance &&
+                     std::abs(actual.b - expected.b) <= tolerance && actual.a == expected.a;
+  if (close) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure()
+         << "got (" << int(actual.r) << "," << int(actual.g) << "," << int(actual.b) << ","
+         << int(actual.a) << "), want (" << int(expected.r) << "," << int(expected.g) << ","
+         << int(expected.b) << "," << int(expected.a) << ")";
+}
+
+TEST(FrameRendererTest, ImageHasTheRequestedSquareSize) {
+  FrameRenderer renderer(320);
+  const Image image = renderer.Render(KnownFrame());
+  EXPECT_EQ(renderer.size(), 320);
+  EXPECT_EQ(image.width, 320);
+  EXPECT_EQ(image.height, 320);
+  EXPECT_EQ(image.pixels.size(), 320u * 320u * 4u);
+}
+
+TEST(FrameRendererTest, DefaultSizeIs800) {
+  FrameRenderer renderer;
+  EXPECT_EQ(renderer.Render(KnownFrame()).width, 800);
+}
+
+TEST(FrameRendererTest, ElementsHaveTheirExactColours) {
+  FrameRenderer renderer(800);
+  const FrameSnapshot frame = KnownFrame();
+  const Image image = renderer.Render(frame);
+  EXPECT_TRUE(Near(ColourAt(renderer, frame, image, frame.robot_position), kRobotColour, 0));
+  EXPECT_TRUE(Near(ColourAt(renderer, frame, image, frame.obstacles[0].position), kObstacleColour, 0));
+  EXPECT_TRUE(Near(ColourAt(renderer, frame, image, CellCentre(frame.goal)), kGoalColour, 0));
+  EXPECT_TRUE(Near(ColourAt(renderer, frame, image, CellCentre(frame.start)), kStartColour, 0));
+  EXPECT_TRUE(Near(ColourAt(renderer, frame, image, Vec2(5.5, 30.5)), kStaticCellColour, 0));
+  EXPECT_TRUE(Near(ColourAt(renderer, frame, image, Vec2(25.5, 30.5)), kBackgroundColour, 0));
+  // Repulsion is translucent green over the white arena.
+  EXPECT_TRUE(Near(ColourAt(renderer, frame, image, Vec2(17.5, 16.5)),
+                   BlendOver(kRepulsionColour, kBackgroundColour), 1));
+}
+
+TEST(FrameRendererTest, GridBorderAndScopeAreDrawn) {
+  FrameRenderer renderer(800);
+  const FrameSnapshot frame = KnownFrame();
+  const Image image = renderer.Render(frame);
+  // A grid line runs along x = 25 (between two empty cells).
+  const Pixel on_line = renderer.PixelAt(frame, Vec2(25.0, 30.5));
+  EXPECT_TRUE(Near(image.At(on_line.x, on_line.y), kGridColour, 0));
+  // The wall lies just outside the arena's left edge.
+  const Pixel left_edge = renderer.PixelAt(frame, Vec2(0.0, 20.5));
+  EXPECT_TRUE(Near(image.At(left_edge.x - 1, left_edge.y), kWallColour, 0));
+  // The scope's outline passes through the corner of cell (13, 13).
+  const Pixel corner = renderer.PixelAt(frame, Vec2(13.0, 15.5));
+  EXPECT_TRUE(Near(image.At(corner.x, corner.y), kScopeColour, 0));
+}
+
+TEST(FrameRendererTest, OutcomeIsWrittenInItsColour) {
+  FrameRenderer renderer(800);
+  const Image image = renderer.Render(KnownFrame());
+  int crashed_pixels = 0;
+  for (int y = 0; y < 40; ++y) {
+    for (int x = 400; x < 800; ++x) crashed_pixels += image.At(x, y) == kCrashedColour;
+  }
+  EXPECT_GT(crashed_pixels, 20);
+}
+
+TEST(FrameRendererTest, EveryPixelIsOpaque) {
+  FrameRenderer renderer(256);
+  const Image image = renderer.Render(examples::MovingObstaclesFrame(60, 10));
+  for (std::size_t i = 3; i < image.pixels.size(); i += 4) ASSERT_EQ(image.pixels[i], 255);
+}
+
+TEST(FrameRendererTest, EqualSnapshotsGiveIdenticalImages) {
+  FrameRenderer renderer(400);
+  const FrameSnapshot frame = examples::MovingObstaclesFrame(50, 10);
+  const Image first = renderer.Render(frame);
+  renderer.Render(examples::StaticMapFrame());
+  const Image second = renderer.Render(frame);
+  EXPECT_EQ(first.pixels, second.pixels);
+  FrameRenderer other(400);
+  EXPECT_EQ(other.Render(frame).pixels, first.pixels);
+}
+
+TEST(FrameRendererTest, RejectsAbsurdSizes) {
+  EXPECT_THROW(FrameRenderer(0), RenderError);
+  EXPECT_THROW(FrameRenderer(100000), RenderError);
+}
+
+// Writes the example figures of docs/RENDERING.md when DYNAV_RENDER_DOCS_DIR
+// names a folder (see docs/RENDERING.md); skipped otherwise.
+TEST(FrameRendererTest, WriteDocsImages) {
+  const char* folder = std::getenv("DYNAV_RENDER_DOCS_DIR");
+  if (folder == nullptr) GTEST_SKIP() << "DYNAV_RENDER_DOCS_DIR not set";
+  FrameRenderer renderer(800);
+  const std::string dir = folder;
+  int tick = 30;  // the first moment B shades cells
+  while (examples::MovingObstaclesFrame(tick, 10).repulsion_cells.empty()) ++tick;
+  WritePng(renderer.Render(examples::MovingObstaclesFrame(tick, 10)), dir + "/moving_obstacles.png");
+  WritePng(renderer.Render(examples::StaticMapFrame()), dir + "/static_map_crash.png");
+  WritePng(renderer.Render(KnownFrame()), dir + "/known_frame.png");
+  GifWriter gif(dir + "/moving_obstacles.gif", 400, 400, 8);
+  FrameRenderer small(400);
+  for (int tick = 0; tick <= 97; tick += 2) gif.AddFrame(small.Render(examples::MovingObstaclesFrame(tick, 10)));
+  gif.Finish();
+}
+
+}  // namespace
+}  // namespace dynav
