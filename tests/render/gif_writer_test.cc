@@ -1,0 +1,150 @@
+#include <gif_lib.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "dynav/render.h"
+#include "render/example_frames.h"
+
+namespace dynav {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string TempFolder(const std::string& name) {
+  const fs::path folder = fs::temp_directory_path() / ("dynav_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  return folder.string();
+}
+
+// Writes `frames` frames of the moving-obstacles example at 200 x 200.
+void WriteExampleGif(const std::string& path, int frames, int delay_cs) {
+  FrameRenderer renderer(200);
+  GifWriter gif(path, 200, 200, delay_cs);
+  for (int tick = 0; tick < frames; ++tick) {
+    gif.AddFrame(renderer.Render(examples::MovingObstaclesFrame(tick)));
+  }
+  gif.Finish();
+}
+
+struct GifDeleter {
+  void operator()(GifFileType* gif) const { DGifCloseFile(gif, nullptr); }
+};
+using GifPtr = std::unique_ptr<GifFileType, GifDeleter>;
+
+GifPtr Slurp(const std::string& path) {
+  int error = 0;
+  GifPtr gif(DGifOpenFileName(path.c_str(), &error));
+  EXPECT_NE(gif, nullptr) << GifErrorString(error);
+  if (gif != nullptr) EXPECT_EQ(DGifSlurp(gif.get()), GIF_OK) << GifErrorString(gif->Error);
+  return gif;
+}
+
+// The NETSCAPE2.0 loop count, or -1 when the extension is missing.
+int LoopCount(const ExtensionBlock* blocks, int count) {
+  for (int i = 0; i + 1 < count; ++i) {
+    const ExtensionBlock& app = blocks[i];
+    const ExtensionBlock& data = blocks[i + 1];
+    if (app.Function == APPLICATION_EXT_FUNC_CODE && app.ByteCount == 11 &&
+        std::memcmp(app.Bytes, "NETSCAPE2.0", 11) == 0 &&
+        data.Function == CONTINUE_EXT_FUNC_CODE && data.ByteCount == 3 && data.Bytes[0] == 1) {
+      return data.Bytes[1] | data.Bytes[2] << 8;
+    }
+  }
+  return -1;
+}
+
+TEST(GifWriterTest, ReadsBackAsALoopingGif89aWithEveryFrame) {
+  const std::string folder = TempFolder("gif_read");
+  const std::string path = folder + "/run.gif";
+  WriteExampleGif(path, 12, 7);
+
+  std::ifstream in(path, std::ios::binary);
+  char header[6];
+  in.read(header, 6);
+  EXPECT_EQ(std::string(header, 6), "GIF89a");
+
+  GifPtr gif = Slurp(path);
+  ASSERT_NE(gif, nullptr);
+  EXPECT_EQ(gif->SWidth, 200);
+  EXPECT_EQ(gif->SHeight, 200);
+  ASSERT_EQ(gif->ImageCount, 12);
+  const SavedImage& first = gif->SavedImages[0];
+  EXPECT_EQ(LoopCount(first.ExtensionBlocks, first.ExtensionBlockCount), 0);
+  for (int i = 0; i < gif->ImageCount; ++i) {
+    GraphicsControlBlock control;
+    ASSERT_EQ(DGifSavedExtensionToGCB(gif.get(), i, &control), GIF_OK);
+    EXPECT_EQ(control.DelayTime, 7);
+    EXPECT_EQ(control.DisposalMode, DISPOSE_DO_NOT);
+  }
+  fs::remove_all(folder);
+}
+
+TEST(GifWriterTest, LaterFramesStoreOnlyTheChangedRectangle) {
+  const std::string folder = TempFolder("gif_delta");
+  const std::string path = folder + "/run.gif";
+  WriteExampleGif(path, 4, 10);
+  GifPtr gif = Slurp(path);
+  ASSERT_NE(gif, nullptr);
+  ASSERT_EQ(gif->ImageCount, 4);
+  EXPECT_EQ(gif->SavedImages[0].ImageDesc.Width, 200);
+  EXPECT_EQ(gif->SavedImages[0].ImageDesc.Height, 200);
+  for (int i = 1; i < 4; ++i) {
+    const GifImageDesc& desc = gif->SavedImages[i].ImageDesc;
+    EXPECT_LT(desc.Width * desc.Height, 200 * 200) << "frame " << i;
+    GraphicsControlBlock control;
+    ASSERT_EQ(DGifSavedExtensionToGCB(gif.get(), i, &control), GIF_OK);
+    EXPECT_NE(control.TransparentColor, NO_TRANSPARENT_COLOR);
+  }
+  fs::remove_all(folder);
+}
+
+TEST(GifWriterTest, FigureColoursAreInThePaletteExactly) {
+  const std::string folder = TempFolder("gif_palette");
+  const std::string path = folder + "/one.gif";
+  WriteExampleGif(path, 1, 10);
+  GifPtr gif = Slurp(path);
+  ASSERT_NE(gif, nullptr);
+  const ColorMapObject* map = gif->SColorMap;
+  ASSERT_NE(map, nullptr);
+  auto has = [&](Rgba c) {
+    for (int i = 0; i < map->ColorCount; ++i) {
+      const GifColorType& e = map->Colors[i];
+      if (e.Red == c.r && e.Green == c.g && e.Blue == c.b) return true;
+    }
+    return false;
+  };
+  for (Rgba c : {kBackgroundColour, kGridColour, kWallColour, kStaticCellColour, kObstacleColour,
+                 kRobotColour, kRobotPathColour, kStartColour, kGoalColour, kScopeColour,
+                 BlendOver(kRepulsionColour, kBackgroundColour)}) {
+    EXPECT_TRUE(has(c)) << int(c.r) << "," << int(c.g) << "," << int(c.b);
+  }
+  fs::remove_all(folder);
+}
+
+TEST(GifWriterTest, UnwritablePathThrowsAndLeavesNoFile) {
+  EXPECT_THROW(GifWriter("/nonexistent/dir/x.gif", 64, 64, 10), RenderError);
+  EXPECT_FALSE(fs::exists("/nonexistent/dir/x.gif"));
+}
+
+TEST(GifWriterTest, UnfinishedWriterLeavesNoFile) {
+  const std::string folder = TempFolder("gif_unfinished");
+  {
+    FrameRenderer renderer(128);
+    GifWriter gif(folder + "/run.gif", 128, 128, 10);
+    gif.AddFrame(renderer.Render(examples::MovingObstaclesFrame(0)));
+    Image wrong = renderer.Render(examples::MovingObstaclesFrame(1));
+    wrong.width = 64;
+    EXPECT_THROW(gif.AddFrame(wrong), RenderError);
+  }
+  EXPECT_TRUE(fs::is_empty(folder));
+  fs::remove_all(folder);
+}
+
+}  // namespace
+}  // namespace dynav
