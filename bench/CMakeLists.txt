@@ -13,3 +13,8 @@ file(GLOB DYNAV_BENCHES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc
 foreach(bench_source ${DYNAV_BENCHES})
   dynav_bench(${bench_source})
 endforeach()
+
+if(TARGET render_bench AND TARGET dynav::render)
+  target_link_libraries(render_bench PRIVATE dynav::render)
+  target_include_directories(render_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+endif()

@@ -20,62 +20,55 @@ constexpr double kPi = 3.14159265358979323846;
 
 void SetColour(Rgba c) { glColor4ub(c.r, c.g, c.b, c.a); }
 
-// Axis-aligned rectangle in GL pixels.
-void FillRectPx(double x0, double y0, double x1, double y1) {
-  glBegin(GL_QUADS);
+// Shape helpers emit vertices only: callers batch many shapes into one
+// glBegin/glEnd, since each draw costs llvmpipe far more than its pixels.
+
+// Axis-aligned rectangle in GL pixels, inside glBegin(GL_QUADS).
+void RectVertices(double x0, double y0, double x1, double y1) {
   glVertex2d(x0, y0);
   glVertex2d(x1, y0);
   glVertex2d(x1, y1);
   glVertex2d(x0, y1);
-  glEnd();
 }
 
-// A rectangle's outline of the given thickness, drawn inside [x0, x1] x [y0, y1].
-void OutlineRectPx(double x0, double y0, double x1, double y1, double thick) {
-  FillRectPx(x0, y0, x1, y0 + thick);
-  FillRectPx(x0, y1 - thick, x1, y1);
-  FillRectPx(x0, y0 + thick, x0 + thick, y1 - thick);
-  FillRectPx(x1 - thick, y0 + thick, x1, y1 - thick);
+// A rectangle's outline of the given thickness, drawn inside [x0, x1] x [y0, y1];
+// inside glBegin(GL_QUADS).
+void OutlineVertices(double x0, double y0, double x1, double y1, double thick) {
+  RectVertices(x0, y0, x1, y0 + thick);
+  RectVertices(x0, y1 - thick, x1, y1);
+  RectVertices(x0, y0 + thick, x0 + thick, y1 - thick);
+  RectVertices(x1 - thick, y0 + thick, x1, y1 - thick);
 }
 
-int DiskSegments(double radius_px) {
-  return std::clamp(static_cast<int>(radius_px * 2), 16, 64);
-}
-
-void FillDiskPx(double cx, double cy, double radius) {
-  const int segments = DiskSegments(radius);
-  glBegin(GL_TRIANGLE_FAN);
-  glVertex2d(cx, cy);
-  for (int i = 0; i <= segments; ++i) {
-    const double angle = 2 * kPi * i / segments;
-    glVertex2d(cx + radius * std::cos(angle), cy + radius * std::sin(angle));
+// The annulus between radii inner and outer (inner 0: a disk) around (cx, cy),
+// as segments quads; inside glBegin(GL_QUADS).
+void AnnulusVertices(double cx, double cy, double inner, double outer) {
+  const int segments = std::clamp(static_cast<int>(outer * 2), 16, 64);
+  for (int i = 0; i < segments; ++i) {
+    const double a0 = 2 * kPi * i / segments;
+    const double a1 = 2 * kPi * (i + 1) / segments;
+    glVertex2d(cx + inner * std::cos(a0), cy + inner * std::sin(a0));
+    glVertex2d(cx + outer * std::cos(a0), cy + outer * std::sin(a0));
+    glVertex2d(cx + outer * std::cos(a1), cy + outer * std::sin(a1));
+    glVertex2d(cx + inner * std::cos(a1), cy + inner * std::sin(a1));
   }
-  glEnd();
 }
 
-void RingPx(double cx, double cy, double inner, double outer) {
-  const int segments = DiskSegments(outer);
-  glBegin(GL_TRIANGLE_STRIP);
-  for (int i = 0; i <= segments; ++i) {
-    const double c = std::cos(2 * kPi * i / segments);
-    const double s = std::sin(2 * kPi * i / segments);
-    glVertex2d(cx + inner * c, cy + inner * s);
-    glVertex2d(cx + outer * c, cy + outer * s);
-  }
-  glEnd();
-}
-
-// A five-pointed star, point up; star-shaped around its centre, so one fan.
-void FillStarPx(double cx, double cy, double outer) {
+// A five-pointed star, point up, as quads centre-inner-outer-inner; inside
+// glBegin(GL_QUADS).
+void StarVertices(double cx, double cy, double outer) {
   const double inner = outer * 0.45;
-  glBegin(GL_TRIANGLE_FAN);
-  glVertex2d(cx, cy);
-  for (int i = 0; i <= 10; ++i) {
-    const double radius = i % 2 == 0 ? outer : inner;
-    const double angle = kPi / 2 + kPi * i / 5;
+  auto corner = [&](int k) {
+    const double radius = k % 2 == 0 ? outer : inner;
+    const double angle = kPi / 2 + kPi * k / 5;
     glVertex2d(cx + radius * std::cos(angle), cy + radius * std::sin(angle));
+  };
+  for (int point = 0; point < 10; point += 2) {
+    glVertex2d(cx, cy);
+    corner(point - 1 + 10);
+    corner(point);
+    corner(point + 1);
   }
-  glEnd();
 }
 
 class FigurePainter {
@@ -102,9 +95,9 @@ class FigurePainter {
  private:
   double Px(double points) const { return points * layout_.unit_px; }
 
-  // The GL rectangle of cell (x, y).
-  void FillCell(int x, int y) const {
-    FillRectPx(layout_.X(x), layout_.Y(y), layout_.X(x + 1), layout_.Y(y + 1));
+  // The GL rectangle of cell (x, y), inside glBegin(GL_QUADS).
+  void CellVertices(int x, int y) const {
+    RectVertices(layout_.X(x), layout_.Y(y), layout_.X(x + 1), layout_.Y(y + 1));
   }
 
   void Begin() const {
@@ -131,16 +124,21 @@ class FigurePainter {
   void PaintGrid() const {
     if (layout_.cell_px < 3) return;
     SetColour(kGridColour);
+    glLineWidth(1);
     const double bottom = layout_.Y(0);
     const double top = layout_.Y(frame_.height);
+    glBegin(GL_LINES);  // one-pixel lines through pixel centres
     for (int i = 0; i <= frame_.width; ++i) {
-      const double x = std::floor(layout_.X(i));
-      FillRectPx(x, bottom, x + 1, top);
+      const double x = std::floor(layout_.X(i)) + 0.5;
+      glVertex2d(x, bottom);
+      glVertex2d(x, top);
     }
     for (int j = 0; j <= frame_.height; ++j) {
-      const double y = std::floor(layout_.Y(j));
-      FillRectPx(layout_.X(0), y, layout_.X(frame_.width), y + 1);
+      const double y = std::floor(layout_.Y(j)) + 0.5;
+      glVertex2d(layout_.X(0), y);
+      glVertex2d(layout_.X(frame_.width), y);
     }
+    glEnd();
   }
 
   // One rectangle per horizontal run of static cells.
@@ -148,6 +146,7 @@ class FigurePainter {
     const std::size_t cells = static_cast<std::size_t>(frame_.width) * frame_.height;
     if (frame_.static_cells.size() != cells) return;
     SetColour(kStaticCellColour);
+    glBegin(GL_QUADS);
     for (int y = 0; y < frame_.height; ++y) {
       const std::uint8_t* row = &frame_.static_cells[static_cast<std::size_t>(y) * frame_.width];
       for (int x = 0; x < frame_.width;) {
@@ -157,23 +156,28 @@ class FigurePainter {
         }
         int end = x;
         while (end < frame_.width && row[end] != 0) ++end;
-        FillRectPx(layout_.X(x), layout_.Y(y), layout_.X(end), layout_.Y(y + 1));
+        RectVertices(layout_.X(x), layout_.Y(y), layout_.X(end), layout_.Y(y + 1));
         x = end;
       }
     }
+    glEnd();
   }
 
   void PaintRepulsion() const {
     SetColour(kRepulsionColour);
-    for (const Cell& cell : frame_.repulsion_cells) FillCell(cell.x, cell.y);
+    glBegin(GL_QUADS);
+    for (const Cell& cell : frame_.repulsion_cells) CellVertices(cell.x, cell.y);
+    glEnd();
   }
 
   // The border walls, just outside the arena.
   void PaintWalls() const {
     const double t = layout_.wall_px;
     SetColour(kWallColour);
-    OutlineRectPx(layout_.X(0) - t, layout_.Y(0) - t, layout_.X(frame_.width) + t,
-                  layout_.Y(frame_.height) + t, t);
+    glBegin(GL_QUADS);
+    OutlineVertices(layout_.X(0) - t, layout_.Y(0) - t, layout_.X(frame_.width) + t,
+                    layout_.Y(frame_.height) + t, t);
+    glEnd();
   }
 
   // The square of Chebyshev radius scope_radius around the robot's cell,
@@ -187,9 +191,11 @@ class FigurePainter {
     const int y1 = std::min(frame_.height, robot.y + r + 1);
     if (x0 >= x1 || y0 >= y1) return;
     SetColour(kScopeColour);
-    OutlineRectPx(std::floor(layout_.X(x0)), std::floor(layout_.Y(y0)),
-                  std::floor(layout_.X(x1)) + 1, std::floor(layout_.Y(y1)) + 1,
-                  std::max(1.0, std::round(Px(2))));
+    glBegin(GL_QUADS);
+    OutlineVertices(std::floor(layout_.X(x0)), std::floor(layout_.Y(y0)),
+                    std::floor(layout_.X(x1)) + 1, std::floor(layout_.Y(y1)) + 1,
+                    std::max(1.0, std::round(Px(2))));
+    glEnd();
   }
 
   void PaintPlannedPath() const {
@@ -211,19 +217,20 @@ class FigurePainter {
   void PaintTrails() const {
     glLineWidth(static_cast<float>(std::max(1.0, Px(1.5))));
     const Rgba c = kTrailColour;
+    glBegin(GL_LINES);
     for (const FrameObstacle& obstacle : frame_.obstacles) {
       const std::size_t n = obstacle.trail.size();
-      if (n == 0) continue;
-      glBegin(GL_LINE_STRIP);
+      auto point = [&](std::size_t i) {
+        const Vec2& p = i < n ? obstacle.trail[i] : obstacle.position;
+        glColor4ub(c.r, c.g, c.b, static_cast<GLubyte>(c.a * (i + 1) / (n + 1)));
+        glVertex2d(layout_.X(p.x()), layout_.Y(p.y()));
+      };
       for (std::size_t i = 0; i < n; ++i) {
-        const auto alpha = static_cast<GLubyte>(c.a * (i + 1) / (n + 1));
-        glColor4ub(c.r, c.g, c.b, alpha);
-        glVertex2d(layout_.X(obstacle.trail[i].x()), layout_.Y(obstacle.trail[i].y()));
+        point(i);
+        point(i + 1);
       }
-      glColor4ub(c.r, c.g, c.b, c.a);
-      glVertex2d(layout_.X(obstacle.position.x()), layout_.Y(obstacle.position.y()));
-      glEnd();
     }
+    glEnd();
   }
 
   void PaintRobotPath() const {
@@ -239,34 +246,40 @@ class FigurePainter {
   void PaintStartAndGoal() const {
     const Vec2 start = CellCentre(frame_.start);
     const double half = std::max(layout_.cell_px * 0.8, Px(5));
-    SetColour(kStartColour);
-    FillRectPx(layout_.X(start.x()) - half, layout_.Y(start.y()) - half,
-               layout_.X(start.x()) + half, layout_.Y(start.y()) + half);
     const Vec2 goal = CellCentre(frame_.goal);
+    glBegin(GL_QUADS);
+    SetColour(kStartColour);
+    RectVertices(layout_.X(start.x()) - half, layout_.Y(start.y()) - half,
+                 layout_.X(start.x()) + half, layout_.Y(start.y()) + half);
     SetColour(kGoalColour);
-    FillStarPx(layout_.X(goal.x()), layout_.Y(goal.y()), std::max(layout_.cell_px * 1.6, Px(9)));
+    StarVertices(layout_.X(goal.x()), layout_.Y(goal.y()), std::max(layout_.cell_px * 1.6, Px(9)));
+    glEnd();
   }
 
   // Red disks; those on a collision course (B's test) get a dark ring.
   void PaintObstacles() const {
+    glBegin(GL_QUADS);
     for (const FrameObstacle& obstacle : frame_.obstacles) {
       const double cx = layout_.X(obstacle.position.x());
       const double cy = layout_.Y(obstacle.position.y());
       const double radius = std::max(obstacle.radius * layout_.cell_px, 1.0);
       SetColour(kObstacleColour);
-      FillDiskPx(cx, cy, radius);
+      AnnulusVertices(cx, cy, 0, radius);
       if (obstacle.on_collision_course) {
         SetColour(kObstacleAlertColour);
-        RingPx(cx, cy, radius, radius + std::max(1.5, Px(2.5)));
+        AnnulusVertices(cx, cy, radius, radius + std::max(1.5, Px(2.5)));
       }
     }
+    glEnd();
   }
 
   // The true disk, but never smaller than a few pixels so it stays visible.
   void PaintRobot() const {
     SetColour(kRobotColour);
-    FillDiskPx(layout_.X(frame_.robot_position.x()), layout_.Y(frame_.robot_position.y()),
-               std::max(frame_.robot_radius * layout_.cell_px, Px(4)));
+    glBegin(GL_QUADS);
+    AnnulusVertices(layout_.X(frame_.robot_position.x()), layout_.Y(frame_.robot_position.y()), 0,
+                    std::max(frame_.robot_radius * layout_.cell_px, Px(4)));
+    glEnd();
   }
 
   const FrameSnapshot& frame_;
@@ -283,16 +296,14 @@ class FrameRenderer::Impl {
         title_(kLabelFontPath, LayOutFrame(size, 1, 1).title_font_px),
         legend_(kLabelFontPath, LayOutFrame(size, 1, 1).legend_font_px) {}
 
-  Image Render(const FrameSnapshot& frame) {
+  void Render(const FrameSnapshot& frame, Image* image) {
     const FrameLayout layout = LayOutFrame(size_, frame.width, frame.height);
     context_.MakeCurrent();
     FigurePainter(frame, layout).Paint();
-    Image image;
-    image.width = size_;
-    image.height = size_;
-    context_.ReadPixels(&image.pixels);
-    DrawLabels(frame, layout, &title_, &legend_, &image);
-    return image;
+    image->width = size_;
+    image->height = size_;
+    context_.ReadPixels(&image->pixels);
+    DrawLabels(frame, layout, &title_, &legend_, image);
   }
 
   int size() const { return size_; }
@@ -317,7 +328,13 @@ FrameRenderer& FrameRenderer::operator=(FrameRenderer&&) noexcept = default;
 
 int FrameRenderer::size() const { return impl_->size(); }
 
-Image FrameRenderer::Render(const FrameSnapshot& frame) { return impl_->Render(frame); }
+Image FrameRenderer::Render(const FrameSnapshot& frame) {
+  Image image;
+  impl_->Render(frame, &image);
+  return image;
+}
+
+void FrameRenderer::Render(const FrameSnapshot& frame, Image* image) { impl_->Render(frame, image); }
 
 Pixel FrameRenderer::PixelAt(const FrameSnapshot& frame, const Vec2& p) const {
   const FrameLayout layout = LayOutFrame(impl_->size(), frame.width, frame.height);

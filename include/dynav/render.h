@@ -100,6 +100,8 @@ class FrameRenderer {
   int size() const;
 
   Image Render(const FrameSnapshot& frame);
+  // The same into *image, reusing its storage (faster for many frames).
+  void Render(const FrameSnapshot& frame, Image* image);
 
   // The image pixel on which arena point p (arena units) of `frame` is drawn.
   Pixel PixelAt(const FrameSnapshot& frame, const Vec2& p) const;

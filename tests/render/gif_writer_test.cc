@@ -2,7 +2,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstring>
+#include <iterator>
+#include <memory>
+#include <vector>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -143,6 +147,49 @@ TEST(GifWriterTest, UnfinishedWriterLeavesNoFile) {
     EXPECT_THROW(gif.AddFrame(wrong), RenderError);
   }
   EXPECT_TRUE(fs::is_empty(folder));
+  fs::remove_all(folder);
+}
+
+// Plays the GIF as a viewer would (frames left in place, transparent pixels
+// show the one below) and compares each frame with the rendered image: every
+// pixel in one of the figure's colours comes back exactly.
+TEST(GifWriterTest, PlayedBackFramesShowTheFigureColours) {
+  const std::string folder = TempFolder("gif_play");
+  const std::string path = folder + "/run.gif";
+  const int frames = 6;
+  WriteExampleGif(path, frames, 10);
+  GifPtr gif = Slurp(path);
+  ASSERT_NE(gif, nullptr);
+  ASSERT_EQ(gif->ImageCount, frames);
+  const Rgba named[] = {kBackgroundColour, kGridColour, kWallColour, kObstacleColour,
+                        kRobotColour, kRobotPathColour, kStartColour, kGoalColour,
+                        kScopeColour, BlendOver(kRepulsionColour, kBackgroundColour)};
+  std::vector<GifColorType> screen(200 * 200);
+  FrameRenderer renderer(200);
+  for (int i = 0; i < frames; ++i) {
+    const SavedImage& frame = gif->SavedImages[i];
+    GraphicsControlBlock control;
+    ASSERT_EQ(DGifSavedExtensionToGCB(gif.get(), i, &control), GIF_OK);
+    const GifImageDesc& d = frame.ImageDesc;
+    for (int y = 0; y < d.Height; ++y) {
+      for (int x = 0; x < d.Width; ++x) {
+        const int index = frame.RasterBits[y * d.Width + x];
+        if (index == control.TransparentColor) continue;
+        screen[(d.Top + y) * 200 + d.Left + x] = gif->SColorMap->Colors[index];
+      }
+    }
+    const Image image = renderer.Render(examples::MovingObstaclesFrame(i));
+    int checked = 0;
+    for (int p = 0; p < 200 * 200; ++p) {
+      const Rgba want = image.At(p % 200, p / 200);
+      if (std::find(std::begin(named), std::end(named), want) == std::end(named)) continue;
+      ++checked;
+      ASSERT_EQ(screen[p].Red, want.r) << "frame " << i << " pixel " << p;
+      ASSERT_EQ(screen[p].Green, want.g) << "frame " << i << " pixel " << p;
+      ASSERT_EQ(screen[p].Blue, want.b) << "frame " << i << " pixel " << p;
+    }
+    EXPECT_GT(checked, 200 * 200 / 2);
+  }
   fs::remove_all(folder);
 }
 
