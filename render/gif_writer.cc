@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,12 @@ Rect ChangedRect(const std::vector<std::uint8_t>& before, const std::vector<std:
   return Rect{left, top, right - left + 1, bottom - top + 1};
 }
 
+// Closes a GIF that was not finished (writing its trailer to the temporary file,
+// which AtomicOutput then removes).
+struct GifCloser {
+  void operator()(GifFileType* gif) const { EGifCloseFile(gif, nullptr); }
+};
+
 }  // namespace
 
 class GifWriter::Impl {
@@ -59,28 +66,24 @@ class GifWriter::Impl {
   Impl(const std::string& path, int width, int height, int delay_cs)
       : output_(path), width_(width), height_(height), delay_cs_(delay_cs) {
     int error = 0;
-    gif_ = EGifOpen(output_.file(), WriteToFile, &error);
+    gif_.reset(EGifOpen(output_.file(), WriteToFile, &error));
     if (gif_ == nullptr) Fail(GifErrorString(error));
-    EGifSetGifVersion(gif_, true);
+    EGifSetGifVersion(gif_.get(), true);
 
     std::vector<GifColorType> colours;
     for (const Rgba& c : FigurePalette().colours()) colours.push_back(GifColorType{c.r, c.g, c.b});
     ColorMapObject* map = GifMakeMapObject(kPaletteSize, colours.data());
-    const int status = EGifPutScreenDesc(gif_, width, height, 8, 0, map);  // copies the map
+    const int status = EGifPutScreenDesc(gif_.get(), width, height, 8, 0, map);  // copies the map
     GifFreeMapObject(map);
     Check(status);
 
     // NETSCAPE2.0 application extension: sub-block 1, loop count 0 (forever).
     const GifByteType kApplication[] = "NETSCAPE2.0";
     const GifByteType kLoopForever[] = {1, 0, 0};
-    Check(EGifPutExtensionLeader(gif_, APPLICATION_EXT_FUNC_CODE));
-    Check(EGifPutExtensionBlock(gif_, 11, kApplication));
-    Check(EGifPutExtensionBlock(gif_, 3, kLoopForever));
-    Check(EGifPutExtensionTrailer(gif_));
-  }
-
-  ~Impl() {
-    if (gif_ != nullptr) EGifCloseFile(gif_, nullptr);  // output_ then removes the file
+    Check(EGifPutExtensionLeader(gif_.get(), APPLICATION_EXT_FUNC_CODE));
+    Check(EGifPutExtensionBlock(gif_.get(), 11, kApplication));
+    Check(EGifPutExtensionBlock(gif_.get(), 3, kLoopForever));
+    Check(EGifPutExtensionTrailer(gif_.get()));
   }
 
   void AddFrame(const Image& image) {
@@ -100,8 +103,8 @@ class GifWriter::Impl {
     control.TransparentColor = kTransparentIndex;
     GifByteType extension[4];
     const auto length = static_cast<int>(EGifGCBToExtension(&control, extension));
-    Check(EGifPutExtension(gif_, GRAPHICS_EXT_FUNC_CODE, length, extension));
-    Check(EGifPutImageDesc(gif_, rect.left, rect.top, rect.width, rect.height, false, nullptr));
+    Check(EGifPutExtension(gif_.get(), GRAPHICS_EXT_FUNC_CODE, length, extension));
+    Check(EGifPutImageDesc(gif_.get(), rect.left, rect.top, rect.width, rect.height, false, nullptr));
 
     const GifPalette& palette = FigurePalette();
     line_.resize(rect.width);
@@ -113,7 +116,7 @@ class GifWriter::Impl {
         const bool same = q != nullptr && std::memcmp(p, q + x * 4, 4) == 0;
         line_[x] = same ? kTransparentIndex : palette.IndexOf(p[0], p[1], p[2]);
       }
-      Check(EGifPutLine(gif_, line_.data(), rect.width));
+      Check(EGifPutLine(gif_.get(), line_.data(), rect.width));
     }
     previous_ = image.pixels;
     ++frames_;
@@ -122,8 +125,7 @@ class GifWriter::Impl {
   void Finish() {
     if (frames_ == 0) Fail("no frames were added");
     int error = 0;
-    const int status = EGifCloseFile(gif_, &error);
-    gif_ = nullptr;
+    const int status = EGifCloseFile(gif_.release(), &error);
     if (status != GIF_OK) Fail(GifErrorString(error));
     output_.Commit();
   }
@@ -138,8 +140,8 @@ class GifWriter::Impl {
     throw RenderError("cannot write GIF " + output_.path() + ": " + reason);
   }
 
-  AtomicOutput output_;
-  GifFileType* gif_ = nullptr;
+  AtomicOutput output_;  // declared first: destroyed after gif_ is closed
+  std::unique_ptr<GifFileType, GifCloser> gif_;
   int width_;
   int height_;
   int delay_cs_;

@@ -120,7 +120,7 @@ inline FrameSnapshot StaticMapFrame() {
   FrameObstacle hit;
   hit.position = Vec2(39.2, 11.6);
   hit.radius = 1.5;
-  for (int t = 30; t > 0; --t) hit.trail.push_back(Vec2(39.2 + 0.35 * t, 11.6 + 0.9 * t));
+  for (int t = 30; t > 0; --t) hit.trail.push_back(Vec2(39.2 + 0.2 * t, 11.6 - 0.3 * t));
   frame.obstacles.push_back(hit);
   FrameObstacle other;
   other.position = Vec2(20, 42);

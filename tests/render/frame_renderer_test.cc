@@ -141,7 +141,6 @@ TEST(FrameRendererTest, WriteDocsImages) {
   while (examples::MovingObstaclesFrame(tick, 10).repulsion_cells.empty()) ++tick;
   WritePng(renderer.Render(examples::MovingObstaclesFrame(tick, 10)), dir + "/moving_obstacles.png");
   WritePng(renderer.Render(examples::StaticMapFrame()), dir + "/static_map_crash.png");
-  WritePng(renderer.Render(KnownFrame()), dir + "/known_frame.png");
   GifWriter gif(dir + "/moving_obstacles.gif", 400, 400, 8);
   FrameRenderer small(400);
   for (int tick = 0; tick <= 97; tick += 2) gif.AddFrame(small.Render(examples::MovingObstaclesFrame(tick, 10)));
