@@ -1,6 +1,5 @@
 #include <gif_lib.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstring>
@@ -13,18 +12,12 @@
 
 #include "dynav/render.h"
 #include "render/example_frames.h"
+#include "render/temp_folder.h"
 
 namespace dynav {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string TempFolder(const std::string& name) {
-  const fs::path folder = fs::temp_directory_path() / ("dynav_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  return folder.string();
-}
 
 // Writes `frames` frames of the moving-obstacles example at 200 x 200.
 void WriteExampleGif(const std::string& path, int frames, int delay_cs) {
@@ -49,6 +42,13 @@ GifPtr Slurp(const std::string& path) {
   return gif;
 }
 
+// Writes the example GIF into folder and reads it back.
+GifPtr WriteAndSlurp(const TempFolder& folder, int frames, int delay_cs) {
+  const std::string path = folder.File("run.gif");
+  WriteExampleGif(path, frames, delay_cs);
+  return Slurp(path);
+}
+
 // The NETSCAPE2.0 loop count, or -1 when the extension is missing.
 int LoopCount(const ExtensionBlock* blocks, int count) {
   for (int i = 0; i + 1 < count; ++i) {
@@ -64,17 +64,13 @@ int LoopCount(const ExtensionBlock* blocks, int count) {
 }
 
 TEST(GifWriterTest, ReadsBackAsALoopingGif89aWithEveryFrame) {
-  const std::string folder = TempFolder("gif_read");
-  const std::string path = folder + "/run.gif";
-  WriteExampleGif(path, 12, 7);
-
-  std::ifstream in(path, std::ios::binary);
+  const TempFolder folder("gif_read");
+  GifPtr gif = WriteAndSlurp(folder, 12, 7);
+  ASSERT_NE(gif, nullptr);
+  std::ifstream in(folder.File("run.gif"), std::ios::binary);
   char header[6];
   in.read(header, 6);
   EXPECT_EQ(std::string(header, 6), "GIF89a");
-
-  GifPtr gif = Slurp(path);
-  ASSERT_NE(gif, nullptr);
   EXPECT_EQ(gif->SWidth, 200);
   EXPECT_EQ(gif->SHeight, 200);
   ASSERT_EQ(gif->ImageCount, 12);
@@ -86,14 +82,11 @@ TEST(GifWriterTest, ReadsBackAsALoopingGif89aWithEveryFrame) {
     EXPECT_EQ(control.DelayTime, 7);
     EXPECT_EQ(control.DisposalMode, DISPOSE_DO_NOT);
   }
-  fs::remove_all(folder);
 }
 
 TEST(GifWriterTest, LaterFramesStoreOnlyTheChangedRectangle) {
-  const std::string folder = TempFolder("gif_delta");
-  const std::string path = folder + "/run.gif";
-  WriteExampleGif(path, 4, 10);
-  GifPtr gif = Slurp(path);
+  const TempFolder folder("gif_delta");
+  GifPtr gif = WriteAndSlurp(folder, 4, 10);
   ASSERT_NE(gif, nullptr);
   ASSERT_EQ(gif->ImageCount, 4);
   EXPECT_EQ(gif->SavedImages[0].ImageDesc.Width, 200);
@@ -105,14 +98,11 @@ TEST(GifWriterTest, LaterFramesStoreOnlyTheChangedRectangle) {
     ASSERT_EQ(DGifSavedExtensionToGCB(gif.get(), i, &control), GIF_OK);
     EXPECT_NE(control.TransparentColor, NO_TRANSPARENT_COLOR);
   }
-  fs::remove_all(folder);
 }
 
 TEST(GifWriterTest, FigureColoursAreInThePaletteExactly) {
-  const std::string folder = TempFolder("gif_palette");
-  const std::string path = folder + "/one.gif";
-  WriteExampleGif(path, 1, 10);
-  GifPtr gif = Slurp(path);
+  const TempFolder folder("gif_palette");
+  GifPtr gif = WriteAndSlurp(folder, 1, 10);
   ASSERT_NE(gif, nullptr);
   const ColorMapObject* map = gif->SColorMap;
   ASSERT_NE(map, nullptr);
@@ -128,7 +118,6 @@ TEST(GifWriterTest, FigureColoursAreInThePaletteExactly) {
                  BlendOver(kRepulsionColour, kBackgroundColour)}) {
     EXPECT_TRUE(has(c)) << int(c.r) << "," << int(c.g) << "," << int(c.b);
   }
-  fs::remove_all(folder);
 }
 
 TEST(GifWriterTest, UnwritablePathThrowsAndLeavesNoFile) {
@@ -137,28 +126,25 @@ TEST(GifWriterTest, UnwritablePathThrowsAndLeavesNoFile) {
 }
 
 TEST(GifWriterTest, UnfinishedWriterLeavesNoFile) {
-  const std::string folder = TempFolder("gif_unfinished");
+  const TempFolder folder("gif_unfinished");
   {
     FrameRenderer renderer(128);
-    GifWriter gif(folder + "/run.gif", 128, 128, 10);
+    GifWriter gif(folder.File("run.gif"), 128, 128, 10);
     gif.AddFrame(renderer.Render(examples::MovingObstaclesFrame(0)));
     Image wrong = renderer.Render(examples::MovingObstaclesFrame(1));
     wrong.width = 64;
     EXPECT_THROW(gif.AddFrame(wrong), RenderError);
   }
-  EXPECT_TRUE(fs::is_empty(folder));
-  fs::remove_all(folder);
+  EXPECT_TRUE(folder.Empty());
 }
 
 // Plays the GIF as a viewer would (frames left in place, transparent pixels
 // show the one below) and compares each frame with the rendered image: every
 // pixel in one of the figure's colours comes back exactly.
 TEST(GifWriterTest, PlayedBackFramesShowTheFigureColours) {
-  const std::string folder = TempFolder("gif_play");
-  const std::string path = folder + "/run.gif";
+  const TempFolder folder("gif_play");
   const int frames = 6;
-  WriteExampleGif(path, frames, 10);
-  GifPtr gif = Slurp(path);
+  GifPtr gif = WriteAndSlurp(folder, frames, 10);
   ASSERT_NE(gif, nullptr);
   ASSERT_EQ(gif->ImageCount, frames);
   const Rgba named[] = {kBackgroundColour, kGridColour, kWallColour, kObstacleColour,
@@ -190,7 +176,6 @@ TEST(GifWriterTest, PlayedBackFramesShowTheFigureColours) {
     }
     EXPECT_GT(checked, 200 * 200 / 2);
   }
-  fs::remove_all(folder);
 }
 
 }  // namespace

@@ -1,6 +1,5 @@
 #include <gtest/gtest.h>
 #include <png.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +9,7 @@
 
 #include "dynav/render.h"
 #include "render/example_frames.h"
+#include "render/temp_folder.h"
 
 namespace dynav {
 namespace {
@@ -21,19 +21,11 @@ std::string ReadBytes(const std::string& path) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-// A fresh, empty folder for one test.
-std::string TempFolder(const std::string& name) {
-  const fs::path folder = fs::temp_directory_path() / ("dynav_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(folder);
-  fs::create_directories(folder);
-  return folder.string();
-}
-
 TEST(PngWriterTest, FileReadsBackWithLibpng) {
-  const std::string folder = TempFolder("png_read");
+  const TempFolder folder("png_read");
   FrameRenderer renderer(320);
   const Image image = renderer.Render(examples::MovingObstaclesFrame(20));
-  const std::string path = folder + "/frame.png";
+  const std::string path = folder.File("frame.png");
   WritePng(image, path);
 
   png_image read{};
@@ -45,19 +37,17 @@ TEST(PngWriterTest, FileReadsBackWithLibpng) {
   std::vector<png_byte> pixels(PNG_IMAGE_SIZE(read));
   ASSERT_TRUE(png_image_finish_read(&read, nullptr, pixels.data(), 0, nullptr)) << read.message;
   EXPECT_EQ(pixels, image.pixels);
-  fs::remove_all(folder);
 }
 
 TEST(PngWriterTest, EqualSnapshotsGiveByteIdenticalFiles) {
-  const std::string folder = TempFolder("png_same");
+  const TempFolder folder("png_same");
   FrameRenderer renderer(400);
   const FrameSnapshot frame = examples::MovingObstaclesFrame(75, 10);
-  WritePng(renderer.Render(frame), folder + "/a.png");
-  WritePng(renderer.Render(frame), folder + "/b.png");
-  const std::string a = ReadBytes(folder + "/a.png");
+  WritePng(renderer.Render(frame), folder.File("a.png"));
+  WritePng(renderer.Render(frame), folder.File("b.png"));
+  const std::string a = ReadBytes(folder.File("a.png"));
   EXPECT_GT(a.size(), 1000u);
-  EXPECT_EQ(a, ReadBytes(folder + "/b.png"));
-  fs::remove_all(folder);
+  EXPECT_EQ(a, ReadBytes(folder.File("b.png")));
 }
 
 TEST(PngWriterTest, UnwritablePathThrowsAndLeavesNoFile) {
@@ -68,26 +58,24 @@ TEST(PngWriterTest, UnwritablePathThrowsAndLeavesNoFile) {
 }
 
 TEST(PngWriterTest, ReplacesAnExistingFileAndLeavesNoTemporary) {
-  const std::string folder = TempFolder("png_replace");
-  const std::string path = folder + "/frame.png";
+  const TempFolder folder("png_replace");
+  const std::string path = folder.File("frame.png");
   std::ofstream(path) << "old";
   FrameRenderer renderer(128);
   WritePng(renderer.Render(examples::MovingObstaclesFrame(5)), path);
   EXPECT_EQ(ReadBytes(path).substr(1, 3), "PNG");
   int entries = 0;
-  for (const auto& entry : fs::directory_iterator(folder)) entries += entry.exists();
+  for (const auto& entry : fs::directory_iterator(folder.path())) entries += entry.exists();
   EXPECT_EQ(entries, 1);
-  fs::remove_all(folder);
 }
 
 TEST(PngWriterTest, MalformedImageThrowsAndLeavesNoFile) {
-  const std::string folder = TempFolder("png_bad");
+  const TempFolder folder("png_bad");
   Image image;
   image.width = 10;
   image.height = 10;
-  EXPECT_THROW(WritePng(image, folder + "/bad.png"), RenderError);
-  EXPECT_TRUE(fs::is_empty(folder));
-  fs::remove_all(folder);
+  EXPECT_THROW(WritePng(image, folder.File("bad.png")), RenderError);
+  EXPECT_TRUE(folder.Empty());
 }
 
 }  // namespace
