@@ -14,9 +14,14 @@ namespace {
 // llvmpipe, rasterizing on the calling thread: with worker threads the pixels
 // of equal frames are not guaranteed identical, and on 2 cores it is no faster.
 // The variables are read when Mesa creates its first screen.
+// Done once per process: setenv is not safe against concurrent getenv calls.
 void ChooseDeterministicDriver() {
-  setenv("GALLIUM_DRIVER", "llvmpipe", 1);
-  setenv("LP_NUM_THREADS", "0", 1);
+  static const bool chosen = [] {
+    setenv("GALLIUM_DRIVER", "llvmpipe", 1);
+    setenv("LP_NUM_THREADS", "0", 1);
+    return true;
+  }();
+  (void)chosen;
 }
 
 }  // namespace
@@ -39,7 +44,10 @@ OsmesaContext::OsmesaContext(int width, int height)
 }
 
 OsmesaContext::~OsmesaContext() {
-  if (context_ != nullptr) OSMesaDestroyContext(static_cast<OSMesaContext>(context_));
+  if (context_ == nullptr) return;
+  const auto context = static_cast<OSMesaContext>(context_);
+  if (OSMesaGetCurrentContext() == context) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  OSMesaDestroyContext(context);
 }
 
 void OsmesaContext::MakeCurrent() {
