@@ -44,6 +44,12 @@ void ParseTimingsCsv(const std::string& text, const std::string& file_name,
 std::string FormatSummaryMarkdown(const WorldDef& world, const WorldSummary& summary,
                                   const std::vector<RunRecord>& records);
 
+// The runs in the paper's table layout: Simulation_No, then P_Iterations,
+// P_Distance, P_Crashed per planner, for the first max_rows runs, and a last
+// row MEAN/AVERAGE over all of records (with a note when rows were cut).
+std::string FormatPaperStyleTable(const WorldSummary& summary, const std::vector<RunRecord>& records,
+                                  int max_rows);
+
 // summary.json: the same statistics as summary.md, deterministic.
 std::string FormatSummaryJson(const WorldDef& world, const WorldSummary& summary);
 

@@ -93,8 +93,10 @@ std::string PaperSection(const WorldSummary& summary) {
          std::to_string(first->paper.runs) + " runs; \"inside\" says whether ours lies in it.\n\n";
 }
 
-// Simulation_No, then P_Iterations, P_Distance, P_Crashed per planner.
-std::string PaperStyleTable(const WorldSummary& summary, const std::vector<RunRecord>& records) {
+}  // namespace
+
+std::string FormatPaperStyleTable(const WorldSummary& summary, const std::vector<RunRecord>& records,
+                                  int max_rows) {
   std::map<std::pair<std::string, int>, const RunRecord*> cell;
   std::set<int> runs;
   for (const RunRecord& r : records) {
@@ -109,7 +111,7 @@ std::string PaperStyleTable(const WorldSummary& summary, const std::vector<RunRe
   std::string md = "## Runs (the paper's table layout)\n\n" + TableHead(names);
   int shown = 0;
   for (int run : runs) {
-    if (shown++ == kPaperTableMaxRows) break;
+    if (shown++ == max_rows) break;
     std::vector<std::string> row = {std::to_string(run + 1)};
     for (const PlannerSummary& p : summary.planners) {
       const auto found = cell.find({p.planner, run});
@@ -131,15 +133,13 @@ std::string PaperStyleTable(const WorldSummary& summary, const std::vector<RunRe
                                      FormatTrimmed(p.failure_rate, 4)});
   }
   md += Row(mean_row);
-  if (runs.size() > static_cast<size_t>(kPaperTableMaxRows)) {
-    md += "\nThe first " + std::to_string(kPaperTableMaxRows) + " of " +
+  if (runs.size() > static_cast<size_t>(max_rows)) {
+    md += "\nThe first " + std::to_string(max_rows) + " of " +
           std::to_string(runs.size()) + " runs are listed; MEAN/AVERAGE is over all " +
           std::to_string(runs.size()) + ". runs.csv has every run.\n";
   }
   return md;
 }
-
-}  // namespace
 
 std::string FormatSummaryMarkdown(const WorldDef& world, const WorldSummary& summary,
                                   const std::vector<RunRecord>& records) {
@@ -147,7 +147,7 @@ std::string FormatSummaryMarkdown(const WorldDef& world, const WorldSummary& sum
   if (!summary.reference_table.empty())
     md += "Reproduces Table " + summary.reference_table + " of the paper.\n\n";
   md += StatisticsSection(summary) + McNemarSection(summary) + PaperSection(summary) +
-        PaperStyleTable(summary, records);
+        FormatPaperStyleTable(summary, records, kPaperTableMaxRows);
   return md;
 }
 

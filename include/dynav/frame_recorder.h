@@ -1,0 +1,42 @@
+// Building FrameSnapshots from a running simulation (the scene-building half
+// of drawing; render/ does the drawing). Needs no GL.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "dynav/frame.h"
+#include "dynav/simulation.h"
+
+namespace dynav {
+
+// Watches a run and hands out a FrameSnapshot for every `every`-th tick (the
+// state at the start of that tick, with the plan made in it) and one final
+// snapshot when the run ends (the state after its last tick, with the outcome).
+class FrameRecorder : public RunObserver {
+ public:
+  using FrameSink = std::function<void(const FrameSnapshot&)>;
+
+  // every = 0 hands out only the final snapshot.
+  FrameRecorder(const WorldDef& world, const PlannerDef& planner, int run, int every,
+                FrameSink sink);
+
+  void OnTick(const TickView& view) override;
+  void OnRunEnd(const RunRecord& record) override;
+
+  // Obstacle trails keep this many recent centres (one per tick).
+  static constexpr int kTrailLength = 40;
+
+ private:
+  // Moves the obstacles to where they are at `fraction` of the tick whose
+  // samples are given (linear within a substep), extending their trails.
+  void MoveObstacles(const std::vector<BodySample>& samples, double fraction);
+
+  FrameSnapshot frame_;
+  int every_;
+  FrameSink sink_;
+  std::vector<BodySample> last_samples_;
+  int substeps_;
+};
+
+}  // namespace dynav

@@ -1,0 +1,66 @@
+// dynav render: draw one run off-screen (figure PNG, frames, GIF).
+#include <cstdio>
+#include <filesystem>
+
+#include "cli/arg_parser.h"
+#include "cli/run_figures.h"
+#include "dynav/batch.h"
+#include "dynav/input_error.h"
+#include "dynav/world_loader.h"
+
+namespace dynav::cli {
+namespace {
+
+int RenderCommand(const Args& args) {
+  ArgParser parser("render WORLD.yaml --run K --planner P [options]",
+                   "Simulates run K of the world with planner P and draws it off-screen\n"
+                   "(OSMesa): DIR/NAME/P-runK.png, like the paper's Figs. 4-7 (grid, static\n"
+                   "cells, obstacle trails, robot path, start, goal, local scope, B's\n"
+                   "repulsion shading, outcome); with --frames every N-th tick as\n"
+                   "DIR/NAME/P-runK-frames/TICK.png, with --gif DIR/NAME/P-runK.gif.");
+  long long run = 0, size = kDefaultFrameSize, every = 1;
+  std::string planner_name, out = "out";
+  bool frames = false, gif = false;
+  parser.AddInt("run", &run, "K", "run index, 0-based (default 0)", 0, 100000000);
+  parser.AddString("planner", &planner_name, "P", "planner name (default: the world's first)");
+  parser.AddString("out", &out, "DIR", "output folder (default: out)");
+  parser.AddInt("size", &size, "PX", "image width and height in pixels (default 800)", 64, 4096);
+  parser.AddFlag("frames", &frames, "also write every N-th frame as PNG");
+  parser.AddFlag("gif", &gif, "also write an animated GIF");
+  parser.AddInt("every", &every, "N", "draw every N-th tick in frames and GIF (default 1)", 1, 1000000);
+  std::vector<std::string> paths;
+  if (!parser.Parse(args, &paths)) return kExitOk;
+  if (paths.size() != 1) throw InputError("dynav", "render needs exactly one WORLD.yaml (see dynav render --help)");
+
+  const WorldDef world = LoadWorld(paths[0]);
+  const std::vector<PlannerDef> planners =
+      SelectPlanners(world, planner_name.empty() ? std::vector<std::string>{} : std::vector<std::string>{planner_name});
+  if (planners.empty()) throw InputError(paths[0], "the world has no planner to render");
+
+  FigureOptions options;
+  options.size_px = static_cast<int>(size);
+  options.frames = frames;
+  options.gif = gif;
+  options.every = static_cast<int>(every);
+  try {
+    FrameRenderer renderer(options.size_px);
+    const std::string folder = (std::filesystem::path(out) / world.name).string();
+    const RunFigures drawn = DrawRun(world, planners[0], static_cast<int>(run), options, &renderer, folder);
+    std::printf("%s run %lld, planner %s: %s after %d iterations, distance %.4f\n", world.name.c_str(), run,
+                planners[0].name.c_str(), OutcomeName(drawn.record.outcome), drawn.record.iterations,
+                drawn.record.distance);
+    std::printf("  figure %s\n", drawn.figure_path.c_str());
+    if (gif) std::printf("  gif    %s (%d frames)\n", drawn.gif_path.c_str(), drawn.frame_count);
+    if (frames) std::printf("  frames %s/%s-run%lld-frames/\n", folder.c_str(), planners[0].name.c_str(), run);
+  } catch (const RenderError& e) {
+    std::fprintf(stderr, "dynav: render error: %s\n", e.what());
+    return kExitInternal;
+  }
+  return kExitOk;
+}
+
+const CommandRegistration kRegistration(
+    {"render", "draw a run off-screen: figure PNG, frames, animated GIF", RenderCommand});
+
+}  // namespace
+}  // namespace dynav::cli

@@ -1,0 +1,46 @@
+#include "dynav/frame_recorder.h"
+
+#include <gtest/gtest.h>
+
+#include "sim_fixtures.h"
+
+namespace dynav {
+namespace {
+
+TEST(FrameRecorderTest, CrashFrameShowsTheDisksTouching) {
+  // The analytic head-on scene of simulation_test: contact at t = 14.15.
+  const WorldDef world = testing::CorridorScene(Vec2(40.8, 50.5), Vec2(-1, 0));
+  std::vector<FrameSnapshot> frames;
+  FrameRecorder recorder(world, world.planners[0], 0, 5, [&](const FrameSnapshot& f) { frames.push_back(f); });
+  const RunRecord record = SimulateRun(world, world.planners[0], 0, &recorder);
+  ASSERT_EQ(record.outcome, Outcome::kCrashed);
+  ASSERT_EQ(frames.size(), 3u + 1u);  // ticks 0, 5, 10 and the final frame
+  EXPECT_EQ(frames[1].tick, 5);
+  EXPECT_EQ(frames[1].outcome, "running");
+  const FrameSnapshot& last = frames.back();
+  EXPECT_EQ(last.outcome, "crashed");
+  EXPECT_EQ(last.tick, record.iterations);
+  // At the first contact the centres are exactly r_r + r_o apart.
+  EXPECT_NEAR((last.robot_position - last.obstacles[0].position).norm(), 2.0, 1e-4);
+  EXPECT_NEAR(last.robot_position.x(), 10.5 + 14.15, 1e-4);
+  EXPECT_EQ(last.robot_path.front(), CellCentre(world.robot.start));
+  EXPECT_EQ(last.robot_path.back(), last.robot_position);
+  EXPECT_EQ(last.obstacles[0].trail.size(), 15u);  // one centre per tick so far
+}
+
+TEST(FrameRecorderTest, ReachedFrameEndsOnTheGoalWithTheWholePath) {
+  const WorldDef world = testing::OpenArena(2);
+  std::vector<FrameSnapshot> frames;
+  FrameRecorder recorder(world, world.planners[1], 0, 0, [&](const FrameSnapshot& f) { frames.push_back(f); });
+  const RunRecord record = SimulateRun(world, world.planners[1], 0, &recorder);
+  ASSERT_EQ(frames.size(), 1u);  // every = 0: only the final frame
+  const FrameSnapshot& last = frames.back();
+  EXPECT_EQ(last.outcome, "reached");
+  EXPECT_EQ(last.scope_radius, 2);
+  EXPECT_EQ(static_cast<int>(last.robot_path.size()), record.moves + 1);
+  EXPECT_EQ(last.robot_position, last.robot_path.back());
+  EXPECT_EQ(last.robot_position, CellCentre(Cell{97, 97}));  // 48 moves of (2, 2)
+}
+
+}  // namespace
+}  // namespace dynav

@@ -1,0 +1,74 @@
+// `dynav render` and `dynav paper` figures, end to end.
+#include <gtest/gtest.h>
+
+#include "cli_runner.h"
+
+namespace dynav {
+namespace {
+
+using testing::FreshTempDir;
+using testing::ReadFile;
+using testing::RunDynav;
+
+// Width and height from a PNG's IHDR chunk (big-endian, bytes 16-23).
+std::pair<int, int> PngSize(const std::string& png) {
+  auto be32 = [&](size_t at) {
+    return (static_cast<unsigned char>(png[at]) << 24) | (static_cast<unsigned char>(png[at + 1]) << 16) |
+           (static_cast<unsigned char>(png[at + 2]) << 8) | static_cast<unsigned char>(png[at + 3]);
+  };
+  if (png.size() < 24 || png.compare(1, 3, "PNG") != 0) return {0, 0};
+  return {static_cast<int>(be32(16)), static_cast<int>(be32(20))};
+}
+
+TEST(RenderCommandTest, WritesFigureFramesAndGif) {
+  const auto out = FreshTempDir("render");
+  const auto r = RunDynav("render worlds/paper/table1-sparse.yaml --run 1 --planner B --size 320 --frames "
+                          "--gif --every 10 --out '" + out.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto folder = out / "table1-sparse";
+  EXPECT_EQ(PngSize(ReadFile(folder / "B-run1.png")), std::make_pair(320, 320));
+  EXPECT_EQ(ReadFile(folder / "B-run1.gif").substr(0, 6), "GIF89a");
+  EXPECT_EQ(PngSize(ReadFile(folder / "B-run1-frames" / "00000.png")), std::make_pair(320, 320));
+  EXPECT_TRUE(std::filesystem::exists(folder / "B-run1-frames" / "00010.png"));
+}
+
+TEST(RenderCommandTest, UnwritableOutputFailsAndLeavesNoFile) {
+  const auto dir = FreshTempDir("render-bad");
+  // A regular file where the output folder should be.
+  { std::ofstream(dir / "blocker") << "x"; }
+  const auto r = RunDynav("render worlds/paper/table1-sparse.yaml --run 0 --planner A --size 128 --out '" +
+                          (dir / "blocker").string() + "'");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("error"), std::string::npos) << r.err;
+  EXPECT_EQ(ReadFile(dir / "blocker"), "x");
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++entries;
+  EXPECT_EQ(entries, 1);
+}
+
+TEST(RenderCommandTest, BadInputExitsTwo) {
+  EXPECT_EQ(RunDynav("render").status, 2);
+  EXPECT_EQ(RunDynav("render worlds/paper/table1-sparse.yaml --planner Z").status, 2);
+  EXPECT_EQ(RunDynav("render worlds/paper/table1-sparse.yaml --size 5").status, 2);
+  EXPECT_EQ(RunDynav("render --help").status, 0);
+}
+
+TEST(PaperCommandTest, WritesTablesComparisonAndFigures) {
+  const auto out = FreshTempDir("paper");
+  const auto r = RunDynav("paper --runs 6 --size 200 --quiet --out '" + out.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string index = ReadFile(out / "index.md");
+  for (const char* table : {"| I |", "| II |", "| III |", "| IV |"}) EXPECT_NE(index.find(table), std::string::npos);
+  EXPECT_NE(index.find("The paper's orderings"), std::string::npos);
+  for (const char* world : {"table1-sparse", "table2-fast-obstacles", "table3-fast-robot", "table4-dense"}) {
+    EXPECT_TRUE(std::filesystem::exists(out / world / "runs.csv")) << world;
+    EXPECT_TRUE(std::filesystem::exists(out / world / "table.md")) << world;
+    bool pair_figure = false;
+    for (const auto& e : std::filesystem::directory_iterator(out / world / "figures"))
+      pair_figure |= e.path().filename().string().rfind("A-B-run", 0) == 0;
+    EXPECT_TRUE(pair_figure) << world;
+  }
+}
+
+}  // namespace
+}  // namespace dynav
