@@ -13,8 +13,10 @@ add_library(dynav::render ALIAS dynav_render)
 target_include_directories(dynav_render
   PUBLIC ${PROJECT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-# OSMesa exports the gl* entry points itself: no OpenGL::GL.
+# libOSMesa (which exports the gl* entry points itself) is loaded at run time
+# by gl_library.cc, so only its headers are needed here.
+target_include_directories(dynav_render PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_link_libraries(dynav_render
   PUBLIC dynav::core
-  PRIVATE PkgConfig::OSMESA PNG::PNG GIF::GIF Freetype::Freetype)
+  PRIVATE PNG::PNG GIF::GIF Freetype::Freetype ${CMAKE_DL_LIBS})
 target_compile_options(dynav_render PRIVATE -Wall -Wextra)

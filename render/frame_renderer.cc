@@ -1,7 +1,7 @@
 // FrameRenderer: draws a FrameSnapshot with fixed-function OpenGL into an
 // OSMesa buffer, reads it back, then writes the labels with FreeType.
-#define GL_GLEXT_PROTOTYPES 1  // glBlendFuncSeparate (GL 1.4), exported by OSMesa
-#include <GL/gl.h>
+
+#include "gl_library.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,21 +18,21 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-void SetColour(Rgba c) { glColor4ub(c.r, c.g, c.b, c.a); }
+void SetColour(Rgba c) { Gl().Color4ub(c.r, c.g, c.b, c.a); }
 
 // Shape helpers emit vertices only: callers batch many shapes into one
 // glBegin/glEnd, since each draw costs llvmpipe far more than its pixels.
 
 // Axis-aligned rectangle in GL pixels, inside glBegin(GL_QUADS).
 void RectVertices(double x0, double y0, double x1, double y1) {
-  glVertex2d(x0, y0);
-  glVertex2d(x1, y0);
-  glVertex2d(x1, y1);
-  glVertex2d(x0, y1);
+  Gl().Vertex2d(x0, y0);
+  Gl().Vertex2d(x1, y0);
+  Gl().Vertex2d(x1, y1);
+  Gl().Vertex2d(x0, y1);
 }
 
 // A rectangle's outline of the given thickness, drawn inside [x0, x1] x [y0, y1];
-// inside glBegin(GL_QUADS).
+// inside Gl().Begin(GL_QUADS).
 void OutlineVertices(double x0, double y0, double x1, double y1, double thick) {
   RectVertices(x0, y0, x1, y0 + thick);
   RectVertices(x0, y1 - thick, x1, y1);
@@ -41,30 +41,30 @@ void OutlineVertices(double x0, double y0, double x1, double y1, double thick) {
 }
 
 // The annulus between radii inner and outer (inner 0: a disk) around (cx, cy),
-// as segments quads; inside glBegin(GL_QUADS).
+// as segments quads; inside Gl().Begin(GL_QUADS).
 void AnnulusVertices(double cx, double cy, double inner, double outer) {
   const int segments = std::clamp(static_cast<int>(outer * 2), 16, 64);
   for (int i = 0; i < segments; ++i) {
     const double a0 = 2 * kPi * i / segments;
     const double a1 = 2 * kPi * (i + 1) / segments;
-    glVertex2d(cx + inner * std::cos(a0), cy + inner * std::sin(a0));
-    glVertex2d(cx + outer * std::cos(a0), cy + outer * std::sin(a0));
-    glVertex2d(cx + outer * std::cos(a1), cy + outer * std::sin(a1));
-    glVertex2d(cx + inner * std::cos(a1), cy + inner * std::sin(a1));
+    Gl().Vertex2d(cx + inner * std::cos(a0), cy + inner * std::sin(a0));
+    Gl().Vertex2d(cx + outer * std::cos(a0), cy + outer * std::sin(a0));
+    Gl().Vertex2d(cx + outer * std::cos(a1), cy + outer * std::sin(a1));
+    Gl().Vertex2d(cx + inner * std::cos(a1), cy + inner * std::sin(a1));
   }
 }
 
 // A five-pointed star, point up, as quads centre-inner-outer-inner; inside
-// glBegin(GL_QUADS).
+// Gl().Begin(GL_QUADS).
 void StarVertices(double cx, double cy, double outer) {
   const double inner = outer * 0.45;
   auto corner = [&](int k) {
     const double radius = k % 2 == 0 ? outer : inner;
     const double angle = kPi / 2 + kPi * k / 5;
-    glVertex2d(cx + radius * std::cos(angle), cy + radius * std::sin(angle));
+    Gl().Vertex2d(cx + radius * std::cos(angle), cy + radius * std::sin(angle));
   };
   for (int point = 0; point < 10; point += 2) {
-    glVertex2d(cx, cy);
+    Gl().Vertex2d(cx, cy);
     corner(point - 1 + 10);
     corner(point);
     corner(point + 1);
@@ -95,28 +95,28 @@ class FigurePainter {
  private:
   double Px(double points) const { return points * layout_.unit_px; }
 
-  // The GL rectangle of cell (x, y), inside glBegin(GL_QUADS).
+  // The GL rectangle of cell (x, y), inside Gl().Begin(GL_QUADS).
   void CellVertices(int x, int y) const {
     RectVertices(layout_.X(x), layout_.Y(y), layout_.X(x + 1), layout_.Y(y + 1));
   }
 
   void Begin() const {
-    glViewport(0, 0, layout_.size, layout_.size);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, layout_.size, 0, layout_.size, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_LINE_SMOOTH);
-    glDisable(GL_LINE_STIPPLE);
-    glShadeModel(GL_SMOOTH);
-    glEnable(GL_BLEND);
+    Gl().Viewport(0, 0, layout_.size, layout_.size);
+    Gl().MatrixMode(GL_PROJECTION);
+    Gl().LoadIdentity();
+    Gl().Ortho(0, layout_.size, 0, layout_.size, -1, 1);
+    Gl().MatrixMode(GL_MODELVIEW);
+    Gl().LoadIdentity();
+    Gl().Disable(GL_DEPTH_TEST);
+    Gl().Disable(GL_LINE_SMOOTH);
+    Gl().Disable(GL_LINE_STIPPLE);
+    Gl().ShadeModel(GL_SMOOTH);
+    Gl().Enable(GL_BLEND);
     // Colour: alpha-over; alpha: stays 1 over the opaque background.
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    Gl().BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     const Rgba bg = kBackgroundColour;
-    glClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
+    Gl().ClearColor(bg.r / 255.0f, bg.g / 255.0f, bg.b / 255.0f, 1.0f);
+    Gl().Clear(GL_COLOR_BUFFER_BIT);
   }
 
   // One-pixel lines on the cell boundaries, left out when cells are too small
@@ -124,21 +124,21 @@ class FigurePainter {
   void PaintGrid() const {
     if (layout_.cell_px < 3) return;
     SetColour(kGridColour);
-    glLineWidth(1);
+    Gl().LineWidth(1);
     const double bottom = layout_.Y(0);
     const double top = layout_.Y(frame_.height);
-    glBegin(GL_LINES);  // one-pixel lines through pixel centres
+    Gl().Begin(GL_LINES);  // one-pixel lines through pixel centres
     for (int i = 0; i <= frame_.width; ++i) {
       const double x = std::floor(layout_.X(i)) + 0.5;
-      glVertex2d(x, bottom);
-      glVertex2d(x, top);
+      Gl().Vertex2d(x, bottom);
+      Gl().Vertex2d(x, top);
     }
     for (int j = 0; j <= frame_.height; ++j) {
       const double y = std::floor(layout_.Y(j)) + 0.5;
-      glVertex2d(layout_.X(0), y);
-      glVertex2d(layout_.X(frame_.width), y);
+      Gl().Vertex2d(layout_.X(0), y);
+      Gl().Vertex2d(layout_.X(frame_.width), y);
     }
-    glEnd();
+    Gl().End();
   }
 
   // One rectangle per horizontal run of static cells.
@@ -146,7 +146,7 @@ class FigurePainter {
     const std::size_t cells = static_cast<std::size_t>(frame_.width) * frame_.height;
     if (frame_.static_cells.size() != cells) return;
     SetColour(kStaticCellColour);
-    glBegin(GL_QUADS);
+    Gl().Begin(GL_QUADS);
     for (int y = 0; y < frame_.height; ++y) {
       const std::uint8_t* row = &frame_.static_cells[static_cast<std::size_t>(y) * frame_.width];
       for (int x = 0; x < frame_.width;) {
@@ -160,24 +160,24 @@ class FigurePainter {
         x = end;
       }
     }
-    glEnd();
+    Gl().End();
   }
 
   void PaintRepulsion() const {
     SetColour(kRepulsionColour);
-    glBegin(GL_QUADS);
+    Gl().Begin(GL_QUADS);
     for (const Cell& cell : frame_.repulsion_cells) CellVertices(cell.x, cell.y);
-    glEnd();
+    Gl().End();
   }
 
   // The border walls, just outside the arena.
   void PaintWalls() const {
     const double t = layout_.wall_px;
     SetColour(kWallColour);
-    glBegin(GL_QUADS);
+    Gl().Begin(GL_QUADS);
     OutlineVertices(layout_.X(0) - t, layout_.Y(0) - t, layout_.X(frame_.width) + t,
                     layout_.Y(frame_.height) + t, t);
-    glEnd();
+    Gl().End();
   }
 
   // The square of Chebyshev radius scope_radius around the robot's cell,
@@ -191,74 +191,74 @@ class FigurePainter {
     const int y1 = std::min(frame_.height, robot.y + r + 1);
     if (x0 >= x1 || y0 >= y1) return;
     SetColour(kScopeColour);
-    glBegin(GL_QUADS);
+    Gl().Begin(GL_QUADS);
     OutlineVertices(std::floor(layout_.X(x0)), std::floor(layout_.Y(y0)),
                     std::floor(layout_.X(x1)) + 1, std::floor(layout_.Y(y1)) + 1,
                     std::max(1.0, std::round(Px(2))));
-    glEnd();
+    Gl().End();
   }
 
   void PaintPlannedPath() const {
     if (frame_.planned_path.size() < 2) return;
-    glEnable(GL_LINE_STIPPLE);
-    glLineStipple(std::max(1, static_cast<int>(std::lround(Px(3)))), 0x0F0F);
-    glLineWidth(static_cast<float>(std::max(1.0, Px(1.5))));
+    Gl().Enable(GL_LINE_STIPPLE);
+    Gl().LineStipple(std::max(1, static_cast<int>(std::lround(Px(3)))), 0x0F0F);
+    Gl().LineWidth(static_cast<float>(std::max(1.0, Px(1.5))));
     SetColour(kPlannedPathColour);
-    glBegin(GL_LINE_STRIP);
+    Gl().Begin(GL_LINE_STRIP);
     for (const Cell& cell : frame_.planned_path) {
-      glVertex2d(layout_.X(cell.x + 0.5), layout_.Y(cell.y + 0.5));
+      Gl().Vertex2d(layout_.X(cell.x + 0.5), layout_.Y(cell.y + 0.5));
     }
-    glEnd();
-    glDisable(GL_LINE_STIPPLE);
+    Gl().End();
+    Gl().Disable(GL_LINE_STIPPLE);
   }
 
   // Each obstacle's earlier centres, fading from clear (oldest) to
   // kTrailColour (newest), joined to its centre now.
   void PaintTrails() const {
-    glLineWidth(static_cast<float>(std::max(1.0, Px(1.5))));
+    Gl().LineWidth(static_cast<float>(std::max(1.0, Px(1.5))));
     const Rgba c = kTrailColour;
-    glBegin(GL_LINES);
+    Gl().Begin(GL_LINES);
     for (const FrameObstacle& obstacle : frame_.obstacles) {
       const std::size_t n = obstacle.trail.size();
       auto point = [&](std::size_t i) {
         const Vec2& p = i < n ? obstacle.trail[i] : obstacle.position;
-        glColor4ub(c.r, c.g, c.b, static_cast<GLubyte>(c.a * (i + 1) / (n + 1)));
-        glVertex2d(layout_.X(p.x()), layout_.Y(p.y()));
+        Gl().Color4ub(c.r, c.g, c.b, static_cast<GLubyte>(c.a * (i + 1) / (n + 1)));
+        Gl().Vertex2d(layout_.X(p.x()), layout_.Y(p.y()));
       };
       for (std::size_t i = 0; i < n; ++i) {
         point(i);
         point(i + 1);
       }
     }
-    glEnd();
+    Gl().End();
   }
 
   void PaintRobotPath() const {
     if (frame_.robot_path.empty()) return;
-    glLineWidth(static_cast<float>(std::max(1.5, Px(2.5))));
+    Gl().LineWidth(static_cast<float>(std::max(1.5, Px(2.5))));
     SetColour(kRobotPathColour);
-    glBegin(GL_LINE_STRIP);
-    for (const Vec2& p : frame_.robot_path) glVertex2d(layout_.X(p.x()), layout_.Y(p.y()));
-    glVertex2d(layout_.X(frame_.robot_position.x()), layout_.Y(frame_.robot_position.y()));
-    glEnd();
+    Gl().Begin(GL_LINE_STRIP);
+    for (const Vec2& p : frame_.robot_path) Gl().Vertex2d(layout_.X(p.x()), layout_.Y(p.y()));
+    Gl().Vertex2d(layout_.X(frame_.robot_position.x()), layout_.Y(frame_.robot_position.y()));
+    Gl().End();
   }
 
   void PaintStartAndGoal() const {
     const Vec2 start = CellCentre(frame_.start);
     const double half = std::max(layout_.cell_px * 0.8, Px(5));
     const Vec2 goal = CellCentre(frame_.goal);
-    glBegin(GL_QUADS);
+    Gl().Begin(GL_QUADS);
     SetColour(kStartColour);
     RectVertices(layout_.X(start.x()) - half, layout_.Y(start.y()) - half,
                  layout_.X(start.x()) + half, layout_.Y(start.y()) + half);
     SetColour(kGoalColour);
     StarVertices(layout_.X(goal.x()), layout_.Y(goal.y()), std::max(layout_.cell_px * 1.6, Px(9)));
-    glEnd();
+    Gl().End();
   }
 
   // Red disks; those on a collision course (B's test) get a dark ring.
   void PaintObstacles() const {
-    glBegin(GL_QUADS);
+    Gl().Begin(GL_QUADS);
     for (const FrameObstacle& obstacle : frame_.obstacles) {
       const double cx = layout_.X(obstacle.position.x());
       const double cy = layout_.Y(obstacle.position.y());
@@ -270,16 +270,16 @@ class FigurePainter {
         AnnulusVertices(cx, cy, radius, radius + std::max(1.5, Px(2.5)));
       }
     }
-    glEnd();
+    Gl().End();
   }
 
   // The true disk, but never smaller than a few pixels so it stays visible.
   void PaintRobot() const {
     SetColour(kRobotColour);
-    glBegin(GL_QUADS);
+    Gl().Begin(GL_QUADS);
     AnnulusVertices(layout_.X(frame_.robot_position.x()), layout_.Y(frame_.robot_position.y()), 0,
                     std::max(frame_.robot_radius * layout_.cell_px, Px(4)));
-    glEnd();
+    Gl().End();
   }
 
   const FrameSnapshot& frame_;

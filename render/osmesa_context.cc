@@ -1,6 +1,6 @@
 #include "osmesa_context.h"
 
-#include <GL/osmesa.h>
+#include "gl_library.h"
 
 #include <cstdlib>
 #include <cstring>
@@ -35,7 +35,7 @@ OsmesaContext::OsmesaContext(int width, int height)
                             OSMESA_ACCUM_BITS,    0,
                             OSMESA_PROFILE,       OSMESA_COMPAT_PROFILE,
                             0};
-  OSMesaContext context = OSMesaCreateContextAttribs(attributes, nullptr);
+  OSMesaContext context = Gl().OSMesaCreateContextAttribs(attributes, nullptr);
   if (context == nullptr) {
     throw RenderError("cannot create an OSMesa off-screen GL context (is libosmesa6 with llvmpipe installed?)");
   }
@@ -46,12 +46,12 @@ OsmesaContext::OsmesaContext(int width, int height)
 OsmesaContext::~OsmesaContext() {
   if (context_ == nullptr) return;
   const auto context = static_cast<OSMesaContext>(context_);
-  if (OSMesaGetCurrentContext() == context) OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
-  OSMesaDestroyContext(context);
+  if (Gl().OSMesaGetCurrentContext() == context) Gl().OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+  Gl().OSMesaDestroyContext(context);
 }
 
 void OsmesaContext::MakeCurrent() {
-  if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(context_), buffer_.data(),
+  if (!Gl().OSMesaMakeCurrent(static_cast<OSMesaContext>(context_), buffer_.data(),
                          GL_UNSIGNED_BYTE, width_, height_)) {
     throw RenderError("cannot bind the OSMesa context to a " + std::to_string(width_) + " x " +
                       std::to_string(height_) + " buffer");
@@ -59,7 +59,7 @@ void OsmesaContext::MakeCurrent() {
 }
 
 void OsmesaContext::ReadPixels(std::vector<std::uint8_t>* rgba_top_first) {
-  glFinish();
+  Gl().Finish();
   const std::size_t row_bytes = static_cast<std::size_t>(width_) * 4;
   rgba_top_first->resize(buffer_.size());
   for (int y = 0; y < height_; ++y) {

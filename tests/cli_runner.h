@@ -34,11 +34,12 @@ inline std::filesystem::path FreshTempDir(const std::string& name) {
   return dir;
 }
 
-// Runs `dynav ARGS` (ARGS already shell-quoted as needed) from the source tree.
-inline CliResult RunDynav(const std::string& args) {
+// Runs `dynav ARGS` (ARGS already shell-quoted as needed) from the source
+// tree, with env (e.g. "NAME=value") set for it.
+inline CliResult RunDynav(const std::string& args, const std::string& env = "") {
   const auto err_path = std::filesystem::temp_directory_path() /
                         ("dynav-test-stderr-" + std::to_string(::getpid()));
-  const std::string command = std::string("cd '" DYNAV_SOURCE_DIR "' && '" DYNAV_EXE "' ") + args +
+  const std::string command = std::string("cd '" DYNAV_SOURCE_DIR "' && ") + env + " '" DYNAV_EXE "' " + args +
                               " 2>'" + err_path.string() + "'";
   CliResult result;
   FILE* pipe = ::popen(command.c_str(), "r");

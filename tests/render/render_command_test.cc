@@ -46,6 +46,15 @@ TEST(RenderCommandTest, UnwritableOutputFailsAndLeavesNoFile) {
   EXPECT_EQ(entries, 1);
 }
 
+TEST(RenderCommandTest, MissingOsmesaIsOneClearErrorAndNoFile) {
+  const auto out = FreshTempDir("render-nogl");
+  const auto r = RunDynav("render worlds/paper/table1-sparse.yaml --run 0 --out '" + out.string() +
+                          "'", "DYNAV_OSMESA_LIBRARY=/nonexistent/libOSMesa.so");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("cannot load the OSMesa library /nonexistent/libOSMesa.so"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out / "table1-sparse" / "A-run0.png"));
+}
+
 TEST(RenderCommandTest, BadInputExitsTwo) {
   EXPECT_EQ(RunDynav("render").status, 2);
   EXPECT_EQ(RunDynav("render worlds/paper/table1-sparse.yaml --planner Z").status, 2);
