@@ -2,7 +2,9 @@
 // shard of a larger batch.
 #pragma once
 
+#include <atomic>
 #include <functional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -19,13 +21,22 @@ struct BatchOptions {
   int shard_index = 1;
   int shard_count = 1;
   bool trace = false;  // also produce trace.csv rows
+  // Run indices already done (e.g. by an interrupted batch); skipped.
+  std::set<int> skip_runs;
+  // When set and it becomes true, workers start no new run index; the batch
+  // returns the indices finished so far (a Ctrl-C).
+  const std::atomic<bool>* stop = nullptr;
   // Called after each finished run index (from worker threads, serialised).
   std::function<void(int done, int total)> progress;
 };
 
 struct BatchResult {
-  std::vector<RunRecord> records;  // sorted by (planner, run)
-  std::string trace_csv;           // with header; empty unless options.trace
+  // Sorted by (planner, run); every planner for each finished run index.
+  std::vector<RunRecord> records;
+  std::string trace_csv;     // with header; empty unless options.trace
+  bool interrupted = false;  // options.stop ended the batch early
+  int runs_done = 0;         // run indices finished
+  int runs_total = 0;        // run indices this batch had to do
 };
 
 // The planners of world named in names (all when names is empty), in the

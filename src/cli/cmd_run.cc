@@ -1,11 +1,14 @@
 // dynav run: simulate worlds and write runs.csv, summaries and traces.
 #include <cstdio>
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
 #include "cli/arg_parser.h"
+#include "cli/interrupt.h"
 #include "cli/progress_bar.h"
 #include "dynav/atomic_file.h"
 #include "dynav/batch.h"
@@ -13,6 +16,8 @@
 #include "dynav/report_files.h"
 #include "dynav/summary.h"
 #include "dynav/world_loader.h"
+#include "report/trace_csv.h"
+#include "sim/random.h"
 
 namespace dynav::cli {
 namespace {
@@ -41,6 +46,53 @@ std::string ReadWholeFile(const std::string& path) {
   return text.str();
 }
 
+constexpr char kResumeNote[] = "RESUME.txt";
+
+// What an interrupted earlier `dynav run` left in a world's folder.
+struct EarlierRuns {
+  std::vector<RunRecord> records;
+  std::string trace_csv;
+  std::set<int> done;  // run indices finished for every selected planner
+};
+
+// Reads the folder of an earlier, interrupted run of the same command, and
+// checks it was made by the same world, seed and planners.
+EarlierRuns ReadEarlierRuns(const WorldDef& world, const std::vector<PlannerDef>& planners,
+                            const std::filesystem::path& folder, bool trace) {
+  namespace fs = std::filesystem;
+  EarlierRuns earlier;
+  const fs::path runs_csv = folder / "runs.csv";
+  if (!fs::exists(runs_csv)) return earlier;  // nothing to resume: start afresh
+  if (ReadWholeFile((folder / "world.yaml").string()) != ReadWholeFile(world.source_path))
+    throw InputError((folder / "world.yaml").string(),
+                     "differs from " + world.source_path + ": --resume needs the world file unchanged");
+  earlier.records = ParseRunsCsv(ReadWholeFile(runs_csv.string()), runs_csv.string());
+  if (fs::exists(folder / "timings.csv"))
+    ParseTimingsCsv(ReadWholeFile((folder / "timings.csv").string()), (folder / "timings.csv").string(),
+                    &earlier.records);
+  std::map<int, size_t> planners_done;
+  for (const RunRecord& r : earlier.records) {
+    if (r.seed != RunSeed(world.seed, static_cast<std::uint64_t>(r.run)))
+      throw InputError(runs_csv.string(), "run " + std::to_string(r.run) +
+                                              " was made with another seed; resume with the same --seed");
+    const bool selected = std::any_of(planners.begin(), planners.end(),
+                                      [&](const PlannerDef& p) { return p.name == r.planner; });
+    if (!selected || r.run >= world.runs)
+      throw InputError(runs_csv.string(), "holds planner " + r.planner + " run " + std::to_string(r.run) +
+                                              ", outside this command's --runs and --planners");
+    ++planners_done[r.run];
+  }
+  for (const auto& [run, count] : planners_done)
+    if (count == planners.size()) earlier.done.insert(run);
+  // Keep only whole run indices, so the batch redoes any half-written one.
+  std::vector<RunRecord> whole;
+  for (const RunRecord& r : earlier.records)
+    if (earlier.done.count(r.run)) whole.push_back(r);
+  earlier.records = std::move(whole);
+  if (trace && fs::exists(folder / "trace.csv")) earlier.trace_csv = ReadWholeFile((folder / "trace.csv").string());
+  return earlier;
+}
+
 int RunCommand(const Args& args) {
   ArgParser parser("run WORLD.yaml... [options]",
                    "Simulates every run of each world with each planner and writes\n"
@@ -48,7 +100,7 @@ int RunCommand(const Args& args) {
                    "(NAME is the world's name), then prints the summary.");
   long long runs = 0, seed = -1, jobs = 1;
   std::string planners, out = "out", shard;
-  bool trace = false, quiet = false;
+  bool trace = false, quiet = false, resume = false;
   parser.AddInt("runs", &runs, "N", "number of runs (default: the world's `runs`)", 1, 1000000);
   parser.AddInt("seed", &seed, "S", "world seed (default: the world's `seed`)", 0,
                 std::numeric_limits<long long>::max());
@@ -57,6 +109,7 @@ int RunCommand(const Args& args) {
   parser.AddString("out", &out, "DIR", "output folder (default: out)");
   parser.AddString("shard", &shard, "K/N", "run only the run indices i with i mod N == K-1");
   parser.AddFlag("trace", &trace, "also write trace.csv: every body at every substep");
+  parser.AddFlag("resume", &resume, "continue an interrupted run of the same command in DIR");
   parser.AddFlag("quiet", &quiet, "no progress bar");
   std::vector<std::string> paths;
   if (!parser.Parse(args, &paths)) return kExitOk;
@@ -83,22 +136,44 @@ int RunCommand(const Args& args) {
     worlds.push_back(std::move(world));
   }
 
+  // Ctrl-C or SIGTERM: finish the runs under way, save every finished run,
+  // and say how to continue.
+  options.stop = InstallInterruptHandlers();
   for (size_t w = 0; w < worlds.size(); ++w) {
     const WorldDef& world = worlds[w];
+    const std::filesystem::path folder = std::filesystem::path(out) / world.name;
+    const std::vector<PlannerDef> planners = SelectPlanners(world, options.planners);
+    const EarlierRuns earlier = resume ? ReadEarlierRuns(world, planners, folder, trace) : EarlierRuns{};
     options.runs = world.runs;
+    options.skip_runs = earlier.done;
     ProgressBar bar(world.name, quiet);
     options.progress = [&bar](int done, int total) { bar.Update(done, total); };
     const BatchResult result = RunBatch(world, options);
     bar.Finish();
 
-    // Each world's folder appears whole once its runs are done.
-    std::vector<NamedFile> files = FormatWorldReport(world, result.records);
+    const std::vector<RunRecord> records = MergeRecords({earlier.records, result.records});
+    std::vector<NamedFile> files = FormatWorldReport(world, records);
     files.push_back({"world.yaml", ReadWholeFile(world.source_path)});
-    if (trace) files.push_back({"trace.csv", result.trace_csv});
-    const std::string folder = (std::filesystem::path(out) / world.name).string();
-    WriteFilesAtomic(folder, files);
-    std::printf("%s", FormatSummaryText(world, Summarize(world, result.records)).c_str());
-    std::printf("  written to %s/\n%s", folder.c_str(), w + 1 < worlds.size() ? "\n" : "");
+    if (trace) {
+      std::vector<std::string> order;
+      for (const PlannerDef& p : planners) order.push_back(p.name);
+      files.push_back({"trace.csv", MergeTraceCsv(earlier.trace_csv, result.trace_csv, order)});
+    }
+    if (result.interrupted) {
+      const std::string note = "dynav run was interrupted: " + std::to_string(result.runs_done) + " of " +
+                               std::to_string(result.runs_total) + " run indices of this invocation finished.\n" +
+                               "Continue with the same command and --resume.\n";
+      files.push_back({kResumeNote, note});
+      WriteFilesAtomic(folder.string(), files);
+      std::fprintf(stderr, "dynav: interrupted; %zu finished runs of %s saved in %s/; continue with --resume\n",
+                   records.size(), world.name.c_str(), folder.string().c_str());
+      return InterruptExitStatus();
+    }
+    WriteFilesAtomic(folder.string(), files);
+    std::error_code ignored;
+    std::filesystem::remove(folder / kResumeNote, ignored);
+    std::printf("%s", FormatSummaryText(world, Summarize(world, records)).c_str());
+    std::printf("  written to %s/\n%s", folder.string().c_str(), w + 1 < worlds.size() ? "\n" : "");
   }
   return kExitOk;
 }

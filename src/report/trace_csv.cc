@@ -1,6 +1,9 @@
 #include "report/trace_csv.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <map>
+#include <sstream>
 
 namespace dynav {
 
@@ -13,6 +16,27 @@ void TraceCsvWriter::OnTick(const TickView& view) {
                                 b.position.y(), b.velocity.x(), b.velocity.y(), b.radius);
     text_.append(line, static_cast<size_t>(n));
   }
+}
+
+std::string MergeTraceCsv(const std::string& first, const std::string& second,
+                          const std::vector<std::string>& planner_order) {
+  // Rows of each run, keyed by (planner position, run).
+  std::map<std::pair<long, int>, std::string> runs;
+  for (const std::string* text : {&first, &second}) {
+    std::istringstream in(*text);
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+      const size_t comma = line.find(',');
+      const std::string planner = line.substr(0, comma);
+      const long position = std::find(planner_order.begin(), planner_order.end(), planner) - planner_order.begin();
+      const int run = std::atoi(line.c_str() + comma + 1);
+      runs[{position, run}] += line + "\n";
+    }
+  }
+  std::string merged = kTraceCsvHeader;
+  for (const auto& [key, rows] : runs) merged += rows;
+  return merged;
 }
 
 }  // namespace dynav

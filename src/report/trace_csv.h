@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "dynav/simulation.h"
 
@@ -22,5 +23,10 @@ class TraceCsvWriter : public RunObserver {
   int run_;
   std::string text_;
 };
+
+// Joins two trace.csv texts (each with the header, rows grouped by run) into
+// one, runs ordered by (position of the planner in planner_order, run).
+std::string MergeTraceCsv(const std::string& first, const std::string& second,
+                          const std::vector<std::string>& planner_order);
 
 }  // namespace dynav

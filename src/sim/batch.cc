@@ -34,20 +34,22 @@ BatchResult RunBatch(const WorldDef& world, const BatchOptions& options) {
   const std::vector<PlannerDef> planners = SelectPlanners(world, options.planners);
   std::vector<int> run_indices;
   for (int i = options.shard_index - 1; i < options.runs; i += options.shard_count)
-    run_indices.push_back(i);
+    if (options.skip_runs.count(i) == 0) run_indices.push_back(i);
 
   // Slot [task][planner]: each worker writes only its own slots, so the
   // result does not depend on scheduling.
   const size_t np = planners.size();
   std::vector<RunRecord> records(run_indices.size() * np);
   std::vector<std::string> traces(options.trace ? records.size() : 0);
+  std::vector<char> finished(run_indices.size(), 0);
   std::atomic<size_t> next{0};
   std::mutex report_mutex;
   int done = 0;
   std::exception_ptr failure;
 
+  auto stopping = [&] { return options.stop != nullptr && options.stop->load(); };
   auto worker = [&] {
-    for (size_t task = next++; task < run_indices.size(); task = next++) {
+    for (size_t task = next++; task < run_indices.size() && !stopping(); task = next++) {
       try {
         for (size_t p = 0; p < np; ++p) {
           const size_t slot = task * np + p;
@@ -66,6 +68,7 @@ BatchResult RunBatch(const WorldDef& world, const BatchOptions& options) {
         return;
       }
       std::lock_guard<std::mutex> lock(report_mutex);
+      finished[task] = 1;
       ++done;
       if (options.progress) options.progress(done, static_cast<int>(run_indices.size()));
     }
@@ -79,10 +82,14 @@ BatchResult RunBatch(const WorldDef& world, const BatchOptions& options) {
 
   // Planner-major order: (planner, run).
   BatchResult result;
+  result.runs_done = done;
+  result.runs_total = static_cast<int>(run_indices.size());
+  result.interrupted = done < result.runs_total;
   result.records.reserve(records.size());
   if (options.trace) result.trace_csv = kTraceCsvHeader;
   for (size_t p = 0; p < np; ++p) {
     for (size_t task = 0; task < run_indices.size(); ++task) {
+      if (!finished[task]) continue;
       result.records.push_back(records[task * np + p]);
       if (options.trace) result.trace_csv += traces[task * np + p];
     }

@@ -1,0 +1,89 @@
+// Ctrl-C during `dynav run` keeps every finished run; --resume completes the
+// batch to exactly the files of an uninterrupted run.
+#include <gtest/gtest.h>
+
+#include <set>
+#include <sstream>
+
+#include "cli_runner.h"
+
+namespace dynav {
+namespace {
+
+using testing::FreshTempDir;
+using testing::ReadFile;
+using testing::RunDynav;
+
+// (planner, run) of every row, checking each row has every column.
+std::multiset<std::pair<std::string, int>> RowsOf(const std::string& csv) {
+  std::multiset<std::pair<std::string, int>> rows;
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  const size_t columns = std::count(line.begin(), line.end(), ',');
+  while (std::getline(in, line)) {
+    EXPECT_EQ(static_cast<size_t>(std::count(line.begin(), line.end(), ',')), columns) << line;
+    std::istringstream fields(line);
+    std::string world, planner, run;
+    std::getline(fields, world, ',');
+    std::getline(fields, planner, ',');
+    std::getline(fields, run, ',');
+    rows.insert({planner, std::stoi(run)});
+  }
+  return rows;
+}
+
+TEST(ResumeTest, InterruptedThenResumedEqualsUninterrupted) {
+  const auto dir = FreshTempDir("resume");
+  const std::string command =
+      "run worlds/paper/table3-fast-robot.yaml --runs 800 --jobs 2 --quiet --out ";
+  const auto whole = dir / "whole", parts = dir / "parts";
+  ASSERT_EQ(RunDynav(command + "'" + whole.string() + "'").status, 0);
+
+  // SIGINT after a moment: the exit status is 128 + 2.
+  const auto interrupted = RunDynav(command + "'" + parts.string() + "'", "timeout --preserve-status -s INT 0.3");
+  ASSERT_EQ(interrupted.status, 130) << "the batch finished before the signal; " << interrupted.err;
+  EXPECT_NE(interrupted.err.find("continue with --resume"), std::string::npos) << interrupted.err;
+  const auto folder = parts / "table3-fast-robot";
+  EXPECT_TRUE(std::filesystem::exists(folder / "RESUME.txt"));
+  const auto partial = RowsOf(ReadFile(folder / "runs.csv"));
+  EXPECT_GT(partial.size(), 0u);
+  EXPECT_LT(partial.size(), 1600u);
+  for (const auto& row : partial) {
+    EXPECT_EQ(partial.count(row), 1u);                       // no duplicates
+    EXPECT_EQ(partial.count({row.first == "A" ? "B" : "A", row.second}), 1u);  // both planners
+  }
+
+  const auto resumed = RunDynav(command + "'" + parts.string() + "' --resume");
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_FALSE(std::filesystem::exists(folder / "RESUME.txt"));
+  for (const char* file : {"runs.csv", "summary.md", "summary.json", "world.yaml"}) {
+    EXPECT_TRUE(ReadFile(whole / "table3-fast-robot" / file) == ReadFile(folder / file)) << file;
+  }
+}
+
+TEST(ResumeTest, TraceOfAResumedBatchEqualsTheWholeTrace) {
+  // Without a signal: an earlier complete shard of run indices, resumed to
+  // more runs, gives the trace of one run over all of them.
+  const auto dir = FreshTempDir("resume-trace");
+  const std::string world = "run worlds/paper/table1-sparse.yaml --trace --quiet ";
+  ASSERT_EQ(RunDynav(world + "--runs 6 --out '" + (dir / "whole").string() + "'").status, 0);
+  ASSERT_EQ(RunDynav(world + "--runs 3 --out '" + (dir / "parts").string() + "'").status, 0);
+  ASSERT_EQ(RunDynav(world + "--runs 6 --resume --out '" + (dir / "parts").string() + "'").status, 0);
+  for (const char* file : {"runs.csv", "trace.csv", "summary.md"}) {
+    EXPECT_TRUE(ReadFile(dir / "whole" / "table1-sparse" / file) == ReadFile(dir / "parts" / "table1-sparse" / file))
+        << file;
+  }
+}
+
+TEST(ResumeTest, ResumeWithAnotherSeedIsRefused) {
+  const auto out = FreshTempDir("resume-seed");
+  const std::string command = "run worlds/paper/table1-sparse.yaml --runs 3 --quiet --out '" + out.string() + "'";
+  ASSERT_EQ(RunDynav(command).status, 0);
+  const auto r = RunDynav(command + " --seed 99 --resume");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("another seed"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace dynav
