@@ -28,6 +28,9 @@ struct ArenaDef {
     return !blocked.empty() && blocked[static_cast<size_t>(c.y) * width + c.x] != 0;
   }
   bool Contains(Cell c) const { return c.x >= 0 && c.y >= 0 && c.x < width && c.y < height; }
+  // Whether the disk overlaps a blocked cell (touching is not overlapping);
+  // if so and cell is given, stores the first such cell found.
+  bool DiskOverlapsBlocked(const Vec2& centre, double radius, Cell* cell = nullptr) const;
 };
 
 struct RobotDef {

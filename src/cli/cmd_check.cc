@@ -11,10 +11,10 @@
 namespace dynav::cli {
 namespace {
 
-// "100x100", or the map's name while its size is not known yet.
+// "100x100", and the map it comes from: "65x81 map maps/den312d.map".
 std::string SizeText(const ArenaDef& arena) {
-  if (!arena.map_path.empty() && arena.blocked.empty()) return "map " + arena.map_path;
-  return std::to_string(arena.width) + "x" + std::to_string(arena.height);
+  const std::string size = std::to_string(arena.width) + "x" + std::to_string(arena.height);
+  return arena.map_path.empty() ? size : size + " map " + arena.map_path;
 }
 
 std::string Summary(const WorldDef& world) {

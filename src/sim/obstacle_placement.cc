@@ -12,25 +12,6 @@ namespace {
 constexpr int kPlacementAttempts = 100000;
 constexpr double kTwoPi = 6.283185307179586;
 
-// Whether a disk overlaps any blocked cell of the arena.
-bool OverlapsStaticCell(const ArenaDef& arena, const Vec2& centre, double radius) {
-  if (arena.blocked.empty()) return false;
-  const int x0 = std::max(0, static_cast<int>(std::floor(centre.x() - radius)));
-  const int x1 = std::min(arena.width - 1, static_cast<int>(std::floor(centre.x() + radius)));
-  const int y0 = std::max(0, static_cast<int>(std::floor(centre.y() - radius)));
-  const int y1 = std::min(arena.height - 1, static_cast<int>(std::floor(centre.y() + radius)));
-  for (int y = y0; y <= y1; ++y) {
-    for (int x = x0; x <= x1; ++x) {
-      if (!arena.IsBlocked(Cell{x, y})) continue;
-      // Nearest point of the cell square to the centre.
-      const double nx = std::clamp(centre.x(), double(x), double(x + 1));
-      const double ny = std::clamp(centre.y(), double(y), double(y + 1));
-      if ((Vec2(nx, ny) - centre).squaredNorm() < radius * radius) return true;
-    }
-  }
-  return false;
-}
-
 }  // namespace
 
 std::vector<ObstacleSpec> PlaceObstacles(const WorldDef& world, int run_index) {
@@ -47,7 +28,7 @@ std::vector<ObstacleSpec> PlaceObstacles(const WorldDef& world, int run_index) {
     for (int attempt = 0; attempt < kPlacementAttempts && !found; ++attempt) {
       const Vec2 p(random.Uniform(r, world.arena.width - r), random.Uniform(r, world.arena.height - r));
       if ((p - start).norm() < keep_out || (p - goal).norm() < keep_out) continue;
-      if (OverlapsStaticCell(world.arena, p, r)) continue;
+      if (world.arena.DiskOverlapsBlocked(p, r)) continue;
       found = std::none_of(placed.begin(), placed.end(), [&](const ObstacleSpec& o) {
         return (o.position - p).norm() < o.radius + r;
       });

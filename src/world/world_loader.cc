@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "dynav/input_error.h"
+#include "dynav/movingai.h"
 #include "world/yaml_document.h"
 #include "world/yaml_message.h"
 #include "world/yaml_value.h"
@@ -58,12 +59,16 @@ std::string ReadSafeName(const Value& value) {
 std::string CellText(Cell c) { return "[" + std::to_string(c.x) + ", " + std::to_string(c.y) + "]"; }
 
 std::string ArenaText(const ArenaDef& arena) {
-  return std::to_string(arena.width) + " x " + std::to_string(arena.height) + " arena";
+  return std::to_string(arena.width) + " x " + std::to_string(arena.height) + " arena" +
+         (arena.map_path.empty() ? "" : " of map '" + arena.map_path + "'");
 }
 
-// The arena's size is final for width/height; for a map only once the map
-// has been parsed into blocked cells. Until then placement is not checked.
-bool ArenaKnown(const ArenaDef& arena) { return arena.map_path.empty() || !arena.blocked.empty(); }
+// Map users look cells up in the file, whose rows count from the top.
+std::string BlockedCellText(Cell cell, const ArenaDef& arena) {
+  return CellText(cell) + " is a blocked cell of map '" + arena.map_path + "' (file column " +
+         std::to_string(cell.x) + ", row " + std::to_string(arena.height - 1 - cell.y) +
+         ", counting from 0 at the top)";
+}
 
 void ReadArena(const Value& value, const std::string& world_folder, ArenaDef* arena) {
   const Mapping map = value.AsMapping();
@@ -86,8 +91,11 @@ void ReadArena(const Value& value, const std::string& world_folder, ArenaDef* ar
     if (is_directory || !file)
       path->Fail("cannot read map file '" + arena->map_resolved_path +
                  "': " + (is_directory ? "it is a folder" : std::strerror(errno)));
-    // MovingAI parsing (width, height, blocked) belongs here, before any
-    // placement check reads the arena's size.
+    // Map errors name the map file and its line, not the world file.
+    MovingAiMap parsed = LoadMovingAiMap(arena->map_resolved_path);
+    arena->width = parsed.width;
+    arena->height = parsed.height;
+    arena->blocked = std::move(parsed.arena_blocked);
     return;
   }
   if (const auto v = map.Get("width")) arena->width = v->AsInt(1, kMaxSide);
@@ -102,13 +110,10 @@ void ReadPhysics(const Value& value, PhysicsDef* physics) {
 
 Cell ReadCellInArena(const Value& value, const ArenaDef& arena) {
   const Cell cell = value.AsCell();
-  if (ArenaKnown(arena)) {
-    if (!arena.Contains(cell))
-      value.Fail(CellText(cell) + " lies outside the " + ArenaText(arena) + " (cells 0.." +
-                 std::to_string(arena.width - 1) + " x 0.." + std::to_string(arena.height - 1) +
-                 ")");
-    if (arena.IsBlocked(cell)) value.Fail(CellText(cell) + " is a blocked cell of the map");
-  }
+  if (!arena.Contains(cell))
+    value.Fail(CellText(cell) + " lies outside the " + ArenaText(arena) + " (cells 0.." +
+               std::to_string(arena.width - 1) + " x 0.." + std::to_string(arena.height - 1) + ")");
+  if (arena.IsBlocked(cell)) value.Fail(BlockedCellText(cell, arena));
   return cell;
 }
 
@@ -165,6 +170,11 @@ void CheckListedPlacement(const std::vector<Value>& items, const WorldDef& world
     for (size_t j = 0; j < i; ++j)
       if ((o.position - list[j].position).norm() < r + list[j].radius)
         items[i].Fail("overlaps " + items[j].path());
+    Cell blocked;
+    if (arena.DiskOverlapsBlocked(o.position, r, &blocked))
+      items[i].Fail("the disk of radius " + yaml::FormatNumber(r) + " at (" +
+                    yaml::FormatNumber(o.position.x()) + ", " + yaml::FormatNumber(o.position.y()) +
+                    ") overlaps " + BlockedCellText(blocked, arena));
   }
 }
 
@@ -185,7 +195,7 @@ void ReadObstacles(const Value& value, WorldDef* world) {
   if (const auto v = map.Get("radius")) {
     obstacles.radius = v->AsDouble(Range::Positive());
     const ArenaDef& arena = world->arena;
-    if (ArenaKnown(arena) && 2 * obstacles.radius > std::min(arena.width, arena.height))
+    if (2 * obstacles.radius > std::min(arena.width, arena.height))
       v->Fail("a disk of radius " + yaml::FormatNumber(obstacles.radius) + " does not fit in the " +
               ArenaText(arena));
   }
@@ -209,7 +219,7 @@ void ReadObstacles(const Value& value, WorldDef* world) {
     obstacles.list.push_back(ReadListedObstacle(item, obstacles.radius));
     CheckSpeedForPhysics(item, obstacles.list.back().velocity.norm(), world->physics);
   }
-  if (ArenaKnown(world->arena)) CheckListedPlacement(items, *world);
+  CheckListedPlacement(items, *world);
 }
 
 // Keys that only algorithm B reads.
@@ -312,10 +322,15 @@ WorldDef ReadWorld(const Mapping& root, const std::string& source) {
   if (const auto v = root.Get("physics")) ReadPhysics(*v, &world.physics);
   if (const auto v = root.Get("robot")) ReadRobot(*v, world.arena, &world.robot);
   // Given cells were checked where they stand; this catches the defaults.
-  if (ArenaKnown(world.arena) &&
-      !(world.arena.Contains(world.robot.start) && world.arena.Contains(world.robot.goal)))
+  const ArenaDef& arena = world.arena;
+  const RobotDef& robot = world.robot;
+  if (!(arena.Contains(robot.start) && arena.Contains(robot.goal)))
     root.Fail("robot.start and robot.goal default to [1, 1] and [98, 98], which do not fit the " +
-              ArenaText(world.arena) + "; give both");
+              ArenaText(arena) + "; give both");
+  for (const auto& [key, cell] : {std::make_pair("start", robot.start), std::make_pair("goal", robot.goal)})
+    if (arena.IsBlocked(cell))
+      root.Fail(std::string("robot.") + key + " is not given and its default " +
+                BlockedCellText(cell, arena) + "; give robot." + key);
   if (const auto v = root.Get("obstacles")) ReadObstacles(*v, &world);
   world.planners = root.Has("planners") ? ReadPlanners(*root.Get("planners")) : DefaultPlanners();
   if (const auto v = root.Get("reference")) world.reference = ReadReference(*v, world.planners);

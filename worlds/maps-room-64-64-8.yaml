@@ -1,0 +1,23 @@
+# A and B on room-64-64-8 (64 x 64, MovingAI benchmarks): 64 rooms of 7 x 7
+# cells joined by doors one cell wide. The 15 obstacles (diameter 2) cannot
+# pass a door, so each stays in its room; the robot must cross rooms that hold
+# one. Cells are arena coordinates (x right, y up): start [4, 59] and goal
+# [60, 4] are the map file's column 4, row 4 and column 60, row 59
+# (y_arena = 64 - 1 - row).
+name: maps-room-64-64-8
+seed: 8
+runs: 20
+max_ticks: 2000
+arena: {map: maps/room-64-64-8.map}
+robot: {start: [4, 59], goal: [60, 4], max_speed: 1, radius: 0.5}
+obstacles:
+  count: 15
+  radius: 1.0
+  max_speed: 1.0
+  speed: fixed
+  spawn_clearance: 3.0
+physics: {substeps: 4}
+planners:
+  A: {type: astar, safety_margin: 0.5, sensing_radius: 15}
+  B: {type: astar-apf, safety_margin: 0.5, sensing_radius: 15, influence_radius: 8,
+      repulsion_gain: 4.0, repulsion_radius: 6.0, opposite_discount: 0.5}
