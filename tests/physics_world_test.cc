@@ -1,4 +1,5 @@
 #include "physics/physics_world.h"
+#include "physics/static_outline.h"
 
 #include <gtest/gtest.h>
 
@@ -45,7 +46,9 @@ TEST(PhysicsWorldTest, EnergyIsConservedAndObstaclesStayInside) {
   }
 }
 
-TEST(PhysicsWorldTest, MergedRectanglesCoverExactlyTheBlockedCells) {
+// Every loop side separates solid (left) from a free cell (right), and the
+// loops together cover every such boundary side exactly once.
+TEST(PhysicsWorldTest, StaticOutlinesRunBetweenSolidAndFreeCells) {
   ArenaDef arena;
   arena.width = 37;
   arena.height = 23;
@@ -53,19 +56,33 @@ TEST(PhysicsWorldTest, MergedRectanglesCoverExactlyTheBlockedCells) {
   std::uint64_t x = 99;
   for (auto& b : arena.blocked) {
     x = x * 6364136223846793005ull + 1442695040888963407ull;
-    b = (x >> 60) < 5;  // about 30% blocked, in clumps of chance
+    b = (x >> 60) < 5;  // about 30% blocked, with diagonal pinches by chance
   }
-  std::vector<int> cover(arena.blocked.size(), 0);
-  const auto rects = MergeBlockedCells(arena);
-  for (const CellRect& r : rects)
-    for (int y = r.y0; y < r.y1; ++y)
-      for (int xx = r.x0; xx < r.x1; ++xx) ++cover[y * arena.width + xx];
-  int blocked_count = 0;
-  for (size_t i = 0; i < cover.size(); ++i) {
-    EXPECT_EQ(cover[i], arena.blocked[i] ? 1 : 0) << i;
-    blocked_count += arena.blocked[i];
+  const auto solid = [&](int cx, int cy) { return !arena.Contains(Cell{cx, cy}) || arena.IsBlocked(Cell{cx, cy}); };
+  int boundary_sides = 0;
+  for (int cy = 0; cy < arena.height; ++cy)
+    for (int cx = 0; cx < arena.width; ++cx)
+      if (!solid(cx, cy))
+        boundary_sides += solid(cx - 1, cy) + solid(cx + 1, cy) + solid(cx, cy - 1) + solid(cx, cy + 1);
+  int traced_sides = 0;
+  for (const std::vector<GridCorner>& loop : TraceStaticOutlines(arena)) {
+    ASSERT_GE(loop.size(), 4u);
+    for (size_t i = 0; i < loop.size(); ++i) {
+      const GridCorner a = loop[i], b = loop[(i + 1) % loop.size()];
+      ASSERT_TRUE(a.x == b.x || a.y == b.y);  // axis-aligned
+      const int dx = (b.x > a.x) - (b.x < a.x), dy = (b.y > a.y) - (b.y < a.y);
+      for (GridCorner p = a; !(p == b); p = GridCorner{p.x + dx, p.y + dy}) {
+        // The cells left and right of the unit side from p in direction (dx, dy).
+        const int mx2 = 2 * p.x + dx, my2 = 2 * p.y + dy;  // twice the side's midpoint
+        const int left_x = (mx2 - dy - 1) / 2, left_y = (my2 + dx - 1) / 2;
+        const int right_x = (mx2 + dy - 1) / 2, right_y = (my2 - dx - 1) / 2;
+        EXPECT_TRUE(solid(left_x, left_y)) << p.x << "," << p.y;
+        EXPECT_FALSE(solid(right_x, right_y)) << p.x << "," << p.y;
+        ++traced_sides;
+      }
+    }
   }
-  EXPECT_LT(static_cast<int>(rects.size()), blocked_count);
+  EXPECT_EQ(traced_sides, boundary_sides);
 }
 
 TEST(PhysicsWorldTest, RobotSensorDoesNotPushObstacles) {

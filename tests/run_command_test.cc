@@ -8,45 +8,18 @@
 #include <tuple>
 
 #include "cli_runner.h"
+#include "trace_reader.h"
 
 namespace dynav {
 namespace {
 
 using testing::FreshTempDir;
+using testing::ParseCsv;
+using testing::ParseTrace;
 using testing::ReadFile;
 using testing::RunDynav;
-
-std::vector<std::vector<std::string>> ParseCsv(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> fields;
-    std::istringstream fields_in(line);
-    for (std::string f; std::getline(fields_in, f, ',');) fields.push_back(f);
-    rows.push_back(fields);
-  }
-  return rows;
-}
-
-struct TraceBody {
-  double x, y, radius;
-};
-// (planner, run) -> tick -> substep -> bodies (robot at index 0).
-using Trace = std::map<std::pair<std::string, int>, std::map<int, std::map<int, std::vector<TraceBody>>>>;
-
-Trace ParseTrace(const std::string& text) {
-  const auto rows = ParseCsv(text);
-  EXPECT_EQ(rows.at(0).size(), 11u);
-  Trace trace;
-  for (size_t i = 1; i < rows.size(); ++i) {
-    const auto& r = rows[i];
-    auto& bodies = trace[{r[0], std::stoi(r[1])}][std::stoi(r[2])][std::stoi(r[3])];
-    const TraceBody body{std::stod(r[6]), std::stod(r[7]), std::stod(r[10])};
-    if (r[4] == "robot") bodies.insert(bodies.begin(), body);
-    else bodies.push_back(body);
-  }
-  return trace;
-}
+using testing::Trace;
+using testing::TraceBody;
 
 // Smallest centre distance minus contact distance of two linear motions over
 // t in [0, 1], by golden-section search on the convex squared distance (a

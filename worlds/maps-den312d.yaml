@@ -12,7 +12,7 @@ arena: {map: maps/den312d.map}
 robot: {start: [6, 70], goal: [50, 8], max_speed: 1, radius: 0.5}
 obstacles:
   count: 12
-  radius: 1.0
+  radius: 0.9              # not 1: see docs/MODEL.md, "Static cells"
   max_speed: 1.0
   speed: fixed
   spawn_clearance: 3.0

@@ -11,7 +11,7 @@ arena: {map: maps/random-64-64-10.map}
 robot: {start: [1, 1], goal: [62, 62], max_speed: 1, radius: 0.5}
 obstacles:
   count: 10
-  radius: 1.0
+  radius: 0.9              # not 1: see docs/MODEL.md, "Static cells"
   max_speed: 1.0
   speed: fixed
   spawn_clearance: 3.0

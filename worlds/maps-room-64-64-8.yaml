@@ -1,5 +1,5 @@
 # A and B on room-64-64-8 (64 x 64, MovingAI benchmarks): 64 rooms of 7 x 7
-# cells joined by doors one cell wide. The 15 obstacles (diameter 2) cannot
+# cells joined by doors one cell wide. The 15 obstacles (diameter 1.8) cannot
 # pass a door, so each stays in its room; the robot must cross rooms that hold
 # one. Cells are arena coordinates (x right, y up): start [4, 59] and goal
 # [60, 4] are the map file's column 4, row 4 and column 60, row 59
@@ -12,7 +12,7 @@ arena: {map: maps/room-64-64-8.map}
 robot: {start: [4, 59], goal: [60, 4], max_speed: 1, radius: 0.5}
 obstacles:
   count: 15
-  radius: 1.0
+  radius: 0.9              # not 1: see docs/MODEL.md, "Static cells"
   max_speed: 1.0
   speed: fixed
   spawn_clearance: 3.0

@@ -3,8 +3,9 @@
 #include <box2d/box2d.h>
 
 #include <cmath>
-#include <map>
-#include <utility>
+#include <vector>
+
+#include "physics/static_outline.h"
 
 namespace dynav {
 namespace {
@@ -12,6 +13,11 @@ namespace {
 constexpr float kObstacleDensity = 1.0f;
 constexpr int kVelocityIterations = 8;
 constexpr int kPositionIterations = 3;
+// Skin of the static outline, units. Box2D lets a contact sink b2_linearSlop
+// (0.005) into a shape's skin and stops a time-of-impact step 3 slops inside
+// it; with a skin of 4 slops no disk reaches the cells themselves (the
+// default skin of 2 slops let disks sink 0.006 into them).
+constexpr float kStaticSkin = 4.0f * b2_linearSlop;
 
 // Counts the robot sensor's contacts with obstacles.
 class RobotContactCounter : public b2ContactListener {
@@ -44,7 +50,7 @@ struct PhysicsWorld::Impl {
   std::vector<b2Body*> obstacles;
   b2Body* robot = nullptr;
   std::unique_ptr<RobotContactCounter> contacts;
-  int static_blocks = 0;
+  int static_loops = 0;
 
   void AddWalls(int width, int height) {
     b2BodyDef def;
@@ -61,21 +67,31 @@ struct PhysicsWorld::Impl {
     }
   }
 
-  void AddStaticCells(const ArenaDef& arena) {
-    const std::vector<CellRect> rects = MergeBlockedCells(arena);
-    if (rects.empty()) return;
+  // The outline of blocked cells and arena border as one-sided chain loops:
+  // a flat face is one edge whatever cells it spans, and Box2D's ghost
+  // vertices let a disk slide past the loop's corners, so no seam can snag it
+  // (merged rectangles did: disks grazing a seam lost up to 99% of their speed).
+  void AddStaticOutlines(const ArenaDef& arena) {
+    // Disabled until the skins are set: the broad phase sizes a fixture's box
+    // when its body is enabled, and CreateFixture's copy of a chain resets
+    // the skin to Box2D's default.
     b2BodyDef def;
+    def.enabled = false;
     b2Body* body = world.CreateBody(&def);
-    for (const CellRect& r : rects) {
-      b2PolygonShape box;
-      const float half_w = 0.5f * (r.x1 - r.x0), half_h = 0.5f * (r.y1 - r.y0);
-      box.SetAsBox(half_w, half_h, b2Vec2(r.x0 + half_w, r.y0 + half_h), 0.0f);
+    const std::vector<std::vector<GridCorner>> loops = TraceStaticOutlines(arena);
+    for (const std::vector<GridCorner>& loop : loops) {
+      std::vector<b2Vec2> vertices;
+      for (const GridCorner& c : loop) vertices.emplace_back(static_cast<float>(c.x), static_cast<float>(c.y));
+      // Box2D wants the solid side on the left of each chain edge, as traced.
+      b2ChainShape chain;
+      chain.CreateLoop(vertices.data(), static_cast<int32>(vertices.size()));
       b2FixtureDef fixture;
-      fixture.shape = &box;
+      fixture.shape = &chain;
       fixture.friction = 0.0f;
-      body->CreateFixture(&fixture);
+      body->CreateFixture(&fixture)->GetShape()->m_radius = kStaticSkin;
     }
-    static_blocks = static_cast<int>(rects.size());
+    body->SetEnabled(true);
+    static_loops = static_cast<int>(loops.size());
   }
 
   void AddObstacle(const ObstacleSpec& spec) {
@@ -122,8 +138,13 @@ struct PhysicsWorld::Impl {
 
 PhysicsWorld::PhysicsWorld(const WorldDef& world, const std::vector<ObstacleSpec>& obstacles)
     : impl_(std::make_unique<Impl>()) {
-  impl_->AddWalls(world.arena.width, world.arena.height);
-  impl_->AddStaticCells(world.arena);
+  // Open arenas keep their four two-sided walls; on a map the border is part
+  // of the static outline.
+  if (world.arena.blocked.empty()) {
+    impl_->AddWalls(world.arena.width, world.arena.height);
+  } else {
+    impl_->AddStaticOutlines(world.arena);
+  }
   for (const ObstacleSpec& spec : obstacles) impl_->AddObstacle(spec);
   impl_->AddRobot(world.robot);
 }
@@ -165,38 +186,6 @@ double PhysicsWorld::ObstacleKineticEnergy() const {
   return energy;
 }
 
-int PhysicsWorld::static_block_count() const { return impl_->static_blocks; }
-
-std::vector<CellRect> MergeBlockedCells(const ArenaDef& arena) {
-  std::vector<CellRect> done;
-  if (arena.blocked.empty()) return done;
-  // Rectangles still growing upwards, keyed by their run [x0, x1).
-  std::map<std::pair<int, int>, CellRect> open;
-  for (int y = 0; y <= arena.height; ++y) {
-    std::map<std::pair<int, int>, CellRect> next;
-    for (int x = 0; y < arena.height && x < arena.width;) {
-      if (!arena.IsBlocked(Cell{x, y})) {
-        ++x;
-        continue;
-      }
-      int end = x;
-      while (end < arena.width && arena.IsBlocked(Cell{end, y})) ++end;
-      const auto key = std::make_pair(x, end);
-      auto grown = open.find(key);
-      if (grown != open.end()) {
-        CellRect r = grown->second;
-        r.y1 = y + 1;
-        next.emplace(key, r);
-        open.erase(grown);
-      } else {
-        next.emplace(key, CellRect{x, y, end, y + 1});
-      }
-      x = end;
-    }
-    for (const auto& [key, rect] : open) done.push_back(rect);
-    open = std::move(next);
-  }
-  return done;
-}
+int PhysicsWorld::static_loop_count() const { return impl_->static_loops; }
 
 }  // namespace dynav

@@ -20,7 +20,7 @@ struct ObstacleState {
 
 class PhysicsWorld {
  public:
-  // Builds the arena walls, the map's static cells (merged into rectangles),
+  // Builds the arena walls or, on a map, the outline of its static cells,
   // one dynamic circle per obstacle and the robot (a kinematic sensor at the
   // start cell centre).
   PhysicsWorld(const WorldDef& world, const std::vector<ObstacleSpec>& obstacles);
@@ -46,21 +46,12 @@ class PhysicsWorld {
   // Total kinetic energy of the obstacles (density 1, so mass = pi r^2).
   double ObstacleKineticEnergy() const;
 
-  // Number of static rectangles the map's blocked cells were merged into.
-  int static_block_count() const;
+  // Number of closed outlines the map's static space was traced into.
+  int static_loop_count() const;
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
-
-// A rectangle of blocked cells [x0, x1) x [y0, y1).
-struct CellRect {
-  int x0, y0, x1, y1;
-};
-
-// Covers the blocked cells with few non-overlapping rectangles: runs along each
-// row, merged with identical runs of the rows above.
-std::vector<CellRect> MergeBlockedCells(const ArenaDef& arena);
 
 }  // namespace dynav

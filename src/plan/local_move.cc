@@ -1,5 +1,6 @@
 // Turning a path into one tick's move (the paper's "local map": the cells
 // reachable at v_max from the robot's cell).
+#include <algorithm>
 #include <cstdlib>
 
 #include "dynav/planner.h"
@@ -9,19 +10,35 @@ namespace {
 
 int ChebyshevDistance(Cell a, Cell b) { return std::max(std::abs(a.x - b.x), std::abs(a.y - b.y)); }
 
-// Whether the open segment between the centres of from and to passes only
-// through free cells (from itself excepted: the robot stands there). Sampled
-// at offsets that avoid landing exactly on cell boundaries.
+bool IsFree(const PlanningGrid& grid, Cell c, Cell from) {
+  return c == from || (grid.Contains(c) && !grid.IsBlocked(c));
+}
+
+// Whether the segment between the centres of from and to passes only through
+// free cells (from itself excepted: the robot stands there), sampled at
+// offsets that avoid landing exactly on cell boundaries, and, where it passes
+// exactly through a grid corner, all four cells around the corner are free:
+// the robot's disk covers them there. This is A*'s no-corner-cutting rule for
+// moves that skip path cells: the path (0,0), (0,1), (1,1) around a blocked
+// (1,0) must not become the diagonal (0,0) -> (1,1).
 bool SegmentIsFree(const PlanningGrid& grid, Cell from, Cell to) {
   const int span = ChebyshevDistance(from, to);
-  if (span <= 1) return true;  // a path step: A* already checked it
+  if (span == 0) return true;
   const Vec2 a = CellCentre(from), b = CellCentre(to);
   const int samples = 16 * span;
   for (int k = 0; k < samples; ++k) {
     const double t = (k + 0.5) / samples;
-    const Cell c = CellAt(a + t * (b - a));
-    if (c == from) continue;
-    if (!grid.Contains(c) || grid.IsBlocked(c)) return false;
+    if (!IsFree(grid, CellAt(a + t * (b - a)), from)) return false;
+  }
+  // In doubled coordinates centres are odd and corners even, so the test for
+  // a corner on the segment is exact integer arithmetic.
+  const int ax = 2 * from.x + 1, ay = 2 * from.y + 1, dx = 2 * (to.x - from.x), dy = 2 * (to.y - from.y);
+  for (int i = std::min(from.x, to.x) + 1; i <= std::max(from.x, to.x); ++i) {
+    for (int j = std::min(from.y, to.y) + 1; j <= std::max(from.y, to.y); ++j) {
+      if (dx * (2 * j - ay) != dy * (2 * i - ax)) continue;
+      for (const Cell c : {Cell{i - 1, j - 1}, Cell{i, j - 1}, Cell{i - 1, j}, Cell{i, j}})
+        if (!IsFree(grid, c, from)) return false;
+    }
   }
   return true;
 }
