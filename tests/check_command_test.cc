@@ -53,14 +53,20 @@ std::vector<fs::path> Files(const fs::path& folder, const std::string& extension
   return files;
 }
 
-// A malformed world may say what its error is: "# expect: :LINE:COL: error: ..."
-// on its first line, the text that follows the file name.
+// A malformed world may say what its error line starts with on its first
+// line: "# expect: :LINE:COL: error: ..." for an error in the world file (the
+// text after its name), or "# expect-in: NAME:LINE:COL: error: ..." for one in
+// the file NAME beside it (a bad map).
 std::string ExpectedError(const fs::path& file) {
   std::ifstream in(file);
   std::string first;
   std::getline(in, first);
-  const std::string marker = "# expect: ";
-  return first.rfind(marker, 0) == 0 ? first.substr(marker.size()) : "";
+  for (const std::string marker : {"# expect: ", "# expect-in: "}) {
+    if (first.rfind(marker, 0) != 0) continue;
+    const std::string rest = first.substr(marker.size());
+    return marker == "# expect: " ? file.string() + rest : (file.parent_path() / rest).string();
+  }
+  return "";
 }
 
 const fs::path kMalformed = fs::path(DYNAV_SOURCE_DIR) / "tests" / "malformed";
@@ -75,10 +81,9 @@ TEST(CheckCommand, EveryMalformedWorldIsOneErrorLine) {
     EXPECT_EQ(result.status, 2);
     const std::vector<std::string> lines = Lines(result.output);
     ASSERT_EQ(lines.size(), 1u) << result.output;
-    EXPECT_EQ(lines[0].rfind(file.string(), 0), 0u) << lines[0];
     EXPECT_NE(lines[0].find(": error: "), std::string::npos) << lines[0];
     const std::string expected = ExpectedError(file);
-    if (!expected.empty()) EXPECT_EQ(lines[0].rfind(file.string() + expected, 0), 0u) << lines[0];
+    EXPECT_EQ(lines[0].rfind(expected.empty() ? file.string() : expected, 0), 0u) << lines[0];
   }
 }
 

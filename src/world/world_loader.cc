@@ -63,11 +63,15 @@ std::string ArenaText(const ArenaDef& arena) {
          (arena.map_path.empty() ? "" : " of map '" + arena.map_path + "'");
 }
 
-// Map users look cells up in the file, whose rows count from the top.
+// "map 'm' (file column ..., row ...)": map users look cells up in the
+// file, whose rows count from the top.
+std::string MapCellText(Cell cell, const ArenaDef& arena) {
+  return "map '" + arena.map_path + "' (file column " + std::to_string(cell.x) + ", row " +
+         std::to_string(arena.height - 1 - cell.y) + ", counting from 0 at the top)";
+}
+
 std::string BlockedCellText(Cell cell, const ArenaDef& arena) {
-  return CellText(cell) + " is a blocked cell of map '" + arena.map_path + "' (file column " +
-         std::to_string(cell.x) + ", row " + std::to_string(arena.height - 1 - cell.y) +
-         ", counting from 0 at the top)";
+  return CellText(cell) + " is a blocked cell of " + MapCellText(cell, arena);
 }
 
 void ReadArena(const Value& value, const std::string& world_folder, ArenaDef* arena) {
@@ -174,7 +178,8 @@ void CheckListedPlacement(const std::vector<Value>& items, const WorldDef& world
     if (arena.DiskOverlapsBlocked(o.position, r, &blocked))
       items[i].Fail("the disk of radius " + yaml::FormatNumber(r) + " at (" +
                     yaml::FormatNumber(o.position.x()) + ", " + yaml::FormatNumber(o.position.y()) +
-                    ") overlaps " + BlockedCellText(blocked, arena));
+                    ") overlaps the blocked cell " + CellText(blocked) + " of " +
+                    MapCellText(blocked, arena));
   }
 }
 
