@@ -152,6 +152,20 @@ TEST(RunCommandTest, ImpossiblePlacementFailsWithExitTwoAndWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(out));
 }
 
+TEST(RunCommandTest, EveryMalformedWorldFailsWithExitTwoAndWritesNothing) {
+  const auto out = FreshTempDir("malformed-run");
+  int worlds = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(DYNAV_SOURCE_DIR "/tests/malformed")) {
+    if (entry.path().extension() != ".yaml") continue;
+    ++worlds;
+    const auto r = RunDynav("run '" + entry.path().string() + "' --quiet --out '" + out.string() + "'");
+    EXPECT_EQ(r.status, 2) << entry.path();
+    EXPECT_NE(r.err.find(": error: "), std::string::npos) << entry.path();
+    EXPECT_TRUE(std::filesystem::is_empty(out)) << entry.path();
+  }
+  EXPECT_GE(worlds, 30);
+}
+
 TEST(RunCommandTest, BadUsageExitsTwo) {
   EXPECT_EQ(RunDynav("run").status, 2);
   EXPECT_EQ(RunDynav("run worlds/paper/table1-sparse.yaml --runs 0").status, 2);
