@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "atomic_output.h"
+#include "dynav/atomic_file.h"
 #include "dynav/render.h"
 #include "gif_palette.h"
 
@@ -54,7 +54,7 @@ Rect ChangedRect(const std::vector<std::uint8_t>& before, const std::vector<std:
 }
 
 // Closes a GIF that was not finished (writing its trailer to the temporary file,
-// which AtomicOutput then removes).
+// which AtomicFile then removes).
 struct GifCloser {
   void operator()(GifFileType* gif) const { EGifCloseFile(gif, nullptr); }
 };
@@ -127,7 +127,11 @@ class GifWriter::Impl {
     int error = 0;
     const int status = EGifCloseFile(gif_.release(), &error);
     if (status != GIF_OK) Fail(GifErrorString(error));
-    output_.Commit();
+    try {
+      output_.Commit();
+    } catch (const std::runtime_error& e) {
+      throw RenderError(e.what());
+    }
   }
 
  private:
@@ -140,7 +144,7 @@ class GifWriter::Impl {
     throw RenderError("cannot write GIF " + output_.path() + ": " + reason);
   }
 
-  AtomicOutput output_;  // declared first: destroyed after gif_ is closed
+  AtomicFile output_;  // declared first: destroyed after gif_ is closed
   std::unique_ptr<GifFileType, GifCloser> gif_;
   int width_;
   int height_;
@@ -155,7 +159,13 @@ GifWriter::GifWriter(const std::string& path, int width, int height, int delay_c
       delay_cs > 65535) {
     throw RenderError("cannot write GIF " + path + ": bad size or frame delay");
   }
-  impl_ = std::make_unique<Impl>(path, width, height, delay_cs);
+  try {
+    impl_ = std::make_unique<Impl>(path, width, height, delay_cs);
+  } catch (const RenderError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw RenderError(e.what());  // the temporary file could not be made
+  }
 }
 
 GifWriter::~GifWriter() = default;

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "atomic_output.h"
+#include "dynav/atomic_file.h"
 #include "dynav/render.h"
 
 namespace dynav {
@@ -48,11 +48,17 @@ void WritePng(const Image& image, const std::string& path) {
     // libpng does not write through these pointers.
     rows[y] = const_cast<png_bytep>(&image.pixels[static_cast<std::size_t>(y) * image.width * 4]);
   }
-  AtomicOutput output(path);
-  if (!EncodePng(image, rows.data(), output.file())) {
-    throw RenderError("cannot write " + path + ": PNG encoding failed");
+  try {
+    AtomicFile output(path);
+    if (!EncodePng(image, rows.data(), output.file())) {
+      throw RenderError("cannot write " + path + ": PNG encoding failed");
+    }
+    output.Commit();
+  } catch (const RenderError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw RenderError(e.what());  // the file system's reason, naming the path
   }
-  output.Commit();
 }
 
 }  // namespace dynav

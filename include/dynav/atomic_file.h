@@ -1,10 +1,38 @@
 // Writing output so that a reader never sees a half-written file.
 #pragma once
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
 namespace dynav {
+
+// A file written through a temporary in the same folder: bytes go to file(),
+// Commit() syncs and renames it onto the path. Destroyed uncommitted, it
+// removes the temporary, so the path never holds a partial file. Errors throw
+// std::runtime_error naming the path and the system's reason.
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::string path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  std::FILE* file() const { return file_; }
+  const std::string& path() const { return path_; }
+
+  // Flushes, syncs and closes the temporary (a write error surfaces here).
+  void Close();
+  // Close() if not done, then renames the temporary onto path().
+  void Commit();
+
+ private:
+  void Discard();
+
+  std::string path_;
+  std::string temp_path_;
+  std::FILE* file_ = nullptr;
+};
 
 // Writes content to path through a temporary file in the same folder
 // (write, fsync, rename), so path holds either its old content or all of the

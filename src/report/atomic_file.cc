@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
 #include <system_error>
 
@@ -23,35 +24,6 @@ std::string FolderOf(const std::string& path) {
   return parent.empty() ? "." : parent;
 }
 
-// Writes content to a new temporary next to path and syncs it; returns its
-// name. Removes the temporary and throws on any failure.
-std::string WriteTemporary(const std::string& path, const std::string& content) {
-  const std::filesystem::path target(path);
-  std::string temp =
-      (std::filesystem::path(FolderOf(path)) / ("." + target.filename().string() + ".tmp.XXXXXX"))
-          .string();
-  const int fd = mkstemp(temp.data());
-  if (fd < 0) ThrowSystemError("create a temporary file for", path, errno);
-  int error = 0;
-  // mkstemp creates 0600; outputs are meant to be shared like any file.
-  if (fchmod(fd, 0644) != 0) error = errno;
-  for (size_t done = 0; error == 0 && done < content.size();) {
-    const ssize_t n = write(fd, content.data() + done, content.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0)
-      error = errno;
-    else
-      done += static_cast<size_t>(n);
-  }
-  if (error == 0 && fsync(fd) != 0) error = errno;
-  if (close(fd) != 0 && error == 0) error = errno;
-  if (error != 0) {
-    unlink(temp.c_str());
-    ThrowSystemError("write", path, error);
-  }
-  return temp;
-}
-
 // Makes the renames durable; best effort, as not every file system allows it.
 void SyncFolder(const std::string& folder) {
   const int fd = open(folder.c_str(), O_RDONLY | O_DIRECTORY);
@@ -62,14 +34,71 @@ void SyncFolder(const std::string& folder) {
 
 }  // namespace
 
-void WriteFileAtomic(const std::string& path, const std::string& content) {
-  const std::string temp = WriteTemporary(path, content);
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    const int error = errno;
-    unlink(temp.c_str());
-    ThrowSystemError("rename a temporary file onto", path, error);
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  const std::filesystem::path target(path_);
+  temp_path_ = (std::filesystem::path(FolderOf(path_)) / ("." + target.filename().string() + ".tmp.XXXXXX")).string();
+  const int fd = mkstemp(temp_path_.data());
+  if (fd < 0) {
+    temp_path_.clear();
+    ThrowSystemError("create a temporary file for", path_, errno);
   }
-  SyncFolder(FolderOf(path));
+  // mkstemp creates 0600; outputs are meant to be shared like any file.
+  if (fchmod(fd, 0644) != 0 || (file_ = fdopen(fd, "wb")) == nullptr) {
+    const int error = errno;
+    close(fd);
+    Discard();
+    ThrowSystemError("open a temporary file for", path_, error);
+  }
+}
+
+AtomicFile::~AtomicFile() { Discard(); }
+
+void AtomicFile::Close() {
+  if (file_ == nullptr) return;
+  std::FILE* file = file_;
+  file_ = nullptr;
+  int error = 0;
+  if (std::fflush(file) != 0 || std::ferror(file)) error = errno != 0 ? errno : EIO;
+  if (error == 0 && fsync(fileno(file)) != 0) error = errno;
+  if (std::fclose(file) != 0 && error == 0) error = errno;
+  if (error != 0) {
+    Discard();
+    ThrowSystemError("write", path_, error);
+  }
+}
+
+void AtomicFile::Commit() {
+  Close();
+  if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
+    const int error = errno;
+    Discard();
+    ThrowSystemError("rename a temporary file onto", path_, error);
+  }
+  temp_path_.clear();
+  SyncFolder(FolderOf(path_));
+}
+
+void AtomicFile::Discard() {
+  if (file_ != nullptr) std::fclose(file_);
+  file_ = nullptr;
+  if (!temp_path_.empty()) unlink(temp_path_.c_str());
+  temp_path_.clear();
+}
+
+namespace {
+
+void WriteAll(AtomicFile* file, const std::string& content) {
+  errno = 0;
+  if (std::fwrite(content.data(), 1, content.size(), file->file()) != content.size())
+    ThrowSystemError("write", file->path(), errno != 0 ? errno : EIO);
+}
+
+}  // namespace
+
+void WriteFileAtomic(const std::string& path, const std::string& content) {
+  AtomicFile file(path);
+  WriteAll(&file, content);
+  file.Commit();
 }
 
 void WriteFilesAtomic(const std::string& folder, const std::vector<NamedFile>& files) {
@@ -77,25 +106,23 @@ void WriteFilesAtomic(const std::string& folder, const std::vector<NamedFile>& f
   std::filesystem::create_directories(folder, ec);
   if (ec) throw std::runtime_error("cannot create folder '" + folder + "': " + ec.message());
 
-  std::vector<std::string> targets, temps;
-  try {
-    for (const NamedFile& file : files) {
-      targets.push_back((std::filesystem::path(folder) / file.name).string());
-      temps.push_back(WriteTemporary(targets.back(), file.content));
+  // Every temporary is written and synced before the first rename; a failure
+  // before then leaves nothing (the destructors remove the temporaries).
+  std::vector<std::unique_ptr<AtomicFile>> pending;
+  for (const NamedFile& file : files) {
+    pending.push_back(std::make_unique<AtomicFile>((std::filesystem::path(folder) / file.name).string()));
+    WriteAll(pending.back().get(), file.content);
+    pending.back()->Close();
+  }
+  for (size_t i = 0; i < pending.size(); ++i) {
+    try {
+      pending[i]->Commit();
+    } catch (...) {
+      // Undo: drop what this call already put in place.
+      for (size_t j = 0; j < i; ++j) unlink(pending[j]->path().c_str());
+      throw;
     }
-  } catch (...) {
-    for (const std::string& temp : temps) unlink(temp.c_str());
-    throw;
   }
-  for (size_t i = 0; i < temps.size(); ++i) {
-    if (std::rename(temps[i].c_str(), targets[i].c_str()) == 0) continue;
-    // Undo: drop what this call already put in place and every temporary.
-    const int error = errno;
-    for (size_t j = 0; j < i; ++j) unlink(targets[j].c_str());
-    for (size_t j = i; j < temps.size(); ++j) unlink(temps[j].c_str());
-    ThrowSystemError("rename a temporary file onto", targets[i], error);
-  }
-  SyncFolder(folder);
 }
 
 }  // namespace dynav
