@@ -41,11 +41,11 @@ SHARED_PLANNER_KEYS = ["safety_margin", "sensing_radius"]
 APF_KEYS = ["influence_radius", "repulsion_gain", "repulsion_radius", "opposite_discount"]
 KEYS = OBSTACLE_KEYS + SHARED_PLANNER_KEYS + APF_KEYS
 GRID = {
-    "radius": [1.5, 2.0, 2.5, 3.0, 3.5, 4.0],
-    "spawn_clearance": [3.0, 5.0, 8.0],
+    "radius": [1.5, 2.5, 3.5, 4.0, 4.5, 5.0, 5.5, 6.0, 6.5, 7.0],
+    "spawn_clearance": [2.0, 3.0, 5.0, 8.0],
     "safety_margin": [0.0, 0.25, 0.5, 1.0],
-    "sensing_radius": [3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 15.0],
-    "influence_radius": [4.0, 6.0, 8.0, 10.0, 12.0],
+    "sensing_radius": [3.0, 4.0, 6.0, 8.0, 10.0, 15.0],
+    "influence_radius": [6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 14.0, 16.0],
     "repulsion_gain": [1.0, 2.0, 4.0, 8.0, 16.0],
     "repulsion_radius": [2.0, 3.0, 4.0, 6.0, 8.0],
     "opposite_discount": [0.25, 0.5, 0.75, 1.0],
@@ -215,7 +215,7 @@ def neighbours(values, key):
 def cmd_search(ev, args):
     rng = random.Random(args.rng_seed)
     local = args.around is not None
-    base = parse_values(args.around or [], current_values())
+    base = parse_values(args.values + (args.around or []), current_values())
     free = args.keys.split(",") if args.keys else KEYS
     best = []
     for trial in range(args.trials):
@@ -281,12 +281,19 @@ def main():
     parser.add_argument("--around", nargs="*", default=None,
                         help="search: local moves around these KEY=VALUE (or the current worlds when empty)")
     parser.add_argument("--keys", help="comma-separated keys to vary (search, sensitivity)")
+    parser.add_argument("--grid", nargs="*", default=[],
+                        help="search: KEY=V1,V2,... replaces that key's grid")
     parser.add_argument("--show", type=int, default=10)
     parser.add_argument("--rng-seed", type=int, default=1)
     parser.add_argument("--log", help="JSON-lines log of every evaluation")
     args = parser.parse_args()
     if args.command == "write":
         return cmd_write(args)
+    for pair in args.grid:
+        key, _, listed = pair.partition("=")
+        if key not in KEYS:
+            sys.exit("unknown key %r" % key)
+        GRID[key] = [float(v) for v in listed.split(",")]
     ev = Evaluator(args)
     {"eval": cmd_eval, "search": cmd_search, "sensitivity": cmd_sensitivity}[args.command](ev, args)
     print("log: " + ev.log_path, file=sys.stderr)

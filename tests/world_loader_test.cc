@@ -195,11 +195,11 @@ TEST(WorldLoader, PaperWorldsDifferOnlyInWhatTheTablesState) {
   EXPECT_EQ(sparse.robot.goal, (Cell{98, 98}));
   EXPECT_EQ(sparse.runs, 20);
   EXPECT_EQ(sparse.max_ticks, 2000);
-  EXPECT_DOUBLE_EQ(sparse.obstacles.radius, 1.5);
+  EXPECT_DOUBLE_EQ(sparse.obstacles.radius, 5.5);
   EXPECT_DOUBLE_EQ(sparse.obstacles.spawn_clearance, 3.0);
   ASSERT_EQ(sparse.planners.size(), 2u);
   EXPECT_EQ(sparse.planners[1].type, PlannerType::kAstarApf);
-  EXPECT_DOUBLE_EQ(sparse.planners[1].influence_radius, 8.0);
+  EXPECT_DOUBLE_EQ(sparse.planners[1].influence_radius, 16.0);
 
   // Distinct seeds, names and tables.
   EXPECT_NE(sparse.seed, fast_obstacles.seed);

@@ -11,15 +11,15 @@ arena: {width: 100, height: 100}
 robot: {start: [1, 1], goal: [98, 98], max_speed: 1, radius: 0.5}
 obstacles:
   count: 5
-  radius: 1.5              # calibrated once for all four paper worlds
+  radius: 5.5              # calibrated once for all four paper worlds (docs/CALIBRATION.md)
   max_speed: 2.0
   speed: fixed
   spawn_clearance: 3.0
 physics: {substeps: 4}
 planners:
-  A: {type: astar, safety_margin: 0.5, sensing_radius: 15}
-  B: {type: astar-apf, safety_margin: 0.5, sensing_radius: 15, influence_radius: 8,
-      repulsion_gain: 4.0, repulsion_radius: 6.0, opposite_discount: 0.5}
+  A: {type: astar, safety_margin: 0.0, sensing_radius: 15.0}
+  B: {type: astar-apf, safety_margin: 0.0, sensing_radius: 15.0, influence_radius: 16.0,
+      repulsion_gain: 1.0, repulsion_radius: 8.0, opposite_discount: 0.35}
 reference:                 # the paper's MEAN/AVERAGE row of Table II
   table: II
   A: {iterations: 61.65, distance: 80.3894, failure_rate: 0.65}
