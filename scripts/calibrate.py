@@ -44,11 +44,11 @@ GRID = {
     "radius": [1.5, 2.5, 3.5, 4.0, 4.5, 5.0, 5.5, 6.0, 6.5, 7.0],
     "spawn_clearance": [2.0, 3.0, 5.0, 8.0],
     "safety_margin": [0.0, 0.25, 0.5, 1.0],
-    "sensing_radius": [3.0, 4.0, 6.0, 8.0, 10.0, 15.0],
-    "influence_radius": [6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 14.0, 16.0],
-    "repulsion_gain": [1.0, 2.0, 4.0, 8.0, 16.0],
-    "repulsion_radius": [2.0, 3.0, 4.0, 6.0, 8.0],
-    "opposite_discount": [0.25, 0.5, 0.75, 1.0],
+    "sensing_radius": [3.0, 4.0, 6.0, 8.0, 10.0, 15.0, 20.0],
+    "influence_radius": [6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 14.0, 16.0, 18.0],
+    "repulsion_gain": [0.5, 1.0, 2.0, 4.0, 8.0, 16.0],
+    "repulsion_radius": [2.0, 3.0, 4.0, 6.0, 8.0, 10.0],
+    "opposite_discount": [0.15, 0.25, 0.35, 0.5, 0.75, 1.0],
 }
 
 
@@ -104,8 +104,9 @@ def run_candidate(dynav, values, runs, seed, jobs, workdir):
         with open(path, "w") as f:
             f.write(substitute(read_world(name), values))
         paths.append(path)
-    cmd = [dynav, "run"] + paths + ["--runs", str(runs), "--seed", str(seed), "--jobs", str(jobs),
-                                    "--quiet", "--out", out_dir]
+    cmd = [dynav, "run"] + paths + ["--runs", str(runs), "--jobs", str(jobs), "--quiet", "--out", out_dir]
+    if seed is not None:  # None: each world's own seed
+        cmd += ["--seed", str(seed)]
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
     rates = {}
     for name, table in zip(WORLDS, TABLES):
@@ -189,11 +190,29 @@ def values_text(values):
     return " ".join("%s=%g" % (k, values[k]) for k in KEYS)
 
 
+def markdown_rows(results):
+    """One Markdown table row per seed: each rate with its Wilson interval, and the orderings."""
+    cols = [(t, p) for t in TABLES for p in "AB"]
+    lines = ["| seed | " + " | ".join("%s %s" % c for c in cols) + " | orderings |",
+             "|---|" + "---|" * (len(cols) + 1)]
+    for seed, rates, _ in results:
+        cells = []
+        for c in cols:
+            k, n = rates[c]
+            lo, hi = wilson(k, n)
+            cells.append("%.3f [%.3f, %.3f]" % (k / n, lo, hi))
+        held = sum(ok for _, ok in orderings(rates))
+        lines.append("| %s | %s | %d/%d hold |" % ("world" if seed is None else seed, " | ".join(cells),
+                                                   held, len(orderings(rates))))
+    return "\n".join(lines)
+
+
 def cmd_eval(ev, args):
     values = parse_values(args.values, current_values())
     print(values_text(values))
-    for seed, rates, s in ev.evaluate(values, args.runs, args.seeds):
-        print("seed %d  score %.3f  %s" % (seed, s, describe(rates)))
+    results = ev.evaluate(values, args.runs, args.seeds)
+    for seed, rates, s in results:
+        print("seed %s  score %.3f  %s" % ("world" if seed is None else seed, s, describe(rates)))
         for (t, p) in sorted(TARGETS, key=lambda k: (TABLES.index(k[0]), k[1])):
             k, n = rates[(t, p)]
             lo, hi = wilson(k, n)
@@ -203,6 +222,7 @@ def cmd_eval(ev, args):
                   % (t, p, k, n, k / n, lo, hi, plo, phi, inside))
         for text, ok in orderings(rates):
             print("  %-38s %s" % (text, "holds" if ok else "VIOLATED"))
+    print(markdown_rows(results))
 
 
 def neighbours(values, key):
@@ -275,7 +295,8 @@ def main():
     parser.add_argument("values", nargs="*", help="KEY=VALUE overrides")
     parser.add_argument("--dynav", default=os.path.join(ROOT, "build", "dynav"))
     parser.add_argument("--runs", type=int, default=500)
-    parser.add_argument("--seeds", type=lambda s: [int(x) for x in s.split(",")], default=[1, 2, 3])
+    parser.add_argument("--seeds", type=lambda s: [None if x == "world" else int(x) for x in s.split(",")],
+                        default=[1, 2, 3], help="comma-separated; 'world' keeps each world's own seed")
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--trials", type=int, default=50)
     parser.add_argument("--around", nargs="*", default=None,
