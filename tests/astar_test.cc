@@ -12,6 +12,7 @@
 #include "dynav/cost_layer.h"
 #include "grid_oracle.h"
 #include "plan/astar_testing.h"
+#include "plan/search_state.h"
 
 namespace dynav {
 namespace {
@@ -291,11 +292,11 @@ TEST(AstarSearchTest, QueryStampWrapAroundKeepsResults) {
   std::mt19937 rng(8);
   const TestGrid a = RandomGrid(&rng, 30, 30, 0.2);
   const TestGrid b = RandomGrid(&rng, 30, 30, 0.2);
-  SetFirstQueryStampForTesting(0xFFFFFFFDu);
+  SetFirstQueryStampForTesting(kStampLimit - 3);
   AstarSearch wrapping;
   SetFirstQueryStampForTesting(0);
   AstarSearch fresh;
-  // The stamp passes 0xFFFFFFFF and wraps while queries alternate grids.
+  // The stamp reaches its limit and wraps while queries alternate grids.
   for (int k = 0; k < 8; ++k) {
     const TestGrid& t = k % 2 ? a : b;
     const Cell start = RandomCell(&rng, t.grid);

@@ -22,6 +22,10 @@ struct SearchOptions {
   // When the goal cannot be reached, return the path to the reached cell
   // nearest the goal (Euclidean) instead of no path.
   bool partial_when_unreachable = false;
+  // Without a cost layer, search by jump point search: the same optimal
+  // length from far fewer open-list operations, though the path may be
+  // another of the equally short ones. false forces plain A*.
+  bool allow_jump_points = true;
 };
 
 enum class SearchStatus {
@@ -53,7 +57,8 @@ class AstarSearch {
   PathResult Find(const PlanningGrid& grid, Cell start, Cell goal,
                   const SearchOptions& options = {}, const CostLayer* cost = nullptr);
 
-  // Bytes of search state kept per grid cell (the open list aside).
+  // Budget of search state kept per grid cell, the open list aside (now 12
+  // bytes of node and 2 bits of packed grid for jump point search).
   static constexpr int kBytesPerCell = 16;
 
  private:

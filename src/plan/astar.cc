@@ -9,45 +9,19 @@
 
 #include "dynav/cost_layer.h"
 #include "plan/astar_testing.h"
-#include "plan/open_list.h"
+#include "plan/blocked_bits.h"
+#include "plan/heuristic.h"
+#include "plan/jump_point_search.h"
+#include "plan/search_state.h"
 
 namespace dynav {
 namespace {
 
-constexpr double kSqrt2 = 1.41421356237309504880;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// Node::flags: the low bits hold the direction of the move that entered the
-// cell (kNoParent at the start), the high bit says the cell is closed.
-constexpr std::uint8_t kClosed = 0x80;
-constexpr std::uint8_t kDirectionMask = 0x0F;
-constexpr std::uint8_t kNoParent = 0x0F;
-
-// Moves 0-3 are straight, 4-7 diagonal.
-constexpr int kDx[8] = {1, -1, 0, 0, 1, -1, 1, -1};
-constexpr int kDy[8] = {0, 0, 1, -1, 1, 1, -1, -1};
-constexpr bool IsDiagonal(int direction) { return direction >= 4; }
-
-// Per-cell search state; valid only when stamp equals the current query's.
-struct Node {
-  double g;
-  std::uint32_t stamp;
-  std::uint8_t flags;
-};
-static_assert(sizeof(Node) <= AstarSearch::kBytesPerCell, "per-cell state over budget");
+static_assert(sizeof(Node) <= AstarSearch::kBytesPerCell - 1, "per-cell state over budget");
 
 std::atomic<std::uint32_t> first_query_stamp{0};
-
-template <Heuristic kHeuristic>
-double BaseHeuristic(int dx, int dy) {
-  const double ax = std::abs(dx);
-  const double ay = std::abs(dy);
-  if constexpr (kHeuristic == Heuristic::kEuclidean) {
-    return std::sqrt(ax * ax + ay * ay);
-  } else {
-    return ax > ay ? ax + (kSqrt2 - 1.0) * ay : ay + (kSqrt2 - 1.0) * ax;
-  }
-}
 
 // One query's inputs, flattened for the inner loop.
 struct Query {
@@ -68,30 +42,8 @@ struct Query {
 void SetFirstQueryStampForTesting(std::uint32_t stamp) { first_query_stamp = stamp; }
 
 struct AstarSearch::Impl {
-  std::vector<Node> nodes;
-  std::uint32_t stamp = first_query_stamp.load();
-  OpenList open;
-
-  // Starts a query on a grid of size cells without clearing the nodes: a new
-  // stamp invalidates them all, except when the counter wraps.
-  void BeginQuery(int size) {
-    if (nodes.size() != static_cast<size_t>(size)) nodes.assign(size, Node{0.0, 0, 0});
-    if (++stamp == 0) {
-      for (Node& n : nodes) n.stamp = 0;
-      stamp = 1;
-    }
-    open.Clear();
-  }
-
-  Node& Touch(int index) {
-    Node& n = nodes[index];
-    if (n.stamp != stamp) {
-      n.stamp = stamp;
-      n.g = kInfinity;
-      n.flags = 0;
-    }
-    return n;
-  }
+  SearchState state{first_query_stamp.load()};
+  BlockedBits bits;
 
   // Runs the search; returns the cell the path ends at (the goal, the nearest
   // expanded cell for a partial path) or -1.
@@ -103,9 +55,8 @@ struct AstarSearch::Impl {
     };
     auto is_free = [&](int index) { return q.cells[index] == CellState::kFree || index == q.start; };
 
-    Node& start = Touch(q.start);
-    start.g = 0.0;
-    start.flags = kNoParent;
+    OpenList& open = state.open();
+    state.SetStart(q.start);
     open.Push(heuristic(q.start % w, q.start / w), 0.0, q.start, q.start / w);
 
     int nearest = -1;
@@ -114,9 +65,9 @@ struct AstarSearch::Impl {
     int count = 0;
     while (!open.empty()) {
       const OpenEntry entry = open.Pop();
-      Node& node = nodes[entry.index];
-      if (node.flags & kClosed) continue;  // a stale duplicate
-      node.flags |= kClosed;
+      Node& node = state.node(entry.index);
+      if (node.key & kClosed) continue;  // a stale duplicate
+      node.key |= kClosed;
       ++count;
       if (entry.index == q.goal) {
         *expanded = count;
@@ -139,8 +90,8 @@ struct AstarSearch::Impl {
         const int nx = x + kDx[direction];
         const int ny = y + kDy[direction];
         const int next = entry.index + kDx[direction] + kDy[direction] * w;
-        Node& n = Touch(next);
-        if (n.flags & kClosed) return;
+        Node& n = state.Touch(next);
+        if (n.key & kClosed) return;
         double new_g;
         if constexpr (kWeighted) {
           new_g = g + step * static_cast<double>(q.factors[next]);
@@ -148,8 +99,7 @@ struct AstarSearch::Impl {
           new_g = g + step;
         }
         if (new_g < n.g) {
-          n.g = new_g;
-          n.flags = static_cast<std::uint8_t>(direction);
+          state.SetParent(n, new_g, direction);
           open.Push(new_g + heuristic(nx, ny), new_g, next, ny);
         }
       };
@@ -175,22 +125,6 @@ struct AstarSearch::Impl {
   int Dispatch(Heuristic heuristic, const Query& q, int* expanded) {
     return heuristic == Heuristic::kOctile ? Search<Heuristic::kOctile, kWeighted>(q, expanded)
                                            : Search<Heuristic::kEuclidean, kWeighted>(q, expanded);
-  }
-
-  // Walks the parent directions back from end and fills cells and length.
-  void TracePath(const PlanningGrid& grid, int end, PathResult* result) const {
-    int straight = 0;
-    int diagonal = 0;
-    int index = end;
-    for (;;) {
-      result->cells.push_back(grid.CellOf(index));
-      const int direction = nodes[index].flags & kDirectionMask;
-      if (direction == kNoParent) break;
-      (IsDiagonal(direction) ? diagonal : straight)++;
-      index -= kDx[direction] + kDy[direction] * grid.width();
-    }
-    std::reverse(result->cells.begin(), result->cells.end());
-    result->length = straight + diagonal * kSqrt2;
   }
 };
 
@@ -224,13 +158,29 @@ PathResult AstarSearch::Find(const PlanningGrid& grid, Cell start, Cell goal,
   const bool goal_enterable = !grid.IsBlocked(q.goal) || q.goal == q.start;
   if (!goal_enterable && !q.partial) return result;  // kNoPath without searching
 
-  impl_->BeginQuery(grid.size());
-  const int end = weighted ? impl_->Dispatch<true>(options.heuristic, q, &result.expanded)
-                           : impl_->Dispatch<false>(options.heuristic, q, &result.expanded);
-  if (end < 0) return result;
+  SearchState& state = impl_->state;
+  int end = -1;
+  bool jumps = false;
+  // Jump point search assumes a free start; a blocked goal only matters for
+  // partial paths, which it does not produce.
+  if (!weighted && options.allow_jump_points && !grid.IsBlocked(q.start) && !grid.IsBlocked(q.goal)) {
+    impl_->bits.Build(grid);
+    state.BeginQuery(grid.size());
+    end = JumpPointSearch(impl_->bits, options.heuristic, start, goal, &state, &result.expanded);
+    jumps = end >= 0;
+    if (end < 0 && !q.partial) return result;
+  }
+  if (end < 0) {
+    int expanded = 0;
+    state.BeginQuery(grid.size());
+    end = weighted ? impl_->Dispatch<true>(options.heuristic, q, &expanded)
+                   : impl_->Dispatch<false>(options.heuristic, q, &expanded);
+    result.expanded += expanded;
+    if (end < 0) return result;
+  }
   result.status = end == q.goal ? SearchStatus::kFound : SearchStatus::kPartial;
-  result.cost = impl_->nodes[end].g;
-  impl_->TracePath(grid, end, &result);
+  result.cost = state.node(end).g;
+  state.TracePath(grid.width(), end, jumps, &result.cells, &result.length);
   return result;
 }
 

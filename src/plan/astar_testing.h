@@ -6,7 +6,7 @@
 namespace dynav {
 
 // The query stamp that AstarSearch objects created afterwards start from, so a
-// test can drive the 32-bit stamp counter through its wrap-around quickly.
+// test can drive the query stamp counter through its wrap-around quickly.
 void SetFirstQueryStampForTesting(std::uint32_t stamp);
 
 }  // namespace dynav

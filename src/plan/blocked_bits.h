@@ -1,0 +1,51 @@
+// The planning grid packed one bit per cell (1 = blocked), by rows and by
+// columns, so jump point search scans 64 cells of a line per step.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "dynav/planning_grid.h"
+
+namespace dynav {
+
+// Lines of bits: line i, bit p is cell p of line i. Everything outside the
+// lines (line -1 and count, position -1 and past length) reads as blocked.
+class BitLines {
+ public:
+  void Resize(int count, int length);
+  int count() const { return count_; }
+  int length() const { return length_; }
+  int words() const { return words_; }
+  std::uint64_t* Line(int i) { return bits_.data() + (i + 1) * stride_ + 1; }
+  const std::uint64_t* Line(int i) const { return bits_.data() + (i + 1) * stride_ + 1; }
+  bool Blocked(int line, int p) const { return (Line(line)[p >> 6] >> (p & 63)) & 1; }
+
+  // First position at or after from (toward higher positions) that is
+  // blocked, or whose neighbour on an adjacent line is free while the cell
+  // behind that neighbour is blocked (a forced neighbour of a move along the
+  // line). *forced says which. ScanBackward is the mirror image.
+  int ScanForward(int line, int from, bool* forced) const;
+  int ScanBackward(int line, int from, bool* forced) const;
+
+ private:
+  int count_ = 0;
+  int length_ = 0;
+  int words_ = 0;
+  int stride_ = 0;
+  std::vector<std::uint64_t> bits_;
+};
+
+class BlockedBits {
+ public:
+  // Packs grid; rows(): line y is row y, cols(): line x is column x.
+  void Build(const PlanningGrid& grid);
+  const BitLines& rows() const { return rows_; }
+  const BitLines& cols() const { return cols_; }
+
+ private:
+  BitLines rows_;
+  BitLines cols_;
+};
+
+}  // namespace dynav

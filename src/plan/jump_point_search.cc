@@ -1,0 +1,141 @@
+#include "plan/jump_point_search.h"
+
+#include <cassert>
+
+#include "plan/heuristic.h"
+
+namespace dynav {
+namespace {
+
+template <Heuristic kHeuristic>
+class JumpSearch {
+ public:
+  JumpSearch(const BlockedBits& bits, Cell goal, SearchState* state)
+      : rows_(bits.rows()), cols_(bits.cols()), width_(rows_.length()), goal_(goal), state_(state) {}
+
+  int Run(Cell start, int* expanded) {
+    const int goal_index = goal_.y * width_ + goal_.x;
+    const int start_index = start.y * width_ + start.x;
+    OpenList& open = state_->open();
+    state_->SetStart(start_index);
+    open.Push(Heuristic(start.x, start.y), 0.0, start_index, start.y);
+    int count = 0;
+    while (!open.empty()) {
+      const OpenEntry entry = open.Pop();
+      Node& node = state_->node(entry.index);
+      if (node.key & kClosed) continue;  // a stale duplicate
+      node.key |= kClosed;
+      ++count;
+      if (entry.index == goal_index) {
+        *expanded = count;
+        return goal_index;
+      }
+      Expand(entry.index - entry.y * width_, entry.y, node.g, node.key & kDirectionMask);
+    }
+    *expanded = count;
+    return -1;
+  }
+
+ private:
+  double Heuristic(int x, int y) const { return BaseHeuristic<kHeuristic>(goal_.x - x, goal_.y - y); }
+  bool Blocked(int x, int y) const { return rows_.Blocked(y, x); }
+
+  // Pushes the successors of (x, y), pruned by the move that entered it.
+  void Expand(int x, int y, double g, int direction) {
+    if (direction == static_cast<int>(kNoParent)) {
+      for (int d = 0; d < 8; ++d) Add(x, y, g, kDx[d], kDy[d]);
+      return;
+    }
+    const int dx = kDx[direction];
+    const int dy = kDy[direction];
+    if (IsDiagonal(direction)) {
+      Add(x, y, g, dx, 0);
+      Add(x, y, g, 0, dy);
+      Add(x, y, g, dx, dy);
+      return;
+    }
+    Add(x, y, g, dx, dy);
+    // A free side cell whose cell behind is blocked could not be reached
+    // more cheaply without passing here: it and the diagonal past it are
+    // forced.
+    for (int side = -1; side <= 1; side += 2) {
+      const int px = dy == 0 ? 0 : side;
+      const int py = dy == 0 ? side : 0;
+      if (!Blocked(x + px, y + py) && Blocked(x - dx + px, y - dy + py)) {
+        Add(x, y, g, px, py);
+        Add(x, y, g, dx + px, dy + py);
+      }
+    }
+  }
+
+  void Add(int x, int y, double g, int dx, int dy) {
+    const bool diagonal = dx != 0 && dy != 0;
+    const int k = diagonal ? JumpDiagonal(x, y, dx, dy) : JumpStraight(x, y, dx, dy);
+    if (k == 0) return;
+    const int jx = x + k * dx;
+    const int jy = y + k * dy;
+    const int j = jy * width_ + jx;
+    Node& n = state_->Touch(j);
+    if (n.key & kClosed) return;
+    // Formed as TracePath forms it, so the parent is found again exactly.
+    const double new_g = g + k * (diagonal ? kSqrt2 : 1.0);
+    if (new_g < n.g) {
+      state_->SetParent(n, new_g, DirectionOf(dx, dy));
+      state_->open().Push(new_g + Heuristic(jx, jy), new_g, j, jy);
+    }
+  }
+
+  // Steps from (x, y) to the next jump point along a row or column; 0 when
+  // the scan runs into a blocked cell first.
+  int JumpStraight(int x, int y, int dx, int dy) const {
+    bool forced = false;
+    if (dy == 0) {
+      if (dx > 0) {
+        const int p = rows_.ScanForward(y, x + 1, &forced);
+        if (goal_.y == y && goal_.x > x && goal_.x <= p) return goal_.x - x;
+        return forced ? p - x : 0;
+      }
+      const int p = rows_.ScanBackward(y, x - 1, &forced);
+      if (goal_.y == y && goal_.x < x && goal_.x >= p) return x - goal_.x;
+      return forced ? x - p : 0;
+    }
+    if (dy > 0) {
+      const int p = cols_.ScanForward(x, y + 1, &forced);
+      if (goal_.x == x && goal_.y > y && goal_.y <= p) return goal_.y - y;
+      return forced ? p - y : 0;
+    }
+    const int p = cols_.ScanBackward(x, y - 1, &forced);
+    if (goal_.x == x && goal_.y < y && goal_.y >= p) return y - goal_.y;
+    return forced ? y - p : 0;
+  }
+
+  // Steps diagonally until the goal or a cell whose straight scans find a
+  // jump point; 0 when a diagonal move is not allowed first.
+  int JumpDiagonal(int x, int y, int dx, int dy) const {
+    for (int k = 1;; ++k) {
+      if (Blocked(x + dx, y) || Blocked(x, y + dy) || Blocked(x + dx, y + dy)) return 0;
+      x += dx;
+      y += dy;
+      if ((x == goal_.x && y == goal_.y) || JumpStraight(x, y, dx, 0) != 0 ||
+          JumpStraight(x, y, 0, dy) != 0)
+        return k;
+    }
+  }
+
+  const BitLines& rows_;
+  const BitLines& cols_;
+  const int width_;
+  const Cell goal_;
+  SearchState* state_;
+};
+
+}  // namespace
+
+int JumpPointSearch(const BlockedBits& bits, Heuristic heuristic, Cell start, Cell goal,
+                    SearchState* state, int* expanded) {
+  assert(!bits.rows().Blocked(start.y, start.x) && !bits.rows().Blocked(goal.y, goal.x));
+  if (heuristic == Heuristic::kOctile) return JumpSearch<Heuristic::kOctile>(bits, goal, state).Run(start, expanded);
+  return JumpSearch<Heuristic::kEuclidean>(bits, goal, state).Run(start, expanded);
+}
+
+}  // namespace dynav

@@ -1,0 +1,21 @@
+// Jump point search (Harabor and Grastien 2011) for uniform-cost queries on
+// the 8-connected grid without corner cutting. With that rule a diagonal move
+// has no forced neighbours, so only straight scans stop at jump points and a
+// diagonal scan stops where one of its two straight scans does.
+#pragma once
+
+#include "dynav/geometry.h"
+#include "dynav/world_def.h"
+#include "plan/blocked_bits.h"
+#include "plan/search_state.h"
+
+namespace dynav {
+
+// Searches from start to goal, both free cells of bits. Returns the goal's
+// index when reached, else -1. Each node's entering direction points back
+// along a straight or diagonal segment to its parent (SearchState::TracePath
+// with jumps). *expanded counts the nodes taken off the open list.
+int JumpPointSearch(const BlockedBits& bits, Heuristic heuristic, Cell start, Cell goal,
+                    SearchState* state, int* expanded);
+
+}  // namespace dynav
