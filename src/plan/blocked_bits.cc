@@ -11,31 +11,17 @@ namespace {
 
 constexpr std::uint64_t kAll = ~std::uint64_t{0};
 
-// Bits of 64 cells from cells[0..n): 1 where blocked; missing cells blocked.
-std::uint64_t PackWord(const CellState* cells, int n) {
-  std::uint64_t word = 0;
-  int b = 0;
-#ifdef __SSE2__
-  const __m128i zero = _mm_setzero_si128();
-  for (; b + 16 <= n; b += 16) {
-    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(cells + b));
-    const auto free = static_cast<std::uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(v, zero)));
-    word |= static_cast<std::uint64_t>(~free & 0xFFFFu) << b;
-  }
-#endif
-  for (; b < n; ++b) word |= static_cast<std::uint64_t>(cells[b] != CellState::kFree) << b;
-  if (n < 64) word |= kAll << n;
-  return word;
-}
-
-// In place: afterwards bit i of a[j] is what bit j of a[i] was.
+// In place: afterwards bit i of a[j] is what bit j of a[i] was. Swaps ever
+// smaller off-diagonal blocks; the inner loops run over contiguous rows.
 void Transpose64(std::uint64_t a[64]) {
   std::uint64_t mask = 0x00000000FFFFFFFFull;
   for (int j = 32; j != 0; j >>= 1, mask ^= mask << j) {
-    for (int k = 0; k < 64; k = ((k | j) + 1) & ~j) {
-      const std::uint64_t t = ((a[k] >> j) ^ a[k | j]) & mask;
-      a[k] ^= t << j;
-      a[k | j] ^= t;
+    for (int k0 = 0; k0 < 64; k0 += 2 * j) {
+      for (int k = k0; k < k0 + j; ++k) {
+        const std::uint64_t t = ((a[k] >> j) ^ a[k + j]) & mask;
+        a[k] ^= t << j;
+        a[k + j] ^= t;
+      }
     }
   }
 }
@@ -50,43 +36,6 @@ void BitLines::Resize(int count, int length) {
   bits_.assign(static_cast<size_t>(count + 2) * stride_, kAll);
 }
 
-int BitLines::ScanForward(int line, int from, bool* forced) const {
-  const std::uint64_t* a = Line(line - 1);
-  const std::uint64_t* c = Line(line);
-  const std::uint64_t* d = Line(line + 1);
-  int w = from >> 6;
-  std::uint64_t mask = kAll << (from & 63);
-  for (;; ++w, mask = kAll) {
-    // Bit p of behind_a: cell p - 1 of line - 1 is blocked.
-    const std::uint64_t behind_a = (a[w] << 1) | (a[w - 1] >> 63);
-    const std::uint64_t behind_d = (d[w] << 1) | (d[w - 1] >> 63);
-    const std::uint64_t hits = (c[w] | (~a[w] & behind_a) | (~d[w] & behind_d)) & mask;
-    if (hits != 0) {
-      const int bit = __builtin_ctzll(hits);
-      *forced = ((c[w] >> bit) & 1) == 0;
-      return w * 64 + bit;
-    }
-  }
-}
-
-int BitLines::ScanBackward(int line, int from, bool* forced) const {
-  const std::uint64_t* a = Line(line - 1);
-  const std::uint64_t* c = Line(line);
-  const std::uint64_t* d = Line(line + 1);
-  int w = from >> 6;
-  std::uint64_t mask = kAll >> (63 - (from & 63));
-  for (;; --w, mask = kAll) {
-    const std::uint64_t behind_a = (a[w] >> 1) | (a[w + 1] << 63);
-    const std::uint64_t behind_d = (d[w] >> 1) | (d[w + 1] << 63);
-    const std::uint64_t hits = (c[w] | (~a[w] & behind_a) | (~d[w] & behind_d)) & mask;
-    if (hits != 0) {
-      const int bit = 63 - __builtin_clzll(hits);
-      *forced = ((c[w] >> bit) & 1) == 0;
-      return w * 64 + bit;
-    }
-  }
-}
-
 void BlockedBits::Build(const PlanningGrid& grid) {
   const int width = grid.width();
   const int height = grid.height();
@@ -97,10 +46,35 @@ void BlockedBits::Build(const PlanningGrid& grid) {
   const CellState* cells = grid.cells().data();
   for (int y = 0; y < height; ++y) {
     std::uint64_t* row = rows_.Line(y);
-    for (int w = 0; w < rows_.words(); ++w) {
-      const int x = w * 64;
-      row[w] = PackWord(cells + y * width + x, std::min(64, width - x));
+    const CellState* line = cells + static_cast<size_t>(y) * width;
+    int x = 0;
+#ifdef __SSE2__
+    // 16 cells per step; a step never straddles two words. The last step
+    // reloads the final 16 cells and keeps the ones not yet packed.
+    auto blocked16 = [&](int at) {
+      const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(line + at));
+      const auto free = _mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_setzero_si128()));
+      return static_cast<std::uint64_t>(~static_cast<std::uint32_t>(free) & 0xFFFFu);
+    };
+    std::uint64_t word = 0;
+    for (; x + 16 <= width; x += 16) {
+      word |= blocked16(x) << (x & 63);
+      if ((x & 63) == 48) {
+        row[x >> 6] = word;
+        word = 0;
+      }
     }
+    if (x < width && width >= 16) {
+      word |= (blocked16(width - 16) >> (16 - (width - x))) << (x & 63);
+      x = width;
+    }
+    if (x & 63) row[(x - 1) >> 6] = word;
+#endif
+    for (; x < width; ++x) {
+      if ((x & 63) == 0) row[x >> 6] = 0;
+      row[x >> 6] |= static_cast<std::uint64_t>(line[x] != CellState::kFree) << (x & 63);
+    }
+    if (width & 63) row[width >> 6] |= kAll << (width & 63);
   }
   // Columns: transpose 64 x 64 blocks of rows.
   std::uint64_t block[64];

@@ -36,6 +36,43 @@ class BitLines {
   std::vector<std::uint64_t> bits_;
 };
 
+inline int BitLines::ScanForward(int line, int from, bool* forced) const {
+  const std::uint64_t* a = Line(line - 1);
+  const std::uint64_t* c = Line(line);
+  const std::uint64_t* d = Line(line + 1);
+  int w = from >> 6;
+  std::uint64_t mask = ~std::uint64_t{0} << (from & 63);
+  for (;; ++w, mask = ~std::uint64_t{0}) {
+    // Bit p of behind_a: cell p - 1 of line - 1 is blocked.
+    const std::uint64_t behind_a = (a[w] << 1) | (a[w - 1] >> 63);
+    const std::uint64_t behind_d = (d[w] << 1) | (d[w - 1] >> 63);
+    const std::uint64_t hits = (c[w] | (~a[w] & behind_a) | (~d[w] & behind_d)) & mask;
+    if (hits != 0) {
+      const int bit = __builtin_ctzll(hits);
+      *forced = ((c[w] >> bit) & 1) == 0;
+      return w * 64 + bit;
+    }
+  }
+}
+
+inline int BitLines::ScanBackward(int line, int from, bool* forced) const {
+  const std::uint64_t* a = Line(line - 1);
+  const std::uint64_t* c = Line(line);
+  const std::uint64_t* d = Line(line + 1);
+  int w = from >> 6;
+  std::uint64_t mask = ~std::uint64_t{0} >> (63 - (from & 63));
+  for (;; --w, mask = ~std::uint64_t{0}) {
+    const std::uint64_t behind_a = (a[w] >> 1) | (a[w + 1] << 63);
+    const std::uint64_t behind_d = (d[w] >> 1) | (d[w + 1] << 63);
+    const std::uint64_t hits = (c[w] | (~a[w] & behind_a) | (~d[w] & behind_d)) & mask;
+    if (hits != 0) {
+      const int bit = 63 - __builtin_clzll(hits);
+      *forced = ((c[w] >> bit) & 1) == 0;
+      return w * 64 + bit;
+    }
+  }
+}
+
 class BlockedBits {
  public:
   // Packs grid; rows(): line y is row y, cols(): line x is column x.

@@ -1,0 +1,69 @@
+#include "plan/blocked_bits.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace dynav {
+namespace {
+
+PlanningGrid RandomGrid(std::mt19937* rng, int width, int height, double density) {
+  PlanningGrid grid(width, height);
+  std::bernoulli_distribution blocked(density);
+  for (int i = 0; i < grid.size(); ++i)
+    if (blocked(*rng)) grid.Set(i, i % 3 ? CellState::kObstacle : CellState::kStatic);
+  return grid;
+}
+
+bool Outside(const PlanningGrid& g, int x, int y) { return !g.Contains(Cell{x, y}); }
+bool BlockedAt(const PlanningGrid& g, int x, int y) { return Outside(g, x, y) || g.IsBlocked(Cell{x, y}); }
+
+TEST(BlockedBitsTest, RowsAndColumnsMatchTheGridInsideAndOut) {
+  std::mt19937 rng(3);
+  BlockedBits bits;  // reused across sizes on purpose
+  for (int trial = 0; trial < 60; ++trial) {
+    const int width = std::uniform_int_distribution<int>(1, 200)(rng);
+    const int height = std::uniform_int_distribution<int>(1, 200)(rng);
+    const PlanningGrid grid = RandomGrid(&rng, width, height, 0.3);
+    bits.Build(grid);
+    for (int y = -1; y <= height; ++y)
+      for (int x = -1; x <= width + 64; ++x) {
+        if (y >= 0 && y < height) ASSERT_EQ(bits.rows().Blocked(y, x), BlockedAt(grid, x, y)) << x << "," << y;
+        if (x <= width) ASSERT_EQ(bits.cols().Blocked(x, y), BlockedAt(grid, x, y)) << x << "," << y;
+      }
+  }
+}
+
+// The scans against a cell-by-cell walk along each row.
+TEST(BlockedBitsTest, ScansStopAtTheFirstBlockedOrForcedCell) {
+  std::mt19937 rng(4);
+  BlockedBits bits;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int width = std::uniform_int_distribution<int>(1, 150)(rng);
+    const int height = std::uniform_int_distribution<int>(1, 20)(rng);
+    const PlanningGrid grid = RandomGrid(&rng, width, height, std::uniform_real_distribution<double>(0.0, 0.5)(rng));
+    bits.Build(grid);
+    for (int y = 0; y < height; ++y) {
+      for (int from = 0; from < width; ++from) {
+        for (int step = -1; step <= 1; step += 2) {
+          int p = from;
+          bool forced = false;
+          for (;; p += step) {
+            if (BlockedAt(grid, p, y)) break;
+            forced = (!BlockedAt(grid, p, y - 1) && BlockedAt(grid, p - step, y - 1)) ||
+                     (!BlockedAt(grid, p, y + 1) && BlockedAt(grid, p - step, y + 1));
+            if (forced) break;
+          }
+          bool got_forced = false;
+          const int got = step > 0 ? bits.rows().ScanForward(y, from, &got_forced)
+                                   : bits.rows().ScanBackward(y, from, &got_forced);
+          ASSERT_EQ(got, p) << "row " << y << " from " << from << " step " << step;
+          ASSERT_EQ(got_forced, forced) << "row " << y << " from " << from << " step " << step;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace dynav

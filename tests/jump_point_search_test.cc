@@ -1,0 +1,98 @@
+// Jump point search, reached through AstarSearch::Find without a cost layer,
+// against the brute-force oracle and against plain A* on the same queries.
+#include "plan/jump_point_search.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "dynav/astar.h"
+#include "grid_oracle.h"
+#include "test_grids.h"
+
+namespace dynav {
+namespace {
+
+using testing::ExpectValidPath;
+using testing::OracleDistances;
+using testing::RandomCell;
+using testing::RandomGrid;
+using testing::TestGrid;
+
+constexpr double kTolerance = 1e-9;
+
+SearchOptions Options(Heuristic h, bool partial, bool jumps) {
+  SearchOptions options;
+  options.heuristic = h;
+  options.partial_when_unreachable = partial;
+  options.allow_jump_points = jumps;
+  return options;
+}
+
+TEST(JumpPointSearchTest, RandomGridsMatchDijkstraAndPlainAstar) {
+  std::mt19937 rng(2024);
+  AstarSearch jumps;
+  AstarSearch plain;
+  int found = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    // Wide grids too, so scans cross 64-cell words.
+    const int width = std::uniform_int_distribution<int>(1, trial % 3 ? 40 : 150)(rng);
+    const int height = std::uniform_int_distribution<int>(1, trial % 3 ? 40 : 150)(rng);
+    const double density = std::uniform_real_distribution<double>(0.0, 0.45)(rng);
+    const TestGrid t = RandomGrid(&rng, width, height, density);
+    const Cell start = RandomCell(&rng, t.grid);
+    const Cell goal = RandomCell(&rng, t.grid);
+    const double optimum = OracleDistances(t.oracle, t.grid.Index(start))[t.grid.Index(goal)];
+    for (Heuristic h : {Heuristic::kEuclidean, Heuristic::kOctile}) {
+      for (bool partial : {false, true}) {
+        SCOPED_TRACE(::testing::Message() << "trial " << trial << " heuristic " << int(h) << " partial " << partial);
+        const PathResult r = jumps.Find(t.grid, start, goal, Options(h, partial, true));
+        const PathResult a = plain.Find(t.grid, start, goal, Options(h, partial, false));
+        EXPECT_EQ(r.status, a.status);
+        if (std::isinf(optimum)) {
+          // Partial paths come from the plain A* fallback: the same cells.
+          EXPECT_EQ(r.cells, a.cells);
+          continue;
+        }
+        ASSERT_EQ(r.status, SearchStatus::kFound);
+        EXPECT_EQ(r.cells.back(), goal);
+        EXPECT_NEAR(ExpectValidPath(t, r, start), optimum, kTolerance);
+        EXPECT_NEAR(r.cost, optimum, kTolerance);
+        EXPECT_NEAR(a.length, optimum, kTolerance);
+        ++found;
+      }
+    }
+  }
+  EXPECT_GT(found, 1000);
+}
+
+TEST(JumpPointSearchTest, OpenGridNeedsFewExpansions) {
+  const PlanningGrid grid(300, 200);
+  AstarSearch search;
+  const PathResult r = search.Find(grid, {2, 3}, {290, 150});
+  ASSERT_EQ(r.status, SearchStatus::kFound);
+  EXPECT_NEAR(r.length, 147 * std::sqrt(2.0) + 141, kTolerance);
+  EXPECT_EQ(r.cells.size(), 289u);  // one cell per move: 147 diagonal, 141 straight
+  // Jump points only, where plain A* takes each path cell off the open list.
+  EXPECT_LT(r.expanded, 20);
+}
+
+TEST(JumpPointSearchTest, BlockedStartFallsBackToPlainAstar) {
+  std::mt19937 rng(31);
+  AstarSearch search;
+  for (int trial = 0; trial < 100; ++trial) {
+    TestGrid t = RandomGrid(&rng, 50, 30, 0.25);
+    const Cell start = RandomCell(&rng, t.grid);
+    const Cell goal = RandomCell(&rng, t.grid);
+    t.grid.Set(start, CellState::kObstacle);  // the oracle counts the source as free
+    const double optimum = OracleDistances(t.oracle, t.grid.Index(start))[t.grid.Index(goal)];
+    const PathResult r = search.Find(t.grid, start, goal);
+    if (std::isinf(optimum) || start == goal) continue;
+    ASSERT_EQ(r.status, SearchStatus::kFound) << "trial " << trial;
+    EXPECT_NEAR(ExpectValidPath(t, r, start), optimum, kTolerance);
+  }
+}
+
+}  // namespace
+}  // namespace dynav
