@@ -34,6 +34,23 @@ TEST(BlockedBitsTest, RowsAndColumnsMatchTheGridInsideAndOut) {
   }
 }
 
+TEST(BlockedBitsTest, RebuildOfTheSameSizeFollowsChanges) {
+  std::mt19937 rng(5);
+  PlanningGrid grid = RandomGrid(&rng, 130, 70, 0.2);
+  BlockedBits bits;
+  bits.Build(grid);
+  std::uniform_int_distribution<int> cell(0, grid.size() - 1);
+  for (int round = 0; round < 20; ++round) {
+    for (int k = 0; k < 50; ++k) grid.Set(cell(rng), k % 2 ? CellState::kFree : CellState::kObstacle);
+    bits.Build(grid);
+    for (int y = 0; y < grid.height(); ++y)
+      for (int x = 0; x < grid.width(); ++x) {
+        ASSERT_EQ(bits.rows().Blocked(y, x), grid.IsBlocked(Cell{x, y}));
+        ASSERT_EQ(bits.cols().Blocked(x, y), grid.IsBlocked(Cell{x, y}));
+      }
+  }
+}
+
 // The scans against a cell-by-cell walk along each row.
 TEST(BlockedBitsTest, ScansStopAtTheFirstBlockedOrForcedCell) {
   std::mt19937 rng(4);

@@ -36,46 +36,66 @@ void BitLines::Resize(int count, int length) {
   bits_.assign(static_cast<size_t>(count + 2) * stride_, kAll);
 }
 
+namespace {
+
+// Packs the cells of one row into words, 1 = blocked, bits past width set.
+void PackRow(const CellState* line, int width, std::uint64_t* row) {
+  int x = 0;
+#ifdef __SSE2__
+  // 16 cells per step; a step never straddles two words. The last step
+  // reloads the final 16 cells and keeps the ones not yet packed.
+  auto blocked16 = [&](int at) {
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(line + at));
+    const auto free = _mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_setzero_si128()));
+    return static_cast<std::uint64_t>(~static_cast<std::uint32_t>(free) & 0xFFFFu);
+  };
+  std::uint64_t word = 0;
+  for (; x + 16 <= width; x += 16) {
+    word |= blocked16(x) << (x & 63);
+    if ((x & 63) == 48) {
+      row[x >> 6] = word;
+      word = 0;
+    }
+  }
+  if (x < width && width >= 16) {
+    word |= (blocked16(width - 16) >> (16 - (width - x))) << (x & 63);
+    x = width;
+  }
+  if (x & 63) row[(x - 1) >> 6] = word;
+#endif
+  for (; x < width; ++x) {
+    if ((x & 63) == 0) row[x >> 6] = 0;
+    row[x >> 6] |= static_cast<std::uint64_t>(line[x] != CellState::kFree) << (x & 63);
+  }
+  if (width & 63) row[width >> 6] |= kAll << (width & 63);
+}
+
+}  // namespace
+
 void BlockedBits::Build(const PlanningGrid& grid) {
   const int width = grid.width();
   const int height = grid.height();
-  if (rows_.count() != height || rows_.length() != width) {
-    rows_.Resize(height, width);
-    cols_.Resize(width, height);
-  }
   const CellState* cells = grid.cells().data();
-  for (int y = 0; y < height; ++y) {
-    std::uint64_t* row = rows_.Line(y);
-    const CellState* line = cells + static_cast<size_t>(y) * width;
-    int x = 0;
-#ifdef __SSE2__
-    // 16 cells per step; a step never straddles two words. The last step
-    // reloads the final 16 cells and keeps the ones not yet packed.
-    auto blocked16 = [&](int at) {
-      const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(line + at));
-      const auto free = _mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_setzero_si128()));
-      return static_cast<std::uint64_t>(~static_cast<std::uint32_t>(free) & 0xFFFFu);
-    };
-    std::uint64_t word = 0;
-    for (; x + 16 <= width; x += 16) {
-      word |= blocked16(x) << (x & 63);
-      if ((x & 63) == 48) {
-        row[x >> 6] = word;
-        word = 0;
+  if (rows_.count() == height && rows_.length() == width) {
+    // Same size as the last query's grid (usually the last tick's): flip
+    // the column bits of the cells that changed, sparing the transpose.
+    scratch_.resize(rows_.words());
+    for (int y = 0; y < height; ++y) {
+      PackRow(cells + static_cast<size_t>(y) * width, width, scratch_.data());
+      std::uint64_t* row = rows_.Line(y);
+      for (int w = 0; w < rows_.words(); ++w) {
+        for (std::uint64_t diff = scratch_[w] ^ row[w]; diff != 0; diff &= diff - 1) {
+          const int x = w * 64 + __builtin_ctzll(diff);
+          cols_.Line(x)[y >> 6] ^= std::uint64_t{1} << (y & 63);
+        }
+        row[w] = scratch_[w];
       }
     }
-    if (x < width && width >= 16) {
-      word |= (blocked16(width - 16) >> (16 - (width - x))) << (x & 63);
-      x = width;
-    }
-    if (x & 63) row[(x - 1) >> 6] = word;
-#endif
-    for (; x < width; ++x) {
-      if ((x & 63) == 0) row[x >> 6] = 0;
-      row[x >> 6] |= static_cast<std::uint64_t>(line[x] != CellState::kFree) << (x & 63);
-    }
-    if (width & 63) row[width >> 6] |= kAll << (width & 63);
+    return;
   }
+  rows_.Resize(height, width);
+  cols_.Resize(width, height);
+  for (int y = 0; y < height; ++y) PackRow(cells + static_cast<size_t>(y) * width, width, rows_.Line(y));
   // Columns: transpose 64 x 64 blocks of rows.
   std::uint64_t block[64];
   for (int by = 0; by < cols_.words(); ++by) {

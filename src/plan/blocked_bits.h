@@ -75,7 +75,8 @@ inline int BitLines::ScanBackward(int line, int from, bool* forced) const {
 
 class BlockedBits {
  public:
-  // Packs grid; rows(): line y is row y, cols(): line x is column x.
+  // Packs grid; rows(): line y is row y, cols(): line x is column x. A grid
+  // of the last one's size only updates the bits that changed.
   void Build(const PlanningGrid& grid);
   const BitLines& rows() const { return rows_; }
   const BitLines& cols() const { return cols_; }
@@ -83,6 +84,7 @@ class BlockedBits {
  private:
   BitLines rows_;
   BitLines cols_;
+  std::vector<std::uint64_t> scratch_;  // one packed row
 };
 
 }  // namespace dynav

@@ -7,6 +7,11 @@
 namespace dynav {
 namespace {
 
+// Open-list entries of deferred scans carry the scan's direction plus one
+// above the row bits.
+constexpr int kRayShift = 16;
+constexpr int kRowMask = (1 << kRayShift) - 1;
+
 template <Heuristic kHeuristic>
 class JumpSearch {
  public:
@@ -22,6 +27,14 @@ class JumpSearch {
     int count = 0;
     while (!open.empty()) {
       const OpenEntry entry = open.Pop();
+      const int y = entry.y & kRowMask;
+      if (entry.y > kRowMask) {
+        // A deferred scan from a closed node.
+        const int direction = (entry.y >> kRayShift) - 1;
+        const Node& origin = state_->node(entry.index);
+        Jump(entry.index - y * width_, y, origin.g, kDx[direction], kDy[direction]);
+        continue;
+      }
       Node& node = state_->node(entry.index);
       if (node.key & kClosed) continue;  // a stale duplicate
       node.key |= kClosed;
@@ -30,7 +43,7 @@ class JumpSearch {
         *expanded = count;
         return goal_index;
       }
-      Expand(entry.index - entry.y * width_, entry.y, node.g, node.key & kDirectionMask);
+      Expand(entry.index - y * width_, y, node.g, node.key & kDirectionMask);
     }
     *expanded = count;
     return -1;
@@ -68,7 +81,24 @@ class JumpSearch {
     }
   }
 
+  // Scans straight from (x, y) now. A diagonal scan, which runs a straight
+  // scan per cell, waits until nothing on the open list comes before its
+  // first cell, so in open space the scans away from the goal rarely run.
   void Add(int x, int y, double g, int dx, int dy) {
+    const bool diagonal = dx != 0 && dy != 0;
+    if (!diagonal) {
+      Jump(x, y, g, dx, dy);
+      return;
+    }
+    if (Blocked(x + dx, y + dy) || Blocked(x + dx, y) || Blocked(x, y + dy)) return;
+    const double first_g = g + kSqrt2;
+    const double first_f = first_g + Heuristic(x + dx, y + dy);
+    const int ray = (DirectionOf(dx, dy) + 1) << kRayShift;
+    state_->open().Push(first_f, first_g, y * width_ + x, y | ray);
+  }
+
+  // Scans from (x, y) in (dx, dy) and pushes the jump point it finds.
+  void Jump(int x, int y, double g, int dx, int dy) {
     const bool diagonal = dx != 0 && dy != 0;
     const int k = diagonal ? JumpDiagonal(x, y, dx, dy) : JumpStraight(x, y, dx, dy);
     if (k == 0) return;
@@ -134,6 +164,7 @@ class JumpSearch {
 int JumpPointSearch(const BlockedBits& bits, Heuristic heuristic, Cell start, Cell goal,
                     SearchState* state, int* expanded) {
   assert(!bits.rows().Blocked(start.y, start.x) && !bits.rows().Blocked(goal.y, goal.x));
+  assert(bits.rows().count() <= kRowMask);
   if (heuristic == Heuristic::kOctile) return JumpSearch<Heuristic::kOctile>(bits, goal, state).Run(start, expanded);
   return JumpSearch<Heuristic::kEuclidean>(bits, goal, state).Run(start, expanded);
 }
