@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <random>
+#include <vector>
 
 namespace dynav {
 namespace {
@@ -47,6 +49,29 @@ TEST(BlockedBitsTest, RebuildOfTheSameSizeFollowsChanges) {
       for (int x = 0; x < grid.width(); ++x) {
         ASSERT_EQ(bits.rows().Blocked(y, x), grid.IsBlocked(Cell{x, y}));
         ASSERT_EQ(bits.cols().Blocked(x, y), grid.IsBlocked(Cell{x, y}));
+      }
+  }
+}
+
+TEST(NearCostBitsTest, MarksCellsWithinOneMoveOfTouchedCells) {
+  std::mt19937 rng(6);
+  NearCostBits near;
+  for (int trial = 0; trial < 40; ++trial) {
+    // Sizes repeat, so some calls clear the marks of the last one.
+    const int width = trial % 4 == 0 ? 70 : std::uniform_int_distribution<int>(1, 140)(rng);
+    const int height = trial % 4 == 0 ? 65 : std::uniform_int_distribution<int>(1, 140)(rng);
+    std::vector<int> touched;
+    const int count = std::uniform_int_distribution<int>(0, 40)(rng);
+    for (int k = 0; k < count; ++k) touched.push_back(std::uniform_int_distribution<int>(0, width * height - 1)(rng));
+    near.Mark(touched, width, height);
+    for (int y = -1; y <= height; ++y)
+      for (int x = -1; x <= width; ++x) {
+        bool expected = false;
+        for (int i : touched)
+          expected |= x >= 0 && y >= 0 && x < width && y < height && std::abs(i % width - x) <= 1 &&
+                      std::abs(i / width - y) <= 1;
+        ASSERT_EQ(near.rows().Blocked(y, x), expected) << x << "," << y;
+        ASSERT_EQ(near.cols().Blocked(x, y), expected) << x << "," << y;
       }
   }
 }

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "dynav/astar.h"
+#include "dynav/cost_layer.h"
 #include "grid_oracle.h"
 #include "test_grids.h"
 
@@ -65,6 +66,47 @@ TEST(JumpPointSearchTest, RandomGridsMatchDijkstraAndPlainAstar) {
     }
   }
   EXPECT_GT(found, 1000);
+}
+
+// Disks of cost factors, as algorithm B shapes them, on random obstacles:
+// jump point search with the layer against weighted Dijkstra and plain A*.
+TEST(JumpPointSearchTest, CostDisksMatchWeightedDijkstra) {
+  std::mt19937 rng(77);
+  AstarSearch jumps;
+  AstarSearch plain;
+  int found = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int width = std::uniform_int_distribution<int>(2, 90)(rng);
+    const int height = std::uniform_int_distribution<int>(2, 90)(rng);
+    const TestGrid t = RandomGrid(&rng, width, height, std::uniform_real_distribution<double>(0.0, 0.3)(rng));
+    CostLayer cost(t.grid.size());
+    const int disks = std::uniform_int_distribution<int>(0, 3)(rng);
+    for (int k = 0; k < disks; ++k) {
+      const Cell c = RandomCell(&rng, t.grid);
+      const int r = std::uniform_int_distribution<int>(0, 9)(rng);
+      const float factor = std::uniform_real_distribution<float>(0.5f, 3.0f)(rng);
+      for (int y = c.y - r; y <= c.y + r; ++y)
+        for (int x = c.x - r; x <= c.x + r; ++x)
+          if (t.grid.Contains({x, y}) && (x - c.x) * (x - c.x) + (y - c.y) * (y - c.y) <= r * r)
+            cost.SetFactor(t.grid.Index({x, y}), factor);
+    }
+    const Cell start = RandomCell(&rng, t.grid);
+    const Cell goal = RandomCell(&rng, t.grid);
+    const double optimum = OracleDistances(t.oracle, t.grid.Index(start), cost.factors())[t.grid.Index(goal)];
+    for (Heuristic h : {Heuristic::kEuclidean, Heuristic::kOctile}) {
+      SCOPED_TRACE(::testing::Message() << "trial " << trial << " heuristic " << int(h));
+      const PathResult r = jumps.Find(t.grid, start, goal, Options(h, true, true), &cost);
+      const PathResult a = plain.Find(t.grid, start, goal, Options(h, true, false), &cost);
+      EXPECT_EQ(r.status, a.status);
+      if (std::isinf(optimum)) continue;
+      ASSERT_EQ(r.status, SearchStatus::kFound);
+      ExpectValidPath(t, r, start);
+      EXPECT_NEAR(r.cost, optimum, 1e-6);
+      EXPECT_NEAR(a.cost, optimum, 1e-6);
+      ++found;
+    }
+  }
+  EXPECT_GT(found, 300);
 }
 
 TEST(JumpPointSearchTest, OpenGridNeedsFewExpansions) {

@@ -44,6 +44,7 @@ void SetFirstQueryStampForTesting(std::uint32_t stamp) { first_query_stamp = sta
 struct AstarSearch::Impl {
   SearchState state{first_query_stamp.load()};
   BlockedBits bits;
+  NearCostBits near;
 
   // Runs the search; returns the cell the path ends at (the goal, the nearest
   // expanded cell for a partial path) or -1.
@@ -163,10 +164,16 @@ PathResult AstarSearch::Find(const PlanningGrid& grid, Cell start, Cell goal,
   bool jumps = false;
   // Jump point search assumes a free start; a blocked goal only matters for
   // partial paths, which it does not produce.
-  if (!weighted && options.allow_jump_points && !grid.IsBlocked(q.start) && !grid.IsBlocked(q.goal)) {
+  if (options.allow_jump_points && !grid.IsBlocked(q.start) && !grid.IsBlocked(q.goal)) {
     impl_->bits.Build(grid);
+    JumpCosts costs;
+    if (weighted) {
+      impl_->near.Mark(cost->touched(), grid.width(), grid.height());
+      costs = JumpCosts{&impl_->near, q.factors, q.heuristic_scale};
+    }
     state.BeginQuery(grid.size());
-    end = JumpPointSearch(impl_->bits, options.heuristic, start, goal, &state, &result.expanded);
+    end = JumpPointSearch(impl_->bits, weighted ? &costs : nullptr, options.heuristic, start, goal, &state,
+                          &result.expanded);
     jumps = end >= 0;
     if (end < 0 && !q.partial) return result;
   }
@@ -180,7 +187,7 @@ PathResult AstarSearch::Find(const PlanningGrid& grid, Cell start, Cell goal,
   }
   result.status = end == q.goal ? SearchStatus::kFound : SearchStatus::kPartial;
   result.cost = state.node(end).g;
-  state.TracePath(grid.width(), end, jumps, &result.cells, &result.length);
+  state.TracePath(grid.width(), end, jumps, q.factors, &result.cells, &result.length);
   return result;
 }
 

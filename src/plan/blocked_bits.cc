@@ -28,12 +28,12 @@ void Transpose64(std::uint64_t a[64]) {
 
 }  // namespace
 
-void BitLines::Resize(int count, int length) {
+void BitLines::Resize(int count, int length, bool fill) {
   count_ = count;
   length_ = length;
   words_ = (length + 63) / 64;
   stride_ = words_ + 2;
-  bits_.assign(static_cast<size_t>(count + 2) * stride_, kAll);
+  bits_.assign(static_cast<size_t>(count + 2) * stride_, fill ? kAll : 0);
 }
 
 namespace {
@@ -106,6 +106,65 @@ void BlockedBits::Build(const PlanningGrid& grid) {
       }
       Transpose64(block);
       for (int j = 0; j < 64 && bx * 64 + j < width; ++j) cols_.Line(bx * 64 + j)[by] = block[j];
+    }
+  }
+}
+
+}  // namespace dynav
+
+namespace dynav {
+
+void NearCostBits::Mark(const std::vector<int>& touched, int width, int height) {
+  if (rows_.count() != height || rows_.length() != width) {
+    rows_.Resize(height, width, false);
+    cols_.Resize(width, height, false);
+    marked_.clear();
+  }
+  Paint(false);
+  marked_ = touched;
+  Paint(true);
+}
+
+// Sets (or clears) the three cells of each row and column around each
+// marked cell; rows and columns out of range hit the zero padding lines,
+// positions out of range the padding words, which are cleared again below.
+void NearCostBits::Paint(bool on) {
+  const int width = rows_.length();
+  for (int index : marked_) {
+    const int cx = index % width;
+    const int cy = index / width;
+    for (int d = -1; d <= 1; ++d) {
+      for (BitLines* lines : {&rows_, &cols_}) {
+        const bool is_row = lines == &rows_;
+        const int line = (is_row ? cy : cx) + d;
+        const int p = (is_row ? cx : cy) - 1;
+        std::uint64_t* bits = lines->Line(line);
+        const std::uint64_t low = std::uint64_t{7} << (p & 63);
+        const std::uint64_t high = (p & 63) > 61 ? std::uint64_t{7} >> (64 - (p & 63)) : 0;
+        if (on) {
+          bits[p >> 6] |= low;
+          bits[(p >> 6) + 1] |= high;
+        } else {
+          bits[p >> 6] &= ~low;
+          bits[(p >> 6) + 1] &= ~high;
+        }
+      }
+    }
+  }
+  if (!on) return;
+  // Out of range is never near: zero the padding again.
+  for (BitLines* lines : {&rows_, &cols_}) {
+    const int last = lines->words();
+    const int length = lines->length();
+    for (int line = -1; line <= lines->count(); ++line) {
+      std::uint64_t* bits = lines->Line(line);
+      if (line < 0 || line == lines->count()) {
+        for (int w = -1; w <= last; ++w) bits[w] = 0;
+        continue;
+      }
+      bits[-1] = 0;
+      bits[last] = 0;
+      if (length & 63) bits[last - 1] &= ~(~std::uint64_t{0} << (length & 63));
     }
   }
 }

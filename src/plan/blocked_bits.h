@@ -13,7 +13,8 @@ namespace dynav {
 // lines (line -1 and count, position -1 and past length) reads as blocked.
 class BitLines {
  public:
-  void Resize(int count, int length);
+  // Sets every bit, padding included, to fill.
+  void Resize(int count, int length, bool fill = true);
   int count() const { return count_; }
   int length() const { return length_; }
   int words() const { return words_; }
@@ -24,9 +25,12 @@ class BitLines {
   // First position at or after from (toward higher positions) that is
   // blocked, or whose neighbour on an adjacent line is free while the cell
   // behind that neighbour is blocked (a forced neighbour of a move along the
-  // line). *forced says which. ScanBackward is the mirror image.
-  int ScanForward(int line, int from, bool* forced) const;
-  int ScanBackward(int line, int from, bool* forced) const;
+  // line). *forced says which. A set bit of stops, the same line of other
+  // lines when given, also counts as forced. ScanBackward is the mirror image.
+  int ScanForward(int line, int from, bool* forced, const BitLines* stops = nullptr) const;
+  int ScanBackward(int line, int from, bool* forced, const BitLines* stops = nullptr) const;
+  void Set(int line, int p) { Line(line)[p >> 6] |= std::uint64_t{1} << (p & 63); }
+  void Clear(int line, int p) { Line(line)[p >> 6] &= ~(std::uint64_t{1} << (p & 63)); }
 
  private:
   int count_ = 0;
@@ -36,17 +40,19 @@ class BitLines {
   std::vector<std::uint64_t> bits_;
 };
 
-inline int BitLines::ScanForward(int line, int from, bool* forced) const {
+inline int BitLines::ScanForward(int line, int from, bool* forced, const BitLines* stops) const {
   const std::uint64_t* a = Line(line - 1);
   const std::uint64_t* c = Line(line);
   const std::uint64_t* d = Line(line + 1);
+  const std::uint64_t* e = stops != nullptr ? stops->Line(line) : nullptr;
   int w = from >> 6;
   std::uint64_t mask = ~std::uint64_t{0} << (from & 63);
   for (;; ++w, mask = ~std::uint64_t{0}) {
     // Bit p of behind_a: cell p - 1 of line - 1 is blocked.
     const std::uint64_t behind_a = (a[w] << 1) | (a[w - 1] >> 63);
     const std::uint64_t behind_d = (d[w] << 1) | (d[w - 1] >> 63);
-    const std::uint64_t hits = (c[w] | (~a[w] & behind_a) | (~d[w] & behind_d)) & mask;
+    const std::uint64_t extra = e != nullptr ? e[w] : 0;
+    const std::uint64_t hits = (c[w] | (~a[w] & behind_a) | (~d[w] & behind_d) | extra) & mask;
     if (hits != 0) {
       const int bit = __builtin_ctzll(hits);
       *forced = ((c[w] >> bit) & 1) == 0;
@@ -55,16 +61,18 @@ inline int BitLines::ScanForward(int line, int from, bool* forced) const {
   }
 }
 
-inline int BitLines::ScanBackward(int line, int from, bool* forced) const {
+inline int BitLines::ScanBackward(int line, int from, bool* forced, const BitLines* stops) const {
   const std::uint64_t* a = Line(line - 1);
   const std::uint64_t* c = Line(line);
   const std::uint64_t* d = Line(line + 1);
+  const std::uint64_t* e = stops != nullptr ? stops->Line(line) : nullptr;
   int w = from >> 6;
   std::uint64_t mask = ~std::uint64_t{0} >> (63 - (from & 63));
   for (;; --w, mask = ~std::uint64_t{0}) {
     const std::uint64_t behind_a = (a[w] >> 1) | (a[w + 1] << 63);
     const std::uint64_t behind_d = (d[w] >> 1) | (d[w + 1] << 63);
-    const std::uint64_t hits = (c[w] | (~a[w] & behind_a) | (~d[w] & behind_d)) & mask;
+    const std::uint64_t extra = e != nullptr ? e[w] : 0;
+    const std::uint64_t hits = (c[w] | (~a[w] & behind_a) | (~d[w] & behind_d) | extra) & mask;
     if (hits != 0) {
       const int bit = 63 - __builtin_clzll(hits);
       *forced = ((c[w] >> bit) & 1) == 0;
@@ -72,6 +80,24 @@ inline int BitLines::ScanBackward(int line, int from, bool* forced) const {
     }
   }
 }
+
+// Cells within one move of a cell whose cost factor is not 1, by rows and
+// columns: jump point search expands them one move at a time.
+class NearCostBits {
+ public:
+  // Marks around the cells in touched (all of them, whatever their factor)
+  // on a width x height grid, clearing the last marks.
+  void Mark(const std::vector<int>& touched, int width, int height);
+  const BitLines& rows() const { return rows_; }
+  const BitLines& cols() const { return cols_; }
+
+ private:
+  void Paint(bool on);
+
+  BitLines rows_;
+  BitLines cols_;
+  std::vector<int> marked_;  // the touched cells behind the current marks
+};
 
 class BlockedBits {
  public:

@@ -12,11 +12,19 @@ namespace {
 constexpr int kRayShift = 16;
 constexpr int kRowMask = (1 << kRayShift) - 1;
 
-template <Heuristic kHeuristic>
+template <Heuristic kHeuristic, bool kWeighted>
 class JumpSearch {
  public:
-  JumpSearch(const BlockedBits& bits, Cell goal, SearchState* state)
-      : rows_(bits.rows()), cols_(bits.cols()), width_(rows_.length()), goal_(goal), state_(state) {}
+  JumpSearch(const BlockedBits& bits, const JumpCosts* costs, Cell goal, SearchState* state)
+      : rows_(bits.rows()),
+        cols_(bits.cols()),
+        near_rows_(kWeighted ? &costs->near->rows() : nullptr),
+        near_cols_(kWeighted ? &costs->near->cols() : nullptr),
+        factors_(kWeighted ? costs->factors : nullptr),
+        heuristic_scale_(kWeighted ? costs->heuristic_scale : 1.0),
+        width_(rows_.length()),
+        goal_(goal),
+        state_(state) {}
 
   int Run(Cell start, int* expanded) {
     const int goal_index = goal_.y * width_ + goal_.x;
@@ -50,11 +58,37 @@ class JumpSearch {
   }
 
  private:
-  double Heuristic(int x, int y) const { return BaseHeuristic<kHeuristic>(goal_.x - x, goal_.y - y); }
+  double Heuristic(int x, int y) const {
+    return heuristic_scale_ * BaseHeuristic<kHeuristic>(goal_.x - x, goal_.y - y);
+  }
   bool Blocked(int x, int y) const { return rows_.Blocked(y, x); }
+  bool NearCost(int x, int y) const { return kWeighted && near_rows_->Blocked(y, x); }
+
+  // One move to each free neighbour, at its cost factor.
+  void ExpandByMoves(int x, int y, double g) {
+    for (int d = 0; d < 8; ++d) {
+      const int dx = kDx[d];
+      const int dy = kDy[d];
+      if (Blocked(x + dx, y + dy) || (IsDiagonal(d) && (Blocked(x + dx, y) || Blocked(x, y + dy)))) continue;
+      const int jx = x + dx;
+      const int jy = y + dy;
+      const int j = jy * width_ + jx;
+      Node& n = state_->Touch(j);
+      if (n.key & kClosed) continue;
+      const double new_g = g + (IsDiagonal(d) ? kSqrt2 : 1.0) * static_cast<double>(factors_[j]);
+      if (new_g < n.g) {
+        state_->SetParent(n, new_g, d);
+        state_->open().Push(new_g + Heuristic(jx, jy), new_g, j, jy);
+      }
+    }
+  }
 
   // Pushes the successors of (x, y), pruned by the move that entered it.
   void Expand(int x, int y, double g, int direction) {
+    if (NearCost(x, y)) {
+      ExpandByMoves(x, y, g);
+      return;
+    }
     if (direction == static_cast<int>(kNoParent)) {
       for (int d = 0; d < 8; ++d) Add(x, y, g, kDx[d], kDy[d]);
       return;
@@ -121,20 +155,20 @@ class JumpSearch {
     bool forced = false;
     if (dy == 0) {
       if (dx > 0) {
-        const int p = rows_.ScanForward(y, x + 1, &forced);
+        const int p = rows_.ScanForward(y, x + 1, &forced, near_rows_);
         if (goal_.y == y && goal_.x > x && goal_.x <= p) return goal_.x - x;
         return forced ? p - x : 0;
       }
-      const int p = rows_.ScanBackward(y, x - 1, &forced);
+      const int p = rows_.ScanBackward(y, x - 1, &forced, near_rows_);
       if (goal_.y == y && goal_.x < x && goal_.x >= p) return x - goal_.x;
       return forced ? x - p : 0;
     }
     if (dy > 0) {
-      const int p = cols_.ScanForward(x, y + 1, &forced);
+      const int p = cols_.ScanForward(x, y + 1, &forced, near_cols_);
       if (goal_.x == x && goal_.y > y && goal_.y <= p) return goal_.y - y;
       return forced ? p - y : 0;
     }
-    const int p = cols_.ScanBackward(x, y - 1, &forced);
+    const int p = cols_.ScanBackward(x, y - 1, &forced, near_cols_);
     if (goal_.x == x && goal_.y < y && goal_.y >= p) return y - goal_.y;
     return forced ? y - p : 0;
   }
@@ -146,7 +180,7 @@ class JumpSearch {
       if (Blocked(x + dx, y) || Blocked(x, y + dy) || Blocked(x + dx, y + dy)) return 0;
       x += dx;
       y += dy;
-      if ((x == goal_.x && y == goal_.y) || JumpStraight(x, y, dx, 0) != 0 ||
+      if ((x == goal_.x && y == goal_.y) || NearCost(x, y) || JumpStraight(x, y, dx, 0) != 0 ||
           JumpStraight(x, y, 0, dy) != 0)
         return k;
     }
@@ -154,19 +188,30 @@ class JumpSearch {
 
   const BitLines& rows_;
   const BitLines& cols_;
+  const BitLines* near_rows_;  // null without a cost layer
+  const BitLines* near_cols_;
+  const float* factors_;
+  const double heuristic_scale_;
   const int width_;
   const Cell goal_;
   SearchState* state_;
 };
 
+template <Heuristic kHeuristic>
+int RunSearch(const BlockedBits& bits, const JumpCosts* costs, Cell start, Cell goal, SearchState* state,
+              int* expanded) {
+  if (costs != nullptr) return JumpSearch<kHeuristic, true>(bits, costs, goal, state).Run(start, expanded);
+  return JumpSearch<kHeuristic, false>(bits, costs, goal, state).Run(start, expanded);
+}
+
 }  // namespace
 
-int JumpPointSearch(const BlockedBits& bits, Heuristic heuristic, Cell start, Cell goal,
-                    SearchState* state, int* expanded) {
+int JumpPointSearch(const BlockedBits& bits, const JumpCosts* costs, Heuristic heuristic, Cell start,
+                    Cell goal, SearchState* state, int* expanded) {
   assert(!bits.rows().Blocked(start.y, start.x) && !bits.rows().Blocked(goal.y, goal.x));
   assert(bits.rows().count() <= kRowMask);
-  if (heuristic == Heuristic::kOctile) return JumpSearch<Heuristic::kOctile>(bits, goal, state).Run(start, expanded);
-  return JumpSearch<Heuristic::kEuclidean>(bits, goal, state).Run(start, expanded);
+  if (heuristic == Heuristic::kOctile) return RunSearch<Heuristic::kOctile>(bits, costs, start, goal, state, expanded);
+  return RunSearch<Heuristic::kEuclidean>(bits, costs, start, goal, state, expanded);
 }
 
 }  // namespace dynav

@@ -11,11 +11,21 @@
 
 namespace dynav {
 
-// Searches from start to goal, both free cells of bits. Returns the goal's
-// index when reached, else -1. Each node's entering direction points back
-// along a straight or diagonal segment to its parent (SearchState::TracePath
-// with jumps). *expanded counts the nodes taken off the open list.
-int JumpPointSearch(const BlockedBits& bits, Heuristic heuristic, Cell start, Cell goal,
-                    SearchState* state, int* expanded);
+// A cost layer as jump point search uses it: cells near a factor other than
+// 1 are expanded one move at a time, as plain A* does; scans stop at them,
+// so every cell a scan passes costs 1 per move.
+struct JumpCosts {
+  const NearCostBits* near = nullptr;
+  const float* factors = nullptr;
+  double heuristic_scale = 1.0;  // min factor, so the heuristic stays admissible
+};
+
+// Searches from start to goal, both free cells of bits; costs may be null.
+// Returns the goal's index when reached, else -1. Each node's entering
+// direction points back along a straight or diagonal segment to its parent
+// (SearchState::TracePath with jumps). *expanded counts the nodes taken off
+// the open list.
+int JumpPointSearch(const BlockedBits& bits, const JumpCosts* costs, Heuristic heuristic, Cell start,
+                    Cell goal, SearchState* state, int* expanded);
 
 }  // namespace dynav

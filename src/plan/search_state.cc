@@ -13,8 +13,8 @@ void SearchState::BeginQuery(int size) {
   open_.Clear();
 }
 
-void SearchState::TracePath(int width, int end, bool jumps, std::vector<Cell>* cells,
-                            double* length) const {
+void SearchState::TracePath(int width, int end, bool jumps, const float* factors,
+                            std::vector<Cell>* cells, double* length) const {
   int straight = 0;
   int diagonal = 0;
   int index = end;
@@ -27,9 +27,11 @@ void SearchState::TracePath(int width, int end, bool jumps, std::vector<Cell>* c
     const double g = nodes_[index].g;
     int steps = 1;
     int parent = index - back;
-    // The same product as the search formed, so equality is exact.
-    while (jumps && !(Seen(parent) && (nodes_[parent].key & kClosed) &&
-                      nodes_[parent].g + steps * step == g)) {
+    // The same products as the search formed, so equality is exact.
+    auto segment = [&] {
+      return steps == 1 && factors != nullptr ? step * static_cast<double>(factors[index]) : steps * step;
+    };
+    while (jumps && !(Seen(parent) && (nodes_[parent].key & kClosed) && nodes_[parent].g + segment() == g)) {
       cells->push_back(Cell{parent % width, parent / width});
       parent -= back;
       ++steps;

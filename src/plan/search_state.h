@@ -74,8 +74,10 @@ class SearchState {
 
   // The cells from the start to end and their geometric length. With
   // jumps, a parent may lie several cells back along the entering move: it is
-  // the first expanded cell back there whose g plus the segment gives end's g.
-  void TracePath(int width, int end, bool jumps, std::vector<Cell>* cells, double* length) const;
+  // the first expanded cell back there whose g plus the segment gives end's g
+  // (a single move costs its cell's factor, when factors is not null).
+  void TracePath(int width, int end, bool jumps, const float* factors, std::vector<Cell>* cells,
+                 double* length) const;
 
  private:
   std::vector<Node> nodes_;
