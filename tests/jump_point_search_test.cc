@@ -78,7 +78,7 @@ TEST(JumpPointSearchTest, CostDisksMatchWeightedDijkstra) {
   for (int trial = 0; trial < 300; ++trial) {
     const int width = std::uniform_int_distribution<int>(2, 90)(rng);
     const int height = std::uniform_int_distribution<int>(2, 90)(rng);
-    const TestGrid t = RandomGrid(&rng, width, height, std::uniform_real_distribution<double>(0.0, 0.3)(rng));
+    TestGrid t = RandomGrid(&rng, width, height, std::uniform_real_distribution<double>(0.0, 0.3)(rng));
     CostLayer cost(t.grid.size());
     const int disks = std::uniform_int_distribution<int>(0, 3)(rng);
     for (int k = 0; k < disks; ++k) {
@@ -92,6 +92,8 @@ TEST(JumpPointSearchTest, CostDisksMatchWeightedDijkstra) {
     }
     const Cell start = RandomCell(&rng, t.grid);
     const Cell goal = RandomCell(&rng, t.grid);
+    // A blocked start, sometimes; the oracle counts the source as free.
+    if (trial % 3 == 0) t.grid.Set(start, CellState::kObstacle);
     const double optimum = OracleDistances(t.oracle, t.grid.Index(start), cost.factors())[t.grid.Index(goal)];
     for (Heuristic h : {Heuristic::kEuclidean, Heuristic::kOctile}) {
       SCOPED_TRACE(::testing::Message() << "trial " << trial << " heuristic " << int(h));
@@ -120,7 +122,7 @@ TEST(JumpPointSearchTest, OpenGridNeedsFewExpansions) {
   EXPECT_LT(r.expanded, 20);
 }
 
-TEST(JumpPointSearchTest, BlockedStartFallsBackToPlainAstar) {
+TEST(JumpPointSearchTest, BlockedStartIsLeftByOneMove) {
   std::mt19937 rng(31);
   AstarSearch search;
   for (int trial = 0; trial < 100; ++trial) {

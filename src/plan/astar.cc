@@ -162,9 +162,9 @@ PathResult AstarSearch::Find(const PlanningGrid& grid, Cell start, Cell goal,
   SearchState& state = impl_->state;
   int end = -1;
   bool jumps = false;
-  // Jump point search assumes a free start; a blocked goal only matters for
-  // partial paths, which it does not produce.
-  if (options.allow_jump_points && !grid.IsBlocked(q.start) && !grid.IsBlocked(q.goal)) {
+  // A blocked goal only matters for partial paths, which jump point search
+  // does not produce: plain A* finds them.
+  if (options.allow_jump_points && !grid.IsBlocked(q.goal)) {
     impl_->bits.Build(grid);
     JumpCosts costs;
     if (weighted) {

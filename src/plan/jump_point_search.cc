@@ -75,7 +75,8 @@ class JumpSearch {
       const int j = jy * width_ + jx;
       Node& n = state_->Touch(j);
       if (n.key & kClosed) continue;
-      const double new_g = g + (IsDiagonal(d) ? kSqrt2 : 1.0) * static_cast<double>(factors_[j]);
+      const double factor = kWeighted ? static_cast<double>(factors_[j]) : 1.0;
+      const double new_g = g + (IsDiagonal(d) ? kSqrt2 : 1.0) * factor;
       if (new_g < n.g) {
         state_->SetParent(n, new_g, d);
         state_->open().Push(new_g + Heuristic(jx, jy), new_g, j, jy);
@@ -85,7 +86,10 @@ class JumpSearch {
 
   // Pushes the successors of (x, y), pruned by the move that entered it.
   void Expand(int x, int y, double g, int direction) {
-    if (NearCost(x, y)) {
+    // A blocked start (the robot stands there anyway) breaks the pruning
+    // rules around it, which assume it free; they still hold past its
+    // neighbours, as no shortest path comes back next to the start.
+    if (NearCost(x, y) || (direction == static_cast<int>(kNoParent) && Blocked(x, y))) {
       ExpandByMoves(x, y, g);
       return;
     }
@@ -208,7 +212,7 @@ int RunSearch(const BlockedBits& bits, const JumpCosts* costs, Cell start, Cell 
 
 int JumpPointSearch(const BlockedBits& bits, const JumpCosts* costs, Heuristic heuristic, Cell start,
                     Cell goal, SearchState* state, int* expanded) {
-  assert(!bits.rows().Blocked(start.y, start.x) && !bits.rows().Blocked(goal.y, goal.x));
+  assert(!bits.rows().Blocked(goal.y, goal.x));
   assert(bits.rows().count() <= kRowMask);
   if (heuristic == Heuristic::kOctile) return RunSearch<Heuristic::kOctile>(bits, costs, start, goal, state, expanded);
   return RunSearch<Heuristic::kEuclidean>(bits, costs, start, goal, state, expanded);

@@ -20,7 +20,7 @@ struct JumpCosts {
   double heuristic_scale = 1.0;  // min factor, so the heuristic stays admissible
 };
 
-// Searches from start to goal, both free cells of bits; costs may be null.
+// Searches from start to goal, a free cell of bits; costs may be null.
 // Returns the goal's index when reached, else -1. Each node's entering
 // direction points back along a straight or diagonal segment to its parent
 // (SearchState::TracePath with jumps). *expanded counts the nodes taken off
