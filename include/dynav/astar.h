@@ -58,7 +58,8 @@ class AstarSearch {
                   const SearchOptions& options = {}, const CostLayer* cost = nullptr);
 
   // Budget of search state kept per grid cell, the open list aside (now 12
-  // bytes of node and 2 bits of packed grid for jump point search).
+  // bytes of node, and for jump point search a byte of the last grid seen and
+  // 4 bits of packed grid and cost-layer marks).
   static constexpr int kBytesPerCell = 16;
 
  private:

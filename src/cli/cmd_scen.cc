@@ -29,8 +29,8 @@ int RunScen(const Args& args) {
   long long limit = -1;
   std::string heuristic_name = "euclidean";
   ArgParser parser("scen MAP.map SCEN.scen [--limit N] [--heuristic H]",
-                   "Answers every instance of a MovingAI scenario file with A* (8-connected, no\n"
-                   "corner cutting) and prints one CSV row per instance, coordinates as in the\n"
+                   "Answers every instance of a MovingAI scenario file with A* by jump point\n"
+                   "search (8-connected, no corner cutting) and prints one CSV row per instance, coordinates as in the\n"
                    "files (y down), us = microseconds of the query. The last line counts the\n"
                    "instances whose length matches the optimum within 1e-4 relative; the exit\n"
                    "status is 1 when any does not.");

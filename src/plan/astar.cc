@@ -19,7 +19,8 @@ namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-static_assert(sizeof(Node) <= AstarSearch::kBytesPerCell - 1, "per-cell state over budget");
+// The node, the byte of the last grid seen and 4 bits of packed grid and marks.
+static_assert(sizeof(Node) + 2 <= AstarSearch::kBytesPerCell, "per-cell state over budget");
 
 std::atomic<std::uint32_t> first_query_stamp{0};
 

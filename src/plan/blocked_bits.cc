@@ -1,6 +1,7 @@
 #include "plan/blocked_bits.h"
 
 #include <algorithm>
+#include <cstring>
 
 #ifdef __SSE2__
 #include <emmintrin.h>
@@ -81,7 +82,13 @@ void BlockedBits::Build(const PlanningGrid& grid) {
     // the column bits of the cells that changed, sparing the transpose.
     scratch_.resize(rows_.words());
     for (int y = 0; y < height; ++y) {
-      PackRow(cells + static_cast<size_t>(y) * width, width, scratch_.data());
+      // Rows equal to the last grid's are skipped: comparing bytes is cheaper
+      // than packing them (a static map repacks nothing).
+      const CellState* line = cells + static_cast<size_t>(y) * width;
+      CellState* seen = shadow_.data() + static_cast<size_t>(y) * width;
+      if (std::memcmp(line, seen, width) == 0) continue;
+      std::memcpy(seen, line, width);
+      PackRow(line, width, scratch_.data());
       std::uint64_t* row = rows_.Line(y);
       for (int w = 0; w < rows_.words(); ++w) {
         for (std::uint64_t diff = scratch_[w] ^ row[w]; diff != 0; diff &= diff - 1) {
@@ -95,6 +102,7 @@ void BlockedBits::Build(const PlanningGrid& grid) {
   }
   rows_.Resize(height, width);
   cols_.Resize(width, height);
+  shadow_.assign(grid.cells().begin(), grid.cells().end());
   for (int y = 0; y < height; ++y) PackRow(cells + static_cast<size_t>(y) * width, width, rows_.Line(y));
   // Columns: transpose 64 x 64 blocks of rows.
   std::uint64_t block[64];

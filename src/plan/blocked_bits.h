@@ -102,7 +102,7 @@ class NearCostBits {
 class BlockedBits {
  public:
   // Packs grid; rows(): line y is row y, cols(): line x is column x. A grid
-  // of the last one's size only updates the bits that changed.
+  // of the last one's size only updates the rows and bits that changed.
   void Build(const PlanningGrid& grid);
   const BitLines& rows() const { return rows_; }
   const BitLines& cols() const { return cols_; }
@@ -110,6 +110,7 @@ class BlockedBits {
  private:
   BitLines rows_;
   BitLines cols_;
+  std::vector<CellState> shadow_;       // the cells last packed
   std::vector<std::uint64_t> scratch_;  // one packed row
 };
 
