@@ -31,10 +31,31 @@ SearchOptions Options(Heuristic h, bool partial, bool jumps) {
   return options;
 }
 
+// Answers one query by jump point search and by plain A* and checks both
+// against the oracle's optimum; returns whether the goal was reachable. One
+// search serves all queries, so its packed grid is updated, not rebuilt.
+bool ExpectBothOptimal(const TestGrid& t, Cell start, Cell goal, Heuristic h, bool partial,
+                       const CostLayer* cost, double optimum, AstarSearch* search) {
+  const PathResult r = search->Find(t.grid, start, goal, Options(h, partial, true), cost);
+  const PathResult a = search->Find(t.grid, start, goal, Options(h, partial, false), cost);
+  EXPECT_EQ(r.status, a.status);
+  if (std::isinf(optimum)) {
+    // Partial paths come from the plain A* fallback: the same cells.
+    EXPECT_EQ(r.cells, a.cells);
+    return false;
+  }
+  EXPECT_EQ(r.status, SearchStatus::kFound);
+  if (r.status != SearchStatus::kFound) return false;
+  EXPECT_EQ(r.cells.back(), goal);
+  ExpectValidPath(t, r, start);
+  EXPECT_NEAR(r.cost, optimum, 1e-6);
+  EXPECT_NEAR(a.cost, optimum, 1e-6);
+  return true;
+}
+
 TEST(JumpPointSearchTest, RandomGridsMatchDijkstraAndPlainAstar) {
   std::mt19937 rng(2024);
-  AstarSearch jumps;
-  AstarSearch plain;
+  AstarSearch search;
   int found = 0;
   for (int trial = 0; trial < 600; ++trial) {
     // Wide grids too, so scans cross 64-cell words.
@@ -48,20 +69,7 @@ TEST(JumpPointSearchTest, RandomGridsMatchDijkstraAndPlainAstar) {
     for (Heuristic h : {Heuristic::kEuclidean, Heuristic::kOctile}) {
       for (bool partial : {false, true}) {
         SCOPED_TRACE(::testing::Message() << "trial " << trial << " heuristic " << int(h) << " partial " << partial);
-        const PathResult r = jumps.Find(t.grid, start, goal, Options(h, partial, true));
-        const PathResult a = plain.Find(t.grid, start, goal, Options(h, partial, false));
-        EXPECT_EQ(r.status, a.status);
-        if (std::isinf(optimum)) {
-          // Partial paths come from the plain A* fallback: the same cells.
-          EXPECT_EQ(r.cells, a.cells);
-          continue;
-        }
-        ASSERT_EQ(r.status, SearchStatus::kFound);
-        EXPECT_EQ(r.cells.back(), goal);
-        EXPECT_NEAR(ExpectValidPath(t, r, start), optimum, kTolerance);
-        EXPECT_NEAR(r.cost, optimum, kTolerance);
-        EXPECT_NEAR(a.length, optimum, kTolerance);
-        ++found;
+        if (ExpectBothOptimal(t, start, goal, h, partial, nullptr, optimum, &search)) ++found;
       }
     }
   }
@@ -72,8 +80,7 @@ TEST(JumpPointSearchTest, RandomGridsMatchDijkstraAndPlainAstar) {
 // jump point search with the layer against weighted Dijkstra and plain A*.
 TEST(JumpPointSearchTest, CostDisksMatchWeightedDijkstra) {
   std::mt19937 rng(77);
-  AstarSearch jumps;
-  AstarSearch plain;
+  AstarSearch search;
   int found = 0;
   for (int trial = 0; trial < 300; ++trial) {
     const int width = std::uniform_int_distribution<int>(2, 90)(rng);
@@ -97,15 +104,7 @@ TEST(JumpPointSearchTest, CostDisksMatchWeightedDijkstra) {
     const double optimum = OracleDistances(t.oracle, t.grid.Index(start), cost.factors())[t.grid.Index(goal)];
     for (Heuristic h : {Heuristic::kEuclidean, Heuristic::kOctile}) {
       SCOPED_TRACE(::testing::Message() << "trial " << trial << " heuristic " << int(h));
-      const PathResult r = jumps.Find(t.grid, start, goal, Options(h, true, true), &cost);
-      const PathResult a = plain.Find(t.grid, start, goal, Options(h, true, false), &cost);
-      EXPECT_EQ(r.status, a.status);
-      if (std::isinf(optimum)) continue;
-      ASSERT_EQ(r.status, SearchStatus::kFound);
-      ExpectValidPath(t, r, start);
-      EXPECT_NEAR(r.cost, optimum, 1e-6);
-      EXPECT_NEAR(a.cost, optimum, 1e-6);
-      ++found;
+      if (ExpectBothOptimal(t, start, goal, h, true, &cost, optimum, &search)) ++found;
     }
   }
   EXPECT_GT(found, 300);

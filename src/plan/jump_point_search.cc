@@ -154,27 +154,21 @@ class JumpSearch {
   }
 
   // Steps from (x, y) to the next jump point along a row or column; 0 when
-  // the scan runs into a blocked cell first.
+  // the scan runs into a blocked cell first. A column is scanned as a row of
+  // the transposed grid.
   int JumpStraight(int x, int y, int dx, int dy) const {
+    const bool row = dy == 0;
+    const BitLines& lines = row ? rows_ : cols_;
+    const int line = row ? y : x;
+    const int at = row ? x : y;
+    const int step = row ? dx : dy;
     bool forced = false;
-    if (dy == 0) {
-      if (dx > 0) {
-        const int p = rows_.ScanForward(y, x + 1, &forced, near_rows_);
-        if (goal_.y == y && goal_.x > x && goal_.x <= p) return goal_.x - x;
-        return forced ? p - x : 0;
-      }
-      const int p = rows_.ScanBackward(y, x - 1, &forced, near_rows_);
-      if (goal_.y == y && goal_.x < x && goal_.x >= p) return x - goal_.x;
-      return forced ? x - p : 0;
-    }
-    if (dy > 0) {
-      const int p = cols_.ScanForward(x, y + 1, &forced, near_cols_);
-      if (goal_.x == x && goal_.y > y && goal_.y <= p) return goal_.y - y;
-      return forced ? p - y : 0;
-    }
-    const int p = cols_.ScanBackward(x, y - 1, &forced, near_cols_);
-    if (goal_.x == x && goal_.y < y && goal_.y >= p) return y - goal_.y;
-    return forced ? y - p : 0;
+    const int p = step > 0 ? lines.ScanForward(line, at + 1, &forced, row ? near_rows_ : near_cols_)
+                           : lines.ScanBackward(line, at - 1, &forced, row ? near_rows_ : near_cols_);
+    const int goal_at = row ? goal_.x : goal_.y;
+    const int to_goal = (goal_at - at) * step;
+    if ((row ? goal_.y : goal_.x) == line && to_goal > 0 && (p - goal_at) * step >= 0) return to_goal;
+    return forced ? (p - at) * step : 0;
   }
 
   // Steps diagonally until the goal or a cell whose straight scans find a
