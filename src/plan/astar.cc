@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <optional>
+#include <utility>
 
 #include "dynav/cost_layer.h"
 #include "plan/astar_testing.h"
@@ -40,12 +42,29 @@ struct Query {
 
 }  // namespace
 
-void SetFirstQueryStampForTesting(std::uint32_t stamp) { first_query_stamp = stamp; }
+namespace {
 
-struct AstarSearch::Impl {
+// The buffers of a search, reusable by the next search.
+struct SearchMemory {
   SearchState state{first_query_stamp.load()};
   BlockedBits bits;
   NearCostBits near;
+};
+
+// The memory of the last AstarSearch destroyed on this thread, for the next
+// one: a batch creates a planner per run, and giving its memory back to the
+// system and faulting it in again costs more than a short run's planning.
+thread_local std::optional<SearchMemory> spare_memory;
+
+}  // namespace
+
+void SetFirstQueryStampForTesting(std::uint32_t stamp) {
+  first_query_stamp = stamp;
+  spare_memory.reset();  // so the next search starts from stamp
+}
+
+struct AstarSearch::Impl : SearchMemory {
+  explicit Impl(SearchMemory memory) : SearchMemory(std::move(memory)) {}
 
   // Runs the search; returns the cell the path ends at (the goal, the nearest
   // expanded cell for a partial path) or -1.
@@ -130,8 +149,13 @@ struct AstarSearch::Impl {
   }
 };
 
-AstarSearch::AstarSearch() : impl_(std::make_unique<Impl>()) {}
-AstarSearch::~AstarSearch() = default;
+AstarSearch::AstarSearch() {
+  impl_ = std::make_unique<Impl>(spare_memory ? std::move(*spare_memory) : SearchMemory());
+  spare_memory.reset();
+}
+AstarSearch::~AstarSearch() {
+  if (impl_ != nullptr && !spare_memory) spare_memory.emplace(std::move(static_cast<SearchMemory&>(*impl_)));
+}
 AstarSearch::AstarSearch(AstarSearch&&) noexcept = default;
 AstarSearch& AstarSearch::operator=(AstarSearch&&) noexcept = default;
 
