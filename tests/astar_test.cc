@@ -24,6 +24,7 @@ using testing::OracleGrid;
 using testing::ExpectValidPath;
 using testing::RandomCell;
 using testing::RandomGrid;
+using testing::RandomSizedGrid;
 using testing::TestGrid;
 
 constexpr double kTolerance = 1e-9;
@@ -77,10 +78,7 @@ TEST(AstarSearchTest, RandomGridsMatchDijkstra) {
   int found = 0;
   int unreachable = 0;
   for (int trial = 0; trial < 400; ++trial) {
-    const int width = std::uniform_int_distribution<int>(1, 48)(rng);
-    const int height = std::uniform_int_distribution<int>(1, 48)(rng);
-    const double density = std::uniform_real_distribution<double>(0.0, 0.45)(rng);
-    const TestGrid t = RandomGrid(&rng, width, height, density);
+    const TestGrid t = RandomSizedGrid(&rng, 1, 48, 0.0, 0.45);
     const Cell start = RandomCell(&rng, t.grid);
     const Cell goal = RandomCell(&rng, t.grid);
     const std::vector<double> dist = OracleDistances(t.oracle, t.grid.Index(start));
@@ -111,9 +109,7 @@ TEST(AstarSearchTest, PartialPathEndsAtTheReachableCellNearestTheGoal) {
   AstarSearch search;
   int partial = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    const int width = std::uniform_int_distribution<int>(2, 40)(rng);
-    const int height = std::uniform_int_distribution<int>(2, 40)(rng);
-    const TestGrid t = RandomGrid(&rng, width, height, std::uniform_real_distribution<double>(0.2, 0.5)(rng));
+    const TestGrid t = RandomSizedGrid(&rng, 2, 40, 0.2, 0.5);
     const Cell start = RandomCell(&rng, t.grid);
     const Cell goal = RandomCell(&rng, t.grid);
     const std::vector<double> dist = OracleDistances(t.oracle, t.grid.Index(start));
@@ -212,9 +208,7 @@ TEST(AstarSearchTest, CostLayerMatchesWeightedDijkstra) {
   std::mt19937 rng(4242);
   AstarSearch search;
   for (int trial = 0; trial < 200; ++trial) {
-    const int width = std::uniform_int_distribution<int>(2, 40)(rng);
-    const int height = std::uniform_int_distribution<int>(2, 40)(rng);
-    const TestGrid t = RandomGrid(&rng, width, height, std::uniform_real_distribution<double>(0.0, 0.3)(rng));
+    const TestGrid t = RandomSizedGrid(&rng, 2, 40, 0.0, 0.3);
     CostLayer cost(t.grid.size());
     std::uniform_real_distribution<float> factor(0.3f, 4.0f);
     const int shaded = std::uniform_int_distribution<int>(0, t.grid.size())(rng);

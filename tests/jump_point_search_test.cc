@@ -19,6 +19,7 @@ using testing::ExpectValidPath;
 using testing::OracleDistances;
 using testing::RandomCell;
 using testing::RandomGrid;
+using testing::RandomSizedGrid;
 using testing::TestGrid;
 
 constexpr double kTolerance = 1e-9;
@@ -59,10 +60,7 @@ TEST(JumpPointSearchTest, RandomGridsMatchDijkstraAndPlainAstar) {
   int found = 0;
   for (int trial = 0; trial < 600; ++trial) {
     // Wide grids too, so scans cross 64-cell words.
-    const int width = std::uniform_int_distribution<int>(1, trial % 3 ? 40 : 150)(rng);
-    const int height = std::uniform_int_distribution<int>(1, trial % 3 ? 40 : 150)(rng);
-    const double density = std::uniform_real_distribution<double>(0.0, 0.45)(rng);
-    const TestGrid t = RandomGrid(&rng, width, height, density);
+    const TestGrid t = RandomSizedGrid(&rng, 1, trial % 3 ? 40 : 150, 0.0, 0.45);
     const Cell start = RandomCell(&rng, t.grid);
     const Cell goal = RandomCell(&rng, t.grid);
     const double optimum = OracleDistances(t.oracle, t.grid.Index(start))[t.grid.Index(goal)];
@@ -83,9 +81,7 @@ TEST(JumpPointSearchTest, CostDisksMatchWeightedDijkstra) {
   AstarSearch search;
   int found = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    const int width = std::uniform_int_distribution<int>(2, 90)(rng);
-    const int height = std::uniform_int_distribution<int>(2, 90)(rng);
-    TestGrid t = RandomGrid(&rng, width, height, std::uniform_real_distribution<double>(0.0, 0.3)(rng));
+    TestGrid t = RandomSizedGrid(&rng, 2, 90, 0.0, 0.3);
     CostLayer cost(t.grid.size());
     const int disks = std::uniform_int_distribution<int>(0, 3)(rng);
     for (int k = 0; k < disks; ++k) {

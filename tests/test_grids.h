@@ -33,6 +33,16 @@ TestGrid RandomGrid(std::mt19937* rng, int width, int height, double density) {
   return t;
 }
 
+// A grid of random sides in [min_side, max_side] and a random density in
+// [min_density, max_density), drawn in that order.
+inline TestGrid RandomSizedGrid(std::mt19937* rng, int min_side, int max_side, double min_density,
+                                double max_density) {
+  const int width = std::uniform_int_distribution<int>(min_side, max_side)(*rng);
+  const int height = std::uniform_int_distribution<int>(min_side, max_side)(*rng);
+  const double density = std::uniform_real_distribution<double>(min_density, max_density)(*rng);
+  return RandomGrid(rng, width, height, density);
+}
+
 Cell RandomCell(std::mt19937* rng, const PlanningGrid& grid) {
   return Cell{std::uniform_int_distribution<int>(0, grid.width() - 1)(*rng),
               std::uniform_int_distribution<int>(0, grid.height() - 1)(*rng)};

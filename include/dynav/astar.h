@@ -3,6 +3,8 @@
 //
 // One AstarSearch is reused across queries: its per-cell state is stamped with
 // a query number, so a query never clears the whole grid.
+// When one is destroyed, the next AstarSearch created on the same thread
+// takes over its buffers (a batch creates a planner per run).
 #pragma once
 
 #include <cstdint>
