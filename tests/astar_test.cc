@@ -11,7 +11,9 @@
 
 #include "dynav/cost_layer.h"
 #include "grid_oracle.h"
+#include "test_grids.h"
 #include "plan/astar_testing.h"
+#include "plan/search_state.h"
 
 namespace dynav {
 namespace {
@@ -19,47 +21,14 @@ namespace {
 using testing::CheckPath;
 using testing::OracleDistances;
 using testing::OracleGrid;
+using testing::ExpectValidPath;
+using testing::RandomCell;
+using testing::RandomGrid;
+using testing::RandomSizedGrid;
+using testing::TestGrid;
 
 constexpr double kTolerance = 1e-9;
 constexpr Heuristic kHeuristics[] = {Heuristic::kEuclidean, Heuristic::kOctile};
-
-// The same random obstacles as a PlanningGrid and as the oracle's grid.
-struct TestGrid {
-  PlanningGrid grid;
-  OracleGrid oracle;
-};
-
-TestGrid RandomGrid(std::mt19937* rng, int width, int height, double density) {
-  TestGrid t{PlanningGrid(width, height), OracleGrid{width, height, {}}};
-  t.oracle.blocked.assign(width * height, 0);
-  std::bernoulli_distribution blocked(density);
-  std::bernoulli_distribution is_static(0.5);
-  for (int i = 0; i < width * height; ++i) {
-    if (!blocked(*rng)) continue;
-    t.grid.Set(i, is_static(*rng) ? CellState::kStatic : CellState::kObstacle);
-    t.oracle.blocked[i] = 1;
-  }
-  return t;
-}
-
-Cell RandomCell(std::mt19937* rng, const PlanningGrid& grid) {
-  return Cell{std::uniform_int_distribution<int>(0, grid.width() - 1)(*rng),
-              std::uniform_int_distribution<int>(0, grid.height() - 1)(*rng)};
-}
-
-std::vector<std::pair<int, int>> AsPairs(const std::vector<Cell>& cells) {
-  std::vector<std::pair<int, int>> pairs;
-  for (Cell c : cells) pairs.push_back({c.x, c.y});
-  return pairs;
-}
-
-// Checks the path's cells against the oracle and returns its recomputed length.
-double ExpectValidPath(const TestGrid& t, const PathResult& result, Cell start) {
-  double length = 0.0;
-  EXPECT_EQ(CheckPath(t.oracle, AsPairs(result.cells), {start.x, start.y}, &length), "");
-  EXPECT_NEAR(result.length, length, kTolerance);
-  return length;
-}
 
 // The cost of a path with the cost layer's factors, recomputed from its cells.
 double PathCost(const PlanningGrid& grid, const std::vector<Cell>& cells, const CostLayer& cost) {
@@ -109,10 +78,7 @@ TEST(AstarSearchTest, RandomGridsMatchDijkstra) {
   int found = 0;
   int unreachable = 0;
   for (int trial = 0; trial < 400; ++trial) {
-    const int width = std::uniform_int_distribution<int>(1, 48)(rng);
-    const int height = std::uniform_int_distribution<int>(1, 48)(rng);
-    const double density = std::uniform_real_distribution<double>(0.0, 0.45)(rng);
-    const TestGrid t = RandomGrid(&rng, width, height, density);
+    const TestGrid t = RandomSizedGrid(&rng, 1, 48, 0.0, 0.45);
     const Cell start = RandomCell(&rng, t.grid);
     const Cell goal = RandomCell(&rng, t.grid);
     const std::vector<double> dist = OracleDistances(t.oracle, t.grid.Index(start));
@@ -143,9 +109,7 @@ TEST(AstarSearchTest, PartialPathEndsAtTheReachableCellNearestTheGoal) {
   AstarSearch search;
   int partial = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    const int width = std::uniform_int_distribution<int>(2, 40)(rng);
-    const int height = std::uniform_int_distribution<int>(2, 40)(rng);
-    const TestGrid t = RandomGrid(&rng, width, height, std::uniform_real_distribution<double>(0.2, 0.5)(rng));
+    const TestGrid t = RandomSizedGrid(&rng, 2, 40, 0.2, 0.5);
     const Cell start = RandomCell(&rng, t.grid);
     const Cell goal = RandomCell(&rng, t.grid);
     const std::vector<double> dist = OracleDistances(t.oracle, t.grid.Index(start));
@@ -244,9 +208,7 @@ TEST(AstarSearchTest, CostLayerMatchesWeightedDijkstra) {
   std::mt19937 rng(4242);
   AstarSearch search;
   for (int trial = 0; trial < 200; ++trial) {
-    const int width = std::uniform_int_distribution<int>(2, 40)(rng);
-    const int height = std::uniform_int_distribution<int>(2, 40)(rng);
-    const TestGrid t = RandomGrid(&rng, width, height, std::uniform_real_distribution<double>(0.0, 0.3)(rng));
+    const TestGrid t = RandomSizedGrid(&rng, 2, 40, 0.0, 0.3);
     CostLayer cost(t.grid.size());
     std::uniform_real_distribution<float> factor(0.3f, 4.0f);
     const int shaded = std::uniform_int_distribution<int>(0, t.grid.size())(rng);
@@ -291,11 +253,11 @@ TEST(AstarSearchTest, QueryStampWrapAroundKeepsResults) {
   std::mt19937 rng(8);
   const TestGrid a = RandomGrid(&rng, 30, 30, 0.2);
   const TestGrid b = RandomGrid(&rng, 30, 30, 0.2);
-  SetFirstQueryStampForTesting(0xFFFFFFFDu);
+  SetFirstQueryStampForTesting(kStampLimit - 3);
   AstarSearch wrapping;
   SetFirstQueryStampForTesting(0);
   AstarSearch fresh;
-  // The stamp passes 0xFFFFFFFF and wraps while queries alternate grids.
+  // The stamp reaches its limit and wraps while queries alternate grids.
   for (int k = 0; k < 8; ++k) {
     const TestGrid& t = k % 2 ? a : b;
     const Cell start = RandomCell(&rng, t.grid);

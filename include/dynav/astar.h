@@ -3,6 +3,8 @@
 //
 // One AstarSearch is reused across queries: its per-cell state is stamped with
 // a query number, so a query never clears the whole grid.
+// When one is destroyed, the next AstarSearch created on the same thread
+// takes over its buffers (a batch creates a planner per run).
 #pragma once
 
 #include <cstdint>
@@ -22,6 +24,10 @@ struct SearchOptions {
   // When the goal cannot be reached, return the path to the reached cell
   // nearest the goal (Euclidean) instead of no path.
   bool partial_when_unreachable = false;
+  // Without a cost layer, search by jump point search: the same optimal
+  // length from far fewer open-list operations, though the path may be
+  // another of the equally short ones. false forces plain A*.
+  bool allow_jump_points = true;
 };
 
 enum class SearchStatus {
@@ -53,7 +59,9 @@ class AstarSearch {
   PathResult Find(const PlanningGrid& grid, Cell start, Cell goal,
                   const SearchOptions& options = {}, const CostLayer* cost = nullptr);
 
-  // Bytes of search state kept per grid cell (the open list aside).
+  // Budget of search state kept per grid cell, the open list aside (now 12
+  // bytes of node, and for jump point search a byte of the last grid seen and
+  // 4 bits of packed grid and cost-layer marks).
   static constexpr int kBytesPerCell = 16;
 
  private:

@@ -1,0 +1,180 @@
+#include "plan/blocked_bits.h"
+
+#include <algorithm>
+#include <cstring>
+
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
+
+namespace dynav {
+namespace {
+
+constexpr std::uint64_t kAll = ~std::uint64_t{0};
+
+// In place: afterwards bit i of a[j] is what bit j of a[i] was. Swaps ever
+// smaller off-diagonal blocks; the inner loops run over contiguous rows.
+void Transpose64(std::uint64_t a[64]) {
+  std::uint64_t mask = 0x00000000FFFFFFFFull;
+  for (int j = 32; j != 0; j >>= 1, mask ^= mask << j) {
+    for (int k0 = 0; k0 < 64; k0 += 2 * j) {
+      for (int k = k0; k < k0 + j; ++k) {
+        const std::uint64_t t = ((a[k] >> j) ^ a[k + j]) & mask;
+        a[k] ^= t << j;
+        a[k + j] ^= t;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+void BitLines::Resize(int count, int length, bool fill) {
+  count_ = count;
+  length_ = length;
+  words_ = (length + 63) / 64;
+  stride_ = words_ + 2;
+  bits_.assign(static_cast<size_t>(count + 2) * stride_, fill ? kAll : 0);
+}
+
+namespace {
+
+// Packs the cells of one row into words, 1 = blocked, bits past width set.
+void PackRow(const CellState* line, int width, std::uint64_t* row) {
+  int x = 0;
+#ifdef __SSE2__
+  // 16 cells per step; a step never straddles two words. The last step
+  // reloads the final 16 cells and keeps the ones not yet packed.
+  auto blocked16 = [&](int at) {
+    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(line + at));
+    const auto free = _mm_movemask_epi8(_mm_cmpeq_epi8(v, _mm_setzero_si128()));
+    return static_cast<std::uint64_t>(~static_cast<std::uint32_t>(free) & 0xFFFFu);
+  };
+  std::uint64_t word = 0;
+  for (; x + 16 <= width; x += 16) {
+    word |= blocked16(x) << (x & 63);
+    if ((x & 63) == 48) {
+      row[x >> 6] = word;
+      word = 0;
+    }
+  }
+  if (x < width && width >= 16) {
+    word |= (blocked16(width - 16) >> (16 - (width - x))) << (x & 63);
+    x = width;
+  }
+  if (x & 63) row[(x - 1) >> 6] = word;
+#endif
+  for (; x < width; ++x) {
+    if ((x & 63) == 0) row[x >> 6] = 0;
+    row[x >> 6] |= static_cast<std::uint64_t>(line[x] != CellState::kFree) << (x & 63);
+  }
+  if (width & 63) row[width >> 6] |= kAll << (width & 63);
+}
+
+}  // namespace
+
+void BlockedBits::Build(const PlanningGrid& grid) {
+  const int width = grid.width();
+  const int height = grid.height();
+  const CellState* cells = grid.cells().data();
+  if (rows_.count() == height && rows_.length() == width) {
+    // Same size as the last query's grid (usually the last tick's): flip
+    // the column bits of the cells that changed, sparing the transpose.
+    scratch_.resize(rows_.words());
+    for (int y = 0; y < height; ++y) {
+      // Rows equal to the last grid's are skipped: comparing bytes is cheaper
+      // than packing them (a static map repacks nothing).
+      const CellState* line = cells + static_cast<size_t>(y) * width;
+      CellState* seen = shadow_.data() + static_cast<size_t>(y) * width;
+      if (std::memcmp(line, seen, width) == 0) continue;
+      std::memcpy(seen, line, width);
+      PackRow(line, width, scratch_.data());
+      std::uint64_t* row = rows_.Line(y);
+      for (int w = 0; w < rows_.words(); ++w) {
+        for (std::uint64_t diff = scratch_[w] ^ row[w]; diff != 0; diff &= diff - 1) {
+          const int x = w * 64 + __builtin_ctzll(diff);
+          cols_.Line(x)[y >> 6] ^= std::uint64_t{1} << (y & 63);
+        }
+        row[w] = scratch_[w];
+      }
+    }
+    return;
+  }
+  rows_.Resize(height, width);
+  cols_.Resize(width, height);
+  shadow_.assign(grid.cells().begin(), grid.cells().end());
+  for (int y = 0; y < height; ++y) PackRow(cells + static_cast<size_t>(y) * width, width, rows_.Line(y));
+  // Columns: transpose 64 x 64 blocks of rows.
+  std::uint64_t block[64];
+  for (int by = 0; by < cols_.words(); ++by) {
+    for (int bx = 0; bx < rows_.words(); ++bx) {
+      for (int i = 0; i < 64; ++i) {
+        const int y = by * 64 + i;
+        block[i] = y < height ? rows_.Line(y)[bx] : kAll;
+      }
+      Transpose64(block);
+      for (int j = 0; j < 64 && bx * 64 + j < width; ++j) cols_.Line(bx * 64 + j)[by] = block[j];
+    }
+  }
+}
+
+}  // namespace dynav
+
+namespace dynav {
+
+void NearCostBits::Mark(const std::vector<int>& touched, int width, int height) {
+  if (rows_.count() != height || rows_.length() != width) {
+    rows_.Resize(height, width, false);
+    cols_.Resize(width, height, false);
+    marked_.clear();
+  }
+  Paint(false);
+  marked_ = touched;
+  Paint(true);
+}
+
+// Sets (or clears) the three cells of each row and column around each
+// marked cell; rows and columns out of range hit the zero padding lines,
+// positions out of range the padding words, which are cleared again below.
+void NearCostBits::Paint(bool on) {
+  const int width = rows_.length();
+  for (int index : marked_) {
+    const int cx = index % width;
+    const int cy = index / width;
+    for (int d = -1; d <= 1; ++d) {
+      for (BitLines* lines : {&rows_, &cols_}) {
+        const bool is_row = lines == &rows_;
+        const int line = (is_row ? cy : cx) + d;
+        const int p = (is_row ? cx : cy) - 1;
+        std::uint64_t* bits = lines->Line(line);
+        const std::uint64_t low = std::uint64_t{7} << (p & 63);
+        const std::uint64_t high = (p & 63) > 61 ? std::uint64_t{7} >> (64 - (p & 63)) : 0;
+        if (on) {
+          bits[p >> 6] |= low;
+          bits[(p >> 6) + 1] |= high;
+        } else {
+          bits[p >> 6] &= ~low;
+          bits[(p >> 6) + 1] &= ~high;
+        }
+      }
+    }
+  }
+  if (!on) return;
+  // Out of range is never near: zero the padding again.
+  for (BitLines* lines : {&rows_, &cols_}) {
+    const int last = lines->words();
+    const int length = lines->length();
+    for (int line = -1; line <= lines->count(); ++line) {
+      std::uint64_t* bits = lines->Line(line);
+      if (line < 0 || line == lines->count()) {
+        for (int w = -1; w <= last; ++w) bits[w] = 0;
+        continue;
+      }
+      bits[-1] = 0;
+      bits[last] = 0;
+      if (length & 63) bits[last - 1] &= ~(~std::uint64_t{0} << (length & 63));
+    }
+  }
+}
+
+}  // namespace dynav
