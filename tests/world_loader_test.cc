@@ -374,6 +374,16 @@ TEST(WorldLoaderErrors, Documents) {
   ExpectError("runs: &x 3\nmax_ticks: *x\nrunz: 1\n", 3, 1, "did you mean 'runs'?");  // aliases parse
 }
 
+// Found by fuzz/world_loader_fuzzer: yaml-cpp 0.7's LoadAll never returned on
+// a token no rule consumes (yaml-cpp issue #1040).
+TEST(WorldLoaderErrors, StrayTokenIsAnErrorNotAHang) {
+  ExpectError(",", 1, 1, "YAML syntax: unexpected ','");
+  ExpectError("  ,\n", 1, 3, "YAML syntax: unexpected ','");
+  ExpectError("!,\n", 1, 2, "YAML syntax: unexpected ','");
+  ExpectError("[a]\n,\n", 2, 1, "YAML syntax: unexpected ','");
+  ExpectError("a: 1\n---\n,\n", 3, 1, "YAML syntax: unexpected ','");
+}
+
 TEST(WorldLoaderErrors, MessageFormatAndMap) {
   try {
     LoadWorldFromString("obstacles:\n  raduis: 2\n", "w.yaml");

@@ -1,10 +1,14 @@
 #include "world/yaml_document.h"
 
 #include <cstdio>
+#include <sstream>
 #include <unordered_map>
+#include <vector>
 
 #include <yaml-cpp/exceptions.h>
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 
 #include "dynav/input_error.h"
 #include "world/yaml_message.h"
@@ -99,13 +103,76 @@ void CheckKeys(const YAML::Node& node, const std::string& file, long* visited) {
   }
 }
 
+// Where each document's first node is, from the parser's events alone.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  const std::vector<YAML::Mark>& marks() const { return marks_; }
+
+  void OnDocumentStart(const YAML::Mark&) override { in_new_document_ = true; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { Node(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { Node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    Node(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    Node(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    Node(mark);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void Node(const YAML::Mark& mark) {
+    if (in_new_document_) marks_.push_back(mark);
+    in_new_document_ = false;
+  }
+
+  std::vector<YAML::Mark> marks_;
+  bool in_new_document_ = false;
+};
+
+// Parses the first document and finds whether a second one follows.
+// YAML::LoadAll cannot be used: yaml-cpp 0.7 (Debian 12) loops forever, and
+// grows without bound, on text such as a lone ',' whose token no rule
+// consumes (yaml-cpp issue #1040, fixed upstream after 0.8.0). Such a token
+// starts one empty document after another at the same place, so reading
+// three documents tells a stray token from a genuine second document.
+YAML::Node ParseFirstDocument(const std::string& text, const std::string& file) {
+  std::istringstream events_in(text);
+  YAML::Parser parser(events_in);
+  DocumentStarts starts;
+  for (int i = 0; i < 3 && parser.HandleNextDocument(starts); ++i) {
+  }
+  const std::vector<YAML::Mark>& marks = starts.marks();
+  for (size_t i = 1; i < marks.size(); ++i) {
+    const size_t pos = static_cast<size_t>(marks[i].pos);
+    if (pos == static_cast<size_t>(marks[i - 1].pos) && pos < text.size()) {
+      const Where where = WhereOf(marks[i]);
+      throw InputError(file, where.line, where.column,
+                       "YAML syntax: unexpected " + Quote(text.substr(pos, 1)));
+    }
+  }
+  if (marks.size() >= 2) {
+    const Where where = WhereOf(marks[1]);
+    throw InputError(file, where.line, where.column,
+                     "a world file holds one YAML document, this is the second");
+  }
+  return YAML::Load(text);
+}
+
 }  // namespace
 
 YAML::Node ParseDocument(const std::string& text, const std::string& file) {
   CheckText(text, file);
-  std::vector<YAML::Node> documents;
+  YAML::Node document;
   try {
-    documents = YAML::LoadAll(text);
+    document = ParseFirstDocument(text, file);
   } catch (const YAML::DeepRecursion& e) {
     const Where where = WhereOf(e.mark);
     throw InputError(file, where.line, where.column, "nesting is too deep");
@@ -113,15 +180,9 @@ YAML::Node ParseDocument(const std::string& text, const std::string& file) {
     const Where where = WhereOf(e.mark);
     throw InputError(file, where.line, where.column, "YAML syntax: " + e.msg);
   }
-  if (documents.empty()) return YAML::Node();
-  if (documents.size() > 1) {
-    const Where where = WhereOf(documents[1]);
-    throw InputError(file, where.line, where.column,
-                     "a world file holds one YAML document, this is the second");
-  }
   long visited = 0;
-  CheckKeys(documents[0], file, &visited);
-  return documents[0];
+  CheckKeys(document, file, &visited);
+  return document;
 }
 
 }  // namespace dynav::yaml
