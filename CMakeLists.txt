@@ -11,6 +11,23 @@ endif()
 option(DYNAV_BUILD_TESTS "Build the unit tests" ON)
 option(DYNAV_BUILD_BENCH "Build the Google Benchmark suite" ON)
 option(DYNAV_BUILD_RENDER "Build the OSMesa renderer" ON)
+option(DYNAV_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only)" OFF)
+set(DYNAV_SANITIZE "" CACHE STRING
+    "Sanitizers for every target, e.g. address,undefined (see docs/ROBUSTNESS.md)")
+
+# Set before any target so that libraries, tools, tests and fuzzers agree.
+if(DYNAV_SANITIZE)
+  add_compile_options(-fsanitize=${DYNAV_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=${DYNAV_SANITIZE})
+endif()
+if(DYNAV_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "DYNAV_BUILD_FUZZERS needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage instrumentation everywhere; only the fuzzers link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(box2d CONFIG REQUIRED)
 find_package(Eigen3 CONFIG REQUIRED)
@@ -52,4 +69,7 @@ if(DYNAV_BUILD_TESTS)
 endif()
 if(DYNAV_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(DYNAV_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

@@ -4,7 +4,8 @@ set -euo pipefail
 packages=(cmake g++ make pkg-config
           libbox2d-dev libeigen3-dev libyaml-cpp-dev
           libosmesa6-dev libpng-dev libgif-dev libfreetype-dev fonts-dejavu-core
-          libgtest-dev libbenchmark-dev libboost-graph-dev)
+          libgtest-dev libbenchmark-dev libboost-graph-dev
+          clang libclang-rt-14-dev)  # clang and its runtime: scripts/fuzz.sh
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,0 +1,26 @@
+# Reproduces Table I of Ali, Das and Townley, "Comparison of optimizing path
+# planning": sparsely populated dynamic obstacles
+# (obstacle max velocity = 1.0, MR max velocity = 1, number of obstacles = 5).
+# The four paper worlds share every calibrated value; they differ only in the
+# obstacle count, the obstacle speed and the robot speed.
+name: table1-sparse
+seed: 1
+runs: 20
+max_ticks: 2000
+arena: {width: 100, height: 100}
+robot: {start: [1, 1], goal: [98, 98], max_speed: 1, radius: 0.5}
+obstacles:
+  count: 5
+  radius: 1.5              # calibrated once for all four paper worlds
+  max_speed: 1.0
+  speed: fixed
+  spawn_clearance: 3.0
+physics: {substeps: 4}
+planners:
+  A: {type: astar, safety_margin: 0.5, sensing_radius: 15}
+  B: {type: astar-apf, safety_margin: 0.5, sensing_radius: 15, influence_radius: 8,
+      repulsion_gain: 4.0, repulsion_radius: 6.0, opposite_discount: 0.5}
+reference:                 # the paper's MEAN/AVERAGE row of Table I
+  table: I
+  A: {iterations: 81.6, distance: 106.6925, failure_rate: 0.50}
+  B: {iterations: 131.35, distance: 174.6321, failure_rate: 0.05}

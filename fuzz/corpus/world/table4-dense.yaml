@@ -1,0 +1,26 @@
+# Reproduces Table IV of Ali, Das and Townley, "Comparison of optimizing path
+# planning": densely populated with dynamic obstacles
+# (obstacle max velocity = 1.0, MR max velocity = 1, number of obstacles = 10).
+# The four paper worlds share every calibrated value; they differ only in the
+# obstacle count, the obstacle speed and the robot speed.
+name: table4-dense
+seed: 4
+runs: 20
+max_ticks: 2000
+arena: {width: 100, height: 100}
+robot: {start: [1, 1], goal: [98, 98], max_speed: 1, radius: 0.5}
+obstacles:
+  count: 10
+  radius: 1.5              # calibrated once for all four paper worlds
+  max_speed: 1.0
+  speed: fixed
+  spawn_clearance: 3.0
+physics: {substeps: 4}
+planners:
+  A: {type: astar, safety_margin: 0.5, sensing_radius: 15}
+  B: {type: astar-apf, safety_margin: 0.5, sensing_radius: 15, influence_radius: 8,
+      repulsion_gain: 4.0, repulsion_radius: 6.0, opposite_discount: 0.5}
+reference:                 # the paper's MEAN/AVERAGE row of Table IV
+  table: IV
+  A: {iterations: 47.8, distance: 64.0555, failure_rate: 0.90}
+  B: {iterations: 148.3, distance: 198.1589, failure_rate: 0.55}
