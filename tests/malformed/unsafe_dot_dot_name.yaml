@@ -1,0 +1,2 @@
+# expect: :2:7: error: name: '..' is not a safe name (use letters, digits, '.', '_' and '-', not starting with '.')
+name: ..
