@@ -3,31 +3,21 @@
 // finding (see docs/ROBUSTNESS.md).
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
 #include <cstdlib>
-#include <exception>
 #include <string>
 
-#include "dynav/input_error.h"
 #include "dynav/movingai.h"
+#include "only_input_errors.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  try {
+  ExpectOnlyInputErrors("map parser", [&] {
     const dynav::MovingAiMap map = dynav::ParseMovingAiMap(text, "fuzz.map");
     const std::size_t cells = static_cast<std::size_t>(map.width) * map.height;
     if (map.width < 1 || map.height < 1 || map.width > dynav::kMaxMovingAiSide ||
         map.height > dynav::kMaxMovingAiSide || map.file_blocked.size() != cells ||
         map.arena_blocked.size() != cells)
       std::abort();
-  } catch (const dynav::InputError&) {
-    // The expected outcome for bad input.
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "map parser threw a non-InputError exception: %s\n", e.what());
-    std::abort();
-  } catch (...) {
-    std::fprintf(stderr, "map parser threw a non-standard exception\n");
-    std::abort();
-  }
+  });
   return 0;
 }
