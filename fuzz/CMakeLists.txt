@@ -1,8 +1,19 @@
 # libFuzzer targets (DYNAV_BUILD_FUZZERS, clang only); scripts/fuzz.sh builds
 # and runs them. Seed corpora are in corpus/, dictionaries beside the sources.
+#
+# Both parsers live in src/world/, which needs nothing else from dynav_core,
+# so the fuzzers compile just those sources: a fuzz build does not compile the
+# physics, planners and reports (a third of the time on two cores).
+file(GLOB DYNAV_WORLD_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/world/*.cc)
+add_library(dynav_fuzz_world STATIC ${DYNAV_WORLD_SOURCES})
+target_include_directories(dynav_fuzz_world
+  PUBLIC ${PROJECT_SOURCE_DIR}/include
+  PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(dynav_fuzz_world PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+
 function(dynav_fuzzer name)
   add_executable(${name} ${name}.cc)
-  target_link_libraries(${name} PRIVATE dynav::core)
+  target_link_libraries(${name} PRIVATE dynav_fuzz_world)
   target_compile_options(${name} PRIVATE -Wall -Wextra)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
 endfunction()
