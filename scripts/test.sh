@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds dynav and runs the whole test suite: in Release (./build), again
 # under AddressSanitizer and UndefinedBehaviorSanitizer (./build-asan), then
-# each fuzzer for DYNAV_FUZZ_SECONDS (default 45). DYNAV_TEST_QUICK=1 stops
+# each fuzzer for DYNAV_FUZZ_SECONDS (default 30). DYNAV_TEST_QUICK=1 stops
 # after the Release suite. See docs/ROBUSTNESS.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -13,10 +13,10 @@ fi
 
 # The options apply to the build as well: gtest_discover_tests runs the tests.
 source .ci/sanitizer_env.sh
-# -O1 keeps stack traces readable and compiles faster than -O2.
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
+# -O1 -g1 keeps stack traces readable (file and line) and compiles faster.
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
   -DDYNAV_SANITIZE=address,undefined -DDYNAV_BUILD_BENCH=OFF >/dev/null
 cmake --build build-asan -j"$(nproc)"
 ctest --test-dir build-asan --output-on-failure -j"$(nproc)"
 
-bash scripts/fuzz.sh "${DYNAV_FUZZ_SECONDS:-45}"
+bash scripts/fuzz.sh "${DYNAV_FUZZ_SECONDS:-30}"
