@@ -24,6 +24,7 @@ class PlanningGrid {
     width_ = width;
     height_ = height;
     cells_.assign(static_cast<size_t>(width) * height, CellState::kFree);
+    marked_.clear();
   }
 
   int width() const { return width_; }
@@ -49,6 +50,7 @@ class PlanningGrid {
   // Clears every cell, then marks the static cells (blocked[i] != 0), so no
   // cell marked by an earlier tick survives. blocked may be empty (no map).
   void ResetToStatic(const std::vector<std::uint8_t>& blocked) {
+    marked_.clear();
     if (blocked.empty()) {
       cells_.assign(cells_.size(), CellState::kFree);
       return;
@@ -58,12 +60,29 @@ class PlanningGrid {
       cells_[i] = blocked[i] ? CellState::kStatic : CellState::kFree;
   }
 
+  // Marks a free cell as covered by a sensed obstacle and remembers it, so
+  // ClearObstacles can free it again; other cells are left as they are.
+  void MarkObstacle(int index) {
+    if (cells_[index] != CellState::kFree) return;
+    cells_[index] = CellState::kObstacle;
+    marked_.push_back(index);
+  }
+
+  // Frees the cells MarkObstacle marked since the last reset: after
+  // ResetToStatic and MarkObstacle calls only, the grid ResetToStatic would
+  // give, at a cost proportional to the marked cells rather than the grid.
+  void ClearObstacles() {
+    for (const int index : marked_) cells_[index] = CellState::kFree;
+    marked_.clear();
+  }
+
   const std::vector<CellState>& cells() const { return cells_; }
 
  private:
   int width_ = 0;
   int height_ = 0;
   std::vector<CellState> cells_;
+  std::vector<int> marked_;  // cells MarkObstacle set, for ClearObstacles
 };
 
 }  // namespace dynav

@@ -20,8 +20,7 @@ void RasterizeObstacles(const std::vector<SensedObstacle>& obstacles, double ext
       for (int x = x0; x <= x1; ++x) {
         const double dx = x + 0.5 - o.position.x();
         if (dx * dx + dy * dy >= reach2) continue;
-        const int index = y * grid->width() + x;
-        if (grid->At(index) == CellState::kFree) grid->Set(index, CellState::kObstacle);
+        grid->MarkObstacle(y * grid->width() + x);
       }
     }
   }

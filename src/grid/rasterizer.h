@@ -10,7 +10,8 @@ namespace dynav {
 
 // Marks as kObstacle every free cell whose centre lies closer than
 // obstacle.radius + extra_radius to a sensed obstacle's centre. Call after
-// PlanningGrid::ResetToStatic, so nothing marked in an earlier tick remains.
+// PlanningGrid::ResetToStatic or ClearObstacles, so nothing marked in an
+// earlier tick remains.
 void RasterizeObstacles(const std::vector<SensedObstacle>& obstacles, double extra_radius,
                         PlanningGrid* grid);
 

@@ -67,6 +67,7 @@ RunRecord SimulateRun(const WorldDef& world, const PlannerDef& planner_def, int 
   PhysicsWorld physics(world, PlaceObstacles(world, run_index));
   std::unique_ptr<Planner> planner = CreatePlanner(planner_def);
   PlanningGrid grid(world.arena.width, world.arena.height);
+  grid.ResetToStatic(world.arena.blocked);
   CostLayer cost(grid.size());
   const int substeps = world.physics.substeps;
   const double dt = 1.0 / substeps;
@@ -88,7 +89,8 @@ RunRecord SimulateRun(const WorldDef& world, const PlannerDef& planner_def, int 
     Sense(before, p, planner_def.sensing_radius, &sensed);
 
     // Rasterize: static cells, then the sensed obstacles with their margins.
-    grid.ResetToStatic(world.arena.blocked);
+    // Only last tick's marks are cleared: a full reset costs O(cells).
+    grid.ClearObstacles();
     RasterizeObstacles(sensed, margin, &grid);
 
     // Plan.
