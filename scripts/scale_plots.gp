@@ -9,7 +9,7 @@ set grid
 set key top left
 set ylabel "cost per tick (us)"
 set format y "10^{%L}"
-set yrange [1:50000]
+set yrange [1:10000]
 colours = "#1f77b4 #ff7f0e #2ca02c #d62728"
 
 # Rows of planner p where column c equals v, as "x y bare" with x column xc.
