@@ -189,14 +189,3 @@ double PhysicsWorld::ObstacleKineticEnergy() const {
 int PhysicsWorld::static_loop_count() const { return impl_->static_loops; }
 
 }  // namespace dynav
-
-// Box2D's profiling timer, replaced by one that never reads the clock.
-// Box2D 2.4 times every island of every step for b2World::GetProfile, which
-// dynav never reads; on the virtual machines dynav runs on, these clock reads
-// were a quarter to a third of a step (one island per free obstacle). The
-// calls inside libbox2d.so reach these definitions because an executable's
-// symbols come first in dynamic symbol lookup. They live in this file so
-// that every program linking PhysicsWorld gets them.
-b2Timer::b2Timer() {}
-void b2Timer::Reset() {}
-float b2Timer::GetMilliseconds() const { return 0.0f; }
