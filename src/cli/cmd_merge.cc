@@ -14,6 +14,7 @@
 #include "dynav/input_error.h"
 #include "dynav/report_files.h"
 #include "dynav/world_loader.h"
+#include "world/text_input.h"
 
 namespace dynav::cli {
 namespace {
@@ -21,14 +22,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr char kWorldFile[] = "world.yaml";
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string(), std::string("cannot read: ") + std::strerror(errno));
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // The world folders (those holding runs.csv) of every shard, by world name.
 std::map<std::string, std::vector<fs::path>> FindWorldFolders(
@@ -73,7 +66,7 @@ std::vector<NamedFile> MergeWorld(const std::string& name, const std::vector<fs:
   for (const fs::path& folder : folders) {
     const fs::path runs_path = folder / "runs.csv";
     shard_names.push_back(runs_path.string());
-    shards.push_back(ParseRunsCsv(ReadText(runs_path), runs_path.string()));
+    shards.push_back(ParseRunsCsv(ReadTextFile(runs_path.string(), "file"), runs_path.string()));
     for (const RunRecord& r : shards.back()) {
       if (r.world != name)
         throw InputError(runs_path.string(),
@@ -81,11 +74,11 @@ std::vector<NamedFile> MergeWorld(const std::string& name, const std::vector<fs:
     }
     if (fs::exists(folder / "timings.csv")) {
       const fs::path timings_path = folder / "timings.csv";
-      ParseTimingsCsv(ReadText(timings_path), timings_path.string(), &shards.back());
+      ParseTimingsCsv(ReadTextFile(timings_path.string(), "file"), timings_path.string(), &shards.back());
     }
     const fs::path this_world = folder / kWorldFile;
     if (!fs::exists(this_world)) throw InputError(this_world.string(), "missing");
-    const std::string text = ReadText(this_world);
+    const std::string text = ReadTextFile(this_world.string(), "file");
     if (world_path.empty()) {
       world_path = this_world;
       world_text = text;

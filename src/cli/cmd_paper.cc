@@ -15,6 +15,7 @@
 #include "dynav/paper_report.h"
 #include "dynav/report_files.h"
 #include "dynav/world_loader.h"
+#include "world/text_input.h"
 
 namespace dynav::cli {
 namespace {
@@ -30,13 +31,6 @@ std::vector<std::string> PaperWorldFiles(const std::string& folder) {
   std::sort(files.begin(), files.end());
   if (files.empty()) throw InputError(folder, "holds no .yaml world files");
   return files;
-}
-
-std::string ReadWholeFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 // Draws the chosen run of a table with A and B, side by side, and a GIF of
@@ -101,7 +95,7 @@ int PaperCommand(const Args& args) {
     bar.Finish();
     table.summary = Summarize(table.world, table.records);
     std::vector<NamedFile> files = FormatWorldReport(table.world, table.records);
-    files.push_back({"world.yaml", ReadWholeFile(table.world.source_path)});
+    files.push_back({"world.yaml", ReadTextFile(table.world.source_path, "file")});
     files.push_back({"table.md", FormatPaperTablePage(table)});
     WriteFilesAtomic((fs::path(out) / table.world.name).string(), files);
     std::printf("%s", FormatSummaryText(table.world, table.summary).c_str());

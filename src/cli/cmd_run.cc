@@ -16,6 +16,7 @@
 #include "dynav/report_files.h"
 #include "dynav/summary.h"
 #include "dynav/world_loader.h"
+#include "world/text_input.h"
 #include "report/trace_csv.h"
 #include "sim/random.h"
 
@@ -39,13 +40,6 @@ void ParseShard(const std::string& text, int* index, int* count) {
   *count = n;
 }
 
-std::string ReadWholeFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 constexpr char kResumeNote[] = "RESUME.txt";
 
 // What an interrupted earlier `dynav run` left in a world's folder.
@@ -63,12 +57,12 @@ EarlierRuns ReadEarlierRuns(const WorldDef& world, const std::vector<PlannerDef>
   EarlierRuns earlier;
   const fs::path runs_csv = folder / "runs.csv";
   if (!fs::exists(runs_csv)) return earlier;  // nothing to resume: start afresh
-  if (ReadWholeFile((folder / "world.yaml").string()) != ReadWholeFile(world.source_path))
+  if (ReadTextFile((folder / "world.yaml").string(), "file") != ReadTextFile(world.source_path, "file"))
     throw InputError((folder / "world.yaml").string(),
                      "differs from " + world.source_path + ": --resume needs the world file unchanged");
-  earlier.records = ParseRunsCsv(ReadWholeFile(runs_csv.string()), runs_csv.string());
+  earlier.records = ParseRunsCsv(ReadTextFile(runs_csv.string(), "file"), runs_csv.string());
   if (fs::exists(folder / "timings.csv"))
-    ParseTimingsCsv(ReadWholeFile((folder / "timings.csv").string()), (folder / "timings.csv").string(),
+    ParseTimingsCsv(ReadTextFile((folder / "timings.csv").string(), "file"), (folder / "timings.csv").string(),
                     &earlier.records);
   std::map<int, size_t> planners_done;
   for (const RunRecord& r : earlier.records) {
@@ -89,7 +83,7 @@ EarlierRuns ReadEarlierRuns(const WorldDef& world, const std::vector<PlannerDef>
   for (const RunRecord& r : earlier.records)
     if (earlier.done.count(r.run)) whole.push_back(r);
   earlier.records = std::move(whole);
-  if (trace && fs::exists(folder / "trace.csv")) earlier.trace_csv = ReadWholeFile((folder / "trace.csv").string());
+  if (trace && fs::exists(folder / "trace.csv")) earlier.trace_csv = ReadTextFile((folder / "trace.csv").string(), "file");
   return earlier;
 }
 
@@ -153,7 +147,7 @@ int RunCommand(const Args& args) {
 
     const std::vector<RunRecord> records = MergeRecords({earlier.records, result.records});
     std::vector<NamedFile> files = FormatWorldReport(world, records);
-    files.push_back({"world.yaml", ReadWholeFile(world.source_path)});
+    files.push_back({"world.yaml", ReadTextFile(world.source_path, "file")});
     if (trace) {
       std::vector<std::string> order;
       for (const PlannerDef& p : planners) order.push_back(p.name);
