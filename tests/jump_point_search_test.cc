@@ -5,7 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <random>
+#include <vector>
 
 #include "dynav/astar.h"
 #include "dynav/cost_layer.h"
@@ -32,6 +37,25 @@ SearchOptions Options(Heuristic h, bool partial, bool jumps) {
   return options;
 }
 
+std::int64_t SquaredDistance(Cell a, Cell b) {
+  return std::int64_t{a.x - b.x} * (a.x - b.x) + std::int64_t{a.y - b.y} * (a.y - b.y);
+}
+
+// Partial paths by jump point search (r) end where plain A*'s flood (a)
+// does, at the same cost and length, up to the choice among cells of equal
+// distance and cost; returns whether the end cells differ.
+bool ExpectSamePartial(const TestGrid& t, Cell start, Cell goal, const PathResult& r, const PathResult& a) {
+  EXPECT_EQ(r.status, a.status);
+  if (a.status != SearchStatus::kPartial && a.status != SearchStatus::kFound) return false;
+  EXPECT_FALSE(r.cells.empty());
+  if (r.cells.empty()) return false;
+  ExpectValidPath(t, r, start);
+  EXPECT_EQ(SquaredDistance(r.cells.back(), goal), SquaredDistance(a.cells.back(), goal));
+  EXPECT_NEAR(r.cost, a.cost, 1e-9);
+  EXPECT_NEAR(r.length, a.length, 1e-9);
+  return r.cells.back() != a.cells.back();
+}
+
 // Answers one query by jump point search and by plain A* and checks both
 // against the oracle's optimum; returns whether the goal was reachable. One
 // search serves all queries, so its packed grid is updated, not rebuilt.
@@ -41,8 +65,7 @@ bool ExpectBothOptimal(const TestGrid& t, Cell start, Cell goal, Heuristic h, bo
   const PathResult a = search->Find(t.grid, start, goal, Options(h, partial, false), cost);
   EXPECT_EQ(r.status, a.status);
   if (std::isinf(optimum)) {
-    // Partial paths come from the plain A* fallback: the same cells.
-    EXPECT_EQ(r.cells, a.cells);
+    if (partial) ExpectSamePartial(t, start, goal, r, a);
     return false;
   }
   EXPECT_EQ(r.status, SearchStatus::kFound);
@@ -104,6 +127,69 @@ TEST(JumpPointSearchTest, CostDisksMatchWeightedDijkstra) {
     }
   }
   EXPECT_GT(found, 300);
+}
+
+// Blocked goals, goals under a disk of obstacles (the Table I world's
+// obstacles often cover the goal) and free goals walled in, with and without
+// cost disks: the partial path of jump point search against plain A*'s flood.
+TEST(JumpPointSearchTest, PartialPathsMatchPlainAstar) {
+  std::mt19937 rng(909);
+  AstarSearch search;
+  int partial = 0;
+  int enclosed = 0;
+  int other_end = 0;
+  for (int trial = 0; trial < 900; ++trial) {
+    TestGrid t = RandomSizedGrid(&rng, 2, trial % 4 ? 45 : 130, 0.0, 0.35);
+    const Cell start = RandomCell(&rng, t.grid);
+    const Cell goal = RandomCell(&rng, t.grid);
+    auto block = [&](int x, int y) {
+      if (!t.grid.Contains({x, y})) return;
+      t.grid.Set(Cell{x, y}, CellState::kObstacle);
+      t.oracle.blocked[t.grid.Index({x, y})] = 1;
+    };
+    const int kind = trial % 3;
+    const int r = std::uniform_int_distribution<int>(0, 6)(rng);
+    for (int y = goal.y - r - 1; y <= goal.y + r + 1; ++y) {
+      for (int x = goal.x - r - 1; x <= goal.x + r + 1; ++x) {
+        const int d2 = (x - goal.x) * (x - goal.x) + (y - goal.y) * (y - goal.y);
+        if (kind == 0 && d2 == 0) block(x, y);                     // the goal only
+        if (kind == 1 && d2 <= r * r) block(x, y);                 // a disk over it
+        if (kind == 2 && std::max(std::abs(x - goal.x), std::abs(y - goal.y)) == r + 1) block(x, y);  // a wall
+      }
+    }
+    CostLayer cost(t.grid.size());
+    const bool weighted = trial % 2 == 1;
+    if (weighted) {
+      const Cell c = RandomCell(&rng, t.grid);
+      const int cr = std::uniform_int_distribution<int>(1, 9)(rng);
+      const float factor = std::uniform_real_distribution<float>(0.5f, 3.0f)(rng);
+      for (int y = c.y - cr; y <= c.y + cr; ++y)
+        for (int x = c.x - cr; x <= c.x + cr; ++x)
+          if (t.grid.Contains({x, y}) && (x - c.x) * (x - c.x) + (y - c.y) * (y - c.y) <= cr * cr)
+            cost.SetFactor(t.grid.Index({x, y}), factor);
+    }
+    const std::vector<double> dist =
+        OracleDistances(t.oracle, t.grid.Index(start), weighted ? cost.factors() : std::vector<float>{});
+    if (!std::isinf(dist[t.grid.Index(goal)])) continue;
+    if (!t.grid.IsBlocked(goal)) ++enclosed;
+    for (Heuristic h : {Heuristic::kEuclidean, Heuristic::kOctile}) {
+      SCOPED_TRACE(::testing::Message() << "trial " << trial << " heuristic " << int(h));
+      const CostLayer* layer = weighted ? &cost : nullptr;
+      const PathResult r = search.Find(t.grid, start, goal, Options(h, true, true), layer);
+      const PathResult a = search.Find(t.grid, start, goal, Options(h, true, false), layer);
+      ASSERT_EQ(a.status, SearchStatus::kPartial);
+      if (ExpectSamePartial(t, start, goal, r, a)) ++other_end;
+      EXPECT_NEAR(r.cost, dist[t.grid.Index(r.cells.back())], 1e-6);
+      EXPECT_EQ(search.Find(t.grid, start, goal, Options(h, false, true), layer).status, SearchStatus::kNoPath);
+      ++partial;
+    }
+  }
+  EXPECT_GT(partial, 600);
+  EXPECT_GT(enclosed, 50);
+  // Ends differ only between cells tied in distance and cost.
+  EXPECT_LT(other_end, partial / 10);
+  std::printf("%d partial queries, %d walled-in free goals, %d other ends of equal cost\n", partial, enclosed,
+              other_end);
 }
 
 TEST(JumpPointSearchTest, OpenGridNeedsFewExpansions) {

@@ -49,7 +49,35 @@ struct SearchMemory {
   SearchState state{first_query_stamp.load()};
   BlockedBits bits;
   NearCostBits near;
+  ReachableBits reachable;
+  std::vector<int> candidates;
 };
+
+// Into *out, the cells of a width x height grid nearest goal (squared
+// distance) among those take(x, y) accepts, in a fixed order: squares of
+// growing Chebyshev radius, each row by row. Empty when none is.
+template <typename Take>
+void NearestCells(int width, int height, Cell goal, Take take, std::vector<int>* out) {
+  out->clear();
+  std::int64_t best = std::numeric_limits<std::int64_t>::max();
+  const int max_r = std::max(std::max(goal.x, width - 1 - goal.x), std::max(goal.y, height - 1 - goal.y));
+  for (int r = 0; r <= max_r && std::int64_t{r} * r <= best; ++r) {
+    for (int y = std::max(goal.y - r, 0); y <= std::min(goal.y + r, height - 1); ++y) {
+      const int dy = y - goal.y;
+      // The whole row on the square's top and bottom, its two ends elsewhere.
+      const int step = dy == r || dy == -r ? 1 : 2 * r;
+      for (int x = goal.x - r; x <= goal.x + r; x += step) {
+        if (x < 0 || x >= width || !take(x, y)) continue;
+        const std::int64_t d2 = std::int64_t{x - goal.x} * (x - goal.x) + std::int64_t{dy} * dy;
+        if (d2 < best) {
+          best = d2;
+          out->clear();
+        }
+        if (d2 == best) out->push_back(y * width + x);
+      }
+    }
+  }
+}
 
 // The memory of the last AstarSearch destroyed on this thread, for the next
 // one: a batch creates a planner per run, and giving its memory back to the
@@ -142,6 +170,68 @@ struct AstarSearch::Impl : SearchMemory {
     return nearest;
   }
 
+  // The path plain A* returns when the goal is blocked or cut off (the
+  // reachable cell nearest the goal, ties to the smaller g, then to the
+  // first expanded), found by jump point search to the nearest cells: first
+  // to the nearest free cells, when the goal is blocked; if the first of
+  // them cannot be reached, to the nearest cells of the start's component.
+  // A cell at the smallest distance that is cut off or dearer than the
+  // best one so far costs a search bounded by that best g.
+  void PartialByJumps(const PlanningGrid& grid, const Query& q, Heuristic heuristic, const JumpCosts* costs,
+                      PathResult* result) {
+    const int w = q.width;
+    const Cell goal{q.goal_x, q.goal_y};
+    bool flooded = false;
+    if (!grid.IsBlocked(q.goal)) {
+      reachable.Flood(bits.rows(), q.start % w, q.start / w);
+      flooded = true;
+    }
+    for (;;) {
+      if (flooded) {
+        NearestCells(w, q.height, goal, [&](int x, int y) { return reachable.Reached(x, y); }, &candidates);
+      } else {
+        NearestCells(w, q.height, goal,
+                     [&](int x, int y) { return y * w + x == q.start || !bits.rows().Blocked(y, x); },
+                     &candidates);
+      }
+      int best = -1;
+      double best_g = kInfinity;
+      for (const int c : candidates) {
+        if (c == q.start) {
+          // g 0, and plain A* expands the start first.
+          result->cells.assign(1, grid.CellOf(c));
+          result->length = 0.0;
+          best = c;
+          best_g = 0.0;
+          break;
+        }
+        state.BeginQuery(grid.size());
+        int expanded = 0;
+        // Slack for rounding: a cell as cheap as the best one does not win.
+        const int end = JumpPointSearch(bits, costs, heuristic, grid.CellOf(q.start), grid.CellOf(c), &state,
+                                        &expanded, best_g + 1e-9);
+        result->expanded += expanded;
+        if (end < 0) {
+          if (best < 0 && !flooded) break;  // cut off: search the start's component
+          continue;
+        }
+        if (state.node(end).g >= best_g) continue;
+        best = end;
+        best_g = state.node(end).g;
+        result->cells.clear();
+        state.TracePath(w, end, true, q.factors, &result->cells, &result->length);
+      }
+      if (best >= 0) {
+        result->status = best == q.goal ? SearchStatus::kFound : SearchStatus::kPartial;
+        result->cost = best_g;
+        return;
+      }
+      assert(!flooded);  // the start is always reachable
+      reachable.Flood(bits.rows(), q.start % w, q.start / w);
+      flooded = true;
+    }
+  }
+
   template <bool kWeighted>
   int Dispatch(Heuristic heuristic, const Query& q, int* expanded) {
     return heuristic == Heuristic::kOctile ? Search<Heuristic::kOctile, kWeighted>(q, expanded)
@@ -185,34 +275,38 @@ PathResult AstarSearch::Find(const PlanningGrid& grid, Cell start, Cell goal,
   if (!goal_enterable && !q.partial) return result;  // kNoPath without searching
 
   SearchState& state = impl_->state;
-  int end = -1;
-  bool jumps = false;
-  // A blocked goal only matters for partial paths, which jump point search
-  // does not produce: plain A* finds them.
-  if (options.allow_jump_points && !grid.IsBlocked(q.goal)) {
+  if (options.allow_jump_points) {
     impl_->bits.Build(grid);
     JumpCosts costs;
     if (weighted) {
       impl_->near.Mark(cost->touched(), grid.width(), grid.height());
       costs = JumpCosts{&impl_->near, q.factors, q.heuristic_scale};
     }
-    state.BeginQuery(grid.size());
-    end = JumpPointSearch(impl_->bits, weighted ? &costs : nullptr, options.heuristic, start, goal, &state,
-                          &result.expanded);
-    jumps = end >= 0;
-    if (end < 0 && !q.partial) return result;
+    const JumpCosts* jump_costs = weighted ? &costs : nullptr;
+    if (!grid.IsBlocked(q.goal)) {
+      state.BeginQuery(grid.size());
+      const int end = JumpPointSearch(impl_->bits, jump_costs, options.heuristic, start, goal, &state,
+                                      &result.expanded);
+      if (end >= 0) {
+        result.status = SearchStatus::kFound;
+        result.cost = state.node(end).g;
+        state.TracePath(grid.width(), end, true, q.factors, &result.cells, &result.length);
+        return result;
+      }
+      if (!q.partial) return result;
+    }
+    impl_->PartialByJumps(grid, q, options.heuristic, jump_costs, &result);
+    return result;
   }
-  if (end < 0) {
-    int expanded = 0;
-    state.BeginQuery(grid.size());
-    end = weighted ? impl_->Dispatch<true>(options.heuristic, q, &expanded)
-                   : impl_->Dispatch<false>(options.heuristic, q, &expanded);
-    result.expanded += expanded;
-    if (end < 0) return result;
-  }
+  int expanded = 0;
+  state.BeginQuery(grid.size());
+  const int end = weighted ? impl_->Dispatch<true>(options.heuristic, q, &expanded)
+                           : impl_->Dispatch<false>(options.heuristic, q, &expanded);
+  result.expanded += expanded;
+  if (end < 0) return result;
   result.status = end == q.goal ? SearchStatus::kFound : SearchStatus::kPartial;
   result.cost = state.node(end).g;
-  state.TracePath(grid.width(), end, jumps, q.factors, &result.cells, &result.length);
+  state.TracePath(grid.width(), end, false, q.factors, &result.cells, &result.length);
   return result;
 }
 

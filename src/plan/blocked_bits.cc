@@ -178,3 +178,69 @@ void NearCostBits::Paint(bool on) {
 }
 
 }  // namespace dynav
+
+namespace dynav {
+namespace {
+
+// Grows the set bits of seeds (within free) through runs of free bits
+// toward bit 63, or toward bit 0 (Kogge-Stone fill).
+std::uint64_t FillUp(std::uint64_t seeds, std::uint64_t free) {
+  for (int shift = 1; shift < 64; shift *= 2) {
+    seeds |= free & (seeds << shift);
+    free &= free << shift;
+  }
+  return seeds;
+}
+std::uint64_t FillDown(std::uint64_t seeds, std::uint64_t free) {
+  for (int shift = 1; shift < 64; shift *= 2) {
+    seeds |= free & (seeds >> shift);
+    free &= free >> shift;
+  }
+  return seeds;
+}
+
+}  // namespace
+
+void ReachableBits::Flood(const BitLines& blocked_rows, int start_x, int start_y) {
+  const int height = blocked_rows.count();
+  const int words = blocked_rows.words();
+  reached_.Resize(height, blocked_rows.length(), false);
+  auto free = [&](int y, int w) {
+    std::uint64_t f = ~blocked_rows.Line(y)[w];
+    if (y == start_y && w == start_x >> 6) f |= std::uint64_t{1} << (start_x & 63);
+    return f;
+  };
+  reached_.Set(start_y, start_x);
+  todo_.assign(1, start_y);
+  while (!todo_.empty()) {
+    const int y = todo_.back();
+    todo_.pop_back();
+    std::uint64_t* row = reached_.Line(y);
+    // Along the row, carrying across word boundaries both ways.
+    std::uint64_t carry = 0;
+    for (int w = 0; w < words; ++w) {
+      const std::uint64_t f = free(y, w);
+      row[w] = FillUp(row[w] | (carry & f & 1), f);
+      carry = row[w] >> 63;
+    }
+    carry = 0;
+    for (int w = words - 1; w >= 0; --w) {
+      const std::uint64_t f = free(y, w);
+      row[w] = FillDown(row[w] | ((carry << 63) & f), f);
+      carry = row[w] & 1;
+    }
+    for (int ny = y - 1; ny <= y + 1; ny += 2) {
+      if (ny < 0 || ny >= height) continue;
+      std::uint64_t* next = reached_.Line(ny);
+      bool grew = false;
+      for (int w = 0; w < words; ++w) {
+        const std::uint64_t added = row[w] & free(ny, w) & ~next[w];
+        next[w] |= added;
+        grew |= added != 0;
+      }
+      if (grew) todo_.push_back(ny);
+    }
+  }
+}
+
+}  // namespace dynav

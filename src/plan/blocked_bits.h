@@ -99,6 +99,21 @@ class NearCostBits {
   std::vector<int> marked_;  // the touched cells behind the current marks
 };
 
+// The cells reachable from a start cell of a packed grid, the start counted
+// as free. Without corner cutting every diagonal move has a free cell beside
+// it, so that is 4-connected reachability: free runs of a row are filled
+// from the reached cells, and the rows next to it take what lies above and
+// below them, until nothing changes.
+class ReachableBits {
+ public:
+  void Flood(const BitLines& blocked_rows, int start_x, int start_y);
+  bool Reached(int x, int y) const { return reached_.Blocked(y, x); }
+
+ private:
+  BitLines reached_;      // 1 = reached
+  std::vector<int> todo_;  // rows whose reached cells grew
+};
+
 class BlockedBits {
  public:
   // Packs grid; rows(): line y is row y, cols(): line x is column x. A grid

@@ -26,7 +26,7 @@ class JumpSearch {
         goal_(goal),
         state_(state) {}
 
-  int Run(Cell start, int* expanded) {
+  int Run(Cell start, double max_f, int* expanded) {
     const int goal_index = goal_.y * width_ + goal_.x;
     const int start_index = start.y * width_ + start.x;
     OpenList& open = state_->open();
@@ -35,6 +35,7 @@ class JumpSearch {
     int count = 0;
     while (!open.empty()) {
       const OpenEntry entry = open.Pop();
+      if (entry.f > max_f) break;
       const int y = entry.y & kRowMask;
       if (entry.y > kRowMask) {
         // A deferred scan from a closed node.
@@ -197,19 +198,20 @@ class JumpSearch {
 
 template <Heuristic kHeuristic>
 int RunSearch(const BlockedBits& bits, const JumpCosts* costs, Cell start, Cell goal, SearchState* state,
-              int* expanded) {
-  if (costs != nullptr) return JumpSearch<kHeuristic, true>(bits, costs, goal, state).Run(start, expanded);
-  return JumpSearch<kHeuristic, false>(bits, costs, goal, state).Run(start, expanded);
+              int* expanded, double max_f) {
+  if (costs != nullptr) return JumpSearch<kHeuristic, true>(bits, costs, goal, state).Run(start, max_f, expanded);
+  return JumpSearch<kHeuristic, false>(bits, costs, goal, state).Run(start, max_f, expanded);
 }
 
 }  // namespace
 
 int JumpPointSearch(const BlockedBits& bits, const JumpCosts* costs, Heuristic heuristic, Cell start,
-                    Cell goal, SearchState* state, int* expanded) {
+                    Cell goal, SearchState* state, int* expanded, double max_f) {
   assert(!bits.rows().Blocked(goal.y, goal.x));
   assert(bits.rows().count() <= kRowMask);
-  if (heuristic == Heuristic::kOctile) return RunSearch<Heuristic::kOctile>(bits, costs, start, goal, state, expanded);
-  return RunSearch<Heuristic::kEuclidean>(bits, costs, start, goal, state, expanded);
+  if (heuristic == Heuristic::kOctile)
+    return RunSearch<Heuristic::kOctile>(bits, costs, start, goal, state, expanded, max_f);
+  return RunSearch<Heuristic::kEuclidean>(bits, costs, start, goal, state, expanded, max_f);
 }
 
 }  // namespace dynav

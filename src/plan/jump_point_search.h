@@ -4,6 +4,8 @@
 // diagonal scan stops where one of its two straight scans does.
 #pragma once
 
+#include <limits>
+
 #include "dynav/geometry.h"
 #include "dynav/world_def.h"
 #include "plan/blocked_bits.h"
@@ -24,8 +26,10 @@ struct JumpCosts {
 // Returns the goal's index when reached, else -1. Each node's entering
 // direction points back along a straight or diagonal segment to its parent
 // (SearchState::TracePath with jumps). *expanded counts the nodes taken off
-// the open list.
+// the open list. The search gives up (-1) once every open entry's f exceeds
+// max_f, so a goal it returns then costs at most max_f.
 int JumpPointSearch(const BlockedBits& bits, const JumpCosts* costs, Heuristic heuristic, Cell start,
-                    Cell goal, SearchState* state, int* expanded);
+                    Cell goal, SearchState* state, int* expanded,
+                    double max_f = std::numeric_limits<double>::infinity());
 
 }  // namespace dynav
