@@ -170,9 +170,10 @@ struct AstarSearch::Impl : SearchMemory {
     return nearest;
   }
 
-  // The path plain A* returns when the goal is blocked or cut off (the
-  // reachable cell nearest the goal, ties to the smaller g, then to the
-  // first expanded), found by jump point search to the nearest cells: first
+  // The partial path when the goal is blocked or cut off: to the reachable
+  // cell nearest the goal, ties to the smaller g, then to the first in
+  // NearestCells' order (plain A* keeps the first expanded). Found by jump
+  // point search to the nearest cells: first
   // to the nearest free cells, when the goal is blocked; if the first of
   // them cannot be reached, to the nearest cells of the start's component.
   // A cell at the smallest distance that is cut off or dearer than the

@@ -123,56 +123,44 @@ void BlockedBits::Build(const PlanningGrid& grid) {
 namespace dynav {
 
 void NearCostBits::Mark(const std::vector<int>& touched, int width, int height) {
-  if (rows_.count() != height || rows_.length() != width) {
-    rows_.Resize(height, width, false);
-    cols_.Resize(width, height, false);
-    marked_.clear();
+  rows_.Resize(height, width, false);
+  cols_.Resize(width, height, false);
+  for (const int index : touched) {
+    const int x = index % width;
+    const int y = index / width;
+    rows_.Set(y, x);
+    cols_.Set(x, y);
   }
-  Paint(false);
-  marked_ = touched;
-  Paint(true);
+  Dilate(&rows_);
+  Dilate(&cols_);
 }
 
-// Sets (or clears) the three cells of each row and column around each
-// marked cell; rows and columns out of range hit the zero padding lines,
-// positions out of range the padding words, which are cleared again below.
-void NearCostBits::Paint(bool on) {
-  const int width = rows_.length();
-  for (int index : marked_) {
-    const int cx = index % width;
-    const int cy = index / width;
-    for (int d = -1; d <= 1; ++d) {
-      for (BitLines* lines : {&rows_, &cols_}) {
-        const bool is_row = lines == &rows_;
-        const int line = (is_row ? cy : cx) + d;
-        const int p = (is_row ? cx : cy) - 1;
-        std::uint64_t* bits = lines->Line(line);
-        const std::uint64_t low = std::uint64_t{7} << (p & 63);
-        const std::uint64_t high = (p & 63) > 61 ? std::uint64_t{7} >> (64 - (p & 63)) : 0;
-        if (on) {
-          bits[p >> 6] |= low;
-          bits[(p >> 6) + 1] |= high;
-        } else {
-          bits[p >> 6] &= ~low;
-          bits[(p >> 6) + 1] &= ~high;
-        }
-      }
+// Grows the set bits of every line by one position and one line each way;
+// the padding stays clear. Along a line first, in place, then across lines
+// from a copy of the line before.
+void NearCostBits::Dilate(BitLines* lines) {
+  const int words = lines->words();
+  const int length = lines->length();
+  const std::uint64_t last_mask = (length & 63) ? ~(~std::uint64_t{0} << (length & 63)) : ~std::uint64_t{0};
+  for (int line = 0; line < lines->count(); ++line) {
+    std::uint64_t* bits = lines->Line(line);
+    std::uint64_t before = 0;  // the word before, as it was
+    for (int w = 0; w < words; ++w) {
+      const std::uint64_t word = bits[w];
+      const std::uint64_t after = w + 1 < words ? bits[w + 1] : 0;
+      bits[w] = word | (word << 1) | (word >> 1) | (before >> 63) | (after << 63);
+      before = word;
     }
+    bits[words - 1] &= last_mask;
   }
-  if (!on) return;
-  // Out of range is never near: zero the padding again.
-  for (BitLines* lines : {&rows_, &cols_}) {
-    const int last = lines->words();
-    const int length = lines->length();
-    for (int line = -1; line <= lines->count(); ++line) {
-      std::uint64_t* bits = lines->Line(line);
-      if (line < 0 || line == lines->count()) {
-        for (int w = -1; w <= last; ++w) bits[w] = 0;
-        continue;
-      }
-      bits[-1] = 0;
-      bits[last] = 0;
-      if (length & 63) bits[last - 1] &= ~(~std::uint64_t{0} << (length & 63));
+  previous_.assign(words, 0);
+  for (int line = 0; line < lines->count(); ++line) {
+    std::uint64_t* bits = lines->Line(line);
+    const std::uint64_t* next = line + 1 < lines->count() ? lines->Line(line + 1) : nullptr;
+    for (int w = 0; w < words; ++w) {
+      const std::uint64_t word = bits[w];
+      bits[w] = word | previous_[w] | (next != nullptr ? next[w] : 0);
+      previous_[w] = word;
     }
   }
 }

@@ -92,11 +92,11 @@ class NearCostBits {
   const BitLines& cols() const { return cols_; }
 
  private:
-  void Paint(bool on);
+  void Dilate(BitLines* lines);
 
   BitLines rows_;
   BitLines cols_;
-  std::vector<int> marked_;  // the touched cells behind the current marks
+  std::vector<std::uint64_t> previous_;  // a line before dilating across lines
 };
 
 // The cells reachable from a start cell of a packed grid, the start counted
