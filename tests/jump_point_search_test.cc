@@ -97,6 +97,17 @@ TEST(JumpPointSearchTest, RandomGridsMatchDijkstraAndPlainAstar) {
   EXPECT_GT(found, 1000);
 }
 
+// A disk of one random factor, of radius min_radius to 9, at a random cell.
+void AddCostDisk(std::mt19937* rng, const PlanningGrid& grid, int min_radius, CostLayer* cost) {
+  const Cell c = RandomCell(rng, grid);
+  const int r = std::uniform_int_distribution<int>(min_radius, 9)(*rng);
+  const float factor = std::uniform_real_distribution<float>(0.5f, 3.0f)(*rng);
+  for (int y = c.y - r; y <= c.y + r; ++y)
+    for (int x = c.x - r; x <= c.x + r; ++x)
+      if (grid.Contains({x, y}) && (x - c.x) * (x - c.x) + (y - c.y) * (y - c.y) <= r * r)
+        cost->SetFactor(grid.Index({x, y}), factor);
+}
+
 // Disks of cost factors, as algorithm B shapes them, on random obstacles:
 // jump point search with the layer against weighted Dijkstra and plain A*.
 TEST(JumpPointSearchTest, CostDisksMatchWeightedDijkstra) {
@@ -107,15 +118,7 @@ TEST(JumpPointSearchTest, CostDisksMatchWeightedDijkstra) {
     TestGrid t = RandomSizedGrid(&rng, 2, 90, 0.0, 0.3);
     CostLayer cost(t.grid.size());
     const int disks = std::uniform_int_distribution<int>(0, 3)(rng);
-    for (int k = 0; k < disks; ++k) {
-      const Cell c = RandomCell(&rng, t.grid);
-      const int r = std::uniform_int_distribution<int>(0, 9)(rng);
-      const float factor = std::uniform_real_distribution<float>(0.5f, 3.0f)(rng);
-      for (int y = c.y - r; y <= c.y + r; ++y)
-        for (int x = c.x - r; x <= c.x + r; ++x)
-          if (t.grid.Contains({x, y}) && (x - c.x) * (x - c.x) + (y - c.y) * (y - c.y) <= r * r)
-            cost.SetFactor(t.grid.Index({x, y}), factor);
-    }
+    for (int k = 0; k < disks; ++k) AddCostDisk(&rng, t.grid, 0, &cost);
     const Cell start = RandomCell(&rng, t.grid);
     const Cell goal = RandomCell(&rng, t.grid);
     // A blocked start, sometimes; the oracle counts the source as free.
@@ -159,15 +162,7 @@ TEST(JumpPointSearchTest, PartialPathsMatchPlainAstar) {
     }
     CostLayer cost(t.grid.size());
     const bool weighted = trial % 2 == 1;
-    if (weighted) {
-      const Cell c = RandomCell(&rng, t.grid);
-      const int cr = std::uniform_int_distribution<int>(1, 9)(rng);
-      const float factor = std::uniform_real_distribution<float>(0.5f, 3.0f)(rng);
-      for (int y = c.y - cr; y <= c.y + cr; ++y)
-        for (int x = c.x - cr; x <= c.x + cr; ++x)
-          if (t.grid.Contains({x, y}) && (x - c.x) * (x - c.x) + (y - c.y) * (y - c.y) <= cr * cr)
-            cost.SetFactor(t.grid.Index({x, y}), factor);
-    }
+    if (weighted) AddCostDisk(&rng, t.grid, 1, &cost);
     const std::vector<double> dist =
         OracleDistances(t.oracle, t.grid.Index(start), weighted ? cost.factors() : std::vector<float>{});
     if (!std::isinf(dist[t.grid.Index(goal)])) continue;
