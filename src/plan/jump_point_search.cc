@@ -1,6 +1,7 @@
 #include "plan/jump_point_search.h"
 
 #include <cassert>
+#include <cstdint>
 
 #include "plan/heuristic.h"
 
@@ -65,12 +66,28 @@ class JumpSearch {
   bool Blocked(int x, int y) const { return rows_.Blocked(y, x); }
   bool NearCost(int x, int y) const { return kWeighted && near_rows_->Blocked(y, x); }
 
-  // One move to each free neighbour, at its cost factor.
+  // Bits 0-2: cells x - 1, x, x + 1 of line y blocked (outside reads as blocked).
+  unsigned Three(int y, int x) const {
+    const std::uint64_t* line = rows_.Line(y);
+    const int w = x >> 6;
+    const int b = x & 63;
+    const std::uint64_t word = line[w];
+    const unsigned left = b != 0 ? static_cast<unsigned>(word >> (b - 1)) & 1u : static_cast<unsigned>(line[w - 1] >> 63);
+    const unsigned mid = static_cast<unsigned>(word >> b) & 1u;
+    const unsigned right = b != 63 ? static_cast<unsigned>(word >> (b + 1)) & 1u : static_cast<unsigned>(line[w + 1]) & 1u;
+    return left | (mid << 1) | (right << 2);
+  }
+
+  // One move to each free neighbour, at its cost factor. The 3 x 3 block
+  // around (x, y) is read once: bit 3 * (dy + 1) + (dx + 1) is cell
+  // (x + dx, y + dy) blocked.
   void ExpandByMoves(int x, int y, double g) {
+    const unsigned block = Three(y - 1, x) | (Three(y, x) << 3) | (Three(y + 1, x) << 6);
+    auto blocked = [block](int dx, int dy) { return (block >> (3 * (dy + 1) + dx + 1)) & 1u; };
     for (int d = 0; d < 8; ++d) {
       const int dx = kDx[d];
       const int dy = kDy[d];
-      if (Blocked(x + dx, y + dy) || (IsDiagonal(d) && (Blocked(x + dx, y) || Blocked(x, y + dy)))) continue;
+      if (blocked(dx, dy) || (IsDiagonal(d) && (blocked(dx, 0) || blocked(0, dy)))) continue;
       const int jx = x + dx;
       const int jy = y + dy;
       const int j = jy * width_ + jx;
