@@ -42,23 +42,17 @@ void ShapeRepulsion(const PlannerDef& def, const PlanningGrid& grid, const Vec2&
   // A*'s heuristic keeps its full strength.
   const float surroundings_factor = static_cast<float>(1.0 / def.opposite_discount);
   // The unit vectors from each threat to the robot, once per call.
-  Vec2 away_stack[8];
-  std::vector<Vec2> away_heap;
-  Vec2* away = away_stack;
-  if (on_course.size() > 8) {
-    away_heap.resize(on_course.size());
-    away = away_heap.data();
-  }
-  for (size_t i = 0; i < on_course.size(); ++i) away[i] = (robot_centre - on_course[i]->position).normalized();
-  const size_t threats = on_course.size();
+  std::vector<Vec2> away;
+  away.reserve(on_course.size());
+  for (const SensedObstacle* o : on_course) away.push_back((robot_centre - o->position).normalized());
   ForCellsWithin(grid, robot_centre, def.influence_radius, [&](int index, const Vec2& c) {
     if (grid.IsBlocked(index)) return;
     const Vec2 offset = c - robot_centre;
     const double length = offset.norm();
     if (length > 0.0) {
       const double edge = kOppositeConeCos * length;
-      for (size_t i = 0; i < threats; ++i)
-        if (offset.dot(away[i]) >= edge) return;  // in an away cone
+      for (const Vec2& a : away)
+        if (offset.dot(a) >= edge) return;  // in an away cone
     }
     cost->SetFactor(index, surroundings_factor);
   });
