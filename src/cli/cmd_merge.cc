@@ -10,6 +10,7 @@
 
 #include "cli/arg_parser.h"
 #include "cli/command.h"
+#include "cli/world_outputs.h"
 #include "dynav/atomic_file.h"
 #include "dynav/input_error.h"
 #include "dynav/report_files.h"
@@ -21,7 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr char kWorldFile[] = "world.yaml";
 
 // The world folders (those holding runs.csv) of every shard, by world name.
 std::map<std::string, std::vector<fs::path>> FindWorldFolders(
@@ -76,7 +76,7 @@ std::vector<NamedFile> MergeWorld(const std::string& name, const std::vector<fs:
       const fs::path timings_path = folder / "timings.csv";
       ParseTimingsCsv(ReadTextFile(timings_path.string(), "file"), timings_path.string(), &shards.back());
     }
-    const fs::path this_world = folder / kWorldFile;
+    const fs::path this_world = folder / kWorldCopyName;
     if (!fs::exists(this_world)) throw InputError(this_world.string(), "missing");
     const std::string text = ReadTextFile(this_world.string(), "file");
     if (world_path.empty()) {
@@ -94,8 +94,7 @@ std::vector<NamedFile> MergeWorld(const std::string& name, const std::vector<fs:
   if (world.name != name)
     throw InputError(world_path.string(),
                      "names world '" + world.name + "' but its folder is '" + name + "'");
-  std::vector<NamedFile> files = FormatWorldReport(world, merged);
-  files.push_back({kWorldFile, world_text});
+  std::vector<NamedFile> files = WorldFolderFiles(world, merged, world_text);
   *console_summary += FormatSummaryText(world, Summarize(world, merged));
   return files;
 }

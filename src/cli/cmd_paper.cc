@@ -7,8 +7,8 @@
 #include <thread>
 
 #include "cli/arg_parser.h"
-#include "cli/progress_bar.h"
 #include "cli/run_figures.h"
+#include "cli/world_outputs.h"
 #include "dynav/atomic_file.h"
 #include "dynav/batch.h"
 #include "dynav/input_error.h"
@@ -89,13 +89,10 @@ int PaperCommand(const Args& args) {
   options.jobs = static_cast<int>(jobs);
   for (PaperTableResult& table : tables) {
     options.runs = table.world.runs;
-    ProgressBar bar(table.world.name, quiet);
-    options.progress = [&bar](int done, int total) { bar.Update(done, total); };
-    table.records = RunBatch(table.world, options).records;
-    bar.Finish();
+    table.records = RunBatchWithProgress(table.world, options, quiet).records;
     table.summary = Summarize(table.world, table.records);
-    std::vector<NamedFile> files = FormatWorldReport(table.world, table.records);
-    files.push_back({"world.yaml", ReadTextFile(table.world.source_path, "file")});
+    std::vector<NamedFile> files =
+        WorldFolderFiles(table.world, table.records, ReadTextFile(table.world.source_path, "file"));
     files.push_back({"table.md", FormatPaperTablePage(table)});
     WriteFilesAtomic((fs::path(out) / table.world.name).string(), files);
     std::printf("%s", FormatSummaryText(table.world, table.summary).c_str());

@@ -9,7 +9,7 @@
 
 #include "cli/arg_parser.h"
 #include "cli/interrupt.h"
-#include "cli/progress_bar.h"
+#include "cli/world_outputs.h"
 #include "dynav/atomic_file.h"
 #include "dynav/batch.h"
 #include "dynav/input_error.h"
@@ -57,8 +57,8 @@ EarlierRuns ReadEarlierRuns(const WorldDef& world, const std::vector<PlannerDef>
   EarlierRuns earlier;
   const fs::path runs_csv = folder / "runs.csv";
   if (!fs::exists(runs_csv)) return earlier;  // nothing to resume: start afresh
-  if (ReadTextFile((folder / "world.yaml").string(), "file") != ReadTextFile(world.source_path, "file"))
-    throw InputError((folder / "world.yaml").string(),
+  if (ReadTextFile((folder / kWorldCopyName).string(), "file") != ReadTextFile(world.source_path, "file"))
+    throw InputError((folder / kWorldCopyName).string(),
                      "differs from " + world.source_path + ": --resume needs the world file unchanged");
   earlier.records = ParseRunsCsv(ReadTextFile(runs_csv.string(), "file"), runs_csv.string());
   if (fs::exists(folder / "timings.csv"))
@@ -140,14 +140,10 @@ int RunCommand(const Args& args) {
     const EarlierRuns earlier = resume ? ReadEarlierRuns(world, planners, folder, trace) : EarlierRuns{};
     options.runs = world.runs;
     options.skip_runs = earlier.done;
-    ProgressBar bar(world.name, quiet);
-    options.progress = [&bar](int done, int total) { bar.Update(done, total); };
-    const BatchResult result = RunBatch(world, options);
-    bar.Finish();
+    const BatchResult result = RunBatchWithProgress(world, options, quiet);
 
     const std::vector<RunRecord> records = MergeRecords({earlier.records, result.records});
-    std::vector<NamedFile> files = FormatWorldReport(world, records);
-    files.push_back({"world.yaml", ReadTextFile(world.source_path, "file")});
+    std::vector<NamedFile> files = WorldFolderFiles(world, records, ReadTextFile(world.source_path, "file"));
     if (trace) {
       std::vector<std::string> order;
       for (const PlannerDef& p : planners) order.push_back(p.name);
