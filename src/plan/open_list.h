@@ -37,7 +37,8 @@ class OpenList {
   // Smaller f first; among equal f, larger g first (the entry nearer the goal),
   // which keeps A* from expanding whole plateaus of equal f.
   static bool Before(const OpenEntry& a, const OpenEntry& b) {
-    return a.f < b.f || (a.f == b.f && a.g > b.g);
+    // Bitwise, not short-circuit: no branch for the heap's child choice.
+    return (a.f < b.f) | ((a.f == b.f) & (a.g > b.g));
   }
 
   void SiftUp(size_t at) {
@@ -51,17 +52,24 @@ class OpenList {
     heap_[at] = moving;
   }
 
-  // Places moving into the hole left at the root.
+  // Places moving into the hole left at the root, as the textbook sift-down
+  // would, with fewer unpredictable branches: the hole first sinks to a leaf
+  // along the smaller children, then moving rises back up that path past
+  // every entry that does not come strictly before it. The path is sorted, so
+  // that is the slot the textbook loop stops at, ties included.
   void SiftDown(const OpenEntry& moving) {
     const size_t n = heap_.size();
     size_t at = 0;
-    for (;;) {
-      size_t child = 2 * at + 1;
-      if (child >= n) break;
-      if (child + 1 < n && Before(heap_[child + 1], heap_[child])) ++child;
-      if (!Before(heap_[child], moving)) break;
+    for (size_t child = 1; child < n; child = 2 * at + 1) {
+      if (child + 1 < n) child += Before(heap_[child + 1], heap_[child]);
       heap_[at] = heap_[child];
       at = child;
+    }
+    while (at > 0) {
+      const size_t parent = (at - 1) / 2;
+      if (Before(heap_[parent], moving)) break;
+      heap_[at] = heap_[parent];
+      at = parent;
     }
     heap_[at] = moving;
   }
