@@ -8,10 +8,13 @@
 // (tick end to tick end) over runs 0-19, and `layer_share`, the fraction of
 // ticks with one. BM_LayerSearch replays the layer ticks' searches (grid,
 // cost layer, start, goal recorded once) and reports `per_query` and
-// `expanded`, the nodes taken off the open list per query.
+// `expanded`, the nodes taken off the open list per query. Argument 0 is the
+// calibrated Table I world, 1 Table I with issue 2's first parameter values
+// (bench/worlds/table1-first-values.yaml).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <utility>
 #include <vector>
 
 #include "dynav/astar.h"
@@ -25,11 +28,12 @@ namespace {
 
 constexpr int kRuns = 20;
 
-const WorldDef& TableOneWorld() {
-  static const WorldDef world = LoadWorld(DYNAV_SOURCE_DIR "/worlds/paper/table1-sparse.yaml");
-  return world;
+const WorldDef& World(int which) {
+  static const WorldDef calibrated = LoadWorld(DYNAV_SOURCE_DIR "/worlds/paper/table1-sparse.yaml");
+  static const WorldDef first_values = LoadWorld(DYNAV_SOURCE_DIR "/bench/worlds/table1-first-values.yaml");
+  return which == 0 ? calibrated : first_values;
 }
-const PlannerDef& PlannerB() { return TableOneWorld().planners[1]; }
+const PlannerDef& PlannerB(const WorldDef& world) { return world.planners[1]; }
 
 using Clock = std::chrono::steady_clock;
 
@@ -63,16 +67,17 @@ class TickTimer : public RunObserver {
 };
 
 void BM_TickKinds(benchmark::State& state) {
+  const WorldDef& world = World(static_cast<int>(state.range(0)));
   TickTimer timer;
   for (auto _ : state) {
-    for (int run = 0; run < kRuns; ++run) SimulateRun(TableOneWorld(), PlannerB(), run, &timer);
+    for (int run = 0; run < kRuns; ++run) SimulateRun(world, PlannerB(world), run, &timer);
   }
   const double ticks = static_cast<double>(timer.layer.ticks + timer.plain.ticks);
   state.counters["layer_us"] = timer.layer.ticks > 0 ? timer.layer.us / timer.layer.ticks : 0.0;
   state.counters["plain_us"] = timer.plain.ticks > 0 ? timer.plain.us / timer.plain.ticks : 0.0;
   state.counters["layer_share"] = ticks > 0 ? timer.layer.ticks / ticks : 0.0;
 }
-BENCHMARK(BM_TickKinds)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TickKinds)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 struct LayerQuery {
   PlanningGrid grid;
@@ -89,20 +94,18 @@ class LayerRecorder : public RunObserver {
   std::vector<LayerQuery> queries;
 };
 
-const std::vector<LayerQuery>& LayerQueries() {
-  static const std::vector<LayerQuery> queries = [] {
-    LayerRecorder recorder;
-    for (int run = 0; run < kRuns; ++run) SimulateRun(TableOneWorld(), PlannerB(), run, &recorder);
-    return recorder.queries;
-  }();
-  return queries;
+std::vector<LayerQuery> LayerQueries(const WorldDef& world) {
+  LayerRecorder recorder;
+  for (int run = 0; run < kRuns; ++run) SimulateRun(world, PlannerB(world), run, &recorder);
+  return std::move(recorder.queries);
 }
 
 void BM_LayerSearch(benchmark::State& state) {
-  const std::vector<LayerQuery>& queries = LayerQueries();
-  const Cell goal = TableOneWorld().robot.goal;
+  const WorldDef& world = World(static_cast<int>(state.range(0)));
+  const std::vector<LayerQuery> queries = LayerQueries(world);
+  const Cell goal = world.robot.goal;
   SearchOptions options;
-  options.heuristic = PlannerB().heuristic;
+  options.heuristic = PlannerB(world).heuristic;
   options.partial_when_unreachable = true;  // as the planners search
   AstarSearch search;
   double expanded = 0.0;
@@ -118,7 +121,7 @@ void BM_LayerSearch(benchmark::State& state) {
   state.counters["expanded"] = expanded / count;
   state.counters["per_query"] = benchmark::Counter(count, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_LayerSearch)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LayerSearch)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace dynav

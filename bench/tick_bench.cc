@@ -3,7 +3,11 @@
 //
 //   build/bench/tick_bench --benchmark_counters_tabular=true
 //
-// Each benchmark reports `per_tick`, seconds per simulated tick.
+// Each benchmark reports `per_tick`, seconds per simulated tick. The
+// *FirstValues benchmarks do the same on Table I as issue 2 first defined it
+// (bench/worlds/table1-first-values.yaml: smaller obstacles, B's influence
+// disk of radius 8 instead of the calibrated 16), which separates what the
+// simulator costs from what the calibrated planner B computes.
 #include <benchmark/benchmark.h>
 
 #include "dynav/simulation.h"
@@ -18,9 +22,13 @@ const WorldDef& TableOneWorld() {
   return world;
 }
 
+const WorldDef& FirstValuesWorld() {
+  static const WorldDef world = LoadWorld(DYNAV_SOURCE_DIR "/bench/worlds/table1-first-values.yaml");
+  return world;
+}
+
 // Bare Box2D: the same obstacles, `substeps` steps per tick, nothing else.
-void BM_BareBox2dTick(benchmark::State& state) {
-  const WorldDef& world = TableOneWorld();
+void BareBox2dTick(benchmark::State& state, const WorldDef& world) {
   PhysicsWorld physics(world, PlaceObstacles(world, 0));
   const int substeps = world.physics.substeps;
   for (auto _ : state) {
@@ -30,11 +38,14 @@ void BM_BareBox2dTick(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate |
                                                                        benchmark::Counter::kInvert);
 }
+void BM_BareBox2dTick(benchmark::State& state) { BareBox2dTick(state, TableOneWorld()); }
+void BM_BareBox2dTickFirstValues(benchmark::State& state) { BareBox2dTick(state, FirstValuesWorld()); }
 BENCHMARK(BM_BareBox2dTick);
+BENCHMARK(BM_BareBox2dTickFirstValues);
 
-// Whole runs of the Table I world (runs 0-19 in turn), timed per tick.
-void BM_FullTick(benchmark::State& state) {
-  const WorldDef& world = TableOneWorld();
+// Whole runs of the world (runs 0-19 in turn) with planner range(0), timed
+// per tick.
+void FullTick(benchmark::State& state, const WorldDef& world) {
   const PlannerDef& planner = world.planners[static_cast<size_t>(state.range(0))];
   double ticks = 0;
   int run = 0;
@@ -47,7 +58,10 @@ void BM_FullTick(benchmark::State& state) {
   state.counters["per_tick"] =
       benchmark::Counter(ticks, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
+void BM_FullTick(benchmark::State& state) { FullTick(state, TableOneWorld()); }
+void BM_FullTickFirstValues(benchmark::State& state) { FullTick(state, FirstValuesWorld()); }
 BENCHMARK(BM_FullTick)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FullTickFirstValues)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace dynav
