@@ -107,6 +107,23 @@ TEST(CheckCommand, PaperWorldsPass) {
   EXPECT_NE(lines[3].find("table4-dense, 100x100, 10 obstacles"), std::string::npos);
 }
 
+// Every world the repository ships, not only the paper's, stays loadable.
+TEST(CheckCommand, EveryShippedWorldPasses) {
+  const fs::path root(DYNAV_SOURCE_DIR);
+  std::string args = "check";
+  size_t count = 0;
+  for (const fs::path folder : {root / "worlds", root / "worlds" / "scale", root / "bench" / "worlds"}) {
+    for (const fs::path& file : Files(folder, ".yaml")) {
+      args += " '" + file.string() + "'";
+      ++count;
+    }
+  }
+  ASSERT_GE(count, 10u);
+  const Result result = Stdout(args);
+  EXPECT_EQ(result.status, 0) << result.output;
+  EXPECT_EQ(Lines(result.output).size(), count) << result.output;
+}
+
 TEST(CheckCommand, ChecksEveryFileAndFailsIfAnyIsBad) {
   const std::string good = (kPaper / "table1-sparse.yaml").string();
   const std::string bad = (kMalformed / "nan_radius.yaml").string();
