@@ -48,12 +48,12 @@ TEST(CalibrationTest, TablesIAndIVLieInBandsAroundTheCalibratedRates) {
   // About three standard errors of 100 runs around the 500-run rates.
   EXPECT_GE(sparse["A"], 0.35);
   EXPECT_LE(sparse["A"], 0.70);
-  EXPECT_GE(sparse["B"], 0.03);
-  EXPECT_LE(sparse["B"], 0.30);
+  EXPECT_GE(sparse["B"], 0.07);
+  EXPECT_LE(sparse["B"], 0.31);
   EXPECT_GE(dense["A"], 0.62);
   EXPECT_LE(dense["A"], 0.95);
   EXPECT_GE(dense["B"], 0.30);
-  EXPECT_LE(dense["B"], 0.70);
+  EXPECT_LE(dense["B"], 0.60);
 
   // The paper's orderings: B fails less than A; ten obstacles raise both.
   EXPECT_LT(sparse["B"], sparse["A"]);

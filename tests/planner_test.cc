@@ -1,6 +1,7 @@
 // Planners A and B and the move rule they share.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "dynav/planner.h"
@@ -93,7 +94,7 @@ TEST(PlannerTest, CollisionCourseIsTheDotProductTestWithinTheInfluenceRadius) {
   EXPECT_FALSE(OnCollisionCourse({0, Vec2(19, 10), Vec2(-1, 0), 1.5}, robot, 8.0));  // too far
 }
 
-TEST(PlannerTest, BShadesTheSurroundingsAndLeavesTheAwayConeCheapest) {
+TEST(PlannerTest, BShadesItsLocalScopeAndLeavesTheAwayConeCheapest) {
   PlanningGrid grid(40, 40);
   CostLayer cost(grid.size());
   auto b = CreatePlanner(Def(PlannerType::kAstarApf));
@@ -103,20 +104,65 @@ TEST(PlannerTest, BShadesTheSurroundingsAndLeavesTheAwayConeCheapest) {
   const PlanOutput out = b->Plan(grid, robot, threat, Cell{38, 20}, &cost);
   EXPECT_TRUE(out.repulsion_active);
   ASSERT_EQ(out.collision_course_ids, std::vector<int>{3});
-  EXPECT_FALSE(cost.empty());
   EXPECT_GE(cost.min_factor(), 1.0f);  // the heuristic stays admissible
-  const float west = cost.Factor(grid.Index(Cell{16, 20}));   // away from the threat
-  const float north = cost.Factor(grid.Index(Cell{20, 24}));  // beside it
-  const float east = cost.Factor(grid.Index(Cell{23, 22}));   // near the threat
-  EXPECT_EQ(west, 1.0f);
-  EXPECT_GT(north, west);
-  EXPECT_GT(east, north);  // repulsion on top
-  // A heads straight at the threat towards the goal; B veers off its line.
+  // Only the cells the robot can reach this tick (v_max 1: the 3 x 3 block)
+  // are shaded; every one of them is within rho0 = 6 of the threat's surface.
+  EXPECT_EQ(cost.touched().size(), 9u);
+  for (const int index : cost.touched()) {
+    const Cell c = grid.CellOf(index);
+    EXPECT_LE(std::abs(c.x - 20), 1);
+    EXPECT_LE(std::abs(c.y - 20), 1);
+  }
+  const float west = cost.Factor(grid.Index(Cell{19, 20}));   // away from the threat
+  const float north = cost.Factor(grid.Index(Cell{20, 21}));  // beside it
+  const float east = cost.Factor(grid.Index(Cell{21, 20}));   // towards it
+  // Repulsion alone in the away cone: eta (1/rho - 1/rho0)^2, rho = 6 - 1.5.
+  EXPECT_FLOAT_EQ(west, static_cast<float>(1.0 + 4.0 * std::pow(1.0 / 4.5 - 1.0 / 6.0, 2)));
+  EXPECT_GT(north, 1.0f / 0.5f);  // the surroundings factor, plus repulsion
+  EXPECT_GT(east, north);         // nearer the threat
+  EXPECT_EQ(cost.Factor(grid.Index(Cell{18, 20})), 1.0f);  // out of reach this tick
+}
+
+TEST(PlannerTest, BTakesASideStepWhenTheDetourCostsLessThanTheShading) {
+  // The paper worlds' B (docs/CALIBRATION.md) and a threat coming down the
+  // diagonal the robot wants to take to its goal.
+  PlannerDef def = Def(PlannerType::kAstarApf);
+  def.influence_radius = 16.0;
+  def.repulsion_gain = 1.0;
+  def.repulsion_radius = 8.0;
+  def.opposite_discount = 0.35;
+  PlanningGrid grid(40, 40);
+  CostLayer cost(grid.size());
+  const RobotState robot{{20, 20}, 1, 0.5};
+  const std::vector<SensedObstacle> threat = {{0, Vec2(26.5, 26.5), Vec2(-1, -1), 1.5}};
   auto a = CreatePlanner(Def(PlannerType::kAstar));
-  CostLayer unused(grid.size());
-  const PlanOutput straight = a->Plan(grid, robot, threat, Cell{38, 20}, &unused);
-  EXPECT_EQ(straight.command.vy, 0);
-  EXPECT_NE(out.command.vy, 0) << out.command.vx << "," << out.command.vy;
+  const PlanOutput along = a->Plan(grid, robot, threat, Cell{38, 38}, &cost);
+  EXPECT_EQ(along.command.vx, 1);
+  EXPECT_EQ(along.command.vy, 1);
+  // Straight on costs sqrt(2) (2.86 + repulsion) for the first move; a step
+  // north or east costs 1 (2.86 + less repulsion) and 1 more later on.
+  auto b = CreatePlanner(def);
+  const PlanOutput aside = b->Plan(grid, robot, threat, Cell{38, 38}, &cost);
+  EXPECT_TRUE(aside.repulsion_active);
+  EXPECT_EQ(std::abs(aside.command.vx) + std::abs(aside.command.vy), 1)
+      << aside.command.vx << "," << aside.command.vy;
+}
+
+TEST(PlannerTest, BsLocalScopeGrowsWithItsSpeed) {
+  PlanningGrid grid(40, 40);
+  CostLayer cost(grid.size());
+  auto b = CreatePlanner(Def(PlannerType::kAstarApf));
+  const RobotState fast{{20, 20}, 2, 0.5};
+  const std::vector<SensedObstacle> threat = {{0, Vec2(25.5, 20.5), Vec2(-1, 0), 1.5}};
+  b->Plan(grid, fast, threat, Cell{38, 20}, &cost);
+  EXPECT_EQ(cost.touched().size(), 25u);  // 5 x 5, all near the threat or off its cone
+  EXPECT_NE(cost.Factor(grid.Index(Cell{22, 22})), 1.0f);
+  EXPECT_EQ(cost.Factor(grid.Index(Cell{23, 20})), 1.0f);
+  // At the grid's corner the scope is clipped.
+  const RobotState corner{{0, 0}, 2, 0.5};
+  const std::vector<SensedObstacle> near_corner = {{0, Vec2(4.5, 0.5), Vec2(-1, 0), 1.5}};
+  b->Plan(grid, corner, near_corner, Cell{38, 38}, &cost);
+  EXPECT_EQ(cost.touched().size(), 9u);
 }
 
 }  // namespace

@@ -19,13 +19,14 @@ class ApfPlanner : public AstarPlanner {
 // closer than influence_radius.
 bool OnCollisionCourse(const SensedObstacle& o, const Vec2& robot_centre, double influence_radius);
 
-// Shapes cost for the obstacles on a collision course. Within
-// influence_radius of the robot, cells outside every obstacle's "away" cone
-// (90 degrees, pointing from the obstacle through the robot) cost
-// 1 / opposite_discount, so the away cells are relatively cheaper; cells
-// within repulsion_radius of an obstacle's surface gain
-// repulsion_gain (1/rho - 1/rho0)^2.
-void ShapeRepulsion(const PlannerDef& def, const PlanningGrid& grid, const Vec2& robot_centre,
+// Shapes cost for the obstacles on a collision course, in the robot's local
+// scope only (the cells it can reach this tick, v_max along each axis: the
+// paper's green shading "in the MR's local scope", sec. V). There, cells
+// outside every obstacle's "away" cone (90 degrees, pointing from the
+// obstacle through the robot) cost 1 / opposite_discount, so the away cells
+// are relatively cheaper, and cells within repulsion_radius of an obstacle's
+// surface gain repulsion_gain (1/rho - 1/rho0)^2.
+void ShapeRepulsion(const PlannerDef& def, const PlanningGrid& grid, const RobotState& robot,
                     const std::vector<const SensedObstacle*>& on_course, CostLayer* cost);
 
 }  // namespace dynav
