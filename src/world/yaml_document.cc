@@ -20,6 +20,10 @@ namespace {
 // Aliases can make a small file expand to a huge tree; real worlds stay far
 // below this.
 constexpr long kMaxNodes = 2'000'000;
+// yaml-cpp registers an anchor before its node's content, so an alias inside
+// it ("a: &x {b: *x}") makes a cycle; walking that would recurse until the
+// stack overflows. World files nest four levels deep.
+constexpr int kMaxDepth = 64;
 
 // Length of the UTF-8 sequence starting at text[i], or 0 when it is invalid.
 size_t Utf8Length(const std::string& text, size_t i) {
@@ -79,12 +83,18 @@ void CheckText(const std::string& text, const std::string& file) {
 
 // yaml-cpp keeps every pair of a map, so a repeated key is still visible
 // here (node["key"] would silently return the first one).
-void CheckKeys(const YAML::Node& node, const std::string& file, long* visited) {
+void CheckKeys(const YAML::Node& node, const std::string& file, long* visited, int depth) {
   if (++*visited > kMaxNodes)
     throw InputError(file, "the document expands to more than " + std::to_string(kMaxNodes) +
                                " nodes (aliases?)");
+  if (depth > kMaxDepth) {
+    const Where where = WhereOf(node);
+    throw InputError(file, where.line, where.column,
+                     "nested more than " + std::to_string(kMaxDepth) +
+                         " levels deep (an alias inside its own anchor?)");
+  }
   if (node.IsSequence()) {
-    for (const YAML::Node& item : node) CheckKeys(item, file, visited);
+    for (const YAML::Node& item : node) CheckKeys(item, file, visited, depth + 1);
     return;
   }
   if (!node.IsMap()) return;
@@ -99,7 +109,7 @@ void CheckKeys(const YAML::Node& node, const std::string& file, long* visited) {
                        "duplicate key " + Quote(it->first.Scalar()) + " (first given at line " +
                            std::to_string(first->second.line) + ", column " +
                            std::to_string(first->second.column) + ")");
-    CheckKeys(it->second, file, visited);
+    CheckKeys(it->second, file, visited, depth + 1);
   }
 }
 
@@ -181,7 +191,7 @@ YAML::Node ParseDocument(const std::string& text, const std::string& file) {
     throw InputError(file, where.line, where.column, "YAML syntax: " + e.msg);
   }
   long visited = 0;
-  CheckKeys(document, file, &visited);
+  CheckKeys(document, file, &visited, 0);
   return document;
 }
 
