@@ -21,7 +21,7 @@ bool OnCollisionCourse(const SensedObstacle& o, const Vec2& robot_centre, double
 
 // Shapes cost for the obstacles on a collision course, in the robot's local
 // scope only (the cells it can reach this tick, v_max along each axis: the
-// paper's green shading "in the MR's local scope", sec. V). There, cells
+// paper's green shading "in the MR's local scope", sec. VII). There, cells
 // outside every obstacle's "away" cone (90 degrees, pointing from the
 // obstacle through the robot) cost 1 / opposite_discount, so the away cells
 // are relatively cheaper, and cells within repulsion_radius of an obstacle's
