@@ -36,19 +36,21 @@ std::multiset<std::pair<std::string, int>> RowsOf(const std::string& csv) {
 TEST(ResumeTest, InterruptedThenResumedEqualsUninterrupted) {
   const auto dir = FreshTempDir("resume");
   const std::string command =
-      "run worlds/paper/table3-fast-robot.yaml --runs 800 --jobs 2 --quiet --out ";
+      "run worlds/paper/table3-fast-robot.yaml --runs 2500 --jobs 2 --quiet --out ";
   const auto whole = dir / "whole", parts = dir / "parts";
   ASSERT_EQ(RunDynav(command + "'" + whole.string() + "'").status, 0);
 
-  // SIGINT after a moment: the exit status is 128 + 2.
-  const auto interrupted = RunDynav(command + "'" + parts.string() + "'", "timeout --preserve-status -s INT 0.3");
+  // SIGINT after a moment: the exit status is 128 + 2. The batch takes about
+  // 2 s here; a signal before dynav has started it (a loaded machine can
+  // delay the start by tenths of a second) would leave nothing to resume.
+  const auto interrupted = RunDynav(command + "'" + parts.string() + "'", "timeout --preserve-status -s INT 1");
   ASSERT_EQ(interrupted.status, 130) << "the batch finished before the signal; " << interrupted.err;
   EXPECT_NE(interrupted.err.find("continue with --resume"), std::string::npos) << interrupted.err;
   const auto folder = parts / "table3-fast-robot";
   EXPECT_TRUE(std::filesystem::exists(folder / "RESUME.txt"));
   const auto partial = RowsOf(ReadFile(folder / "runs.csv"));
   EXPECT_GT(partial.size(), 0u);
-  EXPECT_LT(partial.size(), 1600u);
+  EXPECT_LT(partial.size(), 5000u);
   for (const auto& row : partial) {
     EXPECT_EQ(partial.count(row), 1u);                       // no duplicates
     EXPECT_EQ(partial.count({row.first == "A" ? "B" : "A", row.second}), 1u);  // both planners
