@@ -21,18 +21,14 @@
 #include "dynav/cost_layer.h"
 #include "dynav/planning_grid.h"
 #include "dynav/simulation.h"
-#include "dynav/world_loader.h"
+#include "table_one_worlds.h"
 
 namespace dynav {
 namespace {
 
 constexpr int kRuns = 20;
 
-const WorldDef& World(int which) {
-  static const WorldDef calibrated = LoadWorld(DYNAV_SOURCE_DIR "/worlds/paper/table1-sparse.yaml");
-  static const WorldDef first_values = LoadWorld(DYNAV_SOURCE_DIR "/bench/worlds/table1-first-values.yaml");
-  return which == 0 ? calibrated : first_values;
-}
+const WorldDef& World(int which) { return which == 0 ? TableOneWorld() : FirstValuesWorld(); }
 const PlannerDef& PlannerB(const WorldDef& world) { return world.planners[1]; }
 
 using Clock = std::chrono::steady_clock;
@@ -94,15 +90,23 @@ class LayerRecorder : public RunObserver {
   std::vector<LayerQuery> queries;
 };
 
-std::vector<LayerQuery> LayerQueries(const WorldDef& world) {
-  LayerRecorder recorder;
-  for (int run = 0; run < kRuns; ++run) SimulateRun(world, PlannerB(world), run, &recorder);
-  return std::move(recorder.queries);
+// Recorded once per world: the benchmark function runs several times.
+const std::vector<LayerQuery>& LayerQueries(int which) {
+  static std::vector<LayerQuery> queries[2];
+  static bool recorded[2] = {false, false};
+  if (!recorded[which]) {
+    LayerRecorder recorder;
+    for (int run = 0; run < kRuns; ++run) SimulateRun(World(which), PlannerB(World(which)), run, &recorder);
+    queries[which] = std::move(recorder.queries);
+    recorded[which] = true;
+  }
+  return queries[which];
 }
 
 void BM_LayerSearch(benchmark::State& state) {
-  const WorldDef& world = World(static_cast<int>(state.range(0)));
-  const std::vector<LayerQuery> queries = LayerQueries(world);
+  const int which = static_cast<int>(state.range(0));
+  const WorldDef& world = World(which);
+  const std::vector<LayerQuery>& queries = LayerQueries(which);
   const Cell goal = world.robot.goal;
   SearchOptions options;
   options.heuristic = PlannerB(world).heuristic;

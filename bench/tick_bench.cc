@@ -11,21 +11,11 @@
 #include <benchmark/benchmark.h>
 
 #include "dynav/simulation.h"
-#include "dynav/world_loader.h"
 #include "physics/physics_world.h"
+#include "table_one_worlds.h"
 
 namespace dynav {
 namespace {
-
-const WorldDef& TableOneWorld() {
-  static const WorldDef world = LoadWorld(DYNAV_SOURCE_DIR "/worlds/paper/table1-sparse.yaml");
-  return world;
-}
-
-const WorldDef& FirstValuesWorld() {
-  static const WorldDef world = LoadWorld(DYNAV_SOURCE_DIR "/bench/worlds/table1-first-values.yaml");
-  return world;
-}
 
 // Bare Box2D: the same obstacles, `substeps` steps per tick, nothing else.
 void BareBox2dTick(benchmark::State& state, const WorldDef& world) {

@@ -11,25 +11,6 @@ constexpr double kMinRho = 0.05;
 // cos(45 degrees): half-angle of the cone of "opposite" cells.
 constexpr double kOppositeConeCos = 0.70710678118654752;
 
-// The robot's local scope (paper sec. IV.3): the cells it can reach in one
-// tick, v_max cells along each axis, clipped to the grid.
-struct Scope {
-  int x0, x1, y0, y1;
-};
-
-Scope LocalScope(const PlanningGrid& grid, const RobotState& robot) {
-  const int v = robot.max_speed;
-  return Scope{std::max(0, robot.cell.x - v), std::min(grid.width() - 1, robot.cell.x + v),
-               std::max(0, robot.cell.y - v), std::min(grid.height() - 1, robot.cell.y + v)};
-}
-
-// Calls visit(index, centre) for every cell of scope.
-template <typename Visit>
-void ForScope(const PlanningGrid& grid, const Scope& scope, Visit visit) {
-  for (int y = scope.y0; y <= scope.y1; ++y)
-    for (int x = scope.x0; x <= scope.x1; ++x) visit(y * grid.width() + x, CellCentre(Cell{x, y}));
-}
-
 }  // namespace
 
 bool OnCollisionCourse(const SensedObstacle& o, const Vec2& robot_centre, double influence_radius) {
@@ -40,37 +21,44 @@ bool OnCollisionCourse(const SensedObstacle& o, const Vec2& robot_centre, double
 void ShapeRepulsion(const PlannerDef& def, const PlanningGrid& grid, const RobotState& robot,
                     const std::vector<const SensedObstacle*>& on_course, CostLayer* cost) {
   const Vec2 robot_centre = CellCentre(robot.cell);
-  const Scope scope = LocalScope(grid, robot);
   // Cells of the scope away from the threats are cheaper than the rest of it
   // (Algorithm 2's "opposite direction"). The rest is made dearer rather than
   // the away cells cheaper, so no factor drops below 1 and A*'s heuristic
   // keeps its full strength.
   const float surroundings_factor = static_cast<float>(1.0 / def.opposite_discount);
+  const double rho0 = def.repulsion_radius;
   // The unit vectors from each threat to the robot, once per call.
   std::vector<Vec2> away;
   away.reserve(on_course.size());
   for (const SensedObstacle* o : on_course) away.push_back((robot_centre - o->position).normalized());
-  ForScope(grid, scope, [&](int index, const Vec2& c) {
-    if (grid.IsBlocked(index)) return;
-    const Vec2 offset = c - robot_centre;
-    const double length = offset.norm();
-    if (length > 0.0) {
-      const double edge = kOppositeConeCos * length;
-      for (const Vec2& a : away)
-        if (offset.dot(a) >= edge) return;  // in an away cone
+  // The local scope (paper sec. IV.3): the cells the robot can reach this
+  // tick, v_max along each axis, clipped to the grid.
+  const int v = robot.max_speed;
+  const int x0 = std::max(0, robot.cell.x - v), x1 = std::min(grid.width() - 1, robot.cell.x + v);
+  const int y0 = std::max(0, robot.cell.y - v), y1 = std::min(grid.height() - 1, robot.cell.y + v);
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      const int index = grid.Index(Cell{x, y});
+      if (grid.IsBlocked(index)) continue;
+      const Vec2 c = CellCentre(Cell{x, y});
+      const Vec2 offset = c - robot_centre;
+      bool in_away_cone = false;
+      if (offset.x() != 0.0 || offset.y() != 0.0) {
+        const double edge = kOppositeConeCos * offset.norm();
+        for (const Vec2& a : away) in_away_cone = in_away_cone || offset.dot(a) >= edge;
+      }
+      bool shaded = !in_away_cone;
+      float factor = shaded ? surroundings_factor : 1.0f;
+      // Repulsion near each threat, added on top.
+      for (const SensedObstacle* o : on_course) {
+        const double rho = std::max(kMinRho, (c - o->position).norm() - o->radius);
+        if (rho >= rho0) continue;
+        const double term = 1.0 / rho - 1.0 / rho0;
+        factor = static_cast<float>(factor + def.repulsion_gain * term * term);
+        shaded = true;
+      }
+      if (shaded) cost->SetFactor(index, factor);
     }
-    cost->SetFactor(index, surroundings_factor);
-  });
-  // Repulsion near each threat, added on top.
-  const double rho0 = def.repulsion_radius;
-  for (const SensedObstacle* o : on_course) {
-    ForScope(grid, scope, [&](int index, const Vec2& c) {
-      if (grid.IsBlocked(index)) return;
-      const double rho = std::max(kMinRho, (c - o->position).norm() - o->radius);
-      if (rho >= rho0) return;
-      const double term = 1.0 / rho - 1.0 / rho0;
-      cost->SetFactor(index, static_cast<float>(cost->Factor(index) + def.repulsion_gain * term * term));
-    });
   }
 }
 
