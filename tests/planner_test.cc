@@ -46,6 +46,25 @@ TEST(FarthestReachableMoveTest, NeverCrossesABlockedCellOrCorner) {
   EXPECT_EQ(s.vy, 1);
 }
 
+// The case: the knight's move (0,0) -> (2,1) keeps its centre line
+// out of the blocked (0,1) but sweeps the disk 0.276 into it; a robot of
+// radius 0.5 steps back to (1,0), a point robot takes it.
+TEST(FarthestReachableMoveTest, TheSweptDiskKeepsClearOfStaticCells) {
+  PlanningGrid grid(5, 5);
+  grid.Set(Cell{0, 1}, CellState::kStatic);
+  const std::vector<Cell> path = {{0, 0}, {1, 0}, {2, 1}};
+  const MoveCommand point = FarthestReachableMove(grid, path, 2, 0.0);
+  EXPECT_EQ(point.vx, 2);
+  EXPECT_EQ(point.vy, 1);
+  const MoveCommand disk = FarthestReachableMove(grid, path, 2, 0.5);
+  EXPECT_EQ(disk.vx, 1);
+  EXPECT_EQ(disk.vy, 0);
+  // Along the border a radius-0.5 robot only touches it; a wider one may not
+  // take a step whose disk would leave the arena, even the first.
+  EXPECT_EQ(FarthestReachableMove(PlanningGrid(5, 5), {{0, 0}, {1, 0}, {2, 0}}, 2, 0.5).vx, 2);
+  EXPECT_EQ(FarthestReachableMove(PlanningGrid(5, 5), {{1, 1}, {0, 1}}, 2, 0.8).vx, 0);
+}
+
 TEST(FarthestReachableMoveTest, RandomPathsGiveLegalMoves) {
   std::mt19937 rng(3);
   AstarSearch search;

@@ -143,7 +143,7 @@ TEST(RunCommandTest, ThreeShardsMergedEqualTheUnshardedRun) {
 TEST(RunCommandTest, ImpossiblePlacementFailsWithExitTwoAndWritesNothing) {
   const auto dir = FreshTempDir("crowded");
   std::string world = ReadFile(DYNAV_SOURCE_DIR "/worlds/paper/table1-sparse.yaml");
-  world.replace(world.find("count: 5"), 8, "count: 3000");
+  world.replace(world.find("radius: 5.5"), 11, "radius: 30.0");  // five such disks do not fit
   { std::ofstream(dir / "crowded.yaml") << world; }
   const auto out = dir / "out";
   const auto r = RunDynav("run '" + (dir / "crowded.yaml").string() + "' --quiet --out '" + out.string() + "'");

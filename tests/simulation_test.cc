@@ -90,6 +90,31 @@ class RobotMotionChecker : public RunObserver {
   int max_speed_;
 };
 
+// Static contact is a crash like obstacle contact. The loader refuses a start
+// whose disk overlaps the border, so this world is built in code: a robot of
+// radius 0.8 on the border cell (0, 50) overlaps the border from t = 0.
+TEST(SimulationTest, ADiskOverlappingTheBorderCrashesIntoStaticAtOnce) {
+  WorldDef world = OpenArena();
+  world.robot.start = Cell{0, 50};
+  world.robot.goal = Cell{10, 50};
+  world.robot.radius = 0.8;
+  const RunRecord r = SimulateRun(world, world.planners[0], 0);
+  ASSERT_EQ(r.outcome, Outcome::kCrashed);
+  EXPECT_EQ(r.hit, RunRecord::kHitStatic);
+  EXPECT_EQ(r.crash_time, 0.0);
+  EXPECT_EQ(r.moves, 0);
+  // Radius 0.5 only touches the border there: the run arrives.
+  world.robot.radius = 0.5;
+  const RunRecord touching = SimulateRun(world, world.planners[0], 0);
+  EXPECT_EQ(touching.outcome, Outcome::kReached);
+  EXPECT_EQ(touching.hit, RunRecord::kHitNone);
+}
+
+TEST(SimulationTest, ACrashNamesTheObstacleHit) {
+  const WorldDef world = CorridorScene(Vec2(40.8, 50.5), Vec2(-1, 0));
+  EXPECT_EQ(SimulateRun(world, world.planners[0], 0).hit, 0);
+}
+
 TEST(SimulationTest, RobotSitsOnCellCentresAndMovesByIntegerSteps) {
   for (int speed : {1, 2}) {
     WorldDef world = testing::TableOneLike();

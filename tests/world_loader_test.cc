@@ -309,7 +309,8 @@ TEST(WorldLoaderErrors, OutOfRange) {
               "planners.B.opposite_discount: must be in (0, 1], got 0");
   ExpectError("reference: {table: I, A: {iterations: 1, distance: 2, failure_rate: 1.01}}\n", 1, 69,
               "reference.A.failure_rate: must be in [0, 1], got 1.01");
-  ExpectError("obstacles: {max_speed: 8.5}\n", 1, 24, "exceeds 8 units per tick");
+  ExpectError("obstacles: {max_speed: 100}\n", 1, 24,
+              "obstacles.max_speed: 5 obstacles at speed 100 can reach 223.6");
 }
 
 TEST(WorldLoaderErrors, Placement) {
@@ -327,6 +328,26 @@ TEST(WorldLoaderErrors, Placement) {
               "obstacles.list[1]: overlaps obstacles.list[0]");
   ExpectError("arena: {width: 2, height: 200}\nrobot: {start: [0, 0], goal: [1, 1]}\n"
               "obstacles: {radius: 1.5}\n", 3, 21, "does not fit in the 2 x 200 arena");
+}
+
+TEST(WorldLoaderErrors, RobotDiskMustFitAtStartAndGoal) {
+  // Touching the border is allowed (radius 0.5 on a border cell), overlapping not.
+  EXPECT_NO_THROW(LoadWorldFromString("robot: {start: [0, 0], goal: [99, 99], radius: 0.5}\n", "w.yaml"));
+  ExpectError("robot: {start: [0, 3], radius: 0.8}\n", 1, 16,
+              "robot.start: the robot's disk of radius 0.8 on [0, 3] reaches out of the 100 x 100 arena");
+  ExpectError("robot: {goal: [99, 3], radius: 0.6}\n", 1, 15, "robot.goal: the robot's disk of radius 0.6");
+  // A default cell is reported at the radius that makes it fail.
+  ExpectError("arena: {width: 3, height: 3}\nrobot: {goal: [2, 2], radius: 2}\n", 2, 31,
+              "robot.radius: the robot's disk of radius 2 on [1, 1] reaches out");
+}
+
+// The speed bound of a list is sqrt(sum r^2 v^2) / r_min: a slow big disk
+// carries enough energy to make a small one fast.
+TEST(WorldLoaderErrors, ListedObstaclesSpeedBound) {
+  const std::string two = "obstacles:\n  list:\n    - {position: [50, 50], radius: 0.05, velocity: [1, 0]}\n"
+                          "    - {position: [20, 20], radius: 5, velocity: [";
+  EXPECT_NO_THROW(LoadWorldFromString(two + "0.07, 0]}\n", "w.yaml"));  // bound 7.07 < 8 / 1.05
+  ExpectError(two + "0.08, 0]}\n", 3, 5, "obstacles.list: the listed obstacles can reach 8.06");
 }
 
 TEST(WorldLoaderErrors, Choices) {

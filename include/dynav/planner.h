@@ -63,8 +63,9 @@ std::unique_ptr<Planner> CreatePlanner(const PlannerDef& def);
 // The move along path to its farthest cell that the robot can reach this
 // tick: the longest prefix of path inside the Chebyshev ball of radius
 // max_speed around path[0], shortened while the straight segment to it
-// crosses a blocked cell. (0, 0) when path has fewer than two cells.
+// crosses a blocked cell or the disk of robot_radius swept along it overlaps
+// a static cell or the border. (0, 0) when path has fewer than two cells.
 MoveCommand FarthestReachableMove(const PlanningGrid& grid, const std::vector<Cell>& path,
-                                  int max_speed);
+                                  int max_speed, double robot_radius = 0.0);
 
 }  // namespace dynav

@@ -13,6 +13,9 @@ enum class CellState : std::uint8_t {
   kFree = 0,
   kStatic = 1,    // a blocked cell of the map; never changes during a run
   kObstacle = 2,  // covered by a sensed moving obstacle this tick
+  // Not static, but the robot's disk on its centre would overlap a static
+  // cell or the border: the robot's configuration space (src/grid/inflation.h).
+  kInflated = 3,
 };
 
 class PlanningGrid {

@@ -31,6 +31,11 @@ struct RunRecord {
   // Time of the first contact in ticks (tick index + fraction); -1 when none.
   double crash_time = -1.0;
   int repulsion_ticks = 0;  // ticks in which B's repulsion was active
+  // What the robot crashed into: an obstacle id (>= 0), kHitStatic for a
+  // static cell or the border, kHitNone when it did not crash.
+  int hit = kHitNone;
+  static constexpr int kHitNone = -1;
+  static constexpr int kHitStatic = -2;
   // Wall-clock planning cost. Not deterministic, so kept out of runs.csv.
   double plan_us_mean = 0.0;
   double plan_us_max = 0.0;

@@ -22,7 +22,7 @@ PlanOutput AstarPlanner::SearchAndMove(const PlanningGrid& grid, const RobotStat
   out.status = found.status;
   out.expanded = found.expanded;
   out.path = std::move(found.cells);
-  out.command = FarthestReachableMove(grid, out.path, robot.max_speed);
+  out.command = FarthestReachableMove(grid, out.path, robot.max_speed, robot.radius);
   return out;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 
+#include "collision/swept_box.h"
 #include "dynav/planner.h"
 
 namespace dynav {
@@ -43,15 +44,28 @@ bool SegmentIsFree(const PlanningGrid& grid, Cell from, Cell to) {
   return true;
 }
 
+// Whether the robot's disk, swept along the move, keeps clear of every static
+// cell and of the border (exactly; touching is allowed). Inflated cells are
+// not walls: the disk may pass over them.
+bool DiskSweepIsClear(const PlanningGrid& grid, Cell from, Cell to, double radius) {
+  return !SweepDiskStatic(CellCentre(from), CellCentre(to), radius, grid.width(), grid.height(),
+                          [&grid](int x, int y) { return grid.IsStatic(Cell{x, y}); })
+              .hit;
+}
+
 }  // namespace
 
 MoveCommand FarthestReachableMove(const PlanningGrid& grid, const std::vector<Cell>& path,
-                                  int max_speed) {
+                                  int max_speed, double robot_radius) {
   if (path.size() < 2) return MoveCommand{};
   const Cell from = path[0];
   size_t last = 0;
   while (last + 1 < path.size() && ChebyshevDistance(from, path[last + 1]) <= max_speed) ++last;
-  while (last > 1 && !SegmentIsFree(grid, from, path[last])) --last;
+  const auto clear = [&](size_t i) { return DiskSweepIsClear(grid, from, path[i], robot_radius); };
+  while (last > 1 && !(SegmentIsFree(grid, from, path[last]) && clear(last))) --last;
+  // A* never cuts a corner, so one step along the path is clear of static
+  // cells; if it were not, waiting is.
+  if (last == 1 && !clear(1)) last = 0;
   return MoveCommand{path[last].x - from.x, path[last].y - from.y};
 }
 

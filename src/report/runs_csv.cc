@@ -19,7 +19,7 @@ using report::FormatG10;
 
 constexpr char kRunsHeader[] =
     "world,planner,run,seed,outcome,crashed,iterations,moves,ticks,distance,min_clearance,"
-    "crash_time,repulsion_ticks";
+    "crash_time,repulsion_ticks,hit";
 constexpr char kTimingsHeader[] = "planner,run,plan_us_mean,plan_us_max";
 constexpr std::int64_t kIntMax = std::numeric_limits<int>::max();
 
@@ -30,6 +30,13 @@ std::vector<std::string> SplitHeader(const std::string& header) {
     names.push_back(header.substr(start, comma - start));
   names.push_back(header.substr(start));
   return names;
+}
+
+// The hit column: empty (no crash), "static", or the obstacle's id.
+std::string HitText(int hit) {
+  if (hit == RunRecord::kHitNone) return "";
+  if (hit == RunRecord::kHitStatic) return "static";
+  return std::to_string(hit);
 }
 
 std::vector<RunRecord> Sorted(const std::vector<RunRecord>& records) {
@@ -56,6 +63,16 @@ RunRecord ParseRunRow(const CsvRow& row) {
   r.min_clearance = row.Double(10);
   r.crash_time = row.Double(11);
   r.repulsion_ticks = static_cast<int>(row.Int(12, 0, kIntMax));
+  const std::string hit = row.Text(13);
+  if (hit.empty()) {
+    r.hit = RunRecord::kHitNone;
+  } else if (hit == "static") {
+    r.hit = RunRecord::kHitStatic;
+  } else {
+    r.hit = static_cast<int>(row.Int(13, 0, kIntMax));
+  }
+  if ((r.hit != RunRecord::kHitNone) != (r.outcome == Outcome::kCrashed))
+    row.Fail(13, "hit must name what was hit (an obstacle id or static) exactly when outcome is crashed");
   return r;
 }
 
@@ -75,7 +92,7 @@ std::string FormatRunsCsv(const std::vector<RunRecord>& records) {
            "," + std::to_string(r.iterations) + "," + std::to_string(r.moves) + "," +
            std::to_string(r.ticks) + "," + FormatG10(r.distance) + "," +
            FormatG10(r.min_clearance) + "," + FormatG10(r.crash_time) + "," +
-           std::to_string(r.repulsion_ticks) + "\n";
+           std::to_string(r.repulsion_ticks) + "," + HitText(r.hit) + "\n";
   }
   return out;
 }

@@ -7,9 +7,12 @@
 #include <cmath>
 #include <limits>
 
+#include "collision/swept_box.h"
 #include "collision/swept_circle.h"
+#include "grid/inflation.h"
 #include "grid/rasterizer.h"
 #include "physics/physics_world.h"
+#include "sim/energy_guard.h"
 #include "sim/random.h"
 
 namespace dynav {
@@ -68,10 +71,14 @@ RunRecord SimulateRun(const WorldDef& world, const PlannerDef& planner_def, int 
   std::unique_ptr<Planner> planner = CreatePlanner(planner_def);
   PlanningGrid grid(world.arena.width, world.arena.height);
   grid.ResetToStatic(world.arena.blocked);
+  InflateStatic(world.robot.radius, &grid);
   CostLayer cost(grid.size());
   const int substeps = world.physics.substeps;
   const double dt = 1.0 / substeps;
   const double margin = world.robot.radius + planner_def.safety_margin;
+  const ArenaDef& arena = world.arena;
+  const auto is_static = [&arena](int x, int y) { return arena.IsBlocked(Cell{x, y}); };
+  const double initial_energy = physics.ObstacleKineticEnergy();
 
   RobotState robot{world.robot.start, world.robot.max_speed, world.robot.radius};
   std::vector<ObstacleState> before, after;
@@ -102,14 +109,17 @@ RunRecord SimulateRun(const WorldDef& world, const PlannerDef& planner_def, int 
     assert(std::abs(plan.command.vx) <= robot.max_speed && std::abs(plan.command.vy) <= robot.max_speed);
 
     // Act and collide: the robot moves from p to p + v while Box2D steps the
-    // obstacles; each substep is swept exactly against every obstacle.
+    // obstacles; each substep is swept exactly against every obstacle, and
+    // the whole move against the static cells and the border.
     if (observer != nullptr) {
       samples.clear();
       AppendSamples(0, p, v, robot.radius, before, &samples);
     }
+    const SweptHit wall = SweepDiskStatic(p, p + v, robot.radius, arena.width, arena.height, is_static);
     double first_contact = -1.0;  // ticks since the run began
     for (int s = 0; s < substeps; ++s) {
       double substep_contact = 2.0;  // fraction of the tick; > 1 means none
+      int substep_hit = RunRecord::kHitNone;
       const Vec2 robot_from = p + v * (double(s) / substeps);
       const Vec2 robot_to = p + v * (double(s + 1) / substeps);
       physics.SetRobot(robot_from, v);
@@ -121,15 +131,29 @@ RunRecord SimulateRun(const WorldDef& world, const PlannerDef& planner_def, int 
         const SweptContact c =
             SweepCircles(robot_from, robot_to, before[i].position, after[i].position, contact);
         substep_min_distance = std::min(substep_min_distance, c.min_distance - contact);
-        if (c.hit) substep_contact = std::min(substep_contact, (s + c.time) / substeps);
+        if (c.hit && (s + c.time) / substeps < substep_contact) {
+          substep_contact = (s + c.time) / substeps;
+          substep_hit = static_cast<int>(i);
+        }
+      }
+      if (wall.hit && wall.time <= double(s + 1) / substeps && wall.time < substep_contact) {
+        substep_contact = wall.time;
+        substep_hit = RunRecord::kHitStatic;
       }
       if (first_contact < 0.0) {
         record.min_clearance = std::min(record.min_clearance, substep_min_distance);
-        if (substep_contact <= 1.0) first_contact = tick + substep_contact;
+        if (substep_contact <= 1.0) {
+          first_contact = tick + substep_contact;
+          record.hit = substep_hit;
+        }
       }
       if (observer != nullptr) AppendSamples(s + 1, robot_to, v, robot.radius, after, &samples);
       std::swap(before, after);
     }
+    CheckObstacleEnergy(initial_energy, physics.ObstacleKineticEnergy(), [&] {
+      return "world " + world.name + ", planner " + planner_def.name + ", run " +
+             std::to_string(run_index) + ", tick " + std::to_string(tick);
+    });
     physics.SetRobot(p + v, Vec2::Zero());
     record.ticks = tick + 1;
 
@@ -147,7 +171,9 @@ RunRecord SimulateRun(const WorldDef& world, const PlannerDef& planner_def, int 
     if (first_contact >= 0.0) {
       // The crashing move counts in neither moves nor distance.
       record.crash_time = first_contact;
-      record.min_clearance = 0.0;  // the disks touch at the first contact
+      // The disks touch at an obstacle contact; after a static one the
+      // clearance stands as measured (to the end of the crashing substep).
+      if (record.hit != RunRecord::kHitStatic) record.min_clearance = 0.0;
       outcome = Outcome::kCrashed;
       break;
     }

@@ -33,8 +33,12 @@ constexpr int kMaxObstacleCount = 100'000;
 constexpr size_t kMaxListedObstacles = 10'000;  // the overlap check is pairwise
 constexpr std::uintmax_t kMaxFileBytes = 16u << 20;
 // Box2D 2.4 clamps any body's motion to b2_maxTranslation = 2 units per step
-// and keeps the clamped velocity, so a faster obstacle would silently slow down.
+// and keeps the clamped velocity, so a faster obstacle would silently slow
+// down for good.
 constexpr double kMaxUnitsPerStep = 2.0;
+// The clamp must lie this far above the fastest reachable speed: Box2D's
+// contact solver does not conserve energy exactly.
+constexpr double kSpeedHeadroom = 1.05;
 
 // Names become folder names and CSV fields.
 bool IsSafeName(const std::string& name) {
@@ -121,27 +125,77 @@ Cell ReadCellInArena(const Value& value, const ArenaDef& arena) {
   return cell;
 }
 
+// Why the robot's disk on cell does not fit there, or "" when it does:
+// touching the border or a blocked cell is allowed, overlapping is not.
+std::string RobotDiskConflict(Cell cell, double radius, const ArenaDef& arena) {
+  const Vec2 c = CellCentre(cell);
+  const std::string disk = "the robot's disk of radius " + yaml::FormatNumber(radius) + " on " + CellText(cell);
+  if (c.x() < radius || c.y() < radius || arena.width - c.x() < radius || arena.height - c.y() < radius)
+    return disk + " reaches out of the " + ArenaText(arena) +
+           " (a cell's centre is 0.5 from its sides: a robot on a border cell may touch the "
+           "border, not cross it)";
+  Cell blocked;
+  if (arena.DiskOverlapsBlocked(c, radius, &blocked))
+    return disk + " overlaps the blocked cell " + CellText(blocked) + " of " + MapCellText(blocked, arena);
+  return "";
+}
+
 void ReadRobot(const Value& value, const ArenaDef& arena, RobotDef* robot) {
   const Mapping map = value.AsMapping();
   map.AllowOnly({"start", "goal", "max_speed", "radius", "goal_tolerance"});
+  if (const auto v = map.Get("radius")) robot->radius = v->AsDouble(Range::Positive());
   if (const auto v = map.Get("start")) robot->start = ReadCellInArena(*v, arena);
   if (const auto v = map.Get("goal")) robot->goal = ReadCellInArena(*v, arena);
   if (robot->start == robot->goal) {
     const Value at = map.Get("goal") ? *map.Get("goal") : value;
     at.Fail("the goal " + CellText(robot->goal) + " equals the start");
   }
+  // The disk must fit at both ends; defaults that do not fit the arena at
+  // all are reported by the caller.
+  for (const auto& [key, cell] : {std::make_pair("start", robot->start), std::make_pair("goal", robot->goal)}) {
+    if (!arena.Contains(cell) || arena.IsBlocked(cell)) continue;
+    const std::string conflict = RobotDiskConflict(cell, robot->radius, arena);
+    if (conflict.empty()) continue;
+    const auto given = map.Get(key);
+    const auto radius = map.Get("radius");
+    (given ? *given : radius ? *radius : value).Fail(conflict);
+  }
   if (const auto v = map.Get("max_speed")) robot->max_speed = v->AsInt(1, kMaxRobotSpeed);
-  if (const auto v = map.Get("radius")) robot->radius = v->AsDouble(Range::Positive());
   if (const auto v = map.Get("goal_tolerance")) robot->goal_tolerance = v->AsDouble(Range::AtLeast(0));
 }
 
-void CheckSpeedForPhysics(const Value& value, double speed, const PhysicsDef& physics) {
-  const double limit = kMaxUnitsPerStep * physics.substeps;
-  if (speed > limit)
-    value.Fail("speed " + yaml::FormatNumber(speed) + " exceeds " + yaml::FormatNumber(limit) +
-               " units per tick: Box2D moves a body at most 2 units per step and "
-               "physics.substeps is " + std::to_string(physics.substeps) +
-               "; raise physics.substeps");
+// The fastest any obstacle can ever move, units per tick. Friction is 0 and
+// restitution 1, so the total kinetic energy sum m_i v_i^2 / 2 (mass pi r^2)
+// is conserved and no obstacle exceeds sqrt(sum m_i v_i^2 / m_min): for n
+// equal disks at speed v, sqrt(n) v. Collisions do hand one obstacle far more
+// than its share (12 disks starting at 7.5 were seen at 20).
+double ObstacleSpeedBound(const ObstaclesDef& obstacles) {
+  if (!obstacles.has_list) return std::sqrt(static_cast<double>(obstacles.count)) * obstacles.max_speed;
+  double r_min = 0.0, sum = 0.0;  // sum of r_i^2 v_i^2: twice the energy over pi
+  for (const ObstacleSpec& o : obstacles.list) {
+    if (r_min == 0.0 || o.radius < r_min) r_min = o.radius;
+    sum += o.radius * o.radius * o.velocity.squaredNorm();
+  }
+  return r_min > 0.0 ? std::sqrt(sum) / r_min : 0.0;
+}
+
+// No obstacle may ever reach Box2D's clamp: the bound, with headroom, must
+// fit 2 units per step. Refused at the key that set the speeds.
+void CheckSpeedsForPhysics(const Value& at, const ObstaclesDef& obstacles, const PhysicsDef& physics) {
+  const double bound = ObstacleSpeedBound(obstacles);
+  const double clamp = kMaxUnitsPerStep * physics.substeps;
+  if (kSpeedHeadroom * bound <= clamp) return;
+  const int needed = static_cast<int>(std::ceil(kSpeedHeadroom * bound / kMaxUnitsPerStep));
+  const std::string how =
+      obstacles.has_list ? "the listed obstacles"
+                         : std::to_string(obstacles.count) + " obstacles at speed " +
+                               yaml::FormatNumber(obstacles.max_speed);
+  at.Fail(how + " can reach " + yaml::FormatNumber(bound) +
+          " units per tick between them (the kinetic-energy bound sqrt(sum m v^2 / m_min)); Box2D "
+          "clamps a body to 2 units per step for good, and with physics.substeps " +
+          std::to_string(physics.substeps) + " the bound plus 5 % must stay within " +
+          yaml::FormatNumber(clamp / kSpeedHeadroom) + ": raise physics.substeps to " +
+          std::to_string(needed) + " or more, or lower the speeds or the count (docs/MODEL.md, \"Speed\")");
 }
 
 ObstacleSpec ReadListedObstacle(const Value& value, double default_radius) {
@@ -206,7 +260,6 @@ void ReadObstacles(const Value& value, WorldDef* world) {
   }
   if (const auto v = map.Get("max_speed")) {
     obstacles.max_speed = v->AsDouble(Range::AtLeast(0));
-    CheckSpeedForPhysics(*v, obstacles.max_speed, world->physics);
   }
   if (const auto v = map.Get("speed"))
     obstacles.speed = v->AsChoice<SpeedMode>({{"fixed", SpeedMode::kFixed},
@@ -214,17 +267,19 @@ void ReadObstacles(const Value& value, WorldDef* world) {
   if (const auto v = map.Get("spawn_clearance"))
     obstacles.spawn_clearance = v->AsDouble(Range::AtLeast(0));
   const auto list = map.Get("list");
-  if (!list) return;
+  if (!list) {
+    const auto at = map.Get("max_speed") ? map.Get("max_speed") : map.Get("count");
+    CheckSpeedsForPhysics(at ? *at : value, obstacles, world->physics);
+    return;
+  }
   const std::vector<Value> items = list->AsSequence();
   if (items.size() > kMaxListedObstacles)
     list->Fail("lists " + std::to_string(items.size()) + " obstacles, at most " +
                std::to_string(kMaxListedObstacles) + " are allowed (use count for more)");
   obstacles.has_list = true;
-  for (const Value& item : items) {
-    obstacles.list.push_back(ReadListedObstacle(item, obstacles.radius));
-    CheckSpeedForPhysics(item, obstacles.list.back().velocity.norm(), world->physics);
-  }
+  for (const Value& item : items) obstacles.list.push_back(ReadListedObstacle(item, obstacles.radius));
   CheckListedPlacement(items, *world);
+  CheckSpeedsForPhysics(*list, obstacles, world->physics);
 }
 
 // Keys that only algorithm B reads.

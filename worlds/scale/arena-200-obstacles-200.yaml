@@ -13,7 +13,7 @@ obstacles:
   max_speed: 1.0
   speed: fixed
   spawn_clearance: 3.0
-physics: {substeps: 4}
+physics: {substeps: 8}     # 200 obstacles at speed 1 can reach sqrt(200) = 14.1 per tick (docs/MODEL.md, "Speed")
 planners:
   A: {type: astar, safety_margin: 0.0, sensing_radius: 15.0}
   B: {type: astar-apf, safety_margin: 0.0, sensing_radius: 15.0, influence_radius: 16.0,
