@@ -109,7 +109,7 @@ TEST(EnergyTest, EdgesOfSubstepsRadiiCountsAndSpeedsKeepTheirEnergy) {
 // near the clamp, but Box2D's sequential contact solver does not keep the
 // energy of a disk struck while it slides along a wall (measured: a single
 // such contact gave +20 %). Those runs exceed the guard and SimulateRun
-// stops them; the rest stay within 0.5 % (docs/MODEL.md, "Speed").
+// stops them; most runs stay within 0.1 % (docs/MODEL.md, "Speed").
 TEST(EnergyTest, FastCrowdedWorldsNeverReachTheClampAndTheGuardCatchesSqueezes) {
   for (const auto& [speed, substeps] : {std::pair{5.0, 10}, std::pair{7.5, 14}}) {
     const Case c{12, 3.0, speed, substeps, 2000, 8};

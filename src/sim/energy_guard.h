@@ -7,9 +7,9 @@
 
 namespace dynav {
 
-// Open arenas stay within 0.1 % and the shipped maps within 0.5 % over 2000
-// ticks; Box2D's sequential contact solver breaks this only where a disk is
-// struck while it touches a wall or a third disk at high speed.
+// Open arenas stay within 0.1 % over 2000 ticks at the loader's edges;
+// Box2D's contact-by-contact solver breaks this where a disk is struck while
+// it touches a wall or a third disk (fast crowded arenas, map doors).
 inline constexpr double kEnergyTolerance = 0.01;
 
 [[noreturn]] void FailObstacleEnergy(double initial, double now, const std::string& where);
