@@ -63,6 +63,43 @@ TEST(PaperReportTest, FigureRunMatchesEachFiguresStory) {
   EXPECT_EQ(ChooseFigureRun("IV", records), 1);   // Fig. 7: both fail
   EXPECT_EQ(ChooseFigureRun("I", {records[0], records[1]}), 0);  // none such: run 0
   EXPECT_EQ(ChooseFigureRun("I", {}), -1);
+  // Planners are found by name: a third planner's records change nothing,
+  // though it sorts before B and crashes where B reaches.
+  records.push_back(Record("AA", 1, Outcome::kReached, 137));
+  records.push_back(Record("AA", 2, Outcome::kCrashed));
+  EXPECT_EQ(ChooseFigureRun("I", records), 2);
+  EXPECT_EQ(ChooseFigureRun("II", records), 1);
+}
+
+TEST(PaperReportTest, IndexAndSummaryJsonCarryEveryMetricWithItsPValue) {
+  std::vector<PaperTableResult> tables = {Table("I", 5, 1)};
+  PaperMetric m;
+  m.table = "I";
+  m.planner = "B";
+  m.metric = "mean distance";
+  m.key = "distance_all";
+  m.paper_defined = m.ours_defined = m.tested = true;
+  m.paper = 174.6321;
+  m.ours = 144.56;
+  m.paper_n = 20;
+  m.ours_n = 500;
+  m.p = 0.0004;
+  tables[0].metrics.push_back(m);
+  m.key = "crash_rate";
+  m.metric = "crash rate";
+  m.paper = 0.05;
+  m.ours = 0.1;
+  m.p = 0.7;
+  tables[0].metrics.push_back(m);
+  const std::string index = FormatPaperIndex(tables);
+  EXPECT_NE(index.find("| I | B | mean distance | 174.63 (20) | 144.56 (500) | 0.0004 | **no** |"), std::string::npos)
+      << index;
+  EXPECT_NE(index.find("| I | B | crash rate | 0.050 (20) | 0.100 (500) | 0.7 | yes |"), std::string::npos);
+  EXPECT_NE(index.find("1 of 2 metrics are consistent"), std::string::npos);
+  const std::string json = FormatPaperSummaryJson(tables);
+  EXPECT_NE(json.find("\"metrics_consistent\": 1"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"key\": \"distance_all\""), std::string::npos);
+  EXPECT_EQ(CountConsistentMetrics(tables), std::make_pair(2, 1));
 }
 
 TEST(PaperReportTest, TablePageListsTheFirstTwentyRunsWithTheirMean) {

@@ -165,5 +165,78 @@ TEST(PlannerTest, BsLocalScopeGrowsWithItsSpeed) {
   EXPECT_EQ(cost.touched().size(), 9u);
 }
 
+TEST(PlannerTest, BsReadingsOfTheOppositeCells) {
+  // A threat from the east; the robot wants to go east.
+  PlanningGrid grid(40, 40);
+  CostLayer cost(grid.size());
+  const RobotState robot{{20, 20}, 1, 0.5};
+  const std::vector<SensedObstacle> threat = {{0, Vec2(30.5, 20.5), Vec2(-1, 0), 1.5}};
+  PlannerDef def = Def(PlannerType::kAstarApf);
+  def.repulsion_gain = 0.0;
+  def.opposite_discount = 0.5;
+  def.influence_radius = 16.0;
+  // lower: the away cells (west) cost 0.5, the rest stays at 1.
+  def.opposite_cost = ApfOppositeCost::kLower;
+  CreatePlanner(def)->Plan(grid, robot, threat, Cell{38, 20}, &cost);
+  EXPECT_FLOAT_EQ(cost.Factor(grid.Index(Cell{19, 20})), 0.5f);
+  EXPECT_FLOAT_EQ(cost.Factor(grid.Index(Cell{21, 20})), 1.0f);
+  EXPECT_FLOAT_EQ(cost.min_factor(), 0.5f);
+  // opposite_of: path, with the threat coming from the north instead: the
+  // cheap cells are those against the path (west), not those away from the
+  // threat (south).
+  const std::vector<SensedObstacle> from_north = {{0, Vec2(20.5, 28.5), Vec2(0, -1), 1.5}};
+  def.opposite_of = ApfOppositeOf::kPath;
+  CreatePlanner(def)->Plan(grid, robot, from_north, Cell{38, 20}, &cost);
+  EXPECT_FLOAT_EQ(cost.Factor(grid.Index(Cell{19, 20})), 0.5f);
+  EXPECT_FLOAT_EQ(cost.Factor(grid.Index(Cell{20, 19})), 1.0f);
+  // shade: disk reaches beyond the local scope, to influence_radius.
+  def.opposite_of = ApfOppositeOf::kThreat;
+  def.opposite_cost = ApfOppositeCost::kRaise;
+  def.shade = ApfShade::kDisk;
+  CreatePlanner(def)->Plan(grid, robot, threat, Cell{38, 20}, &cost);
+  EXPECT_FLOAT_EQ(cost.Factor(grid.Index(Cell{30, 20})), 2.0f);  // 10 cells east, outside the away cone
+  EXPECT_FLOAT_EQ(cost.Factor(grid.Index(Cell{10, 20})), 1.0f);  // 10 cells west, inside it
+  EXPECT_FLOAT_EQ(cost.Factor(grid.Index(Cell{20, 37})), 1.0f);  // 17 cells north: beyond the disk
+}
+
+TEST(PlannerTest, BsLocalSearchAndForceReadingsStepAwayFromTheThreat) {
+  PlanningGrid grid(40, 40);
+  CostLayer cost(grid.size());
+  const RobotState robot{{20, 20}, 1, 0.5};
+  // Straight at the robot from the east, and the goal beyond the threat.
+  const std::vector<SensedObstacle> threat = {{0, Vec2(24.5, 20.5), Vec2(-1, 0), 1.5}};
+  PlannerDef def = Def(PlannerType::kAstarApf);
+  def.influence_radius = 16.0;
+  def.repulsion_radius = 8.0;
+  // Force: the push (gain 4, rho = 2.5: 4 (1/2.5 - 1/8) = 1.1) beats the
+  // goal's unit pull, so the robot steps west.
+  def.repulsion = ApfRepulsion::kForce;
+  const PlanOutput fled = CreatePlanner(def)->Plan(grid, robot, threat, Cell{38, 20}, &cost);
+  EXPECT_TRUE(fled.repulsion_active);
+  EXPECT_EQ(fled.command.vx, -1);
+  EXPECT_EQ(fled.command.vy, 0);
+  // Without a threat B is A, whatever its reading.
+  const PlanOutput free = CreatePlanner(def)->Plan(grid, robot, {}, Cell{38, 20}, &cost);
+  EXPECT_FALSE(free.repulsion_active);
+  EXPECT_EQ(free.command.vx, 1);
+  // Local search (eq. 4) on the cost layer: every cell but the away cone's
+  // costs 1 / 0.2 = 5 per unit, so the cheapest f = g + h is a step west
+  // (g 1, h + 1) rather than east (g 5, h - 1).
+  def.repulsion = ApfRepulsion::kCost;
+  def.search = ApfSearch::kLocal;
+  def.repulsion_gain = 0.0;
+  def.opposite_discount = 0.2;
+  const PlanOutput local = CreatePlanner(def)->Plan(grid, robot, threat, Cell{38, 20}, &cost);
+  EXPECT_EQ(local.command.vx, -1);
+  EXPECT_EQ(local.command.vy, 0);
+  // With no shading cost at all it heads for the goal, the farthest cell of
+  // the straight line at speed 2.
+  def.opposite_discount = 1.0;
+  const RobotState fast{{20, 20}, 2, 0.5};
+  const PlanOutput straight = CreatePlanner(def)->Plan(grid, fast, threat, Cell{38, 20}, &cost);
+  EXPECT_EQ(straight.command.vx, 2);
+  EXPECT_EQ(straight.command.vy, 0);
+}
+
 }  // namespace
 }  // namespace dynav

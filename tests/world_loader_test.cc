@@ -40,7 +40,8 @@ obstacles:
 physics: {substeps: 8}
 planners:
   Z: {type: astar-apf, heuristic: octile, safety_margin: 0, sensing_radius: 12.5,
-      influence_radius: 6, repulsion_gain: 2.5, repulsion_radius: 5, opposite_discount: 1}
+      influence_radius: 6, repulsion_gain: 2.5, repulsion_radius: 5, opposite_discount: 1,
+      search: local, opposite_cost: lower, opposite_of: path, repulsion: force, shade: disk}
   A: {type: astar}
 reference:
   table: II
@@ -112,6 +113,11 @@ TEST(WorldLoader, EveryKeyIsRead) {
   EXPECT_DOUBLE_EQ(z.repulsion_gain, 2.5);
   EXPECT_DOUBLE_EQ(z.repulsion_radius, 5.0);
   EXPECT_DOUBLE_EQ(z.opposite_discount, 1.0);
+  EXPECT_EQ(z.search, ApfSearch::kLocal);
+  EXPECT_EQ(z.opposite_cost, ApfOppositeCost::kLower);
+  EXPECT_EQ(z.opposite_of, ApfOppositeOf::kPath);
+  EXPECT_EQ(z.repulsion, ApfRepulsion::kForce);
+  EXPECT_EQ(z.shade, ApfShade::kDisk);
   EXPECT_EQ(world.planners[1].name, "A");
   EXPECT_EQ(world.planners[1].heuristic, Heuristic::kEuclidean);
   EXPECT_EQ(world.reference.table, "II");
@@ -310,6 +316,17 @@ TEST(WorldLoaderErrors, OutOfRange) {
   ExpectError("reference: {table: I, A: {iterations: 1, distance: 2, failure_rate: 1.01}}\n", 1, 69,
               "reference.A.failure_rate: must be in [0, 1], got 1.01");
   ExpectError("obstacles: {max_speed: 8.5}\n", 1, 24, "exceeds 8 units per tick");
+}
+
+TEST(WorldLoaderErrors, BsReadingsAreNamedChoices) {
+  ExpectError("planners:\n  B: {type: astar-apf, search: greedy}\n", 2, 32,
+              "planners.B.search: unknown value 'greedy' (expected one of: grid, local)");
+  ExpectError("planners:\n  B: {type: astar-apf, opposite_cost: less}\n", 2, 39, "expected one of: raise, lower");
+  ExpectError("planners:\n  B: {type: astar-apf, opposite_of: goal}\n", 2, 37, "expected one of: threat, path");
+  ExpectError("planners:\n  B: {type: astar-apf, repulsion: field}\n", 2, 35, "expected one of: cost, force");
+  ExpectError("planners:\n  B: {type: astar-apf, shade: all}\n", 2, 31, "expected one of: scope, disk");
+  ExpectError("planners:\n  A: {type: astar, repulsion: force}\n", 2, 20,
+              "planners.A.repulsion applies to type astar-apf only");
 }
 
 TEST(WorldLoaderErrors, Placement) {

@@ -4,8 +4,10 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "dynav/paper_metrics.h"
 #include "dynav/run_record.h"
 #include "dynav/summary.h"
 #include "dynav/world_def.h"
@@ -20,6 +22,9 @@ struct PaperTableResult {
   int figure_run = -1;           // the run drawn, -1 when none
   std::string figure_path;       // A beside B, relative to the output folder
   std::vector<std::string> gif_paths;  // one per planner, relative
+  // Every metric the paper publishes for this table with its p-value; empty
+  // without the paper's rows (ComparePaperMetrics).
+  std::vector<PaperMetric> metrics;
 };
 
 // One of the paper's qualitative findings, checked on our rates.
@@ -34,16 +39,26 @@ struct OrderingCheck {
 // Tables are found by their reference table name; missing ones are skipped.
 std::vector<OrderingCheck> CheckPaperOrderings(const std::vector<PaperTableResult>& tables);
 
+// (metrics tested, metrics consistent with the paper: p >= kPaperConsistentP)
+// over every table's metrics.
+std::pair<int, int> CountConsistentMetrics(const std::vector<PaperTableResult>& tables);
+
 // The run to draw for a table, in the spirit of its figure: Table I (Fig. 4)
 // A crashed and B reached; II (Fig. 5) both crashed; III (Fig. 6) both
 // reached with B's path longer; IV (Fig. 7) both crashed. The first such run,
-// else run 0. Needs planners named A and B.
+// else run 0. Planners are found by name (A and B); other planners are
+// ignored, and without both it is run 0.
 int ChooseFigureRun(const std::string& table, const std::vector<RunRecord>& records);
 
 // index.md: every table's rates with Wilson intervals beside the paper's,
 // whether each lies in the paper's interval, means, McNemar p-values, the
-// orderings and the figures.
+// orderings, every published metric with its p-value, and the figures.
 std::string FormatPaperIndex(const std::vector<PaperTableResult>& tables);
+
+// summary.json of the whole reproduction: per table and planner the failure
+// rate against the paper's, every published metric with its p-value, how
+// many metrics are consistent (p >= kPaperConsistentP), and the orderings.
+std::string FormatPaperSummaryJson(const std::vector<PaperTableResult>& tables);
 
 // table.md of one world: the paper-style table of its first 20 runs (as the
 // paper printed them) with their MEAN/AVERAGE row.

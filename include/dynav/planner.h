@@ -67,4 +67,9 @@ std::unique_ptr<Planner> CreatePlanner(const PlannerDef& def);
 MoveCommand FarthestReachableMove(const PlanningGrid& grid, const std::vector<Cell>& path,
                                   int max_speed);
 
+// Whether the robot may move straight from from's centre to to's: the cells
+// it crosses are free and it cuts no corner of a blocked cell (the test
+// FarthestReachableMove applies to every shortcut).
+bool StraightMoveIsFree(const PlanningGrid& grid, Cell from, Cell to);
+
 }  // namespace dynav

@@ -71,6 +71,15 @@ struct PhysicsDef {
 };
 
 enum class PlannerType { kAstar, kAstarApf };
+
+// Algorithm B's readings of the paper where its text is open
+// (docs/MODEL.md, "Algorithm B: the readings"). Each names the sentence it
+// follows there.
+enum class ApfSearch { kGrid, kLocal };            // full-grid A* / eq. (4) over the reachable cells
+enum class ApfOppositeCost { kRaise, kLower };     // dearer non-opposite cells / cheaper opposite cells
+enum class ApfOppositeOf { kThreat, kPath };       // away from the threat / against the original path
+enum class ApfRepulsion { kCost, kForce };         // a cost layer / a force the robot follows
+enum class ApfShade { kScope, kDisk };             // the local scope / the influence disk
 enum class Heuristic { kEuclidean, kOctile };
 
 struct PlannerDef {
@@ -85,6 +94,11 @@ struct PlannerDef {
   double repulsion_radius = 6.0;  // rho0: repulsion reaches this far from the obstacle
   // Cost of the away cells relative to the rest of the robot's surroundings, (0, 1].
   double opposite_discount = 0.5;
+  ApfSearch search = ApfSearch::kGrid;
+  ApfOppositeCost opposite_cost = ApfOppositeCost::kRaise;
+  ApfOppositeOf opposite_of = ApfOppositeOf::kThreat;
+  ApfRepulsion repulsion = ApfRepulsion::kCost;
+  ApfShade shade = ApfShade::kScope;
 };
 
 // The paper's published numbers for one planner in one table.

@@ -42,22 +42,34 @@ void DrawTableFigures(const fs::path& out, int size, FrameRenderer* renderer, Pa
   FigureOptions options;
   options.size_px = size;
   options.gif = true;
-  std::vector<Image> figures;
+  // Every planner of the world, left to right in file order (A, B, ...).
+  Image figure;
+  std::string names;
   for (const PlannerDef& planner : table->world.planners) {
     const RunFigures drawn = DrawRun(table->world, planner, table->figure_run, options, renderer, folder.string());
-    figures.push_back(drawn.figure);
+    figure = names.empty() ? drawn.figure : SideBySide(figure, drawn.figure);
+    names += (names.empty() ? "" : "-") + planner.name;
     table->gif_paths.push_back(fs::relative(drawn.gif_path, out).string());
   }
-  const fs::path pair = folder / ("A-B-run" + std::to_string(table->figure_run) + ".png");
-  WritePng(SideBySide(figures[0], figures[1]), pair.string());
+  const fs::path pair = folder / (names + "-run" + std::to_string(table->figure_run) + ".png");
+  WritePng(figure, pair.string());
   table->figure_path = fs::relative(pair, out).string();
+}
+
+// The paper's per-run rows, when the worlds folder has them.
+std::vector<PaperRun> ReadPaperRows(const std::string& worlds_folder) {
+  const fs::path path = fs::path(worlds_folder) / "paper_runs.csv";
+  if (!fs::exists(path)) return {};
+  return ParsePaperRuns(ReadTextFile(path.string(), "file"), path.string());
 }
 
 int PaperCommand(const Args& args) {
   ArgParser parser("paper [--runs N] [--out DIR] [options]",
                    "Runs the four worlds of worlds/paper/ (Tables I-IV of the paper) with paired\n"
                    "runs of A and B, and writes DIR/index.md (our failure rates, intervals, means\n"
-                   "and McNemar p-values beside the paper's, and its orderings), per table\n"
+                   "and McNemar p-values beside the paper's, every metric the paper publishes with\n"
+                   "a p-value against its 20 rows (paper_runs.csv in the worlds folder), and its\n"
+                   "orderings), DIR/summary.json (the same numbers), per table\n"
                    "DIR/NAME/{runs.csv,summary.md,summary.json,table.md}, and figures like\n"
                    "Figs. 4-7: A beside B for one run of each table, with a GIF of each.");
   long long runs = 500, seed = -1, jobs = std::max(1u, std::thread::hardware_concurrency()), size = 800;
@@ -76,6 +88,7 @@ int PaperCommand(const Args& args) {
   if (!parser.Parse(args, &positionals)) return kExitOk;
   if (!positionals.empty()) throw InputError("dynav", "paper takes no positional arguments (see dynav paper --help)");
 
+  const std::vector<PaperRun> paper_rows = ReadPaperRows(worlds_folder);
   std::vector<PaperTableResult> tables;
   for (const std::string& path : PaperWorldFiles(worlds_folder)) {
     PaperTableResult table;
@@ -91,6 +104,7 @@ int PaperCommand(const Args& args) {
     options.runs = table.world.runs;
     table.records = RunBatchWithProgress(table.world, options, quiet).records;
     table.summary = Summarize(table.world, table.records);
+    table.metrics = ComparePaperMetrics(table.summary.reference_table, paper_rows, table.records);
     std::vector<NamedFile> files =
         WorldFolderFiles(table.world, table.records, ReadTextFile(table.world.source_path, "file"));
     files.push_back({"table.md", FormatPaperTablePage(table)});
@@ -109,6 +123,17 @@ int PaperCommand(const Args& args) {
   }
   const std::string index = FormatPaperIndex(tables);
   WriteFileAtomic((fs::path(out) / "index.md").string(), index);
+  WriteFileAtomic((fs::path(out) / "summary.json").string(), FormatPaperSummaryJson(tables));
+  const auto [tested, consistent] = CountConsistentMetrics(tables);
+  if (tested > 0) {
+    std::printf("\nThe paper's published metrics: %d of %d consistent (p >= %g)\n", consistent, tested,
+                kPaperConsistentP);
+    for (const PaperTableResult& t : tables)
+      for (const PaperMetric& m : t.metrics)
+        if (m.tested && m.p < kPaperConsistentP)
+          std::printf("  Table %-3s %-4s %-40s paper %.4g dynav %.4g p %.2g\n", m.table.c_str(), m.planner.c_str(),
+                      m.metric.c_str(), m.paper, m.ours, m.p);
+  }
   std::printf("\nThe paper's orderings:\n");
   for (const OrderingCheck& c : CheckPaperOrderings(tables))
     std::printf("  %-5s %s (%s)\n", c.holds ? "holds" : "FAILS", c.statement.c_str(), c.detail.c_str());

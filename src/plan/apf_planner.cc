@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <limits>
+
+#include "plan/heuristic.h"
 
 namespace dynav {
 namespace {
@@ -11,6 +15,53 @@ constexpr double kMinRho = 0.05;
 // cos(45 degrees): half-angle of the cone of "opposite" cells.
 constexpr double kOppositeConeCos = 0.70710678118654752;
 
+double GoalEstimate(const PlannerDef& def, Cell from, Cell goal) {
+  return def.heuristic == Heuristic::kEuclidean ? BaseHeuristic<Heuristic::kEuclidean>(goal.x - from.x, goal.y - from.y)
+                                                : BaseHeuristic<Heuristic::kOctile>(goal.x - from.x, goal.y - from.y);
+}
+
+// Calls visit(index, centre) for every free cell B shades: the local scope
+// (the cells reachable this tick) or, with shade: disk, every cell within
+// influence_radius of the robot and within rho0 of a threat's surface.
+template <typename Visit>
+void ForShadedCells(const PlannerDef& def, const PlanningGrid& grid, const RobotState& robot,
+                    const std::vector<const SensedObstacle*>& on_course, Visit visit) {
+  const auto box = [&](int x0, int x1, int y0, int y1, auto inside) {
+    x0 = std::max(0, x0), x1 = std::min(grid.width() - 1, x1);
+    y0 = std::max(0, y0), y1 = std::min(grid.height() - 1, y1);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x) {
+        const int index = grid.Index(Cell{x, y});
+        const Vec2 c = CellCentre(Cell{x, y});
+        if (!grid.IsBlocked(index) && inside(c)) visit(index, c);
+      }
+  };
+  if (def.shade == ApfShade::kScope) {
+    const int v = robot.max_speed;
+    box(robot.cell.x - v, robot.cell.x + v, robot.cell.y - v, robot.cell.y + v, [](const Vec2&) { return true; });
+    return;
+  }
+  const Vec2 r = CellCentre(robot.cell);
+  const auto disk = [&](const Vec2& centre, double radius, auto also) {
+    box(static_cast<int>(std::floor(centre.x() - radius)), static_cast<int>(std::floor(centre.x() + radius)),
+        static_cast<int>(std::floor(centre.y() - radius)), static_cast<int>(std::floor(centre.y() + radius)),
+        [&](const Vec2& c) { return (c - centre).squaredNorm() <= radius * radius && also(c); });
+  };
+  disk(r, def.influence_radius, [](const Vec2&) { return true; });
+  // The threats' repulsion disks, each cell once: skip those the influence
+  // disk or an earlier threat's disk already visited.
+  for (size_t i = 0; i < on_course.size(); ++i) {
+    disk(on_course[i]->position, on_course[i]->radius + def.repulsion_radius, [&](const Vec2& c) {
+      if ((c - r).squaredNorm() <= def.influence_radius * def.influence_radius) return false;
+      for (size_t j = 0; j < i; ++j) {
+        const double reach = on_course[j]->radius + def.repulsion_radius;
+        if ((c - on_course[j]->position).squaredNorm() <= reach * reach) return false;
+      }
+      return true;
+    });
+  }
+}
+
 }  // namespace
 
 bool OnCollisionCourse(const SensedObstacle& o, const Vec2& robot_centre, double influence_radius) {
@@ -18,48 +69,78 @@ bool OnCollisionCourse(const SensedObstacle& o, const Vec2& robot_centre, double
   return d.dot(o.velocity) > 0.0 && d.norm() < influence_radius;
 }
 
-void ShapeRepulsion(const PlannerDef& def, const PlanningGrid& grid, const RobotState& robot,
-                    const std::vector<const SensedObstacle*>& on_course, CostLayer* cost) {
-  const Vec2 robot_centre = CellCentre(robot.cell);
-  // Cells of the scope away from the threats are cheaper than the rest of it
-  // (Algorithm 2's "opposite direction"). The rest is made dearer rather than
-  // the away cells cheaper, so no factor drops below 1 and A*'s heuristic
-  // keeps its full strength.
-  const float surroundings_factor = static_cast<float>(1.0 / def.opposite_discount);
-  const double rho0 = def.repulsion_radius;
-  // The unit vectors from each threat to the robot, once per call.
+std::vector<Vec2> AwayFromThreats(const Vec2& robot_centre, const std::vector<const SensedObstacle*>& on_course) {
   std::vector<Vec2> away;
   away.reserve(on_course.size());
   for (const SensedObstacle* o : on_course) away.push_back((robot_centre - o->position).normalized());
-  // The local scope (paper sec. IV.3): the cells the robot can reach this
-  // tick, v_max along each axis, clipped to the grid.
+  return away;
+}
+
+void ShapeRepulsion(const PlannerDef& def, const PlanningGrid& grid, const RobotState& robot,
+                    const std::vector<const SensedObstacle*>& on_course, const std::vector<Vec2>& away,
+                    CostLayer* cost) {
+  const Vec2 robot_centre = CellCentre(robot.cell);
+  // Algorithm 2's "opposite direction cost": the cells in an away cone are
+  // cheaper than the rest. kRaise makes the rest dearer (every factor stays
+  // at 1 or more and A*'s heuristic keeps its full strength); kLower makes
+  // the away cells cheaper, as the paper words it.
+  const bool raise = def.opposite_cost == ApfOppositeCost::kRaise;
+  const float outside_factor = raise ? static_cast<float>(1.0 / def.opposite_discount) : 1.0f;
+  const float inside_factor = raise ? 1.0f : static_cast<float>(def.opposite_discount);
+  const double rho0 = def.repulsion_radius;
+  ForShadedCells(def, grid, robot, on_course, [&](int index, const Vec2& c) {
+    const Vec2 offset = c - robot_centre;
+    bool in_away_cone = false;
+    if (offset.x() != 0.0 || offset.y() != 0.0) {
+      const double edge = kOppositeConeCos * offset.norm();
+      for (const Vec2& a : away) in_away_cone = in_away_cone || offset.dot(a) >= edge;
+    }
+    float factor = in_away_cone ? inside_factor : outside_factor;
+    // Repulsion near each threat, added on top.
+    for (const SensedObstacle* o : on_course) {
+      const double rho = std::max(kMinRho, (c - o->position).norm() - o->radius);
+      if (rho >= rho0) continue;
+      const double term = 1.0 / rho - 1.0 / rho0;
+      factor = static_cast<float>(factor + def.repulsion_gain * term * term);
+    }
+    if (factor != 1.0f) cost->SetFactor(index, factor);
+  });
+}
+
+Vec2 RepulsionForce(const PlannerDef& def, const Vec2& robot_centre, Cell goal,
+                    const std::vector<const SensedObstacle*>& on_course) {
+  Vec2 force = (CellCentre(goal) - robot_centre);
+  if (force.norm() > 0.0) force.normalize();
+  for (const SensedObstacle* o : on_course) {
+    const Vec2 d = robot_centre - o->position;
+    const double rho = std::max(kMinRho, d.norm() - o->radius);
+    if (rho >= def.repulsion_radius || d.norm() == 0.0) continue;
+    force += def.repulsion_gain * (1.0 / rho - 1.0 / def.repulsion_radius) * d.normalized();
+  }
+  return force;
+}
+
+MoveCommand BestReachableMove(const PlanningGrid& grid, const RobotState& robot,
+                              const std::function<double(Cell)>& score) {
+  MoveCommand best;
+  double best_score = std::numeric_limits<double>::infinity();
   const int v = robot.max_speed;
-  const int x0 = std::max(0, robot.cell.x - v), x1 = std::min(grid.width() - 1, robot.cell.x + v);
-  const int y0 = std::max(0, robot.cell.y - v), y1 = std::min(grid.height() - 1, robot.cell.y + v);
-  for (int y = y0; y <= y1; ++y) {
-    for (int x = x0; x <= x1; ++x) {
-      const int index = grid.Index(Cell{x, y});
-      if (grid.IsBlocked(index)) continue;
-      const Vec2 c = CellCentre(Cell{x, y});
-      const Vec2 offset = c - robot_centre;
-      bool in_away_cone = false;
-      if (offset.x() != 0.0 || offset.y() != 0.0) {
-        const double edge = kOppositeConeCos * offset.norm();
-        for (const Vec2& a : away) in_away_cone = in_away_cone || offset.dot(a) >= edge;
+  // Outer rings first: of equally good cells the farther wins (on the
+  // straight line to the goal every cell has the same f = g + h).
+  for (int ring = v; ring >= 1; --ring) {
+    for (int dy = -ring; dy <= ring; ++dy) {
+      for (int dx = -ring; dx <= ring; ++dx) {
+        if (std::max(std::abs(dx), std::abs(dy)) != ring) continue;
+        const Cell c{robot.cell.x + dx, robot.cell.y + dy};
+        if (!grid.Contains(c) || grid.IsBlocked(c) || !StraightMoveIsFree(grid, robot.cell, c)) continue;
+        const double s = score(c);
+        if (s < best_score - 1e-12) best_score = s, best = MoveCommand{dx, dy};
       }
-      bool shaded = !in_away_cone;
-      float factor = shaded ? surroundings_factor : 1.0f;
-      // Repulsion near each threat, added on top.
-      for (const SensedObstacle* o : on_course) {
-        const double rho = std::max(kMinRho, (c - o->position).norm() - o->radius);
-        if (rho >= rho0) continue;
-        const double term = 1.0 / rho - 1.0 / rho0;
-        factor = static_cast<float>(factor + def.repulsion_gain * term * term);
-        shaded = true;
-      }
-      if (shaded) cost->SetFactor(index, factor);
     }
   }
+  // The robot waits only when no cell around it is free: eq. (4) picks one of
+  // the m reachable nodes, and staying would always score best on f = g + h.
+  return best;
 }
 
 PlanOutput ApfPlanner::Plan(const PlanningGrid& grid, const RobotState& robot,
@@ -70,10 +151,43 @@ PlanOutput ApfPlanner::Plan(const PlanningGrid& grid, const RobotState& robot,
   std::vector<const SensedObstacle*> on_course;
   for (const SensedObstacle& o : obstacles)
     if (OnCollisionCourse(o, robot_centre, def_.influence_radius)) on_course.push_back(&o);
-  if (!on_course.empty()) ShapeRepulsion(def_, grid, robot, on_course, cost);
+  if (on_course.empty()) return SearchAndMove(grid, robot, goal, cost);
 
-  PlanOutput out = SearchAndMove(grid, robot, goal, cost);
-  out.repulsion_active = !on_course.empty();
+  PlanOutput out;
+  if (def_.repulsion == ApfRepulsion::kForce) {
+    // Sec. II.A: the robot follows the field's gradient, the goal's pull plus
+    // every threat's push, to the reachable cell that goes farthest along it.
+    const Vec2 force = RepulsionForce(def_, robot_centre, goal, on_course);
+    // The direction nearest the force; of two cells on it the farther.
+    out.command = BestReachableMove(grid, robot,
+                                    [&](Cell c) { return -(CellCentre(c) - robot_centre).normalized().dot(force); });
+    out.status = SearchStatus::kFound;
+    out.path = {robot.cell, Cell{robot.cell.x + out.command.vx, robot.cell.y + out.command.vy}};
+  } else {
+    std::vector<Vec2> away;
+    if (def_.opposite_of == ApfOppositeOf::kPath) {
+      // "Opposite to the original path": against the first move of the path
+      // A would take now, without the threats' costs.
+      const PlanOutput original = SearchAndMove(grid, robot, goal, nullptr);
+      const Vec2 step(original.command.vx, original.command.vy);
+      if (step.norm() > 0.0) away.push_back(-step.normalized());
+    }
+    if (away.empty()) away = AwayFromThreats(robot_centre, on_course);
+    ShapeRepulsion(def_, grid, robot, on_course, away, cost);
+    if (def_.search == ApfSearch::kLocal) {
+      // Eq. (4) over the local map: the reachable cell of least f = g + h,
+      // g the straight step's length times the entered cell's factor.
+      out.command = BestReachableMove(grid, robot, [&](Cell c) {
+        const double g = (CellCentre(c) - robot_centre).norm() * cost->Factor(grid.Index(c));
+        return g + GoalEstimate(def_, c, goal);
+      });
+      out.status = SearchStatus::kFound;
+      out.path = {robot.cell, Cell{robot.cell.x + out.command.vx, robot.cell.y + out.command.vy}};
+    } else {
+      out = SearchAndMove(grid, robot, goal, cost);
+    }
+  }
+  out.repulsion_active = true;
   for (const SensedObstacle* o : on_course) out.collision_course_ids.push_back(o->id);
   return out;
 }

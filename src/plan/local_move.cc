@@ -45,6 +45,8 @@ bool SegmentIsFree(const PlanningGrid& grid, Cell from, Cell to) {
 
 }  // namespace
 
+bool StraightMoveIsFree(const PlanningGrid& grid, Cell from, Cell to) { return SegmentIsFree(grid, from, to); }
+
 MoveCommand FarthestReachableMove(const PlanningGrid& grid, const std::vector<Cell>& path,
                                   int max_speed) {
   if (path.size() < 2) return MoveCommand{};

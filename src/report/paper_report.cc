@@ -5,6 +5,7 @@
 #include <map>
 
 #include "dynav/report_files.h"
+#include "report/json_writer.h"
 
 namespace dynav {
 namespace {
@@ -53,7 +54,56 @@ void Compare(const std::vector<PaperTableResult>& tables, const std::string& low
   checks->push_back(check);
 }
 
+
+// A metric's value as the index shows it.
+std::string MetricValue(const PaperMetric& m, double value) {
+  if (m.key == "crash_rate" || m.key == "same_as_A") return Fixed(value, 3);
+  if (m.key.rfind("ratio_", 0) == 0) return Fixed(100.0 * value, 1) + " %";
+  return Fixed(value, 2);
+}
+
+std::string PValue(const PaperMetric& m) {
+  if (!m.tested) return "-";
+  if (m.p <= 0.0) return "< 1e-4";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", m.p);
+  return text;
+}
+
+std::string FormatMetricSection(const std::vector<PaperTableResult>& tables) {
+  const auto [tested, consistent] = CountConsistentMetrics(tables);
+  if (tested == 0) return "";
+  std::string md =
+      "\n## Every metric the paper publishes\n\n"
+      "From the paper's 20 rows per table (worlds/paper/paper_runs.csv). p is two-sided: for crash rates the "
+      "exact binomial chance of the paper's count under our rate, for the rest the share of " +
+      std::to_string(kPaperBootstrapReplicates) +
+      " samples of 20 of our paired runs (drawn with replacement, fixed seed) whose value lies as far out as the "
+      "paper's, doubled. \"consistent\" is p >= " + Fixed(kPaperConsistentP, 3) + " (5 % family-wise over the "
+      "tests); docs/STATISTICS.md. " + std::to_string(consistent) + " of " + std::to_string(tested) +
+      " metrics are consistent.\n\n"
+      "| table | planner | metric | paper (n) | dynav (n) | p | consistent |\n"
+      "| --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const PaperTableResult& t : tables) {
+    for (const PaperMetric& m : t.metrics) {
+      md += "| " + m.table + " | " + m.planner + " | " + m.metric + " | " +
+            (m.paper_defined ? MetricValue(m, m.paper) + " (" + std::to_string(m.paper_n) + ")" : "- (no such run)") +
+            " | " + (m.ours_defined ? MetricValue(m, m.ours) + " (" + std::to_string(m.ours_n) + ")" : "-") + " | " +
+            PValue(m) + " | " + (!m.tested ? "-" : m.p >= kPaperConsistentP ? "yes" : "**no**") + " |\n";
+    }
+  }
+  return md;
+}
+
 }  // namespace
+
+std::pair<int, int> CountConsistentMetrics(const std::vector<PaperTableResult>& tables) {
+  int tested = 0, consistent = 0;
+  for (const PaperTableResult& t : tables)
+    for (const PaperMetric& m : t.metrics)
+      if (m.tested) ++tested, consistent += m.p >= kPaperConsistentP;
+  return {tested, consistent};
+}
 
 std::vector<OrderingCheck> CheckPaperOrderings(const std::vector<PaperTableResult>& tables) {
   std::vector<OrderingCheck> checks;
@@ -67,11 +117,13 @@ std::vector<OrderingCheck> CheckPaperOrderings(const std::vector<PaperTableResul
 }
 
 int ChooseFigureRun(const std::string& table, const std::vector<RunRecord>& records) {
-  std::map<int, const RunRecord*> a, b;
-  for (const RunRecord& r : records) (r.planner == "A" ? a : b)[r.run] = &r;
+  std::map<std::string, std::map<int, const RunRecord*>> by_planner;
+  for (const RunRecord& r : records) by_planner[r.planner][r.run] = &r;
+  const auto& a = by_planner["A"];
+  const auto& b = by_planner["B"];
   for (const auto& [run, ra] : a) {
     const auto found = b.find(run);
-    if (found == b.end() || found->second->planner != "B") continue;
+    if (found == b.end()) continue;
     const RunRecord& rb = *found->second;
     const bool a_crashed = ra->outcome == Outcome::kCrashed, b_crashed = rb.outcome == Outcome::kCrashed;
     const bool a_reached = ra->outcome == Outcome::kReached, b_reached = rb.outcome == Outcome::kReached;
@@ -119,6 +171,7 @@ std::string FormatPaperIndex(const std::vector<PaperTableResult>& tables) {
             p_text + " |\n";
     }
   }
+  md += FormatMetricSection(tables);
   md += "\n## The paper's orderings\n\n";
   for (const OrderingCheck& c : CheckPaperOrderings(tables))
     md += std::string("- ") + (c.holds ? "holds" : "**does not hold**") + ": " + c.statement + " (" + c.detail + ")\n";
@@ -135,8 +188,77 @@ std::string FormatPaperIndex(const std::vector<PaperTableResult>& tables) {
     }
   }
   md += "\nPer table: `NAME/summary.md` (all statistics), `NAME/table.md` (the first 20 runs in the "
-        "paper's layout), `NAME/runs.csv` (every run).\n";
+        "paper's layout), `NAME/runs.csv` (every run); `summary.json` has this page's numbers.\n";
   return md;
+}
+
+std::string FormatPaperSummaryJson(const std::vector<PaperTableResult>& tables) {
+  report::JsonWriter json;
+  json.BeginObject();
+  const auto [tested, consistent] = CountConsistentMetrics(tables);
+  json.Key("metrics_tested");
+  json.Integer(tested);
+  json.Key("metrics_consistent");
+  json.Integer(consistent);
+  json.Key("consistent_p");
+  json.Number(kPaperConsistentP);
+  json.Key("bootstrap_replicates");
+  json.Integer(kPaperBootstrapReplicates);
+  json.Key("bootstrap_seed");
+  json.Integer(static_cast<std::int64_t>(kPaperBootstrapSeed));
+  json.Key("tables");
+  json.BeginArray();
+  for (const PaperTableResult& t : tables) {
+    json.BeginObject();
+    json.Key("table");
+    json.String(t.summary.reference_table);
+    json.Key("world");
+    json.String(t.world.name);
+    json.Key("runs");
+    json.Integer(t.summary.planners.empty() ? 0 : t.summary.planners.front().runs);
+    json.Key("metrics");
+    json.BeginArray();
+    for (const PaperMetric& m : t.metrics) {
+      json.BeginObject();
+      json.Key("planner");
+      json.String(m.planner);
+      json.Key("key");
+      json.String(m.key);
+      json.Key("metric");
+      json.String(m.metric);
+      json.Key("paper");
+      m.paper_defined ? json.Number(m.paper) : json.Null();
+      json.Key("paper_n");
+      json.Integer(m.paper_n);
+      json.Key("dynav");
+      m.ours_defined ? json.Number(m.ours) : json.Null();
+      json.Key("dynav_n");
+      json.Integer(m.ours_n);
+      json.Key("p");
+      m.tested ? json.Number(m.p) : json.Null();
+      json.Key("consistent");
+      m.tested ? json.Bool(m.p >= kPaperConsistentP) : json.Null();
+      json.EndObject();
+    }
+    json.EndArray();
+    json.EndObject();
+  }
+  json.EndArray();
+  json.Key("orderings");
+  json.BeginArray();
+  for (const OrderingCheck& c : CheckPaperOrderings(tables)) {
+    json.BeginObject();
+    json.Key("statement");
+    json.String(c.statement);
+    json.Key("holds");
+    json.Bool(c.holds);
+    json.Key("detail");
+    json.String(c.detail);
+    json.EndObject();
+  }
+  json.EndArray();
+  json.EndObject();
+  return json.Finish();
 }
 
 std::string FormatPaperTablePage(const PaperTableResult& table) {

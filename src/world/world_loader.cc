@@ -228,8 +228,9 @@ void ReadObstacles(const Value& value, WorldDef* world) {
 }
 
 // Keys that only algorithm B reads.
-const std::vector<std::string> kApfOnlyKeys = {"influence_radius", "repulsion_gain",
-                                               "repulsion_radius", "opposite_discount"};
+const std::vector<std::string> kApfOnlyKeys = {"influence_radius", "repulsion_gain", "repulsion_radius",
+                                               "opposite_discount", "search", "opposite_cost",
+                                               "opposite_of", "repulsion", "shade"};
 
 PlannerDef ReadPlanner(const std::string& name, const Value& value) {
   const Mapping map = value.AsMapping();
@@ -257,6 +258,17 @@ PlannerDef ReadPlanner(const std::string& name, const Value& value) {
     planner.repulsion_radius = v->AsDouble(Range::Positive());
   if (const auto v = map.Get("opposite_discount"))
     planner.opposite_discount = v->AsDouble(Range::LeftOpen(0, 1));
+  if (const auto v = map.Get("search"))
+    planner.search = v->AsChoice<ApfSearch>({{"grid", ApfSearch::kGrid}, {"local", ApfSearch::kLocal}});
+  if (const auto v = map.Get("opposite_cost"))
+    planner.opposite_cost =
+        v->AsChoice<ApfOppositeCost>({{"raise", ApfOppositeCost::kRaise}, {"lower", ApfOppositeCost::kLower}});
+  if (const auto v = map.Get("opposite_of"))
+    planner.opposite_of = v->AsChoice<ApfOppositeOf>({{"threat", ApfOppositeOf::kThreat}, {"path", ApfOppositeOf::kPath}});
+  if (const auto v = map.Get("repulsion"))
+    planner.repulsion = v->AsChoice<ApfRepulsion>({{"cost", ApfRepulsion::kCost}, {"force", ApfRepulsion::kForce}});
+  if (const auto v = map.Get("shade"))
+    planner.shade = v->AsChoice<ApfShade>({{"scope", ApfShade::kScope}, {"disk", ApfShade::kDisk}});
   return planner;
 }
 
