@@ -52,7 +52,7 @@ def read(name):
 def current():
     """The candidate now in worlds/paper/ (Table I's file)."""
     text = read(WORLDS["I"])
-    b = re.search(r"^  B: \{(.*?)\}", text, re.M | re.S).group(1)
+    b = re.search(r"^  B: \{(type: astar-apf.*?)\}", text, re.M | re.S).group(1)
     values = {}
     for key in NUMBERS:
         values[key] = float(re.search(r"\b%s: ([0-9.eE+-]+)" % key, b).group(1))
@@ -73,7 +73,7 @@ def substitute(text, values):
          "      repulsion_gain: %s, repulsion_radius: %s, opposite_discount: %s,\n"
          "      search: %s, opposite_cost: %s, opposite_of: %s, repulsion: %s, shade: %s}"
          % tuple([fmt(values[k]) for k in NUMBERS] + [values[k] for k in B_KEYS]))
-    text, n = re.subn(r"^  B: \{.*?\}", lambda m: b, text, flags=re.M | re.S)
+    text, n = re.subn(r"^  B: \{type: astar-apf.*?\}", lambda m: b, text, flags=re.M | re.S)
     assert n == 1, "planner B not found"
     text, n = re.subn(r"^(  speed: )[a-z]+", lambda m: m.group(1) + values["speed"], text, flags=re.M)
     assert n == 1, "obstacles.speed not found"

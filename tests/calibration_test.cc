@@ -1,65 +1,93 @@
 // A quick guard on the calibration of the paper worlds (docs/CALIBRATION.md):
-// 100 paired runs of Tables I and IV must give failure rates in generous bands
-// around the calibrated ones, and the paper's orderings between them.
+// 100 paired runs of Tables I and IV must give failure rates inside the 95%
+// Wilson intervals of the paper's 20-run rates, mean iterations and distance
+// inside the paper's own 95% intervals for its means (mean +- 2 standard
+// errors of its 20 rows, worlds/paper/paper_runs.csv), and the paper's
+// orderings between them.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "cli_runner.h"
+#include "dynav/paper_metrics.h"
+#include "dynav/report_files.h"
+#include "dynav/statistics.h"
 
 namespace dynav::testing {
 namespace {
 
-// Crash fraction per planner, from runs.csv (column 1 planner, column 5 crashed).
-std::map<std::string, double> FailureRates(const std::string& csv) {
-  std::map<std::string, std::pair<int, int>> counts;  // crashed, runs
-  std::istringstream lines(csv);
-  std::string line;
-  std::getline(lines, line);  // header
-  while (std::getline(lines, line)) {
-    std::istringstream fields(line);
-    std::string field, planner;
-    for (int column = 0; std::getline(fields, field, ','); ++column) {
-      if (column == 1) planner = field;
-      if (column == 5) {
-        counts[planner].first += field == "1";
-        ++counts[planner].second;
-      }
-    }
+struct Means {
+  double crash_rate = 0, iterations = 0, distance = 0;
+};
+
+std::map<std::string, Means> OurMeans(const std::vector<RunRecord>& records) {
+  std::map<std::string, std::vector<const RunRecord*>> by;
+  for (const RunRecord& r : records) by[r.planner].push_back(&r);
+  std::map<std::string, Means> out;
+  for (const auto& [planner, runs] : by) {
+    Means m;
+    for (const RunRecord* r : runs) m.crash_rate += r->crashed, m.iterations += r->iterations, m.distance += r->distance;
+    m.crash_rate /= runs.size(), m.iterations /= runs.size(), m.distance /= runs.size();
+    out[planner] = m;
   }
-  std::map<std::string, double> rates;
-  for (const auto& [planner, c] : counts) rates[planner] = double(c.first) / c.second;
-  return rates;
+  return out;
 }
 
-TEST(CalibrationTest, TablesIAndIVLieInBandsAroundTheCalibratedRates) {
+// [mean - 2 se, mean + 2 se] of the paper's 20 values.
+Interval PaperMeanInterval(const std::vector<double>& values) {
+  const MeanSd d = DescribeSample(values);
+  const double se = d.sd / std::sqrt(static_cast<double>(d.n));
+  return {d.mean - 2 * se, d.mean + 2 * se};
+}
+
+void ExpectLikeThePaper(const std::string& table, const std::vector<PaperRun>& paper,
+                        const std::map<std::string, Means>& ours) {
+  for (const std::string planner : {"A", "B"}) {
+    std::vector<double> iterations, distance;
+    int crashed = 0;
+    for (const PaperRun& r : paper) {
+      if (r.table != table || r.planner != planner) continue;
+      iterations.push_back(r.iterations);
+      distance.push_back(r.distance);
+      crashed += r.crashed;
+    }
+    ASSERT_EQ(iterations.size(), 20u);
+    const Means& m = ours.at(planner);
+    const Interval rate = WilsonInterval(crashed, 20);
+    const Interval it = PaperMeanInterval(iterations), dist = PaperMeanInterval(distance);
+    EXPECT_TRUE(rate.Contains(m.crash_rate)) << table << " " << planner << " crash rate " << m.crash_rate;
+    EXPECT_TRUE(it.Contains(m.iterations)) << table << " " << planner << " iterations " << m.iterations << " not in ["
+                                           << it.lo << ", " << it.hi << "]";
+    EXPECT_TRUE(dist.Contains(m.distance)) << table << " " << planner << " distance " << m.distance << " not in ["
+                                           << dist.lo << ", " << dist.hi << "]";
+  }
+}
+
+TEST(CalibrationTest, TablesIAndIVLieInsideThePapersIntervals) {
   const auto out = FreshTempDir("calibration");
   const auto r = RunDynav("run worlds/paper/table1-sparse.yaml worlds/paper/table4-dense.yaml --runs 100 --jobs 2 "
                           "--quiet --out '" + out.string() + "'");
   ASSERT_EQ(r.status, 0) << r.err;
-  auto sparse = FailureRates(ReadFile(out / "table1-sparse" / "runs.csv"));
-  auto dense = FailureRates(ReadFile(out / "table4-dense" / "runs.csv"));
+  const auto sparse = OurMeans(ParseRunsCsv(ReadFile(out / "table1-sparse" / "runs.csv"), "runs.csv"));
+  const auto dense = OurMeans(ParseRunsCsv(ReadFile(out / "table4-dense" / "runs.csv"), "runs.csv"));
   ASSERT_EQ(sparse.size(), 2u);
   ASSERT_EQ(dense.size(), 2u);
-
-  // About three standard errors of 100 runs around the 500-run rates.
-  EXPECT_GE(sparse["A"], 0.35);
-  EXPECT_LE(sparse["A"], 0.70);
-  EXPECT_GE(sparse["B"], 0.07);
-  EXPECT_LE(sparse["B"], 0.31);
-  EXPECT_GE(dense["A"], 0.62);
-  EXPECT_LE(dense["A"], 0.95);
-  EXPECT_GE(dense["B"], 0.30);
-  EXPECT_LE(dense["B"], 0.60);
+  const std::vector<PaperRun> paper =
+      ParsePaperRuns(ReadFile("worlds/paper/paper_runs.csv"), "worlds/paper/paper_runs.csv");
+  ExpectLikeThePaper("I", paper, sparse);
+  ExpectLikeThePaper("IV", paper, dense);
 
   // The paper's orderings: B fails less than A; ten obstacles raise both.
-  EXPECT_LT(sparse["B"], sparse["A"]);
-  EXPECT_LT(dense["B"], dense["A"]);
-  EXPECT_GT(dense["A"], sparse["A"]);
-  EXPECT_GT(dense["B"], sparse["B"]);
+  EXPECT_LT(sparse.at("B").crash_rate, sparse.at("A").crash_rate);
+  EXPECT_LT(dense.at("B").crash_rate, dense.at("A").crash_rate);
+  EXPECT_GT(dense.at("A").crash_rate, sparse.at("A").crash_rate);
+  EXPECT_GT(dense.at("B").crash_rate, sparse.at("B").crash_rate);
   std::filesystem::remove_all(out);
 }
 

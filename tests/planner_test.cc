@@ -131,6 +131,7 @@ TEST(PlannerTest, BTakesASideStepWhenTheDetourCostsLessThanTheShading) {
   def.repulsion_gain = 1.0;
   def.repulsion_radius = 8.0;
   def.opposite_discount = 0.35;
+  def.search = ApfSearch::kGrid;  // the whole path on the shaded layer
   PlanningGrid grid(40, 40);
   CostLayer cost(grid.size());
   const RobotState robot{{20, 20}, 1, 0.5};
@@ -146,6 +147,14 @@ TEST(PlannerTest, BTakesASideStepWhenTheDetourCostsLessThanTheShading) {
   EXPECT_TRUE(aside.repulsion_active);
   EXPECT_EQ(std::abs(aside.command.vx) + std::abs(aside.command.vy), 1)
       << aside.command.vx << "," << aside.command.vy;
+  // The paper worlds' reading, eq. (4) over the reachable cells: the cheapest
+  // f = g + h is a step into the away cone (south or west on its edge: g 1,
+  // h about 26.2; south-west: g 1.41, h 26.9), not aside (g 2.86 and more).
+  def.search = ApfSearch::kLocal;
+  const PlanOutput back = CreatePlanner(def)->Plan(grid, robot, threat, Cell{38, 38}, &cost);
+  EXPECT_EQ(back.command.vx + back.command.vy, -1) << back.command.vx << "," << back.command.vy;
+  EXPECT_LE(back.command.vx, 0);
+  EXPECT_LE(back.command.vy, 0);
 }
 
 TEST(PlannerTest, BsLocalScopeGrowsWithItsSpeed) {

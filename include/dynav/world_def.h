@@ -94,7 +94,7 @@ struct PlannerDef {
   double repulsion_radius = 6.0;  // rho0: repulsion reaches this far from the obstacle
   // Cost of the away cells relative to the rest of the robot's surroundings, (0, 1].
   double opposite_discount = 0.5;
-  ApfSearch search = ApfSearch::kGrid;
+  ApfSearch search = ApfSearch::kLocal;
   ApfOppositeCost opposite_cost = ApfOppositeCost::kRaise;
   ApfOppositeOf opposite_of = ApfOppositeOf::kThreat;
   ApfRepulsion repulsion = ApfRepulsion::kCost;
