@@ -37,9 +37,10 @@ WORLDS = {"I": "table1-sparse", "II": "table2-fast-obstacles", "III": "table3-fa
 CONFIRMATION_SEEDS = [101, 102, 103]
 CONSISTENT_P = 0.002
 SWITCHES = {"search": ["grid", "local"], "opposite_cost": ["raise", "lower"], "opposite_of": ["threat", "path"],
-            "repulsion": ["cost", "force"], "shade": ["scope", "disk"], "speed": ["fixed", "uniform"]}
+            "repulsion": ["cost", "force"], "shade": ["scope", "disk"], "local_moves": ["all", "eight"],
+            "speed": ["fixed", "uniform"]}
 NUMBERS = ["influence_radius", "repulsion_gain", "repulsion_radius", "opposite_discount"]
-B_KEYS = ["search", "opposite_cost", "opposite_of", "repulsion", "shade"]
+B_KEYS = ["search", "opposite_cost", "opposite_of", "repulsion", "shade", "local_moves"]
 LOG_FIELDS = (["time", "phase", "tables", "runs", "seed"] + list(SWITCHES) + NUMBERS +
               ["tested", "consistent", "min_p", "worst", "score", "orderings_violated", "pvalues"])
 
@@ -71,7 +72,8 @@ def substitute(text, values):
     """The world text with B's line and obstacles.speed set to values."""
     b = ("  B: {type: astar-apf, safety_margin: 0.0, sensing_radius: 15.0, influence_radius: %s,\n"
          "      repulsion_gain: %s, repulsion_radius: %s, opposite_discount: %s,\n"
-         "      search: %s, opposite_cost: %s, opposite_of: %s, repulsion: %s, shade: %s}"
+         "      search: %s, opposite_cost: %s, opposite_of: %s, repulsion: %s, shade: %s,\n"
+         "      local_moves: %s}"
          % tuple([fmt(values[k]) for k in NUMBERS] + [values[k] for k in B_KEYS]))
     text, n = re.subn(r"^  B: \{type: astar-apf.*?\}", lambda m: b, text, flags=re.M | re.S)
     assert n == 1, "planner B not found"

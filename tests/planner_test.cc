@@ -245,6 +245,18 @@ TEST(PlannerTest, BsLocalSearchAndForceReadingsStepAwayFromTheThreat) {
   const PlanOutput straight = CreatePlanner(def)->Plan(grid, fast, threat, Cell{38, 20}, &cost);
   EXPECT_EQ(straight.command.vx, 2);
   EXPECT_EQ(straight.command.vy, 0);
+  // Fleeing at speed 2: with local_moves: eight (sec. III.B's 8-node motion
+  // at full speed) the step west is 2 cells; with all, a 1-cell step is
+  // cheaper (f = g + h grows by about 2 per cell moved away).
+  def.opposite_discount = 0.2;
+  def.local_moves = ApfMoves::kEight;
+  const PlanOutput full = CreatePlanner(def)->Plan(grid, fast, threat, Cell{38, 20}, &cost);
+  EXPECT_EQ(full.command.vx, -2);
+  EXPECT_EQ(full.command.vy, 0);
+  def.local_moves = ApfMoves::kAll;
+  const PlanOutput shortest = CreatePlanner(def)->Plan(grid, fast, threat, Cell{38, 20}, &cost);
+  EXPECT_EQ(std::max(std::abs(shortest.command.vx), std::abs(shortest.command.vy)), 1)
+      << shortest.command.vx << "," << shortest.command.vy;
 }
 
 }  // namespace

@@ -41,7 +41,8 @@ physics: {substeps: 8}
 planners:
   Z: {type: astar-apf, heuristic: octile, safety_margin: 0, sensing_radius: 12.5,
       influence_radius: 6, repulsion_gain: 2.5, repulsion_radius: 5, opposite_discount: 1,
-      search: local, opposite_cost: lower, opposite_of: path, repulsion: force, shade: disk}
+      search: local, opposite_cost: lower, opposite_of: path, repulsion: force, shade: disk,
+      local_moves: all}
   A: {type: astar}
 reference:
   table: II
@@ -118,6 +119,7 @@ TEST(WorldLoader, EveryKeyIsRead) {
   EXPECT_EQ(z.opposite_of, ApfOppositeOf::kPath);
   EXPECT_EQ(z.repulsion, ApfRepulsion::kForce);
   EXPECT_EQ(z.shade, ApfShade::kDisk);
+  EXPECT_EQ(z.local_moves, ApfMoves::kAll);
   EXPECT_EQ(world.planners[1].name, "A");
   EXPECT_EQ(world.planners[1].heuristic, Heuristic::kEuclidean);
   EXPECT_EQ(world.reference.table, "II");
@@ -325,6 +327,7 @@ TEST(WorldLoaderErrors, BsReadingsAreNamedChoices) {
   ExpectError("planners:\n  B: {type: astar-apf, opposite_of: goal}\n", 2, 37, "expected one of: threat, path");
   ExpectError("planners:\n  B: {type: astar-apf, repulsion: field}\n", 2, 35, "expected one of: cost, force");
   ExpectError("planners:\n  B: {type: astar-apf, shade: all}\n", 2, 31, "expected one of: scope, disk");
+  ExpectError("planners:\n  B: {type: astar-apf, local_moves: 4}\n", 2, 37, "expected one of: all, eight");
   ExpectError("planners:\n  A: {type: astar, repulsion: force}\n", 2, 20,
               "planners.A.repulsion applies to type astar-apf only");
 }

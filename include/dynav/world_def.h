@@ -80,6 +80,7 @@ enum class ApfOppositeCost { kRaise, kLower };     // dearer non-opposite cells 
 enum class ApfOppositeOf { kThreat, kPath };       // away from the threat / against the original path
 enum class ApfRepulsion { kCost, kForce };         // a cost layer / a force the robot follows
 enum class ApfShade { kScope, kDisk };             // the local scope / the influence disk
+enum class ApfMoves { kAll, kEight };              // every reachable cell / the 8 moves at v_max
 enum class Heuristic { kEuclidean, kOctile };
 
 struct PlannerDef {
@@ -99,6 +100,7 @@ struct PlannerDef {
   ApfOppositeOf opposite_of = ApfOppositeOf::kThreat;
   ApfRepulsion repulsion = ApfRepulsion::kCost;
   ApfShade shade = ApfShade::kScope;
+  ApfMoves local_moves = ApfMoves::kEight;  // the cells search: local chooses from
 };
 
 // The paper's published numbers for one planner in one table.

@@ -121,7 +121,7 @@ Vec2 RepulsionForce(const PlannerDef& def, const Vec2& robot_centre, Cell goal,
 }
 
 MoveCommand BestReachableMove(const PlanningGrid& grid, const RobotState& robot,
-                              const std::function<double(Cell)>& score) {
+                              const std::function<double(Cell)>& score, bool eight_only) {
   MoveCommand best;
   double best_score = std::numeric_limits<double>::infinity();
   const int v = robot.max_speed;
@@ -131,6 +131,8 @@ MoveCommand BestReachableMove(const PlanningGrid& grid, const RobotState& robot,
     for (int dy = -ring; dy <= ring; ++dy) {
       for (int dx = -ring; dx <= ring; ++dx) {
         if (std::max(std::abs(dx), std::abs(dy)) != ring) continue;
+        // Sec. III.B's 8-node motion at full speed: v_max along each axis or none.
+        if (eight_only && (ring != v || (dx != 0 && std::abs(dx) != v) || (dy != 0 && std::abs(dy) != v))) continue;
         const Cell c{robot.cell.x + dx, robot.cell.y + dy};
         if (!grid.Contains(c) || grid.IsBlocked(c) || !StraightMoveIsFree(grid, robot.cell, c)) continue;
         const double s = score(c);
@@ -180,7 +182,7 @@ PlanOutput ApfPlanner::Plan(const PlanningGrid& grid, const RobotState& robot,
       out.command = BestReachableMove(grid, robot, [&](Cell c) {
         const double g = (CellCentre(c) - robot_centre).norm() * cost->Factor(grid.Index(c));
         return g + GoalEstimate(def_, c, goal);
-      });
+      }, def_.local_moves == ApfMoves::kEight);
       out.status = SearchStatus::kFound;
       out.path = {robot.cell, Cell{robot.cell.x + out.command.vx, robot.cell.y + out.command.vy}};
     } else {

@@ -46,8 +46,9 @@ Vec2 RepulsionForce(const PlannerDef& def, const Vec2& robot_centre, Cell goal,
 
 // The move to the reachable cell (Chebyshev distance <= max_speed, free, a
 // straight move free of blocked cells) of least score; of equal scores the
-// farther cell; (0, 0) only when no cell around the robot is free.
+// farther cell; (0, 0) only when no cell around the robot is free. With
+// eight_only, only the 8 cells max_speed away along an axis or a diagonal.
 MoveCommand BestReachableMove(const PlanningGrid& grid, const RobotState& robot,
-                              const std::function<double(Cell)>& score);
+                              const std::function<double(Cell)>& score, bool eight_only = false);
 
 }  // namespace dynav

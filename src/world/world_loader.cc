@@ -230,7 +230,7 @@ void ReadObstacles(const Value& value, WorldDef* world) {
 // Keys that only algorithm B reads.
 const std::vector<std::string> kApfOnlyKeys = {"influence_radius", "repulsion_gain", "repulsion_radius",
                                                "opposite_discount", "search", "opposite_cost",
-                                               "opposite_of", "repulsion", "shade"};
+                                               "opposite_of", "repulsion", "shade", "local_moves"};
 
 PlannerDef ReadPlanner(const std::string& name, const Value& value) {
   const Mapping map = value.AsMapping();
@@ -269,6 +269,8 @@ PlannerDef ReadPlanner(const std::string& name, const Value& value) {
     planner.repulsion = v->AsChoice<ApfRepulsion>({{"cost", ApfRepulsion::kCost}, {"force", ApfRepulsion::kForce}});
   if (const auto v = map.Get("shade"))
     planner.shade = v->AsChoice<ApfShade>({{"scope", ApfShade::kScope}, {"disk", ApfShade::kDisk}});
+  if (const auto v = map.Get("local_moves"))
+    planner.local_moves = v->AsChoice<ApfMoves>({{"all", ApfMoves::kAll}, {"eight", ApfMoves::kEight}});
   return planner;
 }
 

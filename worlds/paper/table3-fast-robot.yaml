@@ -20,7 +20,8 @@ planners:
   A: {type: astar, safety_margin: 0.0, sensing_radius: 15.0}
   B: {type: astar-apf, safety_margin: 0.0, sensing_radius: 15.0, influence_radius: 16.0,
       repulsion_gain: 1.0, repulsion_radius: 8.0, opposite_discount: 0.35,
-      search: local, opposite_cost: raise, opposite_of: threat, repulsion: cost, shade: scope}
+      search: local, opposite_cost: raise, opposite_of: threat, repulsion: cost, shade: scope,
+      local_moves: eight}
 reference:                 # the paper's MEAN/AVERAGE row of Table III
   table: III
   A: {iterations: 41.35, distance: 110.3418, failure_rate: 0.35}
