@@ -95,6 +95,10 @@ TEST(PaperMetricsTest, ThePapersOwnRowsAreConsistentWithThemselves) {
   // No B run crashed in Table III: its crashed-only means are undefined.
   EXPECT_FALSE(Find(three, "B", "distance_crashed").paper_defined);
   EXPECT_FALSE(Find(three, "B", "distance_crashed").tested);
+  // The runs behind each value: Table III A reached in 13 of 20 runs.
+  EXPECT_EQ(Find(three, "A", "distance_reached").paper_n, 13);
+  EXPECT_EQ(Find(three, "A", "distance_reached").ours_n, 13 * 25);
+  EXPECT_EQ(Find(three, "A", "distance_all").paper_n, 20);
 }
 
 TEST(PaperMetricsTest, ARunSetFarFromThePaperGetsSmallPValues) {

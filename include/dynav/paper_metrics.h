@@ -38,7 +38,7 @@ struct PaperMetric {
   std::string key;      // e.g. "distance_reached", for summary.json
   bool paper_defined = false;  // false: the paper's rows leave it undefined (no crashed run)
   double paper = 0.0;
-  int paper_n = 0;       // the paper's runs behind the value
+  int paper_n = 0;       // the paper's runs behind the value (reached ones for a reached-only mean)
   bool ours_defined = false;
   double ours = 0.0;
   std::int64_t ours_n = 0;

@@ -29,10 +29,23 @@ using Columns = std::map<std::string, std::vector<Row>>;
 // A statistic of the runs idx of the columns; false when undefined there.
 using Statistic = std::function<bool(const Columns&, const std::vector<int>& idx, double*)>;
 
+// How many of the runs idx a metric rests on (for a reached-only mean, the
+// reached runs).
+using Count = std::function<int(const Columns&, const std::vector<int>& idx)>;
+
 struct MetricDef {
   PaperMetric shown;  // table, planner, metric and key filled in
   Statistic statistic;
+  Count count;
 };
+
+Count CountOf(const std::string& planner, std::function<bool(const Row&)> filter) {
+  return [=](const Columns& columns, const std::vector<int>& idx) {
+    int n = 0;
+    for (int i : idx) n += filter(columns.at(planner)[i]);
+    return n;
+  };
+}
 
 // Mean of field over the runs of planner that pass filter.
 Statistic MeanOf(const std::string& planner, std::function<double(const Row&)> field,
@@ -61,9 +74,11 @@ std::vector<MetricDef> Definitions(const std::string& table, const std::vector<s
   const auto reached = [](const Row& r) { return r.reached; };
   const auto crashed = [](const Row& r) { return r.crashed; };
   std::vector<MetricDef> defs;
+  const Count every = [](const Columns&, const std::vector<int>& idx) { return static_cast<int>(idx.size()); };
   const auto add = [&](const std::string& planner, const std::string& metric, const std::string& key,
-                       Statistic s) {
+                       Statistic s, Count count) {
     MetricDef d;
+    d.count = std::move(count);
     d.shown.table = table;
     d.shown.planner = planner;
     d.shown.metric = metric;
@@ -72,13 +87,13 @@ std::vector<MetricDef> Definitions(const std::string& table, const std::vector<s
     defs.push_back(std::move(d));
   };
   for (const std::string& p : planners) {
-    add(p, "crash rate", "crash_rate", MeanOf(p, [](const Row& r) { return r.crashed ? 1.0 : 0.0; }, all));
-    add(p, "mean iterations", "iterations_all", MeanOf(p, iterations, all));
-    add(p, "mean distance", "distance_all", MeanOf(p, distance, all));
-    add(p, "mean iterations, reached runs", "iterations_reached", MeanOf(p, iterations, reached));
-    add(p, "mean distance, reached runs", "distance_reached", MeanOf(p, distance, reached));
-    add(p, "mean iterations, crashed runs", "iterations_crashed", MeanOf(p, iterations, crashed));
-    add(p, "mean distance, crashed runs", "distance_crashed", MeanOf(p, distance, crashed));
+    add(p, "crash rate", "crash_rate", MeanOf(p, [](const Row& r) { return r.crashed ? 1.0 : 0.0; }, all), every);
+    add(p, "mean iterations", "iterations_all", MeanOf(p, iterations, all), every);
+    add(p, "mean distance", "distance_all", MeanOf(p, distance, all), every);
+    add(p, "mean iterations, reached runs", "iterations_reached", MeanOf(p, iterations, reached), CountOf(p, reached));
+    add(p, "mean distance, reached runs", "distance_reached", MeanOf(p, distance, reached), CountOf(p, reached));
+    add(p, "mean iterations, crashed runs", "iterations_crashed", MeanOf(p, iterations, crashed), CountOf(p, crashed));
+    add(p, "mean distance, crashed runs", "distance_crashed", MeanOf(p, distance, crashed), CountOf(p, crashed));
   }
   const bool has_a = std::find(planners.begin(), planners.end(), "A") != planners.end();
   for (const std::string& p : planners) {
@@ -90,7 +105,8 @@ std::vector<MetricDef> Definitions(const std::string& table, const std::vector<s
           for (int i : idx) same += SameRow(a[i], b[i]);
           *out = idx.empty() ? 0.0 : static_cast<double>(same) / idx.size();
           return !idx.empty();
-        });
+        },
+        every);
     // The paper's Table III ratios (sec. VII.C): A's means over B's.
     if (table != "III") continue;
     const auto ratio = [](Statistic numerator, Statistic denominator) -> Statistic {
@@ -102,9 +118,9 @@ std::vector<MetricDef> Definitions(const std::string& table, const std::vector<s
       };
     };
     add("A/" + p, "A's mean iterations over " + p + "'s", "ratio_iterations",
-        ratio(MeanOf("A", iterations, all), MeanOf(p, iterations, all)));
+        ratio(MeanOf("A", iterations, all), MeanOf(p, iterations, all)), every);
     add("A/" + p, "A's mean distance over " + p + "'s", "ratio_distance",
-        ratio(MeanOf("A", distance, all), MeanOf(p, distance, all)));
+        ratio(MeanOf("A", distance, all), MeanOf(p, distance, all)), every);
   }
   return defs;
 }
@@ -196,8 +212,8 @@ std::vector<PaperMetric> ComparePaperMetrics(const std::string& table, const std
   std::vector<PaperMetric> metrics;
   for (MetricDef& d : defs) {
     PaperMetric m = d.shown;
-    m.paper_n = paper_n;
-    m.ours_n = our_n;
+    m.paper_n = d.count(paper_columns, Iota(paper_n));
+    m.ours_n = d.count(our_columns, Iota(our_n));
     m.paper_defined = d.statistic(paper_columns, Iota(paper_n), &m.paper);
     m.ours_defined = our_n > 0 && d.statistic(our_columns, Iota(our_n), &m.ours);
     metrics.push_back(m);
