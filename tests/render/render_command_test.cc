@@ -69,6 +69,13 @@ TEST(PaperCommandTest, WritesTablesComparisonAndFigures) {
   const std::string index = ReadFile(out / "index.md");
   for (const char* table : {"| I |", "| II |", "| III |", "| IV |"}) EXPECT_NE(index.find(table), std::string::npos);
   EXPECT_NE(index.find("The paper's orderings"), std::string::npos);
+  // Every published metric, from worlds/paper/paper_runs.csv: 4 tables x 2
+  // planners x 7, less Table III B's 2 undefined, plus 4 shares and 2 ratios.
+  EXPECT_NE(index.find("## Every metric the paper publishes"), std::string::npos);
+  EXPECT_NE(index.find("| III | A/B | A's mean distance over B's | 52.5 % (20) |"), std::string::npos) << index;
+  const std::string summary = ReadFile(out / "summary.json");
+  EXPECT_NE(summary.find("\"metrics_tested\": "), std::string::npos) << summary.substr(0, 300);
+  EXPECT_NE(summary.find("\"key\": \"same_as_A\""), std::string::npos);
   for (const char* world : {"table1-sparse", "table2-fast-obstacles", "table3-fast-robot", "table4-dense"}) {
     EXPECT_TRUE(std::filesystem::exists(out / world / "runs.csv")) << world;
     EXPECT_TRUE(std::filesystem::exists(out / world / "table.md")) << world;
