@@ -55,6 +55,8 @@ bool DiskSweepIsClear(const PlanningGrid& grid, Cell from, Cell to, double radiu
 
 }  // namespace
 
+bool StraightMoveIsFree(const PlanningGrid& grid, Cell from, Cell to) { return SegmentIsFree(grid, from, to); }
+
 MoveCommand FarthestReachableMove(const PlanningGrid& grid, const std::vector<Cell>& path,
                                   int max_speed, double robot_radius) {
   if (path.size() < 2) return MoveCommand{};
