@@ -69,8 +69,9 @@ MoveCommand FarthestReachableMove(const PlanningGrid& grid, const std::vector<Ce
                                   int max_speed, double robot_radius = 0.0);
 
 // Whether the robot may move straight from from's centre to to's: the cells
-// it crosses are free and it cuts no corner of a blocked cell (the test
-// FarthestReachableMove applies to every shortcut).
-bool StraightMoveIsFree(const PlanningGrid& grid, Cell from, Cell to);
+// it crosses are free, it cuts no corner of a blocked cell, and its disk of
+// robot_radius swept along the move keeps clear of static cells and the
+// border (the test FarthestReachableMove applies to every shortcut).
+bool StraightMoveIsFree(const PlanningGrid& grid, Cell from, Cell to, double robot_radius);
 
 }  // namespace dynav

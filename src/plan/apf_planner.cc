@@ -134,7 +134,7 @@ MoveCommand BestReachableMove(const PlanningGrid& grid, const RobotState& robot,
         // Sec. III.B's 8-node motion at full speed: v_max along each axis or none.
         if (eight_only && (ring != v || (dx != 0 && std::abs(dx) != v) || (dy != 0 && std::abs(dy) != v))) continue;
         const Cell c{robot.cell.x + dx, robot.cell.y + dy};
-        if (!grid.Contains(c) || grid.IsBlocked(c) || !StraightMoveIsFree(grid, robot.cell, c)) continue;
+        if (!grid.Contains(c) || grid.IsBlocked(c) || !StraightMoveIsFree(grid, robot.cell, c, robot.radius)) continue;
         const double s = score(c);
         if (s < best_score - 1e-12) best_score = s, best = MoveCommand{dx, dy};
       }

@@ -55,7 +55,9 @@ bool DiskSweepIsClear(const PlanningGrid& grid, Cell from, Cell to, double radiu
 
 }  // namespace
 
-bool StraightMoveIsFree(const PlanningGrid& grid, Cell from, Cell to) { return SegmentIsFree(grid, from, to); }
+bool StraightMoveIsFree(const PlanningGrid& grid, Cell from, Cell to, double robot_radius) {
+  return SegmentIsFree(grid, from, to) && DiskSweepIsClear(grid, from, to, robot_radius);
+}
 
 MoveCommand FarthestReachableMove(const PlanningGrid& grid, const std::vector<Cell>& path,
                                   int max_speed, double robot_radius) {
