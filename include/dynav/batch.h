@@ -34,7 +34,10 @@ struct BatchResult {
   // Sorted by (planner, run); every planner for each finished run index.
   std::vector<RunRecord> records;
   std::string trace_csv;     // with header; empty unless options.trace
-  bool interrupted = false;  // options.stop ended the batch early
+  bool interrupted = false;  // options.stop ended the batch early, or a run failed
+  // One message per run index that failed the energy guard (in run order);
+  // the batch's other runs are finished and in records.
+  std::vector<std::string> failures;
   int runs_done = 0;         // run indices finished
   int runs_total = 0;        // run indices this batch had to do
 };

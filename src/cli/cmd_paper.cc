@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "cli/arg_parser.h"
@@ -89,7 +90,10 @@ int PaperCommand(const Args& args) {
   options.jobs = static_cast<int>(jobs);
   for (PaperTableResult& table : tables) {
     options.runs = table.world.runs;
-    table.records = RunBatchWithProgress(table.world, options, quiet).records;
+    BatchResult result = RunBatchWithProgress(table.world, options, quiet);
+    // A table short of a run would be a different experiment: fail (exit 1).
+    if (!result.failures.empty()) throw std::runtime_error(result.failures.front());
+    table.records = std::move(result.records);
     table.summary = Summarize(table.world, table.records);
     std::vector<NamedFile> files =
         WorldFolderFiles(table.world, table.records, ReadTextFile(table.world.source_path, "file"));

@@ -150,14 +150,20 @@ int RunCommand(const Args& args) {
       files.push_back({"trace.csv", MergeTraceCsv(earlier.trace_csv, result.trace_csv, order)});
     }
     if (result.interrupted) {
-      const std::string note = "dynav run was interrupted: " + std::to_string(result.runs_done) + " of " +
-                               std::to_string(result.runs_total) + " run indices of this invocation finished.\n" +
-                               "Continue with the same command and --resume.\n";
+      // A run that failed the energy guard is saved like an interruption:
+      // every finished run is kept, the failed ones are named, exit 1.
+      std::string note = "dynav run was interrupted: " + std::to_string(result.runs_done) + " of " +
+                         std::to_string(result.runs_total) + " run indices of this invocation finished.\n" +
+                         "Continue with the same command and --resume.\n";
+      for (const std::string& f : result.failures) {
+        note += "failed: " + f + "\n";
+        std::fprintf(stderr, "dynav: error: %s\n", f.c_str());
+      }
       files.push_back({kResumeNote, note});
       WriteFilesAtomic(folder.string(), files);
       std::fprintf(stderr, "dynav: interrupted; %zu finished runs of %s saved in %s/; continue with --resume\n",
                    records.size(), world.name.c_str(), folder.string().c_str());
-      return InterruptExitStatus();
+      return result.failures.empty() ? InterruptExitStatus() : kExitInternal;
     }
     WriteFilesAtomic(folder.string(), files);
     std::error_code ignored;

@@ -40,6 +40,11 @@ class RobotContactCounter : public b2ContactListener {
   int touching_ = 0;
 };
 
+double BodyEnergy(const b2Body* body) {
+  const b2Vec2 v = body->GetLinearVelocity();
+  return 0.5 * body->GetMass() * (static_cast<double>(v.x) * v.x + static_cast<double>(v.y) * v.y);
+}
+
 b2Vec2 ToB2(const Vec2& v) { return b2Vec2(static_cast<float>(v.x()), static_cast<float>(v.y())); }
 Vec2 FromB2(const b2Vec2& v) { return Vec2(v.x, v.y); }
 
@@ -48,6 +53,10 @@ Vec2 FromB2(const b2Vec2& v) { return Vec2(v.x, v.y); }
 struct PhysicsWorld::Impl {
   b2World world{b2Vec2(0.0f, 0.0f)};
   std::vector<b2Body*> obstacles;
+  std::vector<b2Vec2> velocities_before;  // scratch for Step
+  double energy = 0.0;                    // the obstacles' kinetic energy at the start
+  double corrected = 0.0;                 // sum of |energy restored| / energy
+  double projection_tolerance = 0.0;
   b2Body* robot = nullptr;
   std::unique_ptr<RobotContactCounter> contacts;
   int static_loops = 0;
@@ -136,8 +145,10 @@ struct PhysicsWorld::Impl {
   }
 };
 
-PhysicsWorld::PhysicsWorld(const WorldDef& world, const std::vector<ObstacleSpec>& obstacles)
+PhysicsWorld::PhysicsWorld(const WorldDef& world, const std::vector<ObstacleSpec>& obstacles,
+                           double projection_tolerance)
     : impl_(std::make_unique<Impl>()) {
+  impl_->projection_tolerance = projection_tolerance;
   // Open arenas keep their four two-sided walls; on a map the border is part
   // of the static outline.
   if (world.arena.blocked.empty()) {
@@ -147,6 +158,7 @@ PhysicsWorld::PhysicsWorld(const WorldDef& world, const std::vector<ObstacleSpec
   }
   for (const ObstacleSpec& spec : obstacles) impl_->AddObstacle(spec);
   impl_->AddRobot(world.robot);
+  impl_->energy = ObstacleKineticEnergy();
 }
 
 PhysicsWorld::~PhysicsWorld() = default;
@@ -172,17 +184,39 @@ void PhysicsWorld::SetRobot(const Vec2& position, const Vec2& velocity) {
 Vec2 PhysicsWorld::robot_position() const { return FromB2(impl_->robot->GetPosition()); }
 
 void PhysicsWorld::Step(double dt) {
-  impl_->world.Step(static_cast<float>(dt), kVelocityIterations, kPositionIterations);
+  Impl& m = *impl_;
+  m.velocities_before.resize(m.obstacles.size());
+  for (size_t i = 0; i < m.obstacles.size(); ++i) m.velocities_before[i] = m.obstacles[i]->GetLinearVelocity();
+  m.world.Step(static_cast<float>(dt), kVelocityIterations, kPositionIterations);
+  const double now = ObstacleKineticEnergy();
+  if (std::abs(now - m.energy) <= m.projection_tolerance * m.energy) return;
+  // Restore the energy on the obstacles whose velocity this step changed
+  // (the contacts' participants): scaling their velocities by one factor is
+  // the nearest point of the energy-conserving set in the mass-weighted norm.
+  double touched = 0.0;
+  for (size_t i = 0; i < m.obstacles.size(); ++i) {
+    const b2Body* body = m.obstacles[i];
+    if (body->GetLinearVelocity() != m.velocities_before[i]) touched += BodyEnergy(body);
+  }
+  const bool all = touched <= 0.0 || now - touched >= m.energy;
+  if (all) touched = now;
+  if (touched <= 0.0) return;
+  const float scale = static_cast<float>(std::sqrt((m.energy - (now - touched)) / touched));
+  for (size_t i = 0; i < m.obstacles.size(); ++i) {
+    b2Body* body = m.obstacles[i];
+    if (all || body->GetLinearVelocity() != m.velocities_before[i])
+      body->SetLinearVelocity(scale * body->GetLinearVelocity());
+  }
+  m.corrected += std::abs(now - m.energy) / m.energy;
 }
+
+double PhysicsWorld::EnergyCorrected() const { return impl_->corrected; }
 
 bool PhysicsWorld::RobotTouchingObstacle() const { return impl_->contacts->touching() > 0; }
 
 double PhysicsWorld::ObstacleKineticEnergy() const {
   double energy = 0.0;
-  for (const b2Body* body : impl_->obstacles) {
-    const b2Vec2 v = body->GetLinearVelocity();
-    energy += 0.5 * body->GetMass() * (static_cast<double>(v.x) * v.x + static_cast<double>(v.y) * v.y);
-  }
+  for (const b2Body* body : impl_->obstacles) energy += BodyEnergy(body);
   return energy;
 }
 

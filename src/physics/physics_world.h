@@ -18,12 +18,21 @@ struct ObstacleState {
   double radius = 0.0;
 };
 
+// Box2D's sequential contact solver does not keep the kinetic energy of a
+// disk struck while it touches a wall or a third disk (docs/MODEL.md,
+// "Energy"); beyond this fraction of the starting energy, Step restores it.
+inline constexpr double kEnergyProjectionTolerance = 1e-4;
+
 class PhysicsWorld {
  public:
   // Builds the arena walls or, on a map, the outline of its static cells,
   // one dynamic circle per obstacle and the robot (a kinematic sensor at the
   // start cell centre).
-  PhysicsWorld(const WorldDef& world, const std::vector<ObstacleSpec>& obstacles);
+  // Every step that leaves the obstacles' kinetic energy further than
+  // projection_tolerance (a fraction) from its starting value is projected
+  // back onto it; tests pass infinity to see Box2D's own result.
+  PhysicsWorld(const WorldDef& world, const std::vector<ObstacleSpec>& obstacles,
+               double projection_tolerance = kEnergyProjectionTolerance);
   ~PhysicsWorld();
   PhysicsWorld(const PhysicsWorld&) = delete;
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;
@@ -45,6 +54,9 @@ class PhysicsWorld {
 
   // Total kinetic energy of the obstacles (density 1, so mass = pi r^2).
   double ObstacleKineticEnergy() const;
+  // Sum over the run's steps of the energy the projection restored, as a
+  // fraction of the starting energy (docs/MODEL.md, "Energy").
+  double EnergyCorrected() const;
 
   // Number of closed outlines the map's static space was traced into.
   int static_loop_count() const;

@@ -9,6 +9,7 @@
 #include "dynav/input_error.h"
 #include "dynav/simulation.h"
 #include "report/trace_csv.h"
+#include "sim/energy_guard.h"
 
 namespace dynav {
 
@@ -46,6 +47,7 @@ BatchResult RunBatch(const WorldDef& world, const BatchOptions& options) {
   std::mutex report_mutex;
   int done = 0;
   std::exception_ptr failure;
+  std::vector<std::string> task_failure(run_indices.size());
 
   auto stopping = [&] { return options.stop != nullptr && options.stop->load(); };
   auto worker = [&] {
@@ -61,6 +63,11 @@ BatchResult RunBatch(const WorldDef& world, const BatchOptions& options) {
             records[slot] = SimulateRun(world, planners[p], run_indices[task]);
           }
         }
+      } catch (const EnergyGuardFailure& e) {
+        // One run's physics failed: leave its index unfinished, keep the rest.
+        std::lock_guard<std::mutex> lock(report_mutex);
+        task_failure[task] = e.what();
+        continue;
       } catch (...) {
         std::lock_guard<std::mutex> lock(report_mutex);
         if (!failure) failure = std::current_exception();
@@ -84,6 +91,8 @@ BatchResult RunBatch(const WorldDef& world, const BatchOptions& options) {
   BatchResult result;
   result.runs_done = done;
   result.runs_total = static_cast<int>(run_indices.size());
+  for (const std::string& f : task_failure)
+    if (!f.empty()) result.failures.push_back(f);
   result.interrupted = done < result.runs_total;
   result.records.reserve(records.size());
   if (options.trace) result.trace_csv = kTraceCsvHeader;

@@ -1,17 +1,15 @@
 #include "sim/energy_guard.h"
 
 #include <cstdio>
-#include <stdexcept>
 
 namespace dynav {
 
 void FailObstacleEnergy(double initial, double now, const std::string& where) {
   char change[64];
   std::snprintf(change, sizeof change, "%+.3g %%", 100.0 * (now - initial) / initial);
-  throw std::runtime_error(where + ": the obstacles' kinetic energy changed by " + change +
-                           " since the run began, beyond the 1 % the physics is trusted to; Box2D "
-                           "resolves a disk struck while touching a wall or another disk only "
-                           "approximately: lower the obstacle speeds or count (docs/MODEL.md, \"Speed\")");
+  throw EnergyGuardFailure(where + ": the obstacles' kinetic energy changed by " + change +
+                           " since the run began, beyond the 0.1 % the physics guarantees; the "
+                           "run is left out of the results (docs/MODEL.md, \"Energy\")");
 }
 
 }  // namespace dynav

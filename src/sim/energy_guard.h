@@ -1,24 +1,33 @@
 // The check that keeps a physics failure from passing silently: a run whose
-// obstacles gain or lose more than kEnergyTolerance of their kinetic energy
-// stops with an error (docs/MODEL.md, "Speed").
+// obstacles' kinetic energy ends a tick further than kEnergyTolerance from
+// its starting value stops with an EnergyGuardFailure (docs/MODEL.md,
+// "Energy").
 #pragma once
 
+#include <stdexcept>
 #include <string>
 
 namespace dynav {
 
-// Open arenas stay within 0.1 % over 2000 ticks at the loader's edges;
-// Box2D's contact-by-contact solver breaks this where a disk is struck while
-// it touches a wall or a third disk (fast crowded arenas, map doors).
-inline constexpr double kEnergyTolerance = 0.01;
+// PhysicsWorld::Step projects every step back to within 0.01 % of the
+// starting energy, so this only fires when the projection could not work
+// (e.g. a non-finite velocity): a bug, not a property of the world.
+inline constexpr double kEnergyTolerance = 1e-3;
+
+// One run's failure; RunBatch finishes the other runs and reports it.
+class EnergyGuardFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 [[noreturn]] void FailObstacleEnergy(double initial, double now, const std::string& where);
 
-// Throws std::runtime_error naming where() (built only on failure) when now
-// differs from initial by more than kEnergyTolerance x initial.
+// Throws EnergyGuardFailure naming where() (built only on failure) when now
+// differs from initial by more than kEnergyTolerance x initial (or is not a
+// number).
 template <typename Where>
 void CheckObstacleEnergy(double initial, double now, Where where) {
-  if (now - initial > kEnergyTolerance * initial || initial - now > kEnergyTolerance * initial)
+  if (!(now - initial <= kEnergyTolerance * initial && initial - now <= kEnergyTolerance * initial))
     FailObstacleEnergy(initial, now, where());
 }
 
