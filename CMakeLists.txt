@@ -33,20 +33,37 @@ find_package(box2d CONFIG REQUIRED)
 find_package(Eigen3 CONFIG REQUIRED)
 find_package(yaml-cpp CONFIG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(OpenSSL REQUIRED)                 # SHA-256 of manifests (src/report/sha256.cc)
+find_package(nlohmann_json 3 CONFIG REQUIRED)  # reading manifests back (src/report/manifest.cc)
+
+set(DYNAV_SOURCE_COMMIT "" CACHE STRING
+    "Source commit to record when building outside git (default: git describe)")
+# dynav's version and source commit, regenerated at every build so that a
+# manifest never names a stale commit.
+set(DYNAV_BUILD_INFO ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cc)
+add_custom_target(dynav_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+          -DOUTPUT=${DYNAV_BUILD_INFO} -DVERSION=${PROJECT_VERSION}
+          -DDYNAV_SOURCE_COMMIT=${DYNAV_SOURCE_COMMIT}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${DYNAV_BUILD_INFO}
+  COMMENT "Recording dynav's source commit"
+  VERBATIM)
 
 # The simulation core: world files, physics, planning, metrics, reports.
 # Each folder under src/ is one stage of the data flow (see docs/ARCHITECTURE.md).
 file(GLOB_RECURSE DYNAV_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
 list(FILTER DYNAV_CORE_SOURCES EXCLUDE REGEX "/src/cli/")
-add_library(dynav_core STATIC ${DYNAV_CORE_SOURCES})
+add_library(dynav_core STATIC ${DYNAV_CORE_SOURCES} ${DYNAV_BUILD_INFO})
+add_dependencies(dynav_core dynav_build_info)
 add_library(dynav::core ALIAS dynav_core)
 target_include_directories(dynav_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(dynav_core
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE box2d::box2d yaml-cpp)
+  PRIVATE box2d::box2d yaml-cpp OpenSSL::Crypto nlohmann_json::nlohmann_json)
 target_compile_options(dynav_core PRIVATE -Wall -Wextra)
 
 if(DYNAV_BUILD_RENDER)

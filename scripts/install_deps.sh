@@ -5,6 +5,7 @@ packages=(cmake g++ make pkg-config
           libbox2d-dev libeigen3-dev libyaml-cpp-dev
           libosmesa6-dev libpng-dev libgif-dev libfreetype-dev fonts-dejavu-core
           libgtest-dev libbenchmark-dev libboost-graph-dev
+          libssl-dev nlohmann-json3-dev  # manifests: SHA-256, reading them back
           clang libclang-rt-14-dev)  # clang and its runtime: scripts/fuzz.sh
 missing=()
 for p in "${packages[@]}"; do

@@ -115,7 +115,8 @@ TEST_F(AtomicFileTest, FileSetFailureLeavesNothing) {
                                                  {"summary.md", std::string(100000, 'x')}}),
                  std::runtime_error);
   }
-  EXPECT_TRUE(Entries(out).empty());  // neither file, no temporaries
+  EXPECT_FALSE(fs::exists(out));     // neither file
+  EXPECT_TRUE(Entries(dir_).empty());  // and no staging folder
 }
 
 TEST_F(AtomicFileTest, FileSetFolderThatCannotBeCreated) {

@@ -84,7 +84,9 @@ TEST(ResumeTest, ResumeWithAnotherSeedIsRefused) {
   ASSERT_EQ(RunDynav(command).status, 0);
   const auto r = RunDynav(command + " --seed 99 --resume");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("another seed"), std::string::npos) << r.err;
+  // One line naming the folder and the field.
+  EXPECT_EQ(r.err, (out / "table1-sparse").string() + ": error: seed differs: 1 in " + (out / "table1-sparse").string() +
+                       ", 99 in this command (--resume continues the same experiment only)\n");
 }
 
 }  // namespace

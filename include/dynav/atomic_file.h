@@ -46,9 +46,10 @@ struct NamedFile {
   std::string content;
 };
 
-// Writes every file into folder (created when missing) so that either all of
-// them appear or none: all temporaries are written and synced before the
-// first rename. Throws std::runtime_error like WriteFileAtomic.
+// Writes every file into folder (created when missing) as one OutputSet
+// (dynav/output_set.h): either all of them appear or none, and a failure
+// leaves every old file of the folder as it was. Throws std::runtime_error
+// like WriteFileAtomic.
 void WriteFilesAtomic(const std::string& folder, const std::vector<NamedFile>& files);
 
 }  // namespace dynav

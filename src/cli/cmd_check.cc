@@ -6,6 +6,7 @@
 #include "cli/arg_parser.h"
 #include "cli/command.h"
 #include "dynav/input_error.h"
+#include "dynav/placement_check.h"
 #include "dynav/world_loader.h"
 
 namespace dynav::cli {
@@ -39,6 +40,7 @@ int RunCheck(const Args& args) {
   for (const std::string& file : files) {
     try {
       const WorldDef world = LoadWorld(file);
+      CheckEveryRunPlaces(world);  // what `run` would reject once started
       std::printf("OK %s (%s)\n", file.c_str(), Summary(world).c_str());
     } catch (const InputError& e) {
       std::fflush(stdout);

@@ -12,6 +12,9 @@
 #include "cli/command.h"
 #include "cli/world_outputs.h"
 #include "dynav/atomic_file.h"
+#include "dynav/build_info.h"
+#include "dynav/experiment_check.h"
+#include "dynav/sha256.h"
 #include "dynav/input_error.h"
 #include "dynav/report_files.h"
 #include "dynav/world_loader.h"
@@ -32,7 +35,10 @@ std::map<std::string, std::vector<fs::path>> FindWorldFolders(
     if (!fs::is_directory(shard, ec)) throw InputError(shard, "not a folder");
     std::set<fs::path> folders;  // sorted, so the order is the same everywhere
     for (const auto& entry : fs::directory_iterator(shard, ec)) {
-      if (entry.is_directory() && fs::exists(entry.path() / "runs.csv")) folders.insert(entry);
+      // Names starting with '.' are no world's: staging folders a killed dynav left (output_set.h).
+      if (entry.is_directory() && entry.path().filename().string()[0] != '.' &&
+          fs::exists(entry.path() / "runs.csv"))
+        folders.insert(entry);
     }
     if (ec) throw InputError(shard, "cannot list: " + ec.message());
     if (folders.empty()) throw InputError(shard, "no world folder with a runs.csv inside");
@@ -56,14 +62,27 @@ void WarnAboutGaps(const std::string& world, const std::vector<RunRecord>& recor
   }
 }
 
-// Reads and joins one world's shards; returns the files of its merged folder.
-std::vector<NamedFile> MergeWorld(const std::string& name, const std::vector<fs::path>& folders,
-                                  std::string* console_summary) {
+// One world's merged folder, read and checked, not yet written.
+struct MergedWorld {
+  WorldDef world;  // the world as run, read from the first shard
+  std::vector<RunRecord> records;
+  std::vector<ManifestSource> sources;  // the shards' manifests
+};
+
+// Reads and joins one world's shards, refusing shards of different
+// experiments (docs/CLUSTER.md).
+MergedWorld MergeWorld(const std::string& name, const std::vector<fs::path>& folders) {
+  MergedWorld merged;
   std::vector<std::vector<RunRecord>> shards;
   std::vector<std::string> shard_names;
-  std::string world_text;
-  fs::path world_path;
+  Experiment first;
   for (const fs::path& folder : folders) {
+    const Experiment shard = ReadFolderExperiment(folder.string());
+    if (shards.empty()) {
+      first = shard;
+    } else {
+      RequireSameExperiment(shard, first, {false, false, "merge joins the shards of one experiment only"});
+    }
     const fs::path runs_path = folder / "runs.csv";
     shard_names.push_back(runs_path.string());
     shards.push_back(ParseRunsCsv(ReadTextFile(runs_path.string(), "file"), runs_path.string()));
@@ -72,31 +91,26 @@ std::vector<NamedFile> MergeWorld(const std::string& name, const std::vector<fs:
         throw InputError(runs_path.string(),
                          "holds runs of world '" + r.world + "', not '" + name + "'");
     }
+    RequireRunSeeds(shard.world, shards.back(), runs_path.string());
     if (fs::exists(folder / "timings.csv")) {
       const fs::path timings_path = folder / "timings.csv";
       ParseTimingsCsv(ReadTextFile(timings_path.string(), "file"), timings_path.string(), &shards.back());
     }
-    const fs::path this_world = folder / kWorldCopyName;
-    if (!fs::exists(this_world)) throw InputError(this_world.string(), "missing");
-    const std::string text = ReadTextFile(this_world.string(), "file");
-    if (world_path.empty()) {
-      world_path = this_world;
-      world_text = text;
-    } else if (text != world_text) {
-      throw InputError(this_world.string(), "differs from " + world_path.string() +
-                                                ": the shards ran different world files");
-    }
+    const std::string manifest = (folder / kManifestName).string();
+    merged.sources.push_back({"shard", folder.string(), Sha256Hex(ReadTextFile(manifest, "file"))});
   }
-  const std::vector<RunRecord> merged = MergeRecords(shards, shard_names);
-  WarnAboutGaps(name, merged);
-
-  const WorldDef world = LoadWorld(world_path.string());
-  if (world.name != name)
-    throw InputError(world_path.string(),
-                     "names world '" + world.name + "' but its folder is '" + name + "'");
-  std::vector<NamedFile> files = WorldFolderFiles(world, merged, world_text);
-  *console_summary += FormatSummaryText(world, Summarize(world, merged));
-  return files;
+  // The merged folder says which dynav made it, so it must be the one that made the runs.
+  if (first.version != DynavVersion() || first.commit != DynavCommit())
+    throw InputError(first.where, "dynav version differs: " + first.version + " " + first.commit + " in " +
+                                      first.where + ", " + DynavVersion() + " " + DynavCommit() +
+                                      " in this dynav (merge with the dynav that ran the shards)");
+  merged.records = MergeRecords(shards, shard_names);
+  WarnAboutGaps(name, merged.records);
+  if (first.world.name != name)
+    throw InputError((fs::path(first.where) / kWorldCopyName).string(),
+                     "names world '" + first.world.name + "' but its folder is '" + name + "'");
+  merged.world = first.world;
+  return merged;
 }
 
 int RunMerge(const Args& args) {
@@ -113,13 +127,16 @@ int RunMerge(const Args& args) {
     throw InputError("dynav", "merge needs at least one SHARD_DIR (see dynav merge --help)");
 
   // Read and check everything before writing anything: bad input leaves no output.
-  std::map<std::string, std::vector<NamedFile>> outputs;
-  std::string console_summary;
-  for (const auto& [name, folders] : FindWorldFolders(shard_dirs))
-    outputs[name] = MergeWorld(name, folders, &console_summary);
-  for (const auto& [name, files] : outputs)
-    WriteFilesAtomic((fs::path(out) / name).string(), files);
-  std::fputs(console_summary.c_str(), stdout);
+  std::map<std::string, MergedWorld> outputs;
+  for (const auto& [name, folders] : FindWorldFolders(shard_dirs)) outputs[name] = MergeWorld(name, folders);
+  for (const auto& [name, merged] : outputs) {
+    OutputSet set((fs::path(out) / name).string());
+    StageWorldFolder(&set, "", merged.world, merged.world.arena.map_resolved_path, merged.records, {},
+                     WorldManifest("merge", merged.world, 1, 1, merged.sources));
+    set.Commit();
+  }
+  for (const auto& [name, merged] : outputs)
+    std::fputs(FormatSummaryText(merged.world, Summarize(merged.world, merged.records)).c_str(), stdout);
   return kExitOk;
 }
 

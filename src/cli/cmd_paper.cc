@@ -12,6 +12,7 @@
 #include "dynav/atomic_file.h"
 #include "dynav/batch.h"
 #include "dynav/input_error.h"
+#include "dynav/output_set.h"
 #include "dynav/paper_report.h"
 #include "dynav/report_files.h"
 #include "dynav/world_loader.h"
@@ -77,38 +78,57 @@ int PaperCommand(const Args& args) {
   if (!positionals.empty()) throw InputError("dynav", "paper takes no positional arguments (see dynav paper --help)");
 
   std::vector<PaperTableResult> tables;
+  std::vector<std::vector<ManifestSource>> sources;  // digested as read
   for (const std::string& path : PaperWorldFiles(worlds_folder)) {
     PaperTableResult table;
     table.world = LoadWorld(path);
     table.world.runs = static_cast<int>(runs);
     if (seed >= 0) table.world.seed = static_cast<std::uint64_t>(seed);
+    sources.push_back(WorldSources(table.world));
     tables.push_back(std::move(table));
   }
 
+  // The whole folder is one output set: an interrupted or failed paper
+  // leaves the earlier one as it was.
+  OutputSet set(out);
   BatchOptions options;
   options.jobs = static_cast<int>(jobs);
+  std::vector<std::string> table_pages;
   for (PaperTableResult& table : tables) {
     options.runs = table.world.runs;
     table.records = RunBatchWithProgress(table.world, options, quiet).records;
     table.summary = Summarize(table.world, table.records);
-    std::vector<NamedFile> files =
-        WorldFolderFiles(table.world, table.records, ReadTextFile(table.world.source_path, "file"));
-    files.push_back({"table.md", FormatPaperTablePage(table)});
-    WriteFilesAtomic((fs::path(out) / table.world.name).string(), files);
+    table_pages.push_back(FormatPaperTablePage(table));
     std::printf("%s", FormatSummaryText(table.world, table.summary).c_str());
   }
 
+  std::string render_error;
   if (!no_figures) {
     try {
       FrameRenderer renderer(static_cast<int>(size));
-      for (PaperTableResult& table : tables) DrawTableFigures(out, static_cast<int>(size), &renderer, &table);
+      for (PaperTableResult& table : tables)
+        DrawTableFigures(set.staging(), static_cast<int>(size), &renderer, &table);
     } catch (const RenderError& e) {
-      std::fprintf(stderr, "dynav: render error: %s (the tables are written; rerun with --no-figures)\n", e.what());
-      return kExitInternal;
+      render_error = e.what();
     }
   }
-  const std::string index = FormatPaperIndex(tables);
-  WriteFileAtomic((fs::path(out) / "index.md").string(), index);
+  Manifest top;
+  top.command = "paper";
+  for (size_t i = 0; i < tables.size(); ++i) {
+    const WorldDef& world = tables[i].world;
+    const WorldDef as_run = WorldAsRunBy(world, world.planners);
+    StageWorldFolder(&set, world.name + "/", as_run, world.arena.map_resolved_path, tables[i].records,
+                     {{"table.md", table_pages[i]}}, WorldManifest("paper", as_run, 1, 1, sources[i]));
+    top.sources.insert(top.sources.end(), sources[i].begin(), sources[i].end());
+  }
+  set.Add("index.md", FormatPaperIndex(tables));
+  StageManifest(&set, "", top);
+  set.Commit();
+  if (!render_error.empty()) {
+    std::fprintf(stderr, "dynav: render error: %s (the tables are written; rerun with --no-figures)\n",
+                 render_error.c_str());
+    return kExitInternal;
+  }
   std::printf("\nThe paper's orderings:\n");
   for (const OrderingCheck& c : CheckPaperOrderings(tables))
     std::printf("  %-5s %s (%s)\n", c.holds ? "holds" : "FAILS", c.statement.c_str(), c.detail.c_str());

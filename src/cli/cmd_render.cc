@@ -4,6 +4,7 @@
 
 #include "cli/arg_parser.h"
 #include "cli/run_figures.h"
+#include "cli/world_outputs.h"
 #include "dynav/batch.h"
 #include "dynav/input_error.h"
 #include "dynav/world_loader.h"
@@ -45,13 +46,25 @@ int RenderCommand(const Args& args) {
   try {
     FrameRenderer renderer(options.size_px);
     const std::string folder = (std::filesystem::path(out) / world.name).string();
-    const RunFigures drawn = DrawRun(world, planners[0], static_cast<int>(run), options, &renderer, folder);
+    // Staged beside the folder, then moved in with a manifest of their own
+    // (the folder may also hold a run's outputs and manifest.json).
+    OutputSet set(folder);
+    const RunFigures drawn = DrawRun(world, planners[0], static_cast<int>(run), options, &renderer, set.staging());
+    Manifest manifest;
+    manifest.command = "render";
+    manifest.sources = WorldSources(world);
+    const std::string stem = planners[0].name + "-run" + std::to_string(run);
+    StageManifest(&set, "", manifest, stem + ".manifest.json");
+    auto final_path = [&, staging = set.staging()](const std::string& staged) {
+      return (std::filesystem::path(folder) / std::filesystem::path(staged).lexically_relative(staging)).string();
+    };
+    set.Commit();
     std::printf("%s run %lld, planner %s: %s after %d iterations, distance %.4f\n", world.name.c_str(), run,
                 planners[0].name.c_str(), OutcomeName(drawn.record.outcome), drawn.record.iterations,
                 drawn.record.distance);
-    std::printf("  figure %s\n", drawn.figure_path.c_str());
-    if (gif) std::printf("  gif    %s (%d frames)\n", drawn.gif_path.c_str(), drawn.frame_count);
-    if (frames) std::printf("  frames %s/%s-run%lld-frames/\n", folder.c_str(), planners[0].name.c_str(), run);
+    std::printf("  figure %s\n", final_path(drawn.figure_path).c_str());
+    if (gif) std::printf("  gif    %s (%d frames)\n", final_path(drawn.gif_path).c_str(), drawn.frame_count);
+    if (frames) std::printf("  frames %s/%s-frames/\n", folder.c_str(), stem.c_str());
   } catch (const RenderError& e) {
     std::fprintf(stderr, "dynav: render error: %s\n", e.what());
     return kExitInternal;

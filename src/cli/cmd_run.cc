@@ -12,13 +12,14 @@
 #include "cli/world_outputs.h"
 #include "dynav/atomic_file.h"
 #include "dynav/batch.h"
+#include "dynav/build_info.h"
+#include "dynav/experiment_check.h"
 #include "dynav/input_error.h"
 #include "dynav/report_files.h"
 #include "dynav/summary.h"
 #include "dynav/world_loader.h"
 #include "world/text_input.h"
 #include "report/trace_csv.h"
-#include "sim/random.h"
 
 namespace dynav::cli {
 namespace {
@@ -50,25 +51,23 @@ struct EarlierRuns {
 };
 
 // Reads the folder of an earlier, interrupted run of the same command, and
-// checks it was made by the same world, seed and planners.
-EarlierRuns ReadEarlierRuns(const WorldDef& world, const std::vector<PlannerDef>& planners,
+// checks it was made by the same dynav, world as run, seed, planners and shard.
+EarlierRuns ReadEarlierRuns(const Experiment& now, const std::vector<PlannerDef>& planners,
                             const std::filesystem::path& folder, bool trace) {
   namespace fs = std::filesystem;
   EarlierRuns earlier;
   const fs::path runs_csv = folder / "runs.csv";
   if (!fs::exists(runs_csv)) return earlier;  // nothing to resume: start afresh
-  if (ReadTextFile((folder / kWorldCopyName).string(), "file") != ReadTextFile(world.source_path, "file"))
-    throw InputError((folder / kWorldCopyName).string(),
-                     "differs from " + world.source_path + ": --resume needs the world file unchanged");
+  const WorldDef& world = now.world;
+  RequireSameExperiment(ReadFolderExperiment(folder.string()), now,
+                        {true, true, "--resume continues the same experiment only"});
   earlier.records = ParseRunsCsv(ReadTextFile(runs_csv.string(), "file"), runs_csv.string());
+  RequireRunSeeds(world, earlier.records, runs_csv.string());
   if (fs::exists(folder / "timings.csv"))
     ParseTimingsCsv(ReadTextFile((folder / "timings.csv").string(), "file"), (folder / "timings.csv").string(),
                     &earlier.records);
   std::map<int, size_t> planners_done;
   for (const RunRecord& r : earlier.records) {
-    if (r.seed != RunSeed(world.seed, static_cast<std::uint64_t>(r.run)))
-      throw InputError(runs_csv.string(), "run " + std::to_string(r.run) +
-                                              " was made with another seed; resume with the same --seed");
     const bool selected = std::any_of(planners.begin(), planners.end(),
                                       [&](const PlannerDef& p) { return p.name == r.planner; });
     if (!selected || r.run >= world.runs)
@@ -85,6 +84,16 @@ EarlierRuns ReadEarlierRuns(const WorldDef& world, const std::vector<PlannerDef>
   earlier.records = std::move(whole);
   if (trace && fs::exists(folder / "trace.csv")) earlier.trace_csv = ReadTextFile((folder / "trace.csv").string(), "file");
   return earlier;
+}
+
+// The world's folder, as one output set with its manifest.
+void WriteRunFolder(const std::string& folder, const Experiment& now, const WorldDef& world,
+                    const std::vector<RunRecord>& records, const std::vector<NamedFile>& extra,
+                    const std::vector<ManifestSource>& sources) {
+  OutputSet set(folder);
+  StageWorldFolder(&set, "", now.world, world.arena.map_resolved_path, records, extra,
+                   WorldManifest("run", now.world, now.shard_index, now.shard_count, sources));
+  set.Commit();
 }
 
 int RunCommand(const Args& args) {
@@ -118,9 +127,11 @@ int RunCommand(const Args& args) {
   // Read and check every world before running any, so bad input stops the
   // command before it writes anything.
   std::vector<WorldDef> worlds;
+  std::vector<std::vector<ManifestSource>> sources;  // digested as read, before any run
   std::set<std::string> names;
   for (const std::string& path : paths) {
     WorldDef world = LoadWorld(path);
+    sources.push_back(WorldSources(world));
     if (seed >= 0) world.seed = static_cast<std::uint64_t>(seed);
     if (runs > 0) world.runs = static_cast<int>(runs);
     if (!names.insert(world.name).second)
@@ -137,13 +148,15 @@ int RunCommand(const Args& args) {
     const WorldDef& world = worlds[w];
     const std::filesystem::path folder = std::filesystem::path(out) / world.name;
     const std::vector<PlannerDef> planners = SelectPlanners(world, options.planners);
-    const EarlierRuns earlier = resume ? ReadEarlierRuns(world, planners, folder, trace) : EarlierRuns{};
+    const Experiment now{"this command", WorldAsRunBy(world, planners), DynavVersion(), DynavCommit(),
+                         options.shard_index, options.shard_count};
+    const EarlierRuns earlier = resume ? ReadEarlierRuns(now, planners, folder, trace) : EarlierRuns{};
     options.runs = world.runs;
     options.skip_runs = earlier.done;
     const BatchResult result = RunBatchWithProgress(world, options, quiet);
 
     const std::vector<RunRecord> records = MergeRecords({earlier.records, result.records});
-    std::vector<NamedFile> files = WorldFolderFiles(world, records, ReadTextFile(world.source_path, "file"));
+    std::vector<NamedFile> files;  // besides the world folder's own
     if (trace) {
       std::vector<std::string> order;
       for (const PlannerDef& p : planners) order.push_back(p.name);
@@ -154,12 +167,12 @@ int RunCommand(const Args& args) {
                                std::to_string(result.runs_total) + " run indices of this invocation finished.\n" +
                                "Continue with the same command and --resume.\n";
       files.push_back({kResumeNote, note});
-      WriteFilesAtomic(folder.string(), files);
+      WriteRunFolder(folder.string(), now, world, records, files, sources[w]);
       std::fprintf(stderr, "dynav: interrupted; %zu finished runs of %s saved in %s/; continue with --resume\n",
                    records.size(), world.name.c_str(), folder.string().c_str());
       return InterruptExitStatus();
     }
-    WriteFilesAtomic(folder.string(), files);
+    WriteRunFolder(folder.string(), now, world, records, files, sources[w]);
     std::error_code ignored;
     std::filesystem::remove(folder / kResumeNote, ignored);
     std::printf("%s", FormatSummaryText(world, Summarize(world, records)).c_str());

@@ -5,7 +5,9 @@
 #include <string>
 
 #include "cli/command.h"
+#include "dynav/build_info.h"
 #include "dynav/input_error.h"
+#include "dynav/manifest.h"
 
 namespace dynav::cli {
 namespace {
@@ -40,6 +42,7 @@ const std::vector<Command>& Commands() { return MutableCommands(); }
 
 int main(int argc, char** argv) {
   using namespace dynav::cli;
+  dynav::RecordInvocation(argc, argv);  // for the manifests of output folders
   if (argc < 2) {
     PrintUsage(stderr);
     return kExitBadInput;
@@ -50,7 +53,7 @@ int main(int argc, char** argv) {
     return kExitOk;
   }
   if (name == "--version") {
-    std::printf("dynav 0.1.0\n");
+    std::printf("dynav %s (%s)\n", dynav::DynavVersion(), dynav::DynavCommit());
     return kExitOk;
   }
   for (const Command& c : Commands()) {

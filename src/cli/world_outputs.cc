@@ -1,9 +1,30 @@
 #include "cli/world_outputs.h"
 
+#include <filesystem>
+
 #include "cli/progress_bar.h"
 #include "dynav/report_files.h"
+#include "dynav/sha256.h"
+#include "dynav/world_writer.h"
+#include "world/text_input.h"
 
 namespace dynav::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The map copy's name: the map file's own, unless that is one of the
+// folder's other files.
+std::string MapCopyName(const WorldDef& world) {
+  const std::string name = fs::path(world.arena.map_path).filename().string();
+  for (const char* taken : {"runs.csv", "timings.csv", "summary.md", "summary.json", "trace.csv", kWorldCopyName,
+                            kManifestName, "RESUME.txt", "table.md"})
+    if (name == taken) return "map-" + name;
+  return name;
+}
+
+}  // namespace
 
 BatchResult RunBatchWithProgress(const WorldDef& world, BatchOptions options, bool quiet) {
   ProgressBar bar(world.name, quiet);
@@ -13,11 +34,45 @@ BatchResult RunBatchWithProgress(const WorldDef& world, BatchOptions options, bo
   return result;
 }
 
-std::vector<NamedFile> WorldFolderFiles(const WorldDef& world, const std::vector<RunRecord>& records,
-                                        const std::string& world_text) {
-  std::vector<NamedFile> files = FormatWorldReport(world, records);
-  files.push_back({kWorldCopyName, world_text});
-  return files;
+WorldDef WorldAsRunBy(const WorldDef& world, const std::vector<PlannerDef>& planners) {
+  return WorldAsRun(world, planners, world.arena.map_path.empty() ? "" : MapCopyName(world));
+}
+
+std::vector<ManifestSource> WorldSources(const WorldDef& loaded) {
+  std::vector<ManifestSource> sources = {
+      {"world", loaded.source_path, Sha256Hex(ReadTextFile(loaded.source_path, "file"))}};
+  if (!loaded.arena.map_resolved_path.empty())
+    sources.push_back({"map", loaded.arena.map_resolved_path, Sha256OfFile(loaded.arena.map_resolved_path)});
+  return sources;
+}
+
+Manifest WorldManifest(const std::string& command, const WorldDef& as_run, int shard_index, int shard_count,
+                       std::vector<ManifestSource> sources) {
+  Manifest m;
+  m.command = command;
+  m.has_world = true;
+  m.world.name = as_run.name;
+  m.world.seed = as_run.seed;
+  m.world.runs = as_run.runs;
+  for (const PlannerDef& p : as_run.planners) m.world.planners.push_back(p.name);
+  m.world.shard_index = shard_index;
+  m.world.shard_count = shard_count;
+  m.sources = std::move(sources);
+  return m;
+}
+
+void StageWorldFolder(OutputSet* set, const std::string& prefix, const WorldDef& as_run,
+                      const std::string& map_source, const std::vector<RunRecord>& records,
+                      const std::vector<NamedFile>& extra, const Manifest& manifest) {
+  for (const NamedFile& file : FormatWorldReport(as_run, records)) set->Add(prefix + file.name, file.content);
+  set->Add(prefix + kWorldCopyName, FormatWorldYaml(as_run));
+  if (!map_source.empty()) set->Add(prefix + as_run.arena.map_path, ReadTextFile(map_source, "file"));
+  for (const NamedFile& file : extra) set->Add(prefix + file.name, file.content);
+  StageManifest(set, prefix, manifest);
+}
+
+void StageManifest(OutputSet* set, const std::string& prefix, const Manifest& manifest, const std::string& name) {
+  set->Add(prefix + name, FormatManifestJson(manifest, set->StagedPath(prefix), name));
 }
 
 }  // namespace dynav::cli

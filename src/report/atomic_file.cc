@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <memory>
 #include <stdexcept>
 #include <system_error>
 
@@ -99,30 +98,6 @@ void WriteFileAtomic(const std::string& path, const std::string& content) {
   AtomicFile file(path);
   WriteAll(&file, content);
   file.Commit();
-}
-
-void WriteFilesAtomic(const std::string& folder, const std::vector<NamedFile>& files) {
-  std::error_code ec;
-  std::filesystem::create_directories(folder, ec);
-  if (ec) throw std::runtime_error("cannot create folder '" + folder + "': " + ec.message());
-
-  // Every temporary is written and synced before the first rename; a failure
-  // before then leaves nothing (the destructors remove the temporaries).
-  std::vector<std::unique_ptr<AtomicFile>> pending;
-  for (const NamedFile& file : files) {
-    pending.push_back(std::make_unique<AtomicFile>((std::filesystem::path(folder) / file.name).string()));
-    WriteAll(pending.back().get(), file.content);
-    pending.back()->Close();
-  }
-  for (size_t i = 0; i < pending.size(); ++i) {
-    try {
-      pending[i]->Commit();
-    } catch (...) {
-      // Undo: drop what this call already put in place.
-      for (size_t j = 0; j < i; ++j) unlink(pending[j]->path().c_str());
-      throw;
-    }
-  }
 }
 
 }  // namespace dynav

@@ -1,6 +1,7 @@
 // Initial obstacles of a run: the explicit list, or seeded random placement.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "dynav/input_error.h"
 #include "dynav/simulation.h"
@@ -35,9 +36,11 @@ std::vector<ObstacleSpec> PlaceObstacles(const WorldDef& world, int run_index) {
       if (found) placed.push_back(ObstacleSpec{p, Vec2::Zero(), r});
     }
     if (!found) {
+      char radius[32];
+      std::snprintf(radius, sizeof radius, "%g", r);
       throw InputError(world.source_path,
                        "cannot place obstacle " + std::to_string(i + 1) + " of " +
-                           std::to_string(def.count) + " (radius " + std::to_string(r) +
+                           std::to_string(def.count) + " (radius " + radius +
                            ") in free space for run " + std::to_string(run_index) +
                            ": too many or too large obstacles for the arena");
     }

@@ -1,0 +1,173 @@
+#include "dynav/manifest.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <ctime>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "dynav/build_info.h"
+#include "dynav/input_error.h"
+#include "dynav/sha256.h"
+#include "report/json_writer.h"
+#include "world/text_input.h"
+
+namespace dynav {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Invocation {
+  std::vector<std::string> argv;
+  std::string started;
+  std::string cwd;
+};
+
+Invocation& TheInvocation() {
+  static Invocation invocation;
+  return invocation;
+}
+
+std::string UtcNow() {
+  const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char text[32];
+  std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return text;
+}
+
+std::string HostName() {
+  char name[256] = {};
+  if (gethostname(name, sizeof name - 1) != 0) return "unknown";
+  return name;
+}
+
+void WriteWorld(const ManifestWorld& w, report::JsonWriter* json) {
+  json->Key("world");
+  json->BeginObject();
+  json->Key("file");
+  json->String("world.yaml");
+  json->Key("name");
+  json->String(w.name);
+  json->Key("seed");  // a string: seeds reach 2^64, past JSON's exact integers
+  json->String(std::to_string(w.seed));
+  json->Key("runs");
+  json->Integer(w.runs);
+  json->Key("planners");
+  json->BeginArray();
+  for (const std::string& p : w.planners) json->String(p);
+  json->EndArray();
+  json->Key("shard");
+  json->String(std::to_string(w.shard_index) + "/" + std::to_string(w.shard_count));
+  json->EndObject();
+}
+
+}  // namespace
+
+void RecordInvocation(int argc, const char* const* argv) {
+  Invocation& inv = TheInvocation();
+  inv.argv.assign(argv, argv + argc);
+  inv.started = UtcNow();
+  std::error_code ec;
+  inv.cwd = fs::current_path(ec).string();
+}
+
+std::string FormatManifestJson(const Manifest& manifest, const std::string& folder,
+                               const std::string& self_name) {
+  const Invocation& inv = TheInvocation();
+  report::JsonWriter json;
+  json.BeginObject();
+  json.Key("manifest_version");
+  json.Integer(1);
+  json.Key("dynav");
+  json.BeginObject();
+  json.Key("version");
+  json.String(DynavVersion());
+  json.Key("commit");
+  json.String(DynavCommit());
+  json.EndObject();
+  json.Key("command");
+  json.String(manifest.command);
+  json.Key("command_line");
+  json.BeginArray();
+  for (const std::string& arg : inv.argv) json.String(arg);
+  json.EndArray();
+  json.Key("cwd");
+  json.String(inv.cwd);
+  json.Key("started");
+  json.String(inv.started.empty() ? "unknown" : inv.started);
+  json.Key("finished");
+  json.String(UtcNow());
+  json.Key("host");
+  json.String(HostName());
+  json.Key("cores");
+  json.Integer(std::max(1u, std::thread::hardware_concurrency()));
+  if (manifest.has_world) WriteWorld(manifest.world, &json);
+  json.Key("sources");
+  json.BeginArray();
+  for (const ManifestSource& s : manifest.sources) {
+    json.BeginObject();
+    json.Key("role");
+    json.String(s.role);
+    json.Key("path");
+    json.String(s.path);
+    json.Key("sha256");
+    json.String(s.sha256);
+    json.EndObject();
+  }
+  json.EndArray();
+  std::vector<std::string> files;
+  for (const fs::directory_entry& entry : fs::recursive_directory_iterator(folder)) {
+    const std::string name = fs::relative(entry.path(), folder).generic_string();
+    if (entry.is_regular_file() && name != self_name) files.push_back(name);
+  }
+  std::sort(files.begin(), files.end());
+  json.Key("outputs");
+  json.BeginArray();
+  for (const std::string& name : files) {
+    const std::string path = (fs::path(folder) / name).string();
+    json.BeginObject();
+    json.Key("file");
+    json.String(name);
+    json.Key("bytes");
+    json.Integer(static_cast<std::int64_t>(fs::file_size(path)));
+    json.Key("sha256");
+    json.String(Sha256OfFile(path));
+    json.EndObject();
+  }
+  json.EndArray();
+  json.EndObject();
+  return json.Finish();
+}
+
+ManifestRecord ReadManifest(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec))
+    throw InputError(path, "missing: the folder was written by an older dynav or by hand; "
+                           "rerun the command that made it");
+  const std::string text = ReadTextFile(path, "file");
+  ManifestRecord record;
+  record.path = path;
+  try {
+    const nlohmann::json doc = nlohmann::json::parse(text);
+    record.version = doc.at("dynav").at("version").get<std::string>();
+    record.commit = doc.at("dynav").at("commit").get<std::string>();
+    record.command = doc.at("command").get<std::string>();
+    if (doc.contains("world")) {
+      const std::string shard = doc.at("world").at("shard").get<std::string>();
+      if (std::sscanf(shard.c_str(), "%d/%d", &record.shard_index, &record.shard_count) != 2)
+        throw InputError(path, "world.shard is '" + shard + "', expected K/N");
+    }
+    for (const nlohmann::json& output : doc.at("outputs"))
+      record.output_sha256[output.at("file").get<std::string>()] = output.at("sha256").get<std::string>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path, std::string("not a dynav manifest: ") + e.what());
+  }
+  return record;
+}
+
+}  // namespace dynav

@@ -1,0 +1,180 @@
+#include "dynav/output_set.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <stdio.h>  // renameat2
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <stdexcept>
+#include <system_error>
+
+#include "dynav/atomic_file.h"
+
+namespace dynav {
+namespace {
+
+namespace fs = std::filesystem;
+
+[[noreturn]] void Fail(const std::string& what, const std::string& path, int error) {
+  throw std::runtime_error("cannot " + what + " '" + path + "': " + std::strerror(error));
+}
+
+// The test hook of output_set.h.
+void MaybeInjectFailure(const char* phase) {
+  const char* spec = std::getenv("DYNAV_TEST_FAIL_OUTPUT");
+  if (spec == nullptr) return;
+  const std::string s = spec;
+  if (s == phase) throw std::runtime_error(std::string("injected failure at phase ") + phase);
+  if (s == std::string(phase) + ":exit") _exit(137);
+}
+
+void SyncPath(const std::string& path, bool folder) {
+  const int fd = open(path.c_str(), (folder ? O_RDONLY | O_DIRECTORY : O_RDONLY) | O_CLOEXEC);
+  if (fd < 0) Fail("open", path, errno);
+  const int status = fsync(fd);
+  const int error = errno;
+  close(fd);
+  // Some file systems refuse fsync on folders; files must sync.
+  if (status != 0 && !(folder && (error == EINVAL || error == EBADF))) Fail("sync", path, error);
+}
+
+// Hard links (or, where links are refused, copies) of every entry of `from`
+// that `to` lacks, recursing into folders both hold.
+void LinkMissing(const fs::path& from, const fs::path& to) {
+  for (const fs::directory_entry& entry : fs::directory_iterator(from)) {
+    const fs::path target = to / entry.path().filename();
+    std::error_code ec;
+    const fs::file_status status = fs::symlink_status(target, ec);
+    if (entry.is_directory() && !entry.is_symlink()) {
+      if (!fs::exists(status)) fs::create_directory(target);
+      if (fs::is_directory(status) || !fs::exists(status)) LinkMissing(entry.path(), target);
+      continue;
+    }
+    if (fs::exists(status) || fs::is_symlink(status)) continue;  // the set replaces it
+    if (entry.is_symlink()) {
+      fs::copy_symlink(entry.path(), target);
+    } else if (link(entry.path().c_str(), target.c_str()) != 0) {
+      fs::copy_file(entry.path(), target);
+    }
+  }
+}
+
+bool NoExchange() {
+  const char* v = std::getenv("DYNAV_TEST_NO_EXCHANGE");
+  return v != nullptr && std::string(v) == "1";
+}
+
+std::string ParentOf(const fs::path& path) {
+  const fs::path parent = path.parent_path();
+  return parent.empty() ? "." : parent.string();
+}
+
+}  // namespace
+
+OutputSet::OutputSet(const std::string& folder) {
+  fs::path target(folder);
+  while (!target.empty() && target.filename().empty()) target = target.parent_path();  // "out/" -> "out"
+  std::error_code ec;
+  if (fs::is_symlink(target, ec)) target = fs::canonical(target);  // replace what the link points at
+  folder_ = target.string();
+  const std::string parent = ParentOf(target);
+  fs::create_directories(parent, ec);
+  if (ec) throw std::runtime_error("cannot create folder '" + parent + "': " + ec.message());
+  MaybeInjectFailure("stage");
+  std::string pattern = (fs::path(parent) / ("." + target.filename().string() + ".staging-XXXXXX")).string();
+  if (mkdtemp(pattern.data()) == nullptr) Fail("create a staging folder beside", folder_, errno);
+  staging_ = pattern;
+  chmod(staging_.c_str(), 0755);  // mkdtemp makes 0700; outputs are shared like any folder
+}
+
+OutputSet::~OutputSet() {
+  if (committed_ || staging_.empty()) return;
+  std::error_code ignored;
+  fs::remove_all(staging_, ignored);
+}
+
+std::string OutputSet::StagedPath(const std::string& name) const { return (fs::path(staging_) / name).string(); }
+
+void OutputSet::Add(const std::string& name, const std::string& content) {
+  const fs::path path = StagedPath(name);
+  std::error_code ec;
+  fs::create_directories(path.parent_path(), ec);
+  if (ec) throw std::runtime_error("cannot create folder '" + path.parent_path().string() + "': " + ec.message());
+  WriteFileAtomic(path.string(), content);
+  MaybeInjectFailure("write");
+}
+
+std::vector<std::string> OutputSet::StagedFiles() const {
+  std::vector<std::string> files;
+  for (const fs::directory_entry& entry : fs::recursive_directory_iterator(staging_))
+    if (entry.is_regular_file()) files.push_back(fs::relative(entry.path(), staging_).generic_string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+void OutputSet::Commit() {
+  // Files written straight into staging (figures) are synced here; those
+  // from Add() already were, and a second fsync is cheap.
+  for (const std::string& file : StagedFiles()) SyncPath(StagedPath(file), false);
+  SyncPath(staging_, true);
+  MaybeInjectFailure("sync");
+
+  const std::string parent = ParentOf(folder_);
+  std::error_code ec;
+  const bool existed = fs::exists(fs::symlink_status(folder_, ec));
+  if (existed) {
+    if (!fs::is_directory(folder_, ec)) throw std::runtime_error("cannot write into '" + folder_ + "': not a folder");
+    try {
+      LinkMissing(folder_, staging_);
+    } catch (const fs::filesystem_error& e) {
+      throw std::runtime_error("cannot keep the other files of '" + folder_ + "': " + e.what());
+    }
+    MaybeInjectFailure("link");
+  }
+
+  MaybeInjectFailure("rename");
+  if (!existed) {
+    if (rename(staging_.c_str(), folder_.c_str()) != 0) Fail("move the staged files into", folder_, errno);
+  } else if (!NoExchange() && renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, folder_.c_str(), RENAME_EXCHANGE) == 0) {
+    // staging_ now holds the old folder.
+  } else {
+    if (!NoExchange() && errno != EINVAL && errno != ENOSYS && errno != EOPNOTSUPP)
+      Fail("move the staged files into", folder_, errno);
+    // No atomic exchange here: move the old folder aside, the new one in,
+    // and put the old one back if the second rename fails.
+    std::string aside = (fs::path(parent) / ("." + fs::path(folder_).filename().string() + ".old-XXXXXX")).string();
+    if (mkdtemp(aside.data()) == nullptr) Fail("create a folder beside", folder_, errno);
+    rmdir(aside.c_str());
+    if (rename(folder_.c_str(), aside.c_str()) != 0) Fail("move aside", folder_, errno);
+    int error = 0;
+    try {
+      MaybeInjectFailure("rename-second");
+      if (rename(staging_.c_str(), folder_.c_str()) != 0) error = errno;
+    } catch (...) {
+      rename(aside.c_str(), folder_.c_str());
+      throw;
+    }
+    if (error != 0) {
+      rename(aside.c_str(), folder_.c_str());
+      Fail("move the staged files into", folder_, error);
+    }
+    staging_ = aside;  // the old folder, removed below
+  }
+  committed_ = true;
+  SyncPath(parent, true);
+  // The old files (or nothing): best effort, the new set is in place.
+  fs::remove_all(staging_, ec);
+}
+
+void WriteFilesAtomic(const std::string& folder, const std::vector<NamedFile>& files) {
+  OutputSet set(folder);
+  for (const NamedFile& file : files) set.Add(file.name, file.content);
+  set.Commit();
+}
+
+}  // namespace dynav

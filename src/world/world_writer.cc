@@ -1,0 +1,182 @@
+// WorldDef -> world file text. The schema is the loader's (world_loader.cc);
+// world_writer_test.cc reads every shipped world, writes it and reads it back.
+#include "dynav/world_writer.h"
+
+#include <algorithm>
+#include <charconv>
+#include <map>
+
+namespace dynav {
+namespace {
+
+// Shortest text that strtod reads back to the same double.
+std::string Number(double x) {
+  char text[64];
+  const auto [end, ec] = std::to_chars(text, text + sizeof text, x);
+  return std::string(text, ec == std::errc() ? end : text);
+}
+
+std::string Quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string Pair(double x, double y) { return "[" + Number(x) + ", " + Number(y) + "]"; }
+std::string CellPair(Cell c) { return "[" + std::to_string(c.x) + ", " + std::to_string(c.y) + "]"; }
+
+const char* PlannerTypeName(PlannerType type) {
+  return type == PlannerType::kAstarApf ? "astar-apf" : "astar";
+}
+
+class FieldList {
+ public:
+  void Add(std::vector<std::string> path, std::string value) {
+    fields_.push_back({std::move(path), std::move(value), false});
+  }
+  void AddItem(std::vector<std::string> path, std::string value) {
+    fields_.push_back({std::move(path), std::move(value), true});
+  }
+  std::vector<WorldField> Take() { return std::move(fields_); }
+
+ private:
+  std::vector<WorldField> fields_;
+};
+
+void AddPlanner(const PlannerDef& p, FieldList* f) {
+  const std::vector<std::string> at = {"planners", p.name};
+  auto key = [&](const char* name) {
+    std::vector<std::string> path = at;
+    path.push_back(name);
+    return path;
+  };
+  f->Add(key("type"), PlannerTypeName(p.type));
+  f->Add(key("heuristic"), p.heuristic == Heuristic::kOctile ? "octile" : "euclidean");
+  f->Add(key("safety_margin"), Number(p.safety_margin));
+  f->Add(key("sensing_radius"), Number(p.sensing_radius));
+  if (p.type != PlannerType::kAstarApf) return;  // the loader rejects B's keys on type astar
+  f->Add(key("influence_radius"), Number(p.influence_radius));
+  f->Add(key("repulsion_gain"), Number(p.repulsion_gain));
+  f->Add(key("repulsion_radius"), Number(p.repulsion_radius));
+  f->Add(key("opposite_discount"), Number(p.opposite_discount));
+}
+
+}  // namespace
+
+std::vector<WorldField> WorldFields(const WorldDef& w) {
+  FieldList f;
+  f.Add({"name"}, Quoted(w.name));
+  f.Add({"seed"}, std::to_string(w.seed));
+  f.Add({"runs"}, std::to_string(w.runs));
+  f.Add({"max_ticks"}, std::to_string(w.max_ticks));
+  if (w.arena.map_path.empty()) {
+    f.Add({"arena", "width"}, std::to_string(w.arena.width));
+    f.Add({"arena", "height"}, std::to_string(w.arena.height));
+  } else {
+    f.Add({"arena", "map"}, Quoted(w.arena.map_path));
+  }
+  f.Add({"physics", "substeps"}, std::to_string(w.physics.substeps));
+  f.Add({"robot", "start"}, CellPair(w.robot.start));
+  f.Add({"robot", "goal"}, CellPair(w.robot.goal));
+  f.Add({"robot", "max_speed"}, std::to_string(w.robot.max_speed));
+  f.Add({"robot", "radius"}, Number(w.robot.radius));
+  // Spelled out: the default (v_max) is what this run used.
+  f.Add({"robot", "goal_tolerance"}, Number(w.robot.EffectiveGoalTolerance()));
+  const ObstaclesDef& o = w.obstacles;
+  if (!o.has_list) f.Add({"obstacles", "count"}, std::to_string(o.count));
+  f.Add({"obstacles", "radius"}, Number(o.radius));
+  f.Add({"obstacles", "max_speed"}, Number(o.max_speed));
+  f.Add({"obstacles", "speed"}, o.speed == SpeedMode::kUniform ? "uniform" : "fixed");
+  f.Add({"obstacles", "spawn_clearance"}, Number(o.spawn_clearance));
+  if (o.has_list) {
+    for (size_t i = 0; i < o.list.size(); ++i) {
+      const ObstacleSpec& s = o.list[i];
+      f.AddItem({"obstacles", "list", std::to_string(i)},
+                "{position: " + Pair(s.position.x(), s.position.y()) +
+                    ", velocity: " + Pair(s.velocity.x(), s.velocity.y()) + ", radius: " + Number(s.radius) + "}");
+    }
+  }
+  for (const PlannerDef& p : w.planners) AddPlanner(p, &f);
+  if (!w.reference.table.empty()) {
+    f.Add({"reference", "table"}, Quoted(w.reference.table));
+    for (const ReferenceRow& r : w.reference.rows) {
+      f.Add({"reference", r.planner, "iterations"}, Number(r.iterations));
+      f.Add({"reference", r.planner, "distance"}, Number(r.distance));
+      f.Add({"reference", r.planner, "failure_rate"}, Number(r.failure_rate));
+      f.Add({"reference", r.planner, "runs"}, std::to_string(r.runs));
+    }
+  }
+  return f.Take();
+}
+
+std::string FieldName(const WorldField& field) {
+  std::string name;
+  for (const std::string& part : field.path) {
+    if (field.sequence_item && &part == &field.path.back()) {
+      name += "[" + part + "]";
+    } else {
+      name += (name.empty() ? "" : ".") + part;
+    }
+  }
+  return name;
+}
+
+std::string FormatWorldYaml(const WorldDef& world) {
+  std::string out =
+      "# The world as run, written by dynav: every key explicit, command-line\n"
+      "# overrides applied. `dynav run` of this file repeats the runs.\n";
+  std::vector<std::string> open;  // mapping keys already written
+  for (const WorldField& field : WorldFields(world)) {
+    const size_t keys = field.path.size() - 1;  // the last element is the key (or item index)
+    size_t common = 0;
+    while (common < open.size() && common < keys && open[common] == field.path[common]) ++common;
+    open.resize(common);
+    for (size_t depth = common; depth < keys; ++depth) {
+      out += std::string(2 * depth, ' ') + field.path[depth] + ":\n";
+      open.push_back(field.path[depth]);
+    }
+    const std::string indent(2 * keys, ' ');
+    if (field.sequence_item) {
+      out += indent + "- " + field.value + "\n";
+    } else {
+      out += indent + field.path.back() + ": " + field.value + "\n";
+    }
+  }
+  return out;
+}
+
+FieldDifference FirstDifference(const WorldDef& a, const WorldDef& b) {
+  const std::vector<WorldField> fa = WorldFields(a), fb = WorldFields(b);
+  std::map<std::string, std::string> in_b;
+  for (const WorldField& f : fb) in_b[FieldName(f)] = f.value;
+  std::map<std::string, bool> seen;
+  for (const WorldField& f : fa) {
+    const std::string name = FieldName(f);
+    seen[name] = true;
+    const auto other = in_b.find(name);
+    if (other == in_b.end()) return {name, f.value, "(none)"};
+    if (other->second != f.value) return {name, f.value, other->second};
+  }
+  for (const WorldField& f : fb)
+    if (!seen.count(FieldName(f))) return {FieldName(f), "(none)", f.value};
+  if (a.arena.blocked != b.arena.blocked) return {"arena.map (its cells)", "one map", "another"};
+  return {};
+}
+
+WorldDef WorldAsRun(const WorldDef& world, const std::vector<PlannerDef>& planners,
+                    const std::string& map_file) {
+  WorldDef run = world;
+  run.planners = planners;
+  std::vector<ReferenceRow> rows;
+  for (const ReferenceRow& row : world.reference.rows)
+    if (std::any_of(planners.begin(), planners.end(), [&](const PlannerDef& p) { return p.name == row.planner; }))
+      rows.push_back(row);
+  run.reference.rows = rows;
+  if (!run.arena.map_path.empty()) run.arena.map_path = map_file;
+  return run;
+}
+
+}  // namespace dynav

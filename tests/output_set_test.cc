@@ -1,0 +1,151 @@
+// Output sets: a folder's files appear together or not at all, and a failure
+// at any phase leaves the old files as they were (the rename phase included,
+// with and without RENAME_EXCHANGE).
+#include "dynav/output_set.h"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+
+#include "cli_runner.h"
+#include "dynav/atomic_file.h"
+
+namespace dynav {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::FreshTempDir;
+using testing::ReadFile;
+
+// Every file under folder (relative name -> bytes), so any change shows.
+std::map<std::string, std::string> Snapshot(const fs::path& folder) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : fs::recursive_directory_iterator(folder))
+    if (entry.is_regular_file()) files[fs::relative(entry.path(), folder).string()] = ReadFile(entry.path());
+  return files;
+}
+
+std::vector<std::string> Entries(const fs::path& folder) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(folder)) names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+class ScopedEnv {
+ public:
+  ScopedEnv(const char* name, const std::string& value) : name_(name) { setenv(name, value.c_str(), 1); }
+  ~ScopedEnv() { unsetenv(name_); }
+
+ private:
+  const char* name_;
+};
+
+const std::vector<NamedFile> kNewSet = {{"runs.csv", "new rows\n"}, {"summary.md", "# new\n"},
+                                        {"figures/A.png", "new png"}};
+
+// The folder after a first write and another command's file beside it.
+fs::path OldFolder(const fs::path& dir) {
+  const fs::path folder = dir / "world";
+  WriteFilesAtomic(folder.string(), {{"runs.csv", "old rows\n"}, {"summary.md", "# old\n"}, {"figures/B.png", "b"}});
+  WriteFileAtomic((folder / "render.png").string(), "another command's");
+  return folder;
+}
+
+TEST(OutputSet, NewFolderAppearsWhole) {
+  const auto dir = FreshTempDir("set-new");
+  WriteFilesAtomic((dir / "out" / "world").string(), kNewSet);
+  EXPECT_EQ(Snapshot(dir / "out" / "world"),
+            (std::map<std::string, std::string>{{"runs.csv", "new rows\n"}, {"summary.md", "# new\n"},
+                                                {"figures/A.png", "new png"}}));
+  EXPECT_EQ(Entries(dir / "out"), std::vector<std::string>{"world"});  // no staging folder left
+}
+
+TEST(OutputSet, ExistingFolderKeepsTheFilesTheSetDoesNotReplace) {
+  for (const char* no_exchange : {"0", "1"}) {
+    ScopedEnv env("DYNAV_TEST_NO_EXCHANGE", no_exchange);
+    const auto dir = FreshTempDir(std::string("set-keep") + no_exchange);
+    const fs::path folder = OldFolder(dir);
+    WriteFilesAtomic(folder.string(), kNewSet);
+    EXPECT_EQ(Snapshot(folder), (std::map<std::string, std::string>{{"runs.csv", "new rows\n"},
+                                                                     {"summary.md", "# new\n"},
+                                                                     {"figures/A.png", "new png"},
+                                                                     {"figures/B.png", "b"},
+                                                                     {"render.png", "another command's"}}))
+        << "no_exchange=" << no_exchange;
+    EXPECT_EQ(Entries(dir), std::vector<std::string>{"world"});
+  }
+}
+
+TEST(OutputSet, FailureAtEveryPhaseLeavesTheOldFilesAndNoStaging) {
+  struct Case {
+    const char* phase;
+    const char* no_exchange;
+  };
+  for (const Case c : {Case{"stage", "0"}, Case{"write", "0"}, Case{"sync", "0"}, Case{"link", "0"},
+                       Case{"rename", "0"}, Case{"rename", "1"}, Case{"rename-second", "1"}}) {
+    const auto dir = FreshTempDir(std::string("set-fail-") + c.phase + c.no_exchange);
+    const fs::path folder = OldFolder(dir);
+    const auto before = Snapshot(folder);
+    {
+      ScopedEnv fail("DYNAV_TEST_FAIL_OUTPUT", c.phase);
+      ScopedEnv exchange("DYNAV_TEST_NO_EXCHANGE", c.no_exchange);
+      EXPECT_THROW(WriteFilesAtomic(folder.string(), kNewSet), std::runtime_error) << c.phase;
+    }
+    EXPECT_EQ(Snapshot(folder), before) << c.phase << " no_exchange=" << c.no_exchange;
+    EXPECT_EQ(Entries(dir), std::vector<std::string>{"world"}) << c.phase;
+    // A new folder that fails at any of its phases does not appear at all.
+    if (std::string(c.phase) == "link" || std::string(c.phase) == "rename-second") continue;  // old folders only
+    {
+      ScopedEnv fail("DYNAV_TEST_FAIL_OUTPUT", c.phase);
+      EXPECT_THROW(WriteFilesAtomic((dir / "fresh").string(), kNewSet), std::runtime_error);
+    }
+    EXPECT_FALSE(fs::exists(dir / "fresh")) << c.phase;
+  }
+}
+
+TEST(OutputSet, KilledAtTheRenameLeavesEitherTheOldOrTheNewSet) {
+  for (const char* phase : {"sync:exit", "link:exit", "rename:exit"}) {
+    const auto dir = FreshTempDir(std::string("set-kill-") + phase);
+    const fs::path folder = OldFolder(dir);
+    const auto before = Snapshot(folder);
+    const pid_t child = fork();
+    if (child == 0) {
+      setenv("DYNAV_TEST_FAIL_OUTPUT", phase, 1);
+      try {
+        WriteFilesAtomic(folder.string(), kNewSet);
+      } catch (...) {
+      }
+      _exit(0);  // not reached when the hook ends the process
+    }
+    int status = 0;
+    waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 137) << phase;
+    EXPECT_EQ(Snapshot(folder), before) << phase;  // a staging folder may be left beside it
+  }
+}
+
+TEST(OutputSet, FilesWrittenStraightIntoStagingAreListedAndMovedIn) {
+  const auto dir = FreshTempDir("set-direct");
+  OutputSet set((dir / "w").string());
+  set.Add("a.txt", "a");
+  WriteFileAtomic(set.StagedPath("b.png"), "b");
+  EXPECT_EQ(set.StagedFiles(), (std::vector<std::string>{"a.txt", "b.png"}));
+  EXPECT_FALSE(fs::exists(dir / "w"));  // nothing before Commit
+  set.Commit();
+  EXPECT_EQ(ReadFile(dir / "w" / "b.png"), "b");
+}
+
+TEST(OutputSet, UncommittedSetLeavesNothing) {
+  const auto dir = FreshTempDir("set-drop");
+  { OutputSet set((dir / "w").string()); set.Add("a.txt", "a"); }
+  EXPECT_TRUE(Entries(dir).empty());
+}
+
+}  // namespace
+}  // namespace dynav
