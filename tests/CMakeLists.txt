@@ -1,4 +1,5 @@
 find_package(GTest CONFIG REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)  # provenance_test reads manifests
 include(GoogleTest)
 
 # One test executable per *_test.cc file; tests may reach private headers in src/.
@@ -6,7 +7,8 @@ function(dynav_test source)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${name} PRIVATE dynav::core box2d::box2d yaml-cpp GTest::gtest_main ${ARGN})
+  target_link_libraries(${name} PRIVATE dynav::core box2d::box2d yaml-cpp GTest::gtest_main
+                        nlohmann_json::nlohmann_json ${ARGN})
   target_compile_definitions(${name} PRIVATE
     DYNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     DYNAV_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"

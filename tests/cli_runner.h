@@ -25,6 +25,9 @@ inline std::string ReadFile(const std::filesystem::path& path) {
   return text.str();
 }
 
+// The path in single quotes, for a command line (test paths hold no quote).
+inline std::string Quote(const std::filesystem::path& path) { return "'" + path.string() + "'"; }
+
 // A fresh empty folder under the system's temporary folder.
 inline std::filesystem::path FreshTempDir(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() /

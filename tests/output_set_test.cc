@@ -13,6 +13,7 @@
 
 #include "cli_runner.h"
 #include "dynav/atomic_file.h"
+#include "dynav/input_error.h"
 
 namespace dynav {
 namespace {
@@ -51,7 +52,8 @@ const std::vector<NamedFile> kNewSet = {{"runs.csv", "new rows\n"}, {"summary.md
 // The folder after a first write and another command's file beside it.
 fs::path OldFolder(const fs::path& dir) {
   const fs::path folder = dir / "world";
-  WriteFilesAtomic(folder.string(), {{"runs.csv", "old rows\n"}, {"summary.md", "# old\n"}, {"figures/B.png", "b"}});
+  WriteFilesAtomic(folder.string(), {{"runs.csv", "old rows\n"}, {"summary.md", "# old\n"}, {"figures/B.png", "b"},
+                                     {"manifest.json", "{}"}});
   WriteFileAtomic((folder / "render.png").string(), "another command's");
   return folder;
 }
@@ -75,6 +77,7 @@ TEST(OutputSet, ExistingFolderKeepsTheFilesTheSetDoesNotReplace) {
                                                                      {"summary.md", "# new\n"},
                                                                      {"figures/A.png", "new png"},
                                                                      {"figures/B.png", "b"},
+                                                                     {"manifest.json", "{}"},
                                                                      {"render.png", "another command's"}}))
         << "no_exchange=" << no_exchange;
     EXPECT_EQ(Entries(dir), std::vector<std::string>{"world"});
@@ -139,6 +142,21 @@ TEST(OutputSet, FilesWrittenStraightIntoStagingAreListedAndMovedIn) {
   EXPECT_FALSE(fs::exists(dir / "w"));  // nothing before Commit
   set.Commit();
   EXPECT_EQ(ReadFile(dir / "w" / "b.png"), "b");
+}
+
+TEST(OutputSet, RefusesAFolderDynavDidNotWrite) {
+  const auto dir = FreshTempDir("set-foreign");
+  fs::create_directories(dir / "mine");
+  WriteFileAtomic((dir / "mine" / "notes.txt").string(), "the user's own");
+  const auto before = Snapshot(dir);
+  EXPECT_THROW(WriteFilesAtomic((dir / "mine").string(), kNewSet), InputError);
+  EXPECT_EQ(Snapshot(dir), before);
+  // Empty folders, and folders with a manifest, are dynav's to replace.
+  fs::create_directories(dir / "empty");
+  EXPECT_NO_THROW(WriteFilesAtomic((dir / "empty").string(), kNewSet));
+  fs::create_directories(dir / "rendered");
+  WriteFileAtomic((dir / "rendered" / "A-run0.manifest.json").string(), "{}");
+  EXPECT_NO_THROW(WriteFilesAtomic((dir / "rendered").string(), kNewSet));
 }
 
 TEST(OutputSet, UncommittedSetLeavesNothing) {

@@ -20,6 +20,10 @@ namespace dynav {
 // throws at that phase, PHASE:exit ends the process there as a kill would;
 // DYNAV_TEST_NO_EXCHANGE=1 takes the two-rename path used where the file
 // system has no RENAME_EXCHANGE.
+//
+// Only folders that dynav wrote (a *manifest.json at the top) or empty ones
+// are replaced: CheckOutputFolder throws InputError for any other, so that
+// `--out .` can never swap out a folder of the user's own.
 class OutputSet {
  public:
   explicit OutputSet(const std::string& folder);
@@ -46,5 +50,10 @@ class OutputSet {
   std::string staging_;
   bool committed_ = false;
 };
+
+// Throws InputError unless folder is missing, empty, or holds a dynav
+// manifest (manifest.json, P-runK.manifest.json). Commands call it before
+// long work; OutputSet calls it again.
+void CheckOutputFolder(const std::string& folder);
 
 }  // namespace dynav

@@ -129,6 +129,7 @@ int RunMerge(const Args& args) {
   // Read and check everything before writing anything: bad input leaves no output.
   std::map<std::string, MergedWorld> outputs;
   for (const auto& [name, folders] : FindWorldFolders(shard_dirs)) outputs[name] = MergeWorld(name, folders);
+  for (const auto& [name, merged] : outputs) CheckOutputFolder((fs::path(out) / name).string());
   for (const auto& [name, merged] : outputs) {
     OutputSet set((fs::path(out) / name).string());
     StageWorldFolder(&set, "", merged.world, merged.world.arena.map_resolved_path, merged.records, {},

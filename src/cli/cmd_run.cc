@@ -15,6 +15,7 @@
 #include "dynav/build_info.h"
 #include "dynav/experiment_check.h"
 #include "dynav/input_error.h"
+#include "dynav/output_set.h"
 #include "dynav/report_files.h"
 #include "dynav/summary.h"
 #include "dynav/world_loader.h"
@@ -138,6 +139,7 @@ int RunCommand(const Args& args) {
       throw InputError(path, "another world given also has the name '" + world.name +
                                  "'; each world needs its own output folder");
     SelectPlanners(world, options.planners);  // unknown planner names fail here
+    CheckOutputFolder((std::filesystem::path(out) / world.name).string());  // before hours of runs
     worlds.push_back(std::move(world));
   }
 

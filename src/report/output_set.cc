@@ -14,6 +14,7 @@
 #include <system_error>
 
 #include "dynav/atomic_file.h"
+#include "dynav/input_error.h"
 
 namespace dynav {
 namespace {
@@ -74,13 +75,42 @@ std::string ParentOf(const fs::path& path) {
   return parent.empty() ? "." : parent.string();
 }
 
+// "out/" -> "out"; ".", ".." and links resolved, so the staging folder
+// lands beside the real target.
+fs::path TargetOf(const std::string& folder) {
+  fs::path target(folder);
+  std::error_code ec;
+  if (fs::is_symlink(target, ec)) target = fs::canonical(target);
+  const std::string last = target.filename().string();
+  if (last.empty() || last == "." || last == "..") target = fs::absolute(target).lexically_normal();
+  while (!target.empty() && target.filename().empty() && target != target.root_path())
+    target = target.parent_path();
+  return target;
+}
+
 }  // namespace
 
-OutputSet::OutputSet(const std::string& folder) {
-  fs::path target(folder);
-  while (!target.empty() && target.filename().empty()) target = target.parent_path();  // "out/" -> "out"
+void CheckOutputFolder(const std::string& folder) {
+  const fs::path target = TargetOf(folder);
   std::error_code ec;
-  if (fs::is_symlink(target, ec)) target = fs::canonical(target);  // replace what the link points at
+  if (!fs::exists(fs::symlink_status(target, ec))) return;
+  if (!fs::is_directory(target, ec)) throw InputError(target.string(), "exists and is not a folder; choose another --out");
+  for (const fs::directory_entry& entry : fs::directory_iterator(target, ec)) {
+    const std::string name = entry.path().filename().string();
+    const std::string suffix = "manifest.json";
+    if (name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+      return;
+  }
+  if (!fs::is_empty(target, ec))
+    throw InputError(target.string(), "holds files but no dynav manifest.json: dynav replaces only folders it "
+                                      "wrote (or empty ones); choose another --out or move the folder away");
+}
+
+OutputSet::OutputSet(const std::string& folder) {
+  CheckOutputFolder(folder);
+  const fs::path target = TargetOf(folder);
+  std::error_code ec;
+  if (target == target.root_path()) throw InputError(folder, "is a root folder; choose another --out");
   folder_ = target.string();
   const std::string parent = ParentOf(target);
   fs::create_directories(parent, ec);

@@ -1,0 +1,100 @@
+// A failure or a kill while `run --resume`, `merge` or `paper` writes its
+// folder loses and corrupts nothing already on disk: the folder keeps every
+// old file byte for byte, and the next attempt completes (output_set.h's
+// test hook injects the failure at each phase).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <map>
+
+#include "cli_runner.h"
+
+namespace dynav {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::FreshTempDir;
+using testing::Quote;
+using testing::ReadFile;
+using testing::RunDynav;
+
+// Every entry under folder, files with their bytes: a stray or changed file
+// shows. Staging folders beside an output folder (".NAME.staging-XXXXXX",
+// what a killed dynav leaves) are left out: they are not outputs.
+std::map<std::string, std::string> Snapshot(const fs::path& folder) {
+  std::map<std::string, std::string> entries;
+  for (const auto& e : fs::recursive_directory_iterator(folder)) {
+    const std::string name = fs::relative(e.path(), folder).string();
+    if (name[0] == '.' && name.substr(0, name.find('/')).find(".staging-") != std::string::npos) continue;
+    entries[name] = e.is_regular_file() ? ReadFile(e.path()) : "(folder)";
+  }
+  return entries;
+}
+
+struct Phase {
+  std::string env;
+  int status;  // 1: an internal error; 137: the hook ends the process as a kill would
+};
+
+const std::vector<Phase> kPhases = {
+    {"DYNAV_TEST_FAIL_OUTPUT=stage", 1}, {"DYNAV_TEST_FAIL_OUTPUT=write", 1},
+    {"DYNAV_TEST_FAIL_OUTPUT=sync", 1},  {"DYNAV_TEST_FAIL_OUTPUT=link", 1},
+    {"DYNAV_TEST_FAIL_OUTPUT=rename", 1},
+    {"DYNAV_TEST_NO_EXCHANGE=1 DYNAV_TEST_FAIL_OUTPUT=rename-second", 1},
+    {"DYNAV_TEST_FAIL_OUTPUT=rename:exit", 137}};
+
+const std::string kWorld = "worlds/paper/table1-sparse.yaml";
+
+TEST(OutputFailure, ResumeKeepsEveryFinishedRowThroughAFailureAtEachPhase) {
+  const auto dir = FreshTempDir("fail-resume");
+  const std::string run = "run " + kWorld + " --quiet ";
+  ASSERT_EQ(RunDynav(run + "--runs 6 --out " + Quote(dir / "whole")).status, 0);
+  ASSERT_EQ(RunDynav(run + "--runs 3 --out " + Quote(dir / "parts")).status, 0);
+  const auto before = Snapshot(dir / "parts");
+  for (const Phase& phase : kPhases) {
+    const auto r = RunDynav(run + "--runs 6 --resume --out " + Quote(dir / "parts"), phase.env);
+    EXPECT_EQ(r.status, phase.status) << phase.env << ": " << r.err;
+    if (phase.status == 1) EXPECT_NE(r.err.find("injected failure"), std::string::npos) << r.err;
+    EXPECT_EQ(Snapshot(dir / "parts"), before) << phase.env;
+  }
+  ASSERT_EQ(RunDynav(run + "--runs 6 --resume --out " + Quote(dir / "parts")).status, 0);
+  EXPECT_EQ(ReadFile(dir / "parts" / "table1-sparse" / "runs.csv"),
+            ReadFile(dir / "whole" / "table1-sparse" / "runs.csv"));
+}
+
+TEST(OutputFailure, MergeIntoAnEarlierMergeKeepsItThroughAFailureAtEachPhase) {
+  const auto dir = FreshTempDir("fail-merge");
+  for (const char* runs : {"4", "6"})
+    for (const char* k : {"1", "2"})
+      ASSERT_EQ(RunDynav("run " + kWorld + " --quiet --runs " + runs + " --shard " + k + "/2 --out " +
+                         Quote(dir / (std::string("r") + runs + "s" + k)))
+                    .status,
+                0);
+  auto merge = [&](const char* runs, const std::string& env) {
+    return RunDynav("merge --out " + Quote(dir / "m") + " " + Quote(dir / (std::string("r") + runs + "s1")) + " " +
+                        Quote(dir / (std::string("r") + runs + "s2")),
+                    env);
+  };
+  ASSERT_EQ(merge("4", "").status, 0);
+  const auto before = Snapshot(dir / "m");
+  for (const Phase& phase : kPhases) {
+    EXPECT_EQ(merge("6", phase.env).status, phase.status) << phase.env;
+    EXPECT_EQ(Snapshot(dir / "m"), before) << phase.env;
+  }
+  ASSERT_EQ(merge("6", "").status, 0);
+  EXPECT_NE(Snapshot(dir / "m"), before);
+}
+
+TEST(OutputFailure, PaperKeepsTheEarlierReportThroughAFailureAtEachPhase) {
+  const auto dir = FreshTempDir("fail-paper");
+  const std::string paper = "paper --no-figures --quiet --out " + Quote(dir / "p") + " --runs ";
+  ASSERT_EQ(RunDynav(paper + "2").status, 0);
+  const auto before = Snapshot(dir);
+  for (const Phase& phase : kPhases) {
+    EXPECT_EQ(RunDynav(paper + "3", phase.env).status, phase.status) << phase.env;
+    EXPECT_EQ(Snapshot(dir), before) << phase.env;  // nothing changes beside the folder either
+  }
+}
+
+}  // namespace
+}  // namespace dynav
