@@ -56,6 +56,13 @@ TEST(WorldWriter, DoublesKeepEveryBit) {
   EXPECT_EQ(again.planners[1].opposite_discount, 1.0 / 3.0);
 }
 
+TEST(WorldWriter, StringsWithQuotesAndLineBreaksRoundTrip) {
+  WorldDef world = LoadWorldFromString("name: w\nreference: {table: I}\n", "inline.yaml");
+  world.reference.table = "a \"b\"\\c\nd\te";
+  const WorldDef again = LoadWorldFromString(FormatWorldYaml(world), "inline.yaml");
+  EXPECT_EQ(again.reference.table, world.reference.table);
+}
+
 TEST(WorldWriter, ListedObstaclesRoundTrip) {
   const WorldDef world = LoadWorldFromString(
       "name: w\nobstacles:\n  list:\n    - {position: [50, 50], velocity: [1, 0]}\n"

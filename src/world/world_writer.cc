@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdio>
 #include <map>
 
 namespace dynav {
@@ -16,11 +17,22 @@ std::string Number(double x) {
   return std::string(text, ec == std::errc() ? end : text);
 }
 
+// A YAML double-quoted scalar; control characters escaped, so that a line
+// break inside a value survives (YAML would fold it to a space).
 std::string Quoted(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (u < 0x20 || u == 0x7f) {
+      char escape[8];
+      std::snprintf(escape, sizeof escape, "\\x%02x", u);
+      out += escape;
+    } else {
+      out += c;
+    }
   }
   return out + "\"";
 }
