@@ -201,6 +201,29 @@ TEST(Provenance, ResumeIntoAFolderOfAnotherSeedExitsTwo) {
   EXPECT_NE(shard.err.find("error: shard differs: 1/1 in"), std::string::npos) << shard.err;
 }
 
+TEST(Provenance, MergeRefusesARowWhoseSeedIsNotItsRunsEvenWithAMatchingDigest) {
+  const auto dir = FreshTempDir("prov-row-seed");
+  const std::string world = "run " + kWorld + " --runs 4 --quiet";
+  ASSERT_EQ(RunDynav(world + " --shard 1/2 --out " + Quote(dir / "s1")).status, 0);
+  ASSERT_EQ(RunDynav(world + " --shard 2/2 --out " + Quote(dir / "s2")).status, 0);
+  // Rows pasted in from another experiment, with the manifest made to agree.
+  const fs::path folder = dir / "s2" / "table1-sparse";
+  std::string rows = ReadFile(folder / "runs.csv");
+  const size_t row = rows.find("\ntable1-sparse,A,1,") + 1;
+  const size_t seed = rows.find(',', rows.find(",1,", row) + 1) + 1;
+  rows.replace(seed, rows.find(',', seed) - seed, "42");
+  { std::ofstream(folder / "runs.csv") << rows; }
+  nlohmann::json m = nlohmann::json::parse(ReadFile(folder / "manifest.json"));
+  for (nlohmann::json& out : m["outputs"])
+    if (out["file"] == "runs.csv") out["sha256"] = Sha256sum(folder / "runs.csv");
+  { std::ofstream(folder / "manifest.json") << m.dump(2); }
+  const auto r = RunDynav("merge --out " + Quote(dir / "m") + " " + Quote(dir / "s1") + " " + Quote(dir / "s2"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err.rfind((folder / "runs.csv").string() + ": error: seed differs: planner A run 1 has seed 42, ", 0), 0u)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir / "m"));
+}
+
 TEST(Provenance, RowsWhoseSeedIsNotTheirRunsAreRefused) {
   WorldDef world = LoadWorld(DYNAV_SOURCE_DIR "/" + kWorld);
   RunRecord row;
