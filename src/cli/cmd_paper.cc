@@ -13,6 +13,7 @@
 #include "dynav/atomic_file.h"
 #include "dynav/batch.h"
 #include "dynav/input_error.h"
+#include "dynav/output_set.h"
 #include "dynav/paper_report.h"
 #include "dynav/report_files.h"
 #include "dynav/world_loader.h"
@@ -91,16 +92,22 @@ int PaperCommand(const Args& args) {
 
   const std::vector<PaperRun> paper_rows = ReadPaperRows(worlds_folder);
   std::vector<PaperTableResult> tables;
+  std::vector<std::vector<ManifestSource>> sources;  // digested as read
   for (const std::string& path : PaperWorldFiles(worlds_folder)) {
     PaperTableResult table;
     table.world = LoadWorld(path);
     table.world.runs = static_cast<int>(runs);
     if (seed >= 0) table.world.seed = static_cast<std::uint64_t>(seed);
+    sources.push_back(WorldSources(table.world));
     tables.push_back(std::move(table));
   }
 
+  // The whole folder is one output set: an interrupted or failed paper
+  // leaves the earlier one as it was.
+  OutputSet set(out);
   BatchOptions options;
   options.jobs = static_cast<int>(jobs);
+  std::vector<std::string> table_pages;
   for (PaperTableResult& table : tables) {
     options.runs = table.world.runs;
     BatchResult result = RunBatchWithProgress(table.world, options, quiet);
@@ -109,25 +116,38 @@ int PaperCommand(const Args& args) {
     table.records = std::move(result.records);
     table.summary = Summarize(table.world, table.records);
     table.metrics = ComparePaperMetrics(table.summary.reference_table, paper_rows, table.records);
-    std::vector<NamedFile> files =
-        WorldFolderFiles(table.world, table.records, ReadTextFile(table.world.source_path, "file"));
-    files.push_back({"table.md", FormatPaperTablePage(table)});
-    WriteFilesAtomic((fs::path(out) / table.world.name).string(), files);
+    table_pages.push_back(FormatPaperTablePage(table));
     std::printf("%s", FormatSummaryText(table.world, table.summary).c_str());
   }
 
+  std::string render_error;
   if (!no_figures) {
     try {
       FrameRenderer renderer(static_cast<int>(size));
-      for (PaperTableResult& table : tables) DrawTableFigures(out, static_cast<int>(size), &renderer, &table);
+      for (PaperTableResult& table : tables)
+        DrawTableFigures(set.staging(), static_cast<int>(size), &renderer, &table);
     } catch (const RenderError& e) {
-      std::fprintf(stderr, "dynav: render error: %s (the tables are written; rerun with --no-figures)\n", e.what());
-      return kExitInternal;
+      render_error = e.what();
     }
   }
-  const std::string index = FormatPaperIndex(tables);
-  WriteFileAtomic((fs::path(out) / "index.md").string(), index);
-  WriteFileAtomic((fs::path(out) / "summary.json").string(), FormatPaperSummaryJson(tables));
+  Manifest top;
+  top.command = "paper";
+  for (size_t i = 0; i < tables.size(); ++i) {
+    const WorldDef& world = tables[i].world;
+    const WorldDef as_run = WorldAsRunBy(world, world.planners);
+    StageWorldFolder(&set, world.name + "/", as_run, world.arena.map_resolved_path, tables[i].records,
+                     {{"table.md", table_pages[i]}}, WorldManifest("paper", as_run, 1, 1, sources[i]));
+    top.sources.insert(top.sources.end(), sources[i].begin(), sources[i].end());
+  }
+  set.Add("index.md", FormatPaperIndex(tables));
+  set.Add("summary.json", FormatPaperSummaryJson(tables));
+  StageManifest(&set, "", top);
+  set.Commit();
+  if (!render_error.empty()) {
+    std::fprintf(stderr, "dynav: render error: %s (the tables are written; rerun with --no-figures)\n",
+                 render_error.c_str());
+    return kExitInternal;
+  }
   const auto [tested, consistent] = CountConsistentMetrics(tables);
   if (tested > 0) {
     std::printf("\nThe paper's published metrics: %d of %d consistent (p >= %g)\n", consistent, tested,
