@@ -15,6 +15,11 @@ option(DYNAV_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang only)" O
 set(DYNAV_SANITIZE "" CACHE STRING
     "Sanitizers for every target, e.g. address,undefined (see docs/ROBUSTNESS.md)")
 
+# No fused multiply-add contraction, so that dynav's own sums round the same
+# on every architecture (docs/REPRODUCIBILITY.md); on x86-64 without -march
+# there is nothing to contract, so this changes no result there.
+add_compile_options(-ffp-contract=off)
+
 # Set before any target so that libraries, tools, tests and fuzzers agree.
 if(DYNAV_SANITIZE)
   add_compile_options(-fsanitize=${DYNAV_SANITIZE} -fno-omit-frame-pointer
@@ -33,6 +38,7 @@ find_package(box2d CONFIG REQUIRED)
 find_package(Eigen3 CONFIG REQUIRED)
 find_package(yaml-cpp CONFIG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)  # header-only; the command line only
 
 # The simulation core: world files, physics, planning, metrics, reports.
 # Each folder under src/ is one stage of the data flow (see docs/ARCHITECTURE.md).
@@ -56,7 +62,7 @@ endif()
 file(GLOB DYNAV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cc)
 add_executable(dynav ${DYNAV_CLI_SOURCES})
 target_include_directories(dynav PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(dynav PRIVATE dynav::core)
+target_link_libraries(dynav PRIVATE dynav::core CLI11::CLI11)
 if(TARGET dynav::render)
   target_link_libraries(dynav PRIVATE dynav::render)
   target_compile_definitions(dynav PRIVATE DYNAV_HAVE_RENDER=1)

@@ -2,10 +2,11 @@
 # Installs the Debian 12 packages dynav builds against, when any is missing.
 set -euo pipefail
 packages=(cmake g++ make pkg-config
-          libbox2d-dev libeigen3-dev libyaml-cpp-dev
+          libbox2d-dev libeigen3-dev libyaml-cpp-dev libcli11-dev
           libosmesa6-dev libpng-dev libgif-dev libfreetype-dev fonts-dejavu-core
           libgtest-dev libbenchmark-dev libboost-graph-dev
-          clang libclang-rt-14-dev)  # clang and its runtime: scripts/fuzz.sh
+          libtsan2                   # ThreadSanitizer's runtime for gcc: build-tsan
+          clang libclang-rt-14-dev)  # clang and its runtime: fuzz.sh, compare_compilers.sh
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

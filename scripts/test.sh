@@ -1,8 +1,16 @@
 #!/usr/bin/env bash
-# Builds dynav and runs the whole test suite: in Release (./build), again
-# under AddressSanitizer and UndefinedBehaviorSanitizer (./build-asan), then
-# each fuzzer for DYNAV_FUZZ_SECONDS (default 30). DYNAV_TEST_QUICK=1 stops
-# after the Release suite. See docs/ROBUSTNESS.md.
+# Builds dynav and runs the whole test suite (what .ci/run calls):
+#   1. Release build and suite (./build, gcc), including the pinned runs.csv
+#      digests (scripts/runs_digests.sh);
+#   2. a clang Release build of the dynav program alone (./build-clang), whose
+#      runs.csv must equal gcc's byte for byte (scripts/compare_compilers.sh);
+#   3. the suite under AddressSanitizer and UndefinedBehaviorSanitizer
+#      (./build-asan);
+#   4. the suite under ThreadSanitizer (./build-tsan), then a --jobs 2 batch
+#      with --trace;
+#   5. each fuzzer for DYNAV_FUZZ_SECONDS (default 30).
+# DYNAV_TEST_QUICK=1 stops after step 1. See docs/ROBUSTNESS.md and
+# docs/REPRODUCIBILITY.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
@@ -11,12 +19,25 @@ if [ "${DYNAV_TEST_QUICK:-0}" = 1 ]; then
   exit 0
 fi
 
+bash scripts/compare_compilers.sh 200
+
 # The options apply to the build as well: gtest_discover_tests runs the tests.
 source .ci/sanitizer_env.sh
-# -O1 -g1 keeps stack traces readable (file and line) and compiles faster.
-cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
-  -DDYNAV_SANITIZE=address,undefined -DDYNAV_BUILD_BENCH=OFF >/dev/null
-cmake --build build-asan -j"$(nproc)"
-ctest --test-dir build-asan --output-on-failure -j"$(nproc)"
+# -O1 -g1 keeps stack traces readable (file and line) and compiles faster;
+# the sanitizer builds skip the benchmarks.
+sanitized_build() {  # FOLDER SANITIZERS
+  cmake -S . -B "$1" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
+    -DDYNAV_SANITIZE="$2" -DDYNAV_BUILD_BENCH=OFF >/dev/null
+  cmake --build "$1" -j"$(nproc)"
+  ctest --test-dir "$1" --output-on-failure -j"$(nproc)"
+}
+sanitized_build build-asan address,undefined
+sanitized_build build-tsan thread
+# The worker threads with the trace writers on, beyond what the suite runs.
+tsan_out="$(mktemp -d)"
+build-tsan/dynav run worlds/paper/table2-fast-obstacles.yaml --runs 16 --jobs 2 --trace --quiet \
+  --out "$tsan_out" >/dev/null
+rm -rf "$tsan_out"
+echo "ThreadSanitizer: --jobs 2 --trace batch clean"
 
 bash scripts/fuzz.sh "${DYNAV_FUZZ_SECONDS:-30}"

@@ -26,3 +26,7 @@ if(TARGET dynav::render)
     dynav_test(${test_source} dynav::render)
   endforeach()
 endif()
+
+# The pinned SHA-256 of runs.csv for two paper worlds (docs/REPRODUCIBILITY.md).
+add_test(NAME RunsDigests.PaperWorldsAt50Runs
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/runs_digests.sh check $<TARGET_FILE:dynav>)

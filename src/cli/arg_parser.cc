@@ -4,89 +4,129 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include <CLI/CLI.hpp>
+
 #include "dynav/input_error.h"
 
 namespace dynav::cli {
+namespace {
 
-ArgParser::ArgParser(std::string usage, std::string description)
-    : usage_(std::move(usage)), description_(std::move(description)) {}
+// dynav's help layout: the synopsis first, then what the command does, then
+// its arguments and options with their defaults.
+class HelpFormatter : public CLI::Formatter {
+ public:
+  explicit HelpFormatter(std::string usage) : usage_(std::move(usage)) {
+    column_width(30);
+    label("Positionals", "arguments");
+  }
 
-void ArgParser::AddFlag(const std::string& name, bool* out, const std::string& help) {
-  options_.push_back({name, "", help, [out](const std::string&) { *out = true; }});
+  std::string make_usage(const CLI::App*, std::string) const override {
+    return "usage: dynav " + usage_ + "\n";
+  }
+
+  std::string make_help(const CLI::App* app, std::string name, CLI::AppFormatMode mode) const override {
+    return make_usage(app, name) + "\n" + make_description(app) + make_positionals(app) +
+           make_groups(app, mode);
+  }
+
+ private:
+  std::string usage_;
+};
+
+// "--jobs" from "-j,--jobs": the name messages use.
+std::string LongName(const std::string& names) {
+  const size_t at = names.find("--");
+  return at == std::string::npos ? names : names.substr(at);
 }
 
-void ArgParser::AddString(const std::string& name, std::string* out, const std::string& metavar,
+std::string WithDefault(const std::string& help, const std::string& value) {
+  return help + " (default: " + value + ")";
+}
+
+}  // namespace
+
+struct ArgParser::Impl {
+  CLI::App app;
+  std::string command;  // "run", for "see dynav run --help"
+};
+
+ArgParser::ArgParser(std::string usage, std::string description) : impl_(std::make_unique<Impl>()) {
+  impl_->command = usage.substr(0, usage.find(' '));
+  impl_->app.description(std::move(description));
+  impl_->app.formatter(std::make_shared<HelpFormatter>(std::move(usage)));
+  impl_->app.option_defaults()->group("options");
+  impl_->app.set_help_flag("-h,--help", "show this help");
+}
+
+ArgParser::~ArgParser() = default;
+
+void ArgParser::AddFlag(const std::string& names, bool* out, const std::string& help) {
+  impl_->app.add_flag(names, *out, help)->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+}
+
+void ArgParser::AddString(const std::string& names, std::string* out, const std::string& metavar,
                           const std::string& help) {
-  options_.push_back({name, metavar, help, [out](const std::string& v) { *out = v; }});
+  impl_->app.add_option(names, *out, out->empty() ? help : WithDefault(help, *out))
+      ->type_name(metavar)
+      ->option_text(metavar)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
 }
 
-void ArgParser::AddInt(const std::string& name, long long* out, const std::string& metavar,
+void ArgParser::AddInt(const std::string& names, long long* out, const std::string& metavar,
                        const std::string& help, long long min_value, long long max_value) {
-  options_.push_back({name, metavar, help, [=](const std::string& v) {
-                        errno = 0;
-                        char* end = nullptr;
-                        const long long parsed = std::strtoll(v.c_str(), &end, 10);
-                        if (v.empty() || *end != '\0' || errno == ERANGE || parsed < min_value ||
-                            parsed > max_value) {
-                          throw InputError("dynav", "--" + name + " expects an integer in [" +
-                                                        std::to_string(min_value) + ", " +
-                                                        std::to_string(max_value) + "], got '" +
-                                                        v + "'");
-                        }
-                        *out = parsed;
-                      }});
+  const std::string name = LongName(names);
+  const bool has_default = *out >= min_value && *out <= max_value;
+  // Parsed here rather than by CLI11 so that the message names the range.
+  auto set = [=](const std::string& v) {
+    errno = 0;
+    char* end = nullptr;
+    const long long parsed = std::strtoll(v.c_str(), &end, 10);
+    if (v.empty() || *end != '\0' || errno == ERANGE || parsed < min_value || parsed > max_value) {
+      throw InputError("dynav", name + " expects an integer in [" + std::to_string(min_value) + ", " +
+                                    std::to_string(max_value) + "], got '" + v + "'");
+    }
+    *out = parsed;
+  };
+  impl_->app
+      .add_option_function<std::string>(names, set, has_default ? WithDefault(help, std::to_string(*out)) : help)
+      ->type_name(metavar)  // for CLI11's "--runs: 1 required N missing"
+      ->option_text(metavar)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
 }
 
-const ArgParser::Option* ArgParser::Find(const std::string& name) const {
-  for (const Option& o : options_)
-    if (o.name == name) return &o;
-  return nullptr;
+void ArgParser::AddPositionals(const std::string& name, std::vector<std::string>* out,
+                               const std::string& help) {
+  impl_->app.add_option(name, *out, help)->option_text("...");
 }
 
-bool ArgParser::Parse(const Args& args, std::vector<std::string>* positionals) {
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& arg = args[i];
-    if (arg == "--help" || arg == "-h") {
-      PrintHelp();
-      return false;
-    }
-    if (arg.size() < 3 || arg.compare(0, 2, "--") != 0) {
-      positionals->push_back(arg);
-      continue;
-    }
-    std::string name = arg.substr(2);
-    std::string value;
-    bool has_value = false;
-    if (const size_t eq = name.find('='); eq != std::string::npos) {
-      value = name.substr(eq + 1);
-      name.resize(eq);
-      has_value = true;
-    }
-    const Option* option = Find(name);
-    if (option == nullptr)
-      throw InputError("dynav", "unknown option '--" + name + "' (see dynav " +
-                                    usage_.substr(0, usage_.find(' ')) + " --help)");
-    if (option->metavar.empty()) {
-      if (has_value) throw InputError("dynav", "option '--" + name + "' takes no value");
-    } else if (!has_value) {
-      if (i + 1 >= args.size())
-        throw InputError("dynav", "option '--" + name + "' needs a value " + option->metavar);
-      value = args[++i];
-    }
-    option->set(value);
+bool ArgParser::Parse(const Args& args) {
+  CLI::App& app = impl_->app;
+  const std::string see = " (see dynav " + impl_->command + " --help)";
+  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them last first
+  try {
+    app.parse(reversed);
+  } catch (const CLI::CallForHelp&) {
+    PrintHelp();
+    return false;
+  } catch (const CLI::ExtrasError&) {
+    const std::vector<std::string> extras = app.remaining();
+    const std::string first = extras.empty() ? "" : extras.front();
+    if (!first.empty() && first[0] == '-' && first != "-")
+      throw InputError("dynav", "unknown option '" + first + "'" + see);
+    throw InputError("dynav", "unexpected argument '" + first + "'" + see);
+  } catch (const CLI::ParseError& e) {
+    throw InputError("dynav", e.what() + see);
+  }
+  // CLI11 keeps the last of a repeated option; a repeat is more likely a
+  // mistake (an edited command line) than a wish, so it is an error.
+  for (const CLI::Option* option : app.get_options()) {
+    if (option->get_positional() || option->count() < 2) continue;
+    throw InputError("dynav", "option " + option->get_name() + " given " + std::to_string(option->count()) +
+                                  " times; give it once" + see);
   }
   return true;
 }
 
-void ArgParser::PrintHelp() const {
-  std::printf("usage: dynav %s\n\n%s\n", usage_.c_str(), description_.c_str());
-  if (options_.empty()) return;
-  std::printf("\noptions:\n");
-  for (const Option& o : options_) {
-    std::string left = "--" + o.name + (o.metavar.empty() ? "" : " " + o.metavar);
-    std::printf("  %-22s %s\n", left.c_str(), o.help.c_str());
-  }
-  std::printf("  %-22s %s\n", "--help", "show this help");
-}
+void ArgParser::PrintHelp() const { std::fputs(impl_->app.help().c_str(), stdout); }
 
 }  // namespace dynav::cli

@@ -1,8 +1,12 @@
-// A small command-line parser shared by the subcommands: --name VALUE or
-// --name=VALUE options, boolean flags, positionals, and --help.
+// The subcommands' command-line parser: a thin layer over CLI11 that keeps
+// CLI11 in one file and gives every command the same rules. Options take
+// `--name VALUE`, `--name=VALUE` or, when they have one, a short form
+// (`-j 2`, `-j2`); `--` ends the options; an option given twice, an unknown
+// option or a bad value is an InputError (exit 2); `-h`/`--help` prints the
+// help, defaults included.
 #pragma once
 
-#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -14,31 +18,32 @@ class ArgParser {
  public:
   // usage: the synopsis after "dynav", e.g. "run WORLD.yaml... [options]".
   ArgParser(std::string usage, std::string description);
+  ~ArgParser();
+  ArgParser(const ArgParser&) = delete;
+  ArgParser& operator=(const ArgParser&) = delete;
 
-  void AddFlag(const std::string& name, bool* out, const std::string& help);
-  void AddString(const std::string& name, std::string* out, const std::string& metavar,
+  // names: the long name and optionally a short one, CLI11 style: "--out" or
+  // "-o,--out". The help shows the default: *out as it is when the option is
+  // added (a string's when it is not empty, an integer's when it lies in
+  // [min_value, max_value]). A default outside those is a sentinel ("the
+  // world's own"), which the help text must then put in words.
+  void AddFlag(const std::string& names, bool* out, const std::string& help);
+  void AddString(const std::string& names, std::string* out, const std::string& metavar,
                  const std::string& help);
-  void AddInt(const std::string& name, long long* out, const std::string& metavar,
+  void AddInt(const std::string& names, long long* out, const std::string& metavar,
               const std::string& help, long long min_value, long long max_value);
+  // The arguments that are not options, in order; name is shown in the help.
+  void AddPositionals(const std::string& name, std::vector<std::string>* out, const std::string& help);
 
-  // Parses args and returns the positionals. Returns false when --help was
-  // asked for (the help has then been printed). Bad usage throws InputError.
-  bool Parse(const Args& args, std::vector<std::string>* positionals);
+  // Parses args. Returns false when --help was asked for (the help has then
+  // been printed). Bad usage throws InputError.
+  bool Parse(const Args& args);
 
   void PrintHelp() const;
 
  private:
-  struct Option {
-    std::string name;
-    std::string metavar;  // empty for flags
-    std::string help;
-    std::function<void(const std::string&)> set;
-  };
-  const Option* Find(const std::string& name) const;
-
-  std::string usage_;
-  std::string description_;
-  std::vector<Option> options_;
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace dynav::cli

@@ -33,7 +33,8 @@ int RunCheck(const Args& args) {
                    "`OK FILE (summary)` for a valid file and FILE:LINE:COL: error: ... for\n"
                    "a bad one. Exits 2 when any file is bad.");
   std::vector<std::string> files;
-  if (!parser.Parse(args, &files)) return kExitOk;
+  parser.AddPositionals("WORLD.yaml", &files, "world files to check");
+  if (!parser.Parse(args)) return kExitOk;
   if (files.empty()) throw InputError("dynav", "check needs at least one WORLD.yaml (see dynav check --help)");
   bool all_valid = true;
   for (const std::string& file : files) {

@@ -105,9 +105,10 @@ int RunMerge(const Args& args) {
                    "Joins the outputs of `dynav run --shard K/N` (one folder per shard, each "
                    "holding world folders with runs.csv, timings.csv and world.yaml) into "
                    "exactly what one unsharded run writes.");
-  parser.AddString("out", &out, "DIR", "output folder (required)");
+  parser.AddString("-o,--out", &out, "DIR", "output folder (required)");
   std::vector<std::string> shard_dirs;
-  if (!parser.Parse(args, &shard_dirs)) return kExitOk;
+  parser.AddPositionals("SHARD_DIR", &shard_dirs, "the --out folders of the shards");
+  if (!parser.Parse(args)) return kExitOk;
   if (out.empty()) throw InputError("dynav", "merge needs --out DIR (see dynav merge --help)");
   if (shard_dirs.empty())
     throw InputError("dynav", "merge needs at least one SHARD_DIR (see dynav merge --help)");

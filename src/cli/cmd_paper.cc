@@ -63,18 +63,16 @@ int PaperCommand(const Args& args) {
   long long runs = 500, seed = -1, jobs = std::max(1u, std::thread::hardware_concurrency()), size = 800;
   std::string out = "out/paper", worlds_folder = "worlds/paper";
   bool quiet = false, no_figures = false;
-  parser.AddInt("runs", &runs, "N", "paired runs per table (default 500)", 1, 1000000);
-  parser.AddInt("seed", &seed, "S", "world seed for all four tables (default: each world's own)", 0,
+  parser.AddInt("-n,--runs", &runs, "N", "paired runs per table", 1, 1000000);
+  parser.AddInt("-s,--seed", &seed, "S", "world seed for all four tables (default: each world's own)", 0,
                 std::numeric_limits<long long>::max());
-  parser.AddInt("jobs", &jobs, "J", "worker threads (default: all cores)", 1, 256);
-  parser.AddString("out", &out, "DIR", "output folder (default: out/paper)");
-  parser.AddString("worlds", &worlds_folder, "DIR", "folder of the paper worlds (default: worlds/paper)");
-  parser.AddInt("size", &size, "PX", "figure size in pixels (default 800)", 64, 4096);
-  parser.AddFlag("no-figures", &no_figures, "skip the figures and GIFs");
-  parser.AddFlag("quiet", &quiet, "no progress bar");
-  std::vector<std::string> positionals;
-  if (!parser.Parse(args, &positionals)) return kExitOk;
-  if (!positionals.empty()) throw InputError("dynav", "paper takes no positional arguments (see dynav paper --help)");
+  parser.AddInt("-j,--jobs", &jobs, "J", "worker threads; the default is this machine's core count", 1, 256);
+  parser.AddString("-o,--out", &out, "DIR", "output folder");
+  parser.AddString("--worlds", &worlds_folder, "DIR", "folder of the paper worlds");
+  parser.AddInt("--size", &size, "PX", "figure size in pixels", 64, 4096);
+  parser.AddFlag("--no-figures", &no_figures, "skip the figures and GIFs");
+  parser.AddFlag("-q,--quiet", &quiet, "no progress bar");
+  if (!parser.Parse(args)) return kExitOk;
 
   std::vector<PaperTableResult> tables;
   for (const std::string& path : PaperWorldFiles(worlds_folder)) {

@@ -37,11 +37,12 @@ int RunPlan(const Args& args) {
                    "map and prints its length, the number of expanded cells and the path as\n"
                    "X,Y pairs. Coordinates are the map file's: x the column, y the row from\n"
                    "the top.");
-  parser.AddString("from", &from, "X,Y", "start cell");
-  parser.AddString("to", &to, "X,Y", "goal cell");
-  parser.AddString("heuristic", &heuristic_name, "H", kHeuristicHelp);
+  parser.AddString("--from", &from, "X,Y", "start cell");
+  parser.AddString("--to", &to, "X,Y", "goal cell");
+  parser.AddString("--heuristic", &heuristic_name, "H", kHeuristicHelp);
   std::vector<std::string> files;
-  if (!parser.Parse(args, &files)) return kExitOk;
+  parser.AddPositionals("MAP.map", &files, "a MovingAI map file");
+  if (!parser.Parse(args)) return kExitOk;
   if (files.size() != 1) throw InputError("dynav", "plan expects one MAP.map (see dynav plan --help)");
   if (from.empty() || to.empty()) throw InputError("dynav", "plan needs --from X,Y and --to X,Y");
   const SearchOptions options{ParseHeuristic(heuristic_name), false};

@@ -21,15 +21,16 @@ int RenderCommand(const Args& args) {
   long long run = 0, size = kDefaultFrameSize, every = 1;
   std::string planner_name, out = "out";
   bool frames = false, gif = false;
-  parser.AddInt("run", &run, "K", "run index, 0-based (default 0)", 0, 100000000);
-  parser.AddString("planner", &planner_name, "P", "planner name (default: the world's first)");
-  parser.AddString("out", &out, "DIR", "output folder (default: out)");
-  parser.AddInt("size", &size, "PX", "image width and height in pixels (default 800)", 64, 4096);
-  parser.AddFlag("frames", &frames, "also write every N-th frame as PNG");
-  parser.AddFlag("gif", &gif, "also write an animated GIF");
-  parser.AddInt("every", &every, "N", "draw every N-th tick in frames and GIF (default 1)", 1, 1000000);
+  parser.AddInt("-r,--run", &run, "K", "run index, 0-based", 0, 100000000);
+  parser.AddString("-p,--planner", &planner_name, "P", "planner name (default: the world's first)");
+  parser.AddString("-o,--out", &out, "DIR", "output folder");
+  parser.AddInt("--size", &size, "PX", "image width and height in pixels", 64, 4096);
+  parser.AddFlag("--frames", &frames, "also write every N-th frame as PNG");
+  parser.AddFlag("--gif", &gif, "also write an animated GIF");
+  parser.AddInt("--every", &every, "N", "draw every N-th tick in frames and GIF", 1, 1000000);
   std::vector<std::string> paths;
-  if (!parser.Parse(args, &paths)) return kExitOk;
+  parser.AddPositionals("WORLD.yaml", &paths, "the world file");
+  if (!parser.Parse(args)) return kExitOk;
   if (paths.size() != 1) throw InputError("dynav", "render needs exactly one WORLD.yaml (see dynav render --help)");
 
   const WorldDef world = LoadWorld(paths[0]);

@@ -95,18 +95,19 @@ int RunCommand(const Args& args) {
   long long runs = 0, seed = -1, jobs = 1;
   std::string planners, out = "out", shard;
   bool trace = false, quiet = false, resume = false;
-  parser.AddInt("runs", &runs, "N", "number of runs (default: the world's `runs`)", 1, 1000000);
-  parser.AddInt("seed", &seed, "S", "world seed (default: the world's `seed`)", 0,
+  parser.AddInt("-n,--runs", &runs, "N", "number of runs (default: the world's `runs`)", 1, 1000000);
+  parser.AddInt("-s,--seed", &seed, "S", "world seed (default: the world's `seed`)", 0,
                 std::numeric_limits<long long>::max());
-  parser.AddString("planners", &planners, "A,B", "planners to run (default: all in the world)");
-  parser.AddInt("jobs", &jobs, "J", "worker threads (output is the same for every J)", 1, 256);
-  parser.AddString("out", &out, "DIR", "output folder (default: out)");
-  parser.AddString("shard", &shard, "K/N", "run only the run indices i with i mod N == K-1");
-  parser.AddFlag("trace", &trace, "also write trace.csv: every body at every substep");
-  parser.AddFlag("resume", &resume, "continue an interrupted run of the same command in DIR");
-  parser.AddFlag("quiet", &quiet, "no progress bar");
+  parser.AddString("-p,--planners", &planners, "A,B", "planners to run (default: all in the world)");
+  parser.AddInt("-j,--jobs", &jobs, "J", "worker threads (output is the same for every J)", 1, 256);
+  parser.AddString("-o,--out", &out, "DIR", "output folder");
+  parser.AddString("--shard", &shard, "K/N", "run only the run indices i with i mod N == K-1");
+  parser.AddFlag("--trace", &trace, "also write trace.csv: every body at every substep");
+  parser.AddFlag("--resume", &resume, "continue an interrupted run of the same command in DIR");
+  parser.AddFlag("-q,--quiet", &quiet, "no progress bar");
   std::vector<std::string> paths;
-  if (!parser.Parse(args, &paths)) return kExitOk;
+  parser.AddPositionals("WORLD.yaml", &paths, "world files to run");
+  if (!parser.Parse(args)) return kExitOk;
   if (paths.empty()) throw InputError("dynav", "run needs at least one WORLD.yaml (see dynav run --help)");
 
   BatchOptions options;

@@ -34,10 +34,11 @@ int RunScen(const Args& args) {
                    "files (y down), us = microseconds of the query. The last line counts the\n"
                    "instances whose length matches the optimum within 1e-4 relative; the exit\n"
                    "status is 1 when any does not.");
-  parser.AddInt("limit", &limit, "N", "answer only the first N instances", 0, 1LL << 40);
-  parser.AddString("heuristic", &heuristic_name, "H", kHeuristicHelp);
+  parser.AddInt("--limit", &limit, "N", "answer only the first N instances (default: all)", 0, 1LL << 40);
+  parser.AddString("--heuristic", &heuristic_name, "H", kHeuristicHelp);
   std::vector<std::string> files;
-  if (!parser.Parse(args, &files)) return kExitOk;
+  parser.AddPositionals("FILE", &files, "MAP.map, then SCEN.scen");
+  if (!parser.Parse(args)) return kExitOk;
   if (files.size() != 2) throw InputError("dynav", "scen expects MAP.map and SCEN.scen (see dynav scen --help)");
   const SearchOptions options{ParseHeuristic(heuristic_name), false};
 
