@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # gcc and clang must give the same runs.csv, byte for byte: builds the dynav
-# program alone with clang in ./build-clang (Release; no tests, benchmarks or
-# renderer, to keep it short), runs the four paper worlds at RUNS runs
+# program alone with clang in ./build-clang (Release; no tests or benchmarks,
+# to keep it short), runs the four paper worlds at RUNS runs
 # (default 200) with it and with ./build/dynav (gcc, scripts/build.sh), and
 # compares. Exits 1 on any difference. See docs/REPRODUCIBILITY.md.
 set -euo pipefail
@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 runs="${1:-200}"
 
 CXX=clang++ cmake -S . -B build-clang -DCMAKE_BUILD_TYPE=Release -DDYNAV_BUILD_TESTS=OFF \
-  -DDYNAV_BUILD_BENCH=OFF -DDYNAV_BUILD_RENDER=OFF >/dev/null
+  -DDYNAV_BUILD_BENCH=OFF -DDYNAV_BUILD_RENDER=ON >/dev/null  # the command links the renderer
 cmake --build build-clang -j"$(nproc)" --target dynav
 
 compiler() { sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$1/CMakeCache.txt"; }

@@ -26,7 +26,12 @@ std::vector<ObstacleSpec> PlaceObstacles(const WorldDef& world, int run_index) {
   for (int i = 0; i < def.count; ++i) {
     bool found = false;
     for (int attempt = 0; attempt < kPlacementAttempts && !found; ++attempt) {
-      const Vec2 p(random.Uniform(r, world.arena.width - r), random.Uniform(r, world.arena.height - r));
+      // Two statements, so every compiler draws in the same order: C++ leaves
+      // the order of a call's arguments open (gcc went right to left, clang
+      // left to right). y first keeps the numbers gcc always gave.
+      const double y = random.Uniform(r, world.arena.height - r);
+      const double x = random.Uniform(r, world.arena.width - r);
+      const Vec2 p(x, y);
       if ((p - start).norm() < keep_out || (p - goal).norm() < keep_out) continue;
       if (world.arena.DiskOverlapsBlocked(p, r)) continue;
       found = std::none_of(placed.begin(), placed.end(), [&](const ObstacleSpec& o) {
