@@ -4,6 +4,7 @@
 
 #include <set>
 #include <sstream>
+#include <string>
 
 #include "cli_runner.h"
 
@@ -33,10 +34,19 @@ std::multiset<std::pair<std::string, int>> RowsOf(const std::string& csv) {
   return rows;
 }
 
+// The batch must outlast the signal below. Under ThreadSanitizer (gcc defines
+// __SANITIZE_THREAD__) dynav runs about 60 times slower: fewer runs still
+// take seconds, and spare CI minutes.
+#ifdef __SANITIZE_THREAD__
+constexpr const char* kResumeRuns = "200";
+#else
+constexpr const char* kResumeRuns = "2500";
+#endif
+
 TEST(ResumeTest, InterruptedThenResumedEqualsUninterrupted) {
   const auto dir = FreshTempDir("resume");
-  const std::string command =
-      "run worlds/paper/table3-fast-robot.yaml --runs 2500 --jobs 2 --quiet --out ";
+  const std::string command = std::string("run worlds/paper/table3-fast-robot.yaml --runs ") + kResumeRuns +
+                              " --jobs 2 --quiet --out ";
   const auto whole = dir / "whole", parts = dir / "parts";
   ASSERT_EQ(RunDynav(command + "'" + whole.string() + "'").status, 0);
 
@@ -50,7 +60,7 @@ TEST(ResumeTest, InterruptedThenResumedEqualsUninterrupted) {
   EXPECT_TRUE(std::filesystem::exists(folder / "RESUME.txt"));
   const auto partial = RowsOf(ReadFile(folder / "runs.csv"));
   EXPECT_GT(partial.size(), 0u);
-  EXPECT_LT(partial.size(), 5000u);
+  EXPECT_LT(partial.size(), 2 * std::stoul(kResumeRuns));
   for (const auto& row : partial) {
     EXPECT_EQ(partial.count(row), 1u);                       // no duplicates
     EXPECT_EQ(partial.count({row.first == "A" ? "B" : "A", row.second}), 1u);  // both planners
