@@ -33,6 +33,10 @@ class HelpFormatter : public CLI::Formatter {
   std::string usage_;
 };
 
+// "jobs" is taken as "--jobs": to CLI11 a name without a dash would be a
+// positional.
+std::string OptionNames(const std::string& names) { return names.rfind('-', 0) == 0 ? names : "--" + names; }
+
 // "--jobs" from "-j,--jobs": the name messages use.
 std::string LongName(const std::string& names) {
   const size_t at = names.find("--");
@@ -61,12 +65,12 @@ ArgParser::ArgParser(std::string usage, std::string description) : impl_(std::ma
 ArgParser::~ArgParser() = default;
 
 void ArgParser::AddFlag(const std::string& names, bool* out, const std::string& help) {
-  impl_->app.add_flag(names, *out, help)->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  impl_->app.add_flag(OptionNames(names), *out, help)->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
 }
 
 void ArgParser::AddString(const std::string& names, std::string* out, const std::string& metavar,
                           const std::string& help) {
-  impl_->app.add_option(names, *out, out->empty() ? help : WithDefault(help, *out))
+  impl_->app.add_option(OptionNames(names), *out, out->empty() ? help : WithDefault(help, *out))
       ->type_name(metavar)
       ->option_text(metavar)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
@@ -74,7 +78,7 @@ void ArgParser::AddString(const std::string& names, std::string* out, const std:
 
 void ArgParser::AddInt(const std::string& names, long long* out, const std::string& metavar,
                        const std::string& help, long long min_value, long long max_value) {
-  const std::string name = LongName(names);
+  const std::string name = LongName(OptionNames(names));
   const bool has_default = *out >= min_value && *out <= max_value;
   // Parsed here rather than by CLI11 so that the message names the range.
   auto set = [=](const std::string& v) {
@@ -88,7 +92,7 @@ void ArgParser::AddInt(const std::string& names, long long* out, const std::stri
     *out = parsed;
   };
   impl_->app
-      .add_option_function<std::string>(names, set, has_default ? WithDefault(help, std::to_string(*out)) : help)
+      .add_option_function<std::string>(OptionNames(names), set, has_default ? WithDefault(help, std::to_string(*out)) : help)
       ->type_name(metavar)  // for CLI11's "--runs: 1 required N missing"
       ->option_text(metavar)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);

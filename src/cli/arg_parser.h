@@ -23,7 +23,7 @@ class ArgParser {
   ArgParser& operator=(const ArgParser&) = delete;
 
   // names: the long name and optionally a short one, CLI11 style: "--out" or
-  // "-o,--out". The help shows the default: *out as it is when the option is
+  // "-o,--out" ("out" alone means "--out"). The help shows the default: *out as it is when the option is
   // added (a string's when it is not empty, an integer's when it lies in
   // [min_value, max_value]). A default outside those is a sentinel ("the
   // world's own"), which the help text must then put in words.
