@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dynav/run_record.h"
+#include "dynav/simulation.h"
 #include "dynav/world_def.h"
 
 namespace dynav {
@@ -28,6 +29,9 @@ struct BatchOptions {
   const std::atomic<bool>* stop = nullptr;
   // Called after each finished run index (from worker threads, serialised).
   std::function<void(int done, int total)> progress;
+  // Builds each run's planner; empty means CreatePlanner. Called from worker
+  // threads, once per run and planner.
+  PlannerFactory factory;
 };
 
 struct BatchResult {

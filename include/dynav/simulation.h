@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <vector>
 
 #include "dynav/cost_layer.h"
@@ -48,10 +50,67 @@ class RunObserver {
 // Throws InputError when random placement finds no room.
 std::vector<ObstacleSpec> PlaceObstacles(const WorldDef& world, int run_index);
 
+// The mutable state of one run (docs/EMBEDDING.md). The WorldDef is the
+// read-only model and must outlive the Simulation; the Simulation owns what
+// changes as the run goes: the physics world, the planning grid, the tick,
+// the robot and the record.
+//
+// At every tick the robot has sensed the obstacles (sensed()) and the grid
+// holds the static cells and those obstacles' margins; a planner reads both
+// and Step(command) moves the robot while the obstacles move, then senses
+// the next tick. Step(c) is Advance(c) then Sense(): callers that watch a
+// tick as it was planned (traces, frames) call the two apart.
+class Simulation {
+ public:
+  // Run run_index of world, sensed with planner's sensing radius and marked
+  // with its safety margin; planner.name names the run in its record.
+  // Throws InputError when random placement finds no room.
+  Simulation(const WorldDef& world, const PlannerDef& planner, int run_index);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  const WorldDef& world() const;
+  const PlannerDef& planner() const;
+  // Whether the run has ended (reached, crashed or timed out).
+  bool done() const;
+  int tick() const;  // the tick about to be played; ticks played so far
+  const RobotState& robot() const;
+  Cell goal() const;
+  // This tick's sensed obstacles and planning grid.
+  const std::vector<SensedObstacle>& sensed() const;
+  const PlanningGrid& grid() const;
+  // The record so far; complete (outcome, iterations) once done().
+  const RunRecord& record() const;
+  RunRecord& mutable_record();  // for the planner's own columns
+
+  // Plays one tick with command (|vx|, |vy| <= max_speed) and senses the
+  // next. Returns done(). Must not be called once done.
+  bool Step(MoveCommand command);
+  // Step's first half: the move, the obstacles' motion and the collision
+  // test. When samples is not null it receives the robot and the obstacles
+  // at every substep (BodySample). grid() and sensed() still show the tick
+  // just played until Sense().
+  void Advance(MoveCommand command, std::vector<BodySample>* samples = nullptr);
+  // Step's second half: senses and rasterizes the next tick (nothing once
+  // done).
+  void Sense();
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+// Builds the planner of a PlannerDef (CreatePlanner, or a caller's own).
+using PlannerFactory = std::function<std::unique_ptr<Planner>(const PlannerDef&)>;
+
 // Simulates run run_index of world with planner until the robot reaches the
 // goal, crashes or times out. Every planner meets the same initial world for
-// the same run index.
+// the same run index. factory builds the planner (CreatePlanner when empty).
 RunRecord SimulateRun(const WorldDef& world, const PlannerDef& planner, int run_index,
-                      RunObserver* observer = nullptr);
+                      RunObserver* observer = nullptr, const PlannerFactory& factory = {});
+// The same with a planner the caller built (it is used for this run only).
+RunRecord SimulateRun(const WorldDef& world, const PlannerDef& planner_def, Planner* planner,
+                      int run_index, RunObserver* observer = nullptr);
 
 }  // namespace dynav

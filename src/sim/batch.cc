@@ -57,10 +57,10 @@ BatchResult RunBatch(const WorldDef& world, const BatchOptions& options) {
           const size_t slot = task * np + p;
           if (options.trace) {
             TraceCsvWriter trace(planners[p].name, run_indices[task]);
-            records[slot] = SimulateRun(world, planners[p], run_indices[task], &trace);
+            records[slot] = SimulateRun(world, planners[p], run_indices[task], &trace, options.factory);
             traces[slot] = std::move(trace.text());
           } else {
-            records[slot] = SimulateRun(world, planners[p], run_indices[task]);
+            records[slot] = SimulateRun(world, planners[p], run_indices[task], nullptr, options.factory);
           }
         }
       } catch (const EnergyGuardFailure& e) {

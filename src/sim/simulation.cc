@@ -25,8 +25,8 @@ bool AtGoal(const WorldDef& world, Cell cell) {
 }
 
 // Obstacles whose disk comes within sensing_radius of the robot's centre.
-void Sense(const std::vector<ObstacleState>& obstacles, const Vec2& robot_centre,
-           double sensing_radius, std::vector<SensedObstacle>* sensed) {
+void SenseObstacles(const std::vector<ObstacleState>& obstacles, const Vec2& robot_centre,
+                    double sensing_radius, std::vector<SensedObstacle>* sensed) {
   sensed->clear();
   for (size_t i = 0; i < obstacles.size(); ++i) {
     const ObstacleState& o = obstacles[i];
@@ -59,139 +59,205 @@ struct PlanTimer {
 
 }  // namespace
 
-RunRecord SimulateRun(const WorldDef& world, const PlannerDef& planner_def, int run_index,
-                      RunObserver* observer) {
+struct Simulation::State {
+  State(const WorldDef& w, const PlannerDef& p, int run_index)
+      : world(w),
+        planner(p),
+        physics(w, PlaceObstacles(w, run_index)),
+        grid(w.arena.width, w.arena.height),
+        robot{w.robot.start, w.robot.max_speed, w.robot.radius} {}
+
+  const WorldDef& world;
+  const PlannerDef planner;
+  PhysicsWorld physics;
+  PlanningGrid grid;
+  RobotState robot;
   RunRecord record;
-  record.world = world.name;
-  record.planner = planner_def.name;
-  record.run = run_index;
-  record.seed = RunSeed(world.seed, static_cast<std::uint64_t>(run_index));
-
-  PhysicsWorld physics(world, PlaceObstacles(world, run_index));
-  std::unique_ptr<Planner> planner = CreatePlanner(planner_def);
-  PlanningGrid grid(world.arena.width, world.arena.height);
-  grid.ResetToStatic(world.arena.blocked);
-  InflateStatic(world.robot.radius, &grid);
-  CostLayer cost(grid.size());
-  const int substeps = world.physics.substeps;
-  const double dt = 1.0 / substeps;
-  const double margin = world.robot.radius + planner_def.safety_margin;
-  const ArenaDef& arena = world.arena;
-  const auto is_static = [&arena](int x, int y) { return arena.IsBlocked(Cell{x, y}); };
-  const double initial_energy = physics.ObstacleKineticEnergy();
-
-  RobotState robot{world.robot.start, world.robot.max_speed, world.robot.radius};
+  int tick = 0;
+  bool done = false;
+  double initial_energy = 0.0;
   std::vector<ObstacleState> before, after;
   std::vector<SensedObstacle> sensed;
+
+  void Finish(Outcome outcome) {
+    done = true;
+    record.outcome = outcome;
+    record.crashed = outcome == Outcome::kCrashed ? 1 : 0;
+    record.iterations = record.moves + (outcome == Outcome::kReached ? 2 : 1);
+  }
+};
+
+Simulation::Simulation(const WorldDef& world, const PlannerDef& planner, int run_index)
+    : state_(std::make_unique<State>(world, planner, run_index)) {
+  State& st = *state_;
+  st.record.world = world.name;
+  st.record.planner = planner.name;
+  st.record.run = run_index;
+  st.record.seed = RunSeed(world.seed, static_cast<std::uint64_t>(run_index));
+  st.grid.ResetToStatic(world.arena.blocked);
+  InflateStatic(world.robot.radius, &st.grid);
+  st.initial_energy = st.physics.ObstacleKineticEnergy();
+  if (AtGoal(world, st.robot.cell))
+    st.Finish(Outcome::kReached);
+  else if (world.max_ticks <= 0)
+    st.Finish(Outcome::kTimeout);
+  Sense();
+}
+
+Simulation::~Simulation() = default;
+
+const WorldDef& Simulation::world() const { return state_->world; }
+const PlannerDef& Simulation::planner() const { return state_->planner; }
+bool Simulation::done() const { return state_->done; }
+int Simulation::tick() const { return state_->tick; }
+const RobotState& Simulation::robot() const { return state_->robot; }
+Cell Simulation::goal() const { return state_->world.robot.goal; }
+const std::vector<SensedObstacle>& Simulation::sensed() const { return state_->sensed; }
+const PlanningGrid& Simulation::grid() const { return state_->grid; }
+const RunRecord& Simulation::record() const { return state_->record; }
+RunRecord& Simulation::mutable_record() { return state_->record; }
+
+void Simulation::Sense() {
+  State& st = *state_;
+  if (st.done) return;
+  // Sense: the obstacles at the start of the tick.
+  st.physics.GetObstacles(&st.before);
+  SenseObstacles(st.before, CellCentre(st.robot.cell), st.planner.sensing_radius, &st.sensed);
+  // Rasterize: static cells, then the sensed obstacles with their margins.
+  // Only last tick's marks are cleared: a full reset costs O(cells).
+  st.grid.ClearObstacles();
+  RasterizeObstacles(st.sensed, st.world.robot.radius + st.planner.safety_margin, &st.grid);
+}
+
+bool Simulation::Step(MoveCommand command) {
+  Advance(command);
+  Sense();
+  return state_->done;
+}
+
+void Simulation::Advance(MoveCommand command, std::vector<BodySample>* samples) {
+  State& st = *state_;
+  assert(!st.done);
+  const WorldDef& world = st.world;
+  const ArenaDef& arena = world.arena;
+  RobotState& robot = st.robot;
+  RunRecord& record = st.record;
+  const int substeps = world.physics.substeps;
+  const double dt = 1.0 / substeps;
+  const int tick = st.tick;
+  const auto is_static = [&arena](int x, int y) { return arena.IsBlocked(Cell{x, y}); };
+  const Vec2 p = CellCentre(robot.cell);
+  const Vec2 v(command.vx, command.vy);
+  assert(std::abs(command.vx) <= robot.max_speed && std::abs(command.vy) <= robot.max_speed);
+
+  // Act and collide: the robot moves from p to p + v while Box2D steps the
+  // obstacles; each substep is swept exactly against every obstacle, and
+  // the whole move against the static cells and the border.
+  if (samples != nullptr) {
+    samples->clear();
+    AppendSamples(0, p, v, robot.radius, st.before, samples);
+  }
+  const SweptHit wall = SweepDiskStatic(p, p + v, robot.radius, arena.width, arena.height, is_static);
+  double first_contact = -1.0;  // ticks since the run began
+  for (int s = 0; s < substeps; ++s) {
+    double substep_contact = 2.0;  // fraction of the tick; > 1 means none
+    int substep_hit = RunRecord::kHitNone;
+    const Vec2 robot_from = p + v * (double(s) / substeps);
+    const Vec2 robot_to = p + v * (double(s + 1) / substeps);
+    st.physics.SetRobot(robot_from, v);
+    st.physics.Step(dt);
+    st.physics.GetObstacles(&st.after);
+    double substep_min_distance = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < st.after.size() && first_contact < 0.0; ++i) {
+      const double contact = st.after[i].radius + robot.radius;
+      const SweptContact c =
+          SweepCircles(robot_from, robot_to, st.before[i].position, st.after[i].position, contact);
+      substep_min_distance = std::min(substep_min_distance, c.min_distance - contact);
+      if (c.hit && (s + c.time) / substeps < substep_contact) {
+        substep_contact = (s + c.time) / substeps;
+        substep_hit = static_cast<int>(i);
+      }
+    }
+    if (wall.hit && wall.time <= double(s + 1) / substeps && wall.time < substep_contact) {
+      substep_contact = wall.time;
+      substep_hit = RunRecord::kHitStatic;
+    }
+    if (first_contact < 0.0) {
+      record.min_clearance = std::min(record.min_clearance, substep_min_distance);
+      if (substep_contact <= 1.0) {
+        first_contact = tick + substep_contact;
+        record.hit = substep_hit;
+      }
+    }
+    if (samples != nullptr) AppendSamples(s + 1, robot_to, v, robot.radius, st.after, samples);
+    std::swap(st.before, st.after);
+  }
+  CheckObstacleEnergy(st.initial_energy, st.physics.ObstacleKineticEnergy(), [&] {
+    return "world " + world.name + ", planner " + st.planner.name + ", run " +
+           std::to_string(record.run) + ", tick " + std::to_string(tick);
+  });
+  st.physics.SetRobot(p + v, Vec2::Zero());
+  record.ticks = tick + 1;
+  st.tick = tick + 1;
+
+  if (first_contact >= 0.0) {
+    // The crashing move counts in neither moves nor distance.
+    record.crash_time = first_contact;
+    // The disks touch at an obstacle contact; after a static one the
+    // clearance stands as measured (to the end of the crashing substep).
+    if (record.hit != RunRecord::kHitStatic) record.min_clearance = 0.0;
+    st.Finish(Outcome::kCrashed);
+    return;
+  }
+  ++record.moves;
+  record.distance += v.norm();
+  robot.cell = Cell{robot.cell.x + command.vx, robot.cell.y + command.vy};
+  if (AtGoal(world, robot.cell))
+    st.Finish(Outcome::kReached);
+  else if (st.tick >= world.max_ticks)
+    st.Finish(Outcome::kTimeout);
+}
+
+RunRecord SimulateRun(const WorldDef& world, const PlannerDef& planner_def, Planner* planner,
+                      int run_index, RunObserver* observer) {
+  Simulation sim(world, planner_def, run_index);
+  CostLayer cost(sim.grid().size());
   std::vector<BodySample> samples;
   PlanTimer timer;
-  Outcome outcome = Outcome::kTimeout;
-  if (AtGoal(world, robot.cell)) outcome = Outcome::kReached;
-
-  for (int tick = 0; tick < world.max_ticks && outcome == Outcome::kTimeout; ++tick) {
-    const Vec2 p = CellCentre(robot.cell);
-
-    // Sense: the obstacles at the start of the tick.
-    physics.GetObstacles(&before);
-    Sense(before, p, planner_def.sensing_radius, &sensed);
-
-    // Rasterize: static cells, then the sensed obstacles with their margins.
-    // Only last tick's marks are cleared: a full reset costs O(cells).
-    grid.ClearObstacles();
-    RasterizeObstacles(sensed, margin, &grid);
-
-    // Plan.
+  int repulsion_ticks = 0;
+  while (!sim.done()) {
     const auto plan_start = std::chrono::steady_clock::now();
-    const PlanOutput plan = planner->Plan(grid, robot, sensed, world.robot.goal, &cost);
+    const PlanOutput plan = planner->Plan(sim.grid(), sim.robot(), sim.sensed(), sim.goal(), &cost);
     timer.Add(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - plan_start).count());
-    if (plan.repulsion_active) ++record.repulsion_ticks;
-    const Vec2 v(plan.command.vx, plan.command.vy);
-    assert(std::abs(plan.command.vx) <= robot.max_speed && std::abs(plan.command.vy) <= robot.max_speed);
-
-    // Act and collide: the robot moves from p to p + v while Box2D steps the
-    // obstacles; each substep is swept exactly against every obstacle, and
-    // the whole move against the static cells and the border.
-    if (observer != nullptr) {
-      samples.clear();
-      AppendSamples(0, p, v, robot.radius, before, &samples);
-    }
-    const SweptHit wall = SweepDiskStatic(p, p + v, robot.radius, arena.width, arena.height, is_static);
-    double first_contact = -1.0;  // ticks since the run began
-    for (int s = 0; s < substeps; ++s) {
-      double substep_contact = 2.0;  // fraction of the tick; > 1 means none
-      int substep_hit = RunRecord::kHitNone;
-      const Vec2 robot_from = p + v * (double(s) / substeps);
-      const Vec2 robot_to = p + v * (double(s + 1) / substeps);
-      physics.SetRobot(robot_from, v);
-      physics.Step(dt);
-      physics.GetObstacles(&after);
-      double substep_min_distance = std::numeric_limits<double>::infinity();
-      for (size_t i = 0; i < after.size() && first_contact < 0.0; ++i) {
-        const double contact = after[i].radius + robot.radius;
-        const SweptContact c =
-            SweepCircles(robot_from, robot_to, before[i].position, after[i].position, contact);
-        substep_min_distance = std::min(substep_min_distance, c.min_distance - contact);
-        if (c.hit && (s + c.time) / substeps < substep_contact) {
-          substep_contact = (s + c.time) / substeps;
-          substep_hit = static_cast<int>(i);
-        }
-      }
-      if (wall.hit && wall.time <= double(s + 1) / substeps && wall.time < substep_contact) {
-        substep_contact = wall.time;
-        substep_hit = RunRecord::kHitStatic;
-      }
-      if (first_contact < 0.0) {
-        record.min_clearance = std::min(record.min_clearance, substep_min_distance);
-        if (substep_contact <= 1.0) {
-          first_contact = tick + substep_contact;
-          record.hit = substep_hit;
-        }
-      }
-      if (observer != nullptr) AppendSamples(s + 1, robot_to, v, robot.radius, after, &samples);
-      std::swap(before, after);
-    }
-    CheckObstacleEnergy(initial_energy, physics.ObstacleKineticEnergy(), [&] {
-      return "world " + world.name + ", planner " + planner_def.name + ", run " +
-             std::to_string(run_index) + ", tick " + std::to_string(tick);
-    });
-    physics.SetRobot(p + v, Vec2::Zero());
-    record.ticks = tick + 1;
-
+    if (plan.repulsion_active) ++repulsion_ticks;
+    const Cell robot_cell = sim.robot().cell;
+    sim.Advance(plan.command, observer != nullptr ? &samples : nullptr);
     if (observer != nullptr) {
       TickView view;
-      view.tick = tick;
-      view.robot_cell = robot.cell;
+      view.tick = sim.tick() - 1;
+      view.robot_cell = robot_cell;
       view.plan = &plan;
-      view.grid = &grid;
+      view.grid = &sim.grid();
       view.cost = &cost;
       view.samples = &samples;
       observer->OnTick(view);
     }
-
-    if (first_contact >= 0.0) {
-      // The crashing move counts in neither moves nor distance.
-      record.crash_time = first_contact;
-      // The disks touch at an obstacle contact; after a static one the
-      // clearance stands as measured (to the end of the crashing substep).
-      if (record.hit != RunRecord::kHitStatic) record.min_clearance = 0.0;
-      outcome = Outcome::kCrashed;
-      break;
-    }
-    ++record.moves;
-    record.distance += v.norm();
-    robot.cell = Cell{robot.cell.x + plan.command.vx, robot.cell.y + plan.command.vy};
-    if (AtGoal(world, robot.cell)) outcome = Outcome::kReached;
+    sim.Sense();
   }
-
-  record.outcome = outcome;
-  record.crashed = outcome == Outcome::kCrashed ? 1 : 0;
-  record.iterations = record.moves + (outcome == Outcome::kReached ? 2 : 1);
+  RunRecord record = sim.record();
+  record.repulsion_ticks = repulsion_ticks;
   if (timer.count > 0) {
     record.plan_us_mean = timer.total_us / timer.count;
     record.plan_us_max = timer.max_us;
   }
   if (observer != nullptr) observer->OnRunEnd(record);
   return record;
+}
+
+RunRecord SimulateRun(const WorldDef& world, const PlannerDef& planner_def, int run_index,
+                      RunObserver* observer, const PlannerFactory& factory) {
+  std::unique_ptr<Planner> planner = factory ? factory(planner_def) : CreatePlanner(planner_def);
+  return SimulateRun(world, planner_def, planner.get(), run_index, observer);
 }
 
 }  // namespace dynav
