@@ -1,8 +1,9 @@
 // The planner interface (SPEC section 3): one call per tick from what the
-// robot senses to a velocity command. New planners implement Planner and are
-// added to CreatePlanner.
+// robot senses to a velocity command. New planners implement Planner and
+// register a type name (planner_registry.h).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -56,8 +57,12 @@ class Planner {
                           CostLayer* cost) = 0;
 };
 
-// A planner for def.type: kAstar is the paper's algorithm A, kAstarApf its
-// algorithm B.
+// Builds the planner of a PlannerDef (CreatePlanner, or a caller's own).
+using PlannerFactory = std::function<std::unique_ptr<Planner>(const PlannerDef&)>;
+
+// The planner of def.TypeName() from its registration (planner_registry.h):
+// "astar" is the paper's algorithm A, "astar-apf" its algorithm B. Throws
+// std::invalid_argument for a type nobody registered.
 std::unique_ptr<Planner> CreatePlanner(const PlannerDef& def);
 
 // The move along path to its farthest cell that the robot can reach this

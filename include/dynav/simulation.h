@@ -101,9 +101,6 @@ class Simulation {
   std::unique_ptr<State> state_;
 };
 
-// Builds the planner of a PlannerDef (CreatePlanner, or a caller's own).
-using PlannerFactory = std::function<std::unique_ptr<Planner>(const PlannerDef&)>;
-
 // Simulates run run_index of world with planner until the robot reaches the
 // goal, crashes or times out. Every planner meets the same initial world for
 // the same run index. factory builds the planner (CreatePlanner when empty).

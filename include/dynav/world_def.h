@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -86,6 +87,13 @@ enum class Heuristic { kEuclidean, kOctile };
 struct PlannerDef {
   std::string name;  // key in the world file, e.g. "A"
   PlannerType type = PlannerType::kAstar;
+  // The registered type (planner_registry.h) when it is not a built-in one;
+  // empty means type's name.
+  std::string type_name;
+  // A registered type's own numbers and words by key (built-in types use
+  // the fields below); the world writer writes them back.
+  std::map<std::string, double> params;
+  std::map<std::string, std::string> words;
   Heuristic heuristic = Heuristic::kEuclidean;
   double safety_margin = 0.5;    // added to r_o + r_r when marking cells
   double sensing_radius = 15.0;  // obstacles farther than this are not seen
@@ -101,6 +109,12 @@ struct PlannerDef {
   ApfRepulsion repulsion = ApfRepulsion::kCost;
   ApfShade shade = ApfShade::kScope;
   ApfMoves local_moves = ApfMoves::kEight;  // the cells search: local chooses from
+
+  // The world file's `type:` word.
+  std::string TypeName() const {
+    if (!type_name.empty()) return type_name;
+    return type == PlannerType::kAstarApf ? "astar-apf" : "astar";
+  }
 };
 
 // The paper's published numbers for one planner in one table.

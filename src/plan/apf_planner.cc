@@ -194,4 +194,39 @@ PlanOutput ApfPlanner::Plan(const PlanningGrid& grid, const RobotState& robot,
   return out;
 }
 
+namespace {
+
+// The index of the word at key among the enum's words, in enum order.
+template <typename E>
+void ReadChoice(const PlannerParams& params, const char* key, std::vector<std::string> words, E* out) {
+  if (params.Has(key)) *out = static_cast<E>(params.Choice(key, words));
+}
+
+void ReadApfKeys(const PlannerParams& params, PlannerDef* def) {
+  def->type = PlannerType::kAstarApf;
+  constexpr double kNoMax = std::numeric_limits<double>::infinity();
+  if (params.Has("influence_radius")) def->influence_radius = params.Number("influence_radius", 0, kNoMax, true);
+  if (params.Has("repulsion_gain")) def->repulsion_gain = params.Number("repulsion_gain", 0);
+  if (params.Has("repulsion_radius")) def->repulsion_radius = params.Number("repulsion_radius", 0, kNoMax, true);
+  if (params.Has("opposite_discount")) def->opposite_discount = params.Number("opposite_discount", 0, 1, true);
+  ReadChoice(params, "search", {"grid", "local"}, &def->search);
+  ReadChoice(params, "opposite_cost", {"raise", "lower"}, &def->opposite_cost);
+  ReadChoice(params, "opposite_of", {"threat", "path"}, &def->opposite_of);
+  ReadChoice(params, "repulsion", {"cost", "force"}, &def->repulsion);
+  ReadChoice(params, "shade", {"scope", "disk"}, &def->shade);
+  ReadChoice(params, "local_moves", {"all", "eight"}, &def->local_moves);
+}
+
+}  // namespace
+
+PlannerRegistration ApfRegistration() {
+  PlannerRegistration r;
+  r.type = "astar-apf";
+  r.keys = {"influence_radius", "repulsion_gain", "repulsion_radius", "opposite_discount", "search",
+            "opposite_cost",    "opposite_of",    "repulsion",        "shade",             "local_moves"};
+  r.read = ReadApfKeys;
+  r.create = [](const PlannerDef& def) { return std::make_unique<ApfPlanner>(def); };
+  return r;
+}
+
 }  // namespace dynav

@@ -51,4 +51,7 @@ Vec2 RepulsionForce(const PlannerDef& def, const Vec2& robot_centre, Cell goal,
 MoveCommand BestReachableMove(const PlanningGrid& grid, const RobotState& robot,
                               const std::function<double(Cell)>& score, bool eight_only = false);
 
+// type: astar-apf and B's keys (docs/WORLD_FORMAT.md).
+PlannerRegistration ApfRegistration();
+
 }  // namespace dynav

@@ -26,4 +26,12 @@ PlanOutput AstarPlanner::SearchAndMove(const PlanningGrid& grid, const RobotStat
   return out;
 }
 
+PlannerRegistration AstarRegistration() {
+  PlannerRegistration r;
+  r.type = "astar";
+  r.read = [](const PlannerParams&, PlannerDef* def) { def->type = PlannerType::kAstar; };
+  r.create = [](const PlannerDef& def) { return std::make_unique<AstarPlanner>(def); };
+  return r;
+}
+
 }  // namespace dynav

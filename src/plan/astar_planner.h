@@ -3,8 +3,12 @@
 #pragma once
 
 #include "dynav/planner.h"
+#include "dynav/planner_registry.h"
 
 namespace dynav {
+
+// type: astar, which reads no keys of its own.
+PlannerRegistration AstarRegistration();
 
 class AstarPlanner : public Planner {
  public:

@@ -13,6 +13,9 @@
 
 #include "dynav/input_error.h"
 #include "dynav/movingai.h"
+#include "dynav/planner_registry.h"
+#include "dynav/validate_world.h"
+#include "world/world_limits.h"
 #include "world/yaml_document.h"
 #include "world/yaml_message.h"
 #include "world/yaml_value.h"
@@ -24,35 +27,7 @@ using yaml::Mapping;
 using yaml::Range;
 using yaml::Value;
 
-constexpr int kMaxSide = 4096;             // cells per arena side
-constexpr int kMaxRuns = 1'000'000;
-constexpr int kMaxTicks = 1'000'000;
-constexpr int kMaxSubsteps = 64;
-constexpr int kMaxRobotSpeed = 10;         // cells per tick along each axis
-constexpr int kMaxObstacleCount = 100'000;
-constexpr size_t kMaxListedObstacles = 10'000;  // the overlap check is pairwise
 constexpr std::uintmax_t kMaxFileBytes = 16u << 20;
-// Box2D 2.4 clamps any body's motion to b2_maxTranslation = 2 units per step
-// and keeps the clamped velocity, so a faster obstacle would silently slow
-// down for good.
-constexpr double kMaxUnitsPerStep = 2.0;
-// The clamp must lie this far above the fastest reachable speed: Box2D's
-// contact solver does not conserve energy exactly.
-constexpr double kSpeedHeadroom = 1.05;
-
-// Names become folder names and CSV fields.
-bool IsSafeName(const std::string& name) {
-  if (name.empty() || name.size() > 255 || name[0] == '.') return false;
-  for (char c : name) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '.' || c == '_' || c == '-';
-    if (!ok) return false;
-  }
-  return true;
-}
-
-const char* kSafeNameRule =
-    "is not a safe name (use letters, digits, '.', '_' and '-', not starting with '.')";
 
 std::string ReadSafeName(const Value& value) {
   const std::string name = value.AsString();
@@ -164,21 +139,6 @@ void ReadRobot(const Value& value, const ArenaDef& arena, RobotDef* robot) {
   if (const auto v = map.Get("goal_tolerance")) robot->goal_tolerance = v->AsDouble(Range::AtLeast(0));
 }
 
-// The fastest any obstacle can ever move, units per tick. Friction is 0 and
-// restitution 1, so the total kinetic energy sum m_i v_i^2 / 2 (mass pi r^2)
-// is conserved and no obstacle exceeds sqrt(sum m_i v_i^2 / m_min): for n
-// equal disks at speed v, sqrt(n) v. Collisions do hand one obstacle far more
-// than its share (12 disks starting at 7.5 were seen at 20).
-double ObstacleSpeedBound(const ObstaclesDef& obstacles) {
-  if (!obstacles.has_list) return std::sqrt(static_cast<double>(obstacles.count)) * obstacles.max_speed;
-  double r_min = 0.0, sum = 0.0;  // sum of r_i^2 v_i^2: twice the energy over pi
-  for (const ObstacleSpec& o : obstacles.list) {
-    if (r_min == 0.0 || o.radius < r_min) r_min = o.radius;
-    sum += o.radius * o.radius * o.velocity.squaredNorm();
-  }
-  return r_min > 0.0 ? std::sqrt(sum) / r_min : 0.0;
-}
-
 // No obstacle may ever reach Box2D's clamp: the bound, with headroom, must
 // fit 2 units per step. Refused at the key that set the speeds.
 void CheckSpeedsForPhysics(const Value& at, const ObstaclesDef& obstacles, const PhysicsDef& physics) {
@@ -282,50 +242,64 @@ void ReadObstacles(const Value& value, WorldDef* world) {
   CheckSpeedsForPhysics(*list, obstacles, world->physics);
 }
 
-// Keys that only algorithm B reads.
-const std::vector<std::string> kApfOnlyKeys = {"influence_radius", "repulsion_gain", "repulsion_radius",
-                                               "opposite_discount", "search", "opposite_cost",
-                                               "opposite_of", "repulsion", "shade", "local_moves"};
+// A planner's entry for its registration: checked reads at the keys.
+class YamlPlannerParams : public PlannerParams {
+ public:
+  explicit YamlPlannerParams(const Mapping& map) : map_(map) {}
+  bool Has(const std::string& key) const override { return map_.Has(key); }
+  double Number(const std::string& key, double min, double max, bool min_open) const override {
+    return map_.Require(key).AsDouble(Range{min, max, !min_open, true});
+  }
+  int Choice(const std::string& key, const std::vector<std::string>& words) const override {
+    return map_.Require(key).AsWordIndex(words);
+  }
+  [[noreturn]] void Fail(const std::string& key, const std::string& message) const override {
+    map_.FailKey(key, message);
+  }
+
+ private:
+  const Mapping& map_;
+};
+
+// The keys every planner has; the rest belong to its type's registration.
+const std::vector<std::string> kCommonPlannerKeys = {"type", "heuristic", "safety_margin",
+                                                     "sensing_radius"};
 
 PlannerDef ReadPlanner(const std::string& name, const Value& value) {
   const Mapping map = value.AsMapping();
-  std::vector<std::string> keys = {"type", "heuristic", "safety_margin", "sensing_radius"};
-  keys.insert(keys.end(), kApfOnlyKeys.begin(), kApfOnlyKeys.end());
+  const std::vector<const PlannerRegistration*> types = PlannerTypes();
+  std::vector<std::string> keys = kCommonPlannerKeys;
+  for (const PlannerRegistration* type : types)
+    for (const std::string& key : type->keys)
+      if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
   map.AllowOnly(keys);
   PlannerDef planner;
   planner.name = name;
-  planner.type = map.Require("type").AsChoice<PlannerType>(
-      {{"astar", PlannerType::kAstar}, {"astar-apf", PlannerType::kAstarApf}});
-  if (planner.type == PlannerType::kAstar)
-    for (const std::string& key : kApfOnlyKeys)
-      if (map.Has(key))
-        map.FailKey(key, "planners." + name + "." + key + " applies to type astar-apf only, and " +
-                             "planner " + name + " has type astar");
+  const Value type_value = map.Require("type");
+  std::vector<std::string> type_names;
+  for (const PlannerRegistration* type : types) type_names.push_back(type->type);
+  const PlannerRegistration& type = *types[static_cast<size_t>(type_value.AsWordIndex(type_names))];
+  // A key of another type: name the type it belongs to.
+  for (const std::string& key : keys) {
+    const bool own = std::find(kCommonPlannerKeys.begin(), kCommonPlannerKeys.end(), key) !=
+                         kCommonPlannerKeys.end() ||
+                     std::find(type.keys.begin(), type.keys.end(), key) != type.keys.end();
+    if (own || !map.Has(key)) continue;
+    std::string owners;
+    for (const PlannerRegistration* other : types)
+      if (std::find(other->keys.begin(), other->keys.end(), key) != other->keys.end())
+        owners += (owners.empty() ? "" : ", ") + other->type;
+    map.FailKey(key, "planners." + name + "." + key + " applies to type " + owners +
+                         " only, and planner " + name + " has type " + type.type);
+  }
   if (const auto v = map.Get("heuristic"))
     planner.heuristic = v->AsChoice<Heuristic>({{"euclidean", Heuristic::kEuclidean},
                                                 {"octile", Heuristic::kOctile}});
   if (const auto v = map.Get("safety_margin")) planner.safety_margin = v->AsDouble(Range::AtLeast(0));
   if (const auto v = map.Get("sensing_radius")) planner.sensing_radius = v->AsDouble(Range::Positive());
-  if (const auto v = map.Get("influence_radius"))
-    planner.influence_radius = v->AsDouble(Range::Positive());
-  if (const auto v = map.Get("repulsion_gain")) planner.repulsion_gain = v->AsDouble(Range::AtLeast(0));
-  if (const auto v = map.Get("repulsion_radius"))
-    planner.repulsion_radius = v->AsDouble(Range::Positive());
-  if (const auto v = map.Get("opposite_discount"))
-    planner.opposite_discount = v->AsDouble(Range::LeftOpen(0, 1));
-  if (const auto v = map.Get("search"))
-    planner.search = v->AsChoice<ApfSearch>({{"grid", ApfSearch::kGrid}, {"local", ApfSearch::kLocal}});
-  if (const auto v = map.Get("opposite_cost"))
-    planner.opposite_cost =
-        v->AsChoice<ApfOppositeCost>({{"raise", ApfOppositeCost::kRaise}, {"lower", ApfOppositeCost::kLower}});
-  if (const auto v = map.Get("opposite_of"))
-    planner.opposite_of = v->AsChoice<ApfOppositeOf>({{"threat", ApfOppositeOf::kThreat}, {"path", ApfOppositeOf::kPath}});
-  if (const auto v = map.Get("repulsion"))
-    planner.repulsion = v->AsChoice<ApfRepulsion>({{"cost", ApfRepulsion::kCost}, {"force", ApfRepulsion::kForce}});
-  if (const auto v = map.Get("shade"))
-    planner.shade = v->AsChoice<ApfShade>({{"scope", ApfShade::kScope}, {"disk", ApfShade::kDisk}});
-  if (const auto v = map.Get("local_moves"))
-    planner.local_moves = v->AsChoice<ApfMoves>({{"all", ApfMoves::kAll}, {"eight", ApfMoves::kEight}});
+  if (type.read) type.read(YamlPlannerParams(map), &planner);
+  // Built-in types are named by planner.type (their read sets it).
+  if (type.type != planner.TypeName()) planner.type_name = type.type;
   return planner;
 }
 
@@ -408,6 +382,7 @@ WorldDef ReadWorld(const Mapping& root, const std::string& source) {
   if (const auto v = root.Get("obstacles")) ReadObstacles(*v, &world);
   world.planners = root.Has("planners") ? ReadPlanners(*root.Get("planners")) : DefaultPlanners();
   if (const auto v = root.Get("reference")) world.reference = ReadReference(*v, world.planners);
+  ValidateWorld(world);  // a net: every bound was checked at its key above
   return world;
 }
 

@@ -40,10 +40,6 @@ std::string Quoted(const std::string& s) {
 std::string Pair(double x, double y) { return "[" + Number(x) + ", " + Number(y) + "]"; }
 std::string CellPair(Cell c) { return "[" + std::to_string(c.x) + ", " + std::to_string(c.y) + "]"; }
 
-const char* PlannerTypeName(PlannerType type) {
-  return type == PlannerType::kAstarApf ? "astar-apf" : "astar";
-}
-
 class FieldList {
  public:
   void Add(std::vector<std::string> path, std::string value) {
@@ -65,11 +61,13 @@ void AddPlanner(const PlannerDef& p, FieldList* f) {
     path.push_back(name);
     return path;
   };
-  f->Add(key("type"), PlannerTypeName(p.type));
+  f->Add(key("type"), p.TypeName());
   f->Add(key("heuristic"), p.heuristic == Heuristic::kOctile ? "octile" : "euclidean");
   f->Add(key("safety_margin"), Number(p.safety_margin));
   f->Add(key("sensing_radius"), Number(p.sensing_radius));
-  if (p.type != PlannerType::kAstarApf) return;  // the loader rejects B's keys on type astar
+  for (const auto& [name, value] : p.params) f->Add(key(name.c_str()), Number(value));
+  for (const auto& [name, word] : p.words) f->Add(key(name.c_str()), Quoted(word));
+  if (!p.type_name.empty() || p.type != PlannerType::kAstarApf) return;  // B's keys are B's only
   f->Add(key("influence_radius"), Number(p.influence_radius));
   f->Add(key("repulsion_gain"), Number(p.repulsion_gain));
   f->Add(key("repulsion_radius"), Number(p.repulsion_radius));

@@ -182,6 +182,13 @@ Vec2 Value::AsVec2(const Range& each) const {
 
 Mapping Value::AsMapping() const { return Mapping(*this); }
 
+int Value::AsWordIndex(const std::vector<std::string>& words) const {
+  const std::string word = AsString();
+  for (size_t i = 0; i < words.size(); ++i)
+    if (word == words[i]) return static_cast<int>(i);
+  FailChoice(word, words);
+}
+
 void Value::FailChoice(const std::string& word, const std::vector<std::string>& names) const {
   const std::string suggestion = Suggest(word, names);
   Fail("unknown value " + Quote(word) +

@@ -76,6 +76,9 @@ class Value {
     FailChoice(word, names);
   }
 
+  // The index in words of this word (AsChoice for words known at run time).
+  int AsWordIndex(const std::vector<std::string>& words) const;
+
   // Throws "FILE:LINE:COL: error: PATH: message" at this value.
   [[noreturn]] void Fail(const std::string& message) const;
 

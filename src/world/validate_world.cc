@@ -1,0 +1,173 @@
+// ValidateWorld: the world file's bounds for a WorldDef however it was made.
+#include "dynav/validate_world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "dynav/input_error.h"
+#include "dynav/planner_registry.h"
+#include "world/world_limits.h"
+#include "world/yaml_message.h"
+
+namespace dynav {
+
+const char* const kSafeNameRule =
+    "is not a safe name (use letters, digits, '.', '_' and '-', not starting with '.')";
+
+bool IsSafeName(const std::string& name) {
+  if (name.empty() || name.size() > 255 || name[0] == '.') return false;
+  for (char c : name) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                    c == '.' || c == '_' || c == '-';
+    if (!ok) return false;
+  }
+  return true;
+}
+
+// Friction is 0 and restitution 1, so the total kinetic energy
+// sum m_i v_i^2 / 2 (mass pi r^2) is conserved and no obstacle exceeds
+// sqrt(sum m_i v_i^2 / m_min): for n equal disks at speed v, sqrt(n) v.
+// Collisions do hand one obstacle far more than its share (12 disks starting
+// at 7.5 were seen at 20).
+double ObstacleSpeedBound(const ObstaclesDef& obstacles) {
+  if (!obstacles.has_list) return std::sqrt(static_cast<double>(obstacles.count)) * obstacles.max_speed;
+  double r_min = 0.0, sum = 0.0;  // sum of r_i^2 v_i^2: twice the energy over pi
+  for (const ObstacleSpec& o : obstacles.list) {
+    if (r_min == 0.0 || o.radius < r_min) r_min = o.radius;
+    sum += o.radius * o.radius * o.velocity.squaredNorm();
+  }
+  return r_min > 0.0 ? std::sqrt(sum) / r_min : 0.0;
+}
+
+namespace {
+
+class Checker {
+ public:
+  explicit Checker(const WorldDef& world) : file_(world.source_path) {}
+
+  [[noreturn]] void Fail(const std::string& field, const std::string& message) const {
+    throw InputError(file_, field + ": " + message);
+  }
+  void Int(const std::string& field, int value, int min, int max) const {
+    if (value < min || value > max)
+      Fail(field, "must be in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " +
+                      std::to_string(value));
+  }
+  // [min, inf), or (min, inf) when open; max closes it on the right.
+  void Real(const std::string& field, double value, double min, bool open,
+            double max = INFINITY) const {
+    const bool ok = std::isfinite(value) && (open ? value > min : value >= min) && value <= max;
+    if (!ok)
+      Fail(field, std::string("must be ") +
+                      (max == INFINITY ? (open ? "> " : ">= ") + yaml::FormatNumber(min)
+                                       : std::string("in ") + (open ? "(" : "[") + yaml::FormatNumber(min) +
+                                             ", " + yaml::FormatNumber(max) + "]") +
+                      ", got " + yaml::FormatNumber(value));
+  }
+
+ private:
+  std::string file_;
+};
+
+std::string CellText(Cell c) { return "[" + std::to_string(c.x) + ", " + std::to_string(c.y) + "]"; }
+
+void CheckRobotCell(const Checker& check, const std::string& field, Cell cell, const WorldDef& world) {
+  const ArenaDef& arena = world.arena;
+  if (!arena.Contains(cell)) check.Fail(field, CellText(cell) + " lies outside the arena");
+  if (arena.IsBlocked(cell)) check.Fail(field, CellText(cell) + " is a blocked cell");
+  const Vec2 c = CellCentre(cell);
+  const double r = world.robot.radius;
+  if (c.x() < r || c.y() < r || arena.width - c.x() < r || arena.height - c.y() < r)
+    check.Fail(field, "the robot's disk on " + CellText(cell) + " reaches out of the arena");
+  Cell blocked;
+  if (arena.DiskOverlapsBlocked(c, r, &blocked))
+    check.Fail(field, "the robot's disk on " + CellText(cell) + " overlaps the blocked cell " +
+                          CellText(blocked));
+}
+
+void CheckObstacles(const Checker& check, const WorldDef& world) {
+  const ObstaclesDef& o = world.obstacles;
+  const ArenaDef& arena = world.arena;
+  check.Int("obstacles.count", o.count, 0, kMaxObstacleCount);
+  check.Real("obstacles.radius", o.radius, 0, true);
+  check.Real("obstacles.max_speed", o.max_speed, 0, false);
+  check.Real("obstacles.spawn_clearance", o.spawn_clearance, 0, false);
+  if (o.list.size() > kMaxListedObstacles)
+    check.Fail("obstacles.list", "lists " + std::to_string(o.list.size()) + " obstacles, at most " +
+                                     std::to_string(kMaxListedObstacles) + " are allowed");
+  const Vec2 start = CellCentre(world.robot.start);
+  for (size_t i = 0; o.has_list && i < o.list.size(); ++i) {
+    const std::string field = "obstacles.list[" + std::to_string(i) + "]";
+    const ObstacleSpec& s = o.list[i];
+    check.Real(field + ".radius", s.radius, 0, true);
+    const double r = s.radius;
+    if (!std::isfinite(s.position.x()) || !std::isfinite(s.position.y()) || s.position.x() < r ||
+        s.position.y() < r || s.position.x() > arena.width - r || s.position.y() > arena.height - r)
+      check.Fail(field, "the disk does not lie inside the arena");
+    if (!std::isfinite(s.velocity.x()) || !std::isfinite(s.velocity.y()))
+      check.Fail(field + ".velocity", "must be finite");
+    if ((s.position - start).norm() < r + world.robot.radius)
+      check.Fail(field, "overlaps the robot at its start " + CellText(world.robot.start));
+    for (size_t j = 0; j < i; ++j)
+      if ((s.position - o.list[j].position).norm() < r + o.list[j].radius)
+        check.Fail(field, "overlaps obstacles.list[" + std::to_string(j) + "]");
+    if (arena.DiskOverlapsBlocked(s.position, r)) check.Fail(field, "overlaps a blocked cell");
+  }
+  const double bound = ObstacleSpeedBound(o);
+  if (kSpeedHeadroom * bound > kMaxUnitsPerStep * world.physics.substeps)
+    check.Fail(o.has_list ? "obstacles.list" : "obstacles.max_speed",
+               "the obstacles can reach " + yaml::FormatNumber(bound) +
+                   " units per tick, more than Box2D keeps at physics.substeps " +
+                   std::to_string(world.physics.substeps) + " (docs/MODEL.md, \"Speed\")");
+}
+
+void CheckPlanner(const Checker& check, const PlannerDef& p) {
+  const std::string at = "planners." + p.name;
+  if (FindPlannerType(p.TypeName()) == nullptr)
+    check.Fail(at + ".type", "'" + p.TypeName() + "' is not a registered planner type");
+  check.Real(at + ".safety_margin", p.safety_margin, 0, false);
+  check.Real(at + ".sensing_radius", p.sensing_radius, 0, true);
+  if (!p.type_name.empty() || p.type != PlannerType::kAstarApf) return;
+  check.Real(at + ".influence_radius", p.influence_radius, 0, true);
+  check.Real(at + ".repulsion_gain", p.repulsion_gain, 0, false);
+  check.Real(at + ".repulsion_radius", p.repulsion_radius, 0, true);
+  check.Real(at + ".opposite_discount", p.opposite_discount, 0, true, 1);
+}
+
+}  // namespace
+
+void ValidateWorld(const WorldDef& world) {
+  const Checker check(world);
+  if (!IsSafeName(world.name)) check.Fail("name", yaml::Quote(world.name) + " " + kSafeNameRule);
+  check.Int("runs", world.runs, 1, kMaxRuns);
+  check.Int("max_ticks", world.max_ticks, 1, kMaxTicks);
+  const ArenaDef& arena = world.arena;
+  check.Int("arena.width", arena.width, 1, kMaxSide);
+  check.Int("arena.height", arena.height, 1, kMaxSide);
+  if (!arena.blocked.empty() && arena.blocked.size() != static_cast<size_t>(arena.width) * arena.height)
+    check.Fail("arena.blocked", "holds " + std::to_string(arena.blocked.size()) + " cells, the arena " +
+                                    std::to_string(static_cast<size_t>(arena.width) * arena.height));
+  check.Int("physics.substeps", world.physics.substeps, 1, kMaxSubsteps);
+  const RobotDef& robot = world.robot;
+  check.Real("robot.radius", robot.radius, 0, true);
+  check.Int("robot.max_speed", robot.max_speed, 1, kMaxRobotSpeed);
+  if (!(robot.goal_tolerance < 0.0))  // negative: the default, v_max
+    check.Real("robot.goal_tolerance", robot.goal_tolerance, 0, false);
+  CheckRobotCell(check, "robot.start", robot.start, world);
+  CheckRobotCell(check, "robot.goal", robot.goal, world);
+  if (robot.start == robot.goal) check.Fail("robot.goal", "the goal " + CellText(robot.goal) + " equals the start");
+  if (2 * world.obstacles.radius > std::min(arena.width, arena.height))
+    check.Fail("obstacles.radius", "a disk of radius " + yaml::FormatNumber(world.obstacles.radius) +
+                                       " does not fit in the arena");
+  CheckObstacles(check, world);
+  if (world.planners.empty()) check.Fail("planners", "lists no planner");
+  std::set<std::string> names;
+  for (const PlannerDef& p : world.planners) {
+    if (!IsSafeName(p.name)) check.Fail("planners", "planner name " + yaml::Quote(p.name) + " " + kSafeNameRule);
+    if (!names.insert(p.name).second) check.Fail("planners." + p.name, "is named twice");
+    CheckPlanner(check, p);
+  }
+}
+
+}  // namespace dynav

@@ -1,0 +1,35 @@
+// The bounds a world must keep, shared by the loader (which reports them at
+// the key) and ValidateWorld (which names the field).
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "dynav/world_def.h"
+
+namespace dynav {
+
+constexpr int kMaxSide = 4096;             // cells per arena side
+constexpr int kMaxRuns = 1'000'000;
+constexpr int kMaxTicks = 1'000'000;
+constexpr int kMaxSubsteps = 64;
+constexpr int kMaxRobotSpeed = 10;         // cells per tick along each axis
+constexpr int kMaxObstacleCount = 100'000;
+constexpr size_t kMaxListedObstacles = 10'000;  // the overlap check is pairwise
+// Box2D 2.4 clamps any body's motion to b2_maxTranslation = 2 units per step
+// and keeps the clamped velocity, so a faster obstacle would silently slow
+// down for good.
+constexpr double kMaxUnitsPerStep = 2.0;
+// The clamp must lie this far above the fastest reachable speed: Box2D's
+// contact solver does not conserve energy exactly.
+constexpr double kSpeedHeadroom = 1.05;
+
+// Names become folder names and CSV fields.
+bool IsSafeName(const std::string& name);
+extern const char* const kSafeNameRule;
+
+// The fastest any obstacle can ever move, units per tick (world_loader.cc's
+// CheckSpeedsForPhysics explains the bound).
+double ObstacleSpeedBound(const ObstaclesDef& obstacles);
+
+}  // namespace dynav

@@ -1,0 +1,111 @@
+// Planner types by name: a type registered from its own file is found by a
+// world file's `type:`, its keys are checked where they stand, and the
+// simulation plays it.
+#include "dynav/planner_registry.h"
+
+#include <gtest/gtest.h>
+
+#include "dynav/input_error.h"
+#include "dynav/simulation.h"
+#include "dynav/world_loader.h"
+#include "dynav/world_writer.h"
+
+namespace dynav {
+namespace {
+
+// Waits `patience` ticks, then heads for the goal one cell at a time (x first).
+class PatientPlanner : public Planner {
+ public:
+  explicit PatientPlanner(const PlannerDef& def) : patience_(static_cast<int>(def.params.at("patience"))) {}
+  PlanOutput Plan(const PlanningGrid&, const RobotState& robot, const std::vector<SensedObstacle>&,
+                  Cell goal, CostLayer*) override {
+    PlanOutput out;
+    if (patience_-- > 0) return out;
+    out.command.vx = goal.x > robot.cell.x ? 1 : goal.x < robot.cell.x ? -1 : 0;
+    out.command.vy = out.command.vx != 0 ? 0 : goal.y > robot.cell.y ? 1 : goal.y < robot.cell.y ? -1 : 0;
+    return out;
+  }
+
+ private:
+  int patience_;
+};
+
+const PlannerRegistrar kPatient({"test-patient",
+                                 {"patience", "mood"},
+                                 [](const PlannerParams& params, PlannerDef* def) {
+                                   def->params["patience"] =
+                                       params.Has("patience") ? params.Number("patience", 0, 100) : 0;
+                                   if (params.Has("mood"))
+                                     def->words["mood"] = params.Choice("mood", {"calm", "eager"}) ? "eager" : "calm";
+                                 },
+                                 [](const PlannerDef& def) { return std::make_unique<PatientPlanner>(def); }});
+
+const char* kWorld =
+    "name: patient\n"
+    "arena: {width: 20, height: 20}\n"
+    "robot: {start: [1, 1], goal: [6, 3]}\n"
+    "obstacles: {count: 0}\n"
+    "planners:\n"
+    "  P: {type: test-patient, patience: 4, mood: eager}\n"
+    "  A: {type: astar}\n";
+
+TEST(PlannerRegistryTest, BuiltInTypesComeFirst) {
+  const auto types = PlannerTypes();
+  ASSERT_GE(types.size(), 3u);
+  EXPECT_EQ(types[0]->type, "astar");
+  EXPECT_EQ(types[1]->type, "astar-apf");
+  EXPECT_NE(FindPlannerType("test-patient"), nullptr);
+  EXPECT_EQ(FindPlannerType("nope"), nullptr);
+  EXPECT_THROW(RegisterPlanner({"astar", {}, nullptr, nullptr}), std::logic_error);
+}
+
+TEST(PlannerRegistryTest, AWorldFileFindsARegisteredTypeAndItsKeys) {
+  const WorldDef world = LoadWorldFromString(kWorld, "patient.yaml");
+  ASSERT_EQ(world.planners.size(), 2u);
+  const PlannerDef& p = world.planners[0];
+  EXPECT_EQ(p.TypeName(), "test-patient");
+  EXPECT_EQ(p.params.at("patience"), 4.0);
+  EXPECT_EQ(p.words.at("mood"), "eager");
+  EXPECT_EQ(world.planners[1].TypeName(), "astar");
+  // 4 waits, then 5 + 2 moves: reached after 11 moves.
+  const RunRecord r = SimulateRun(world, p, 0);
+  EXPECT_EQ(r.outcome, Outcome::kReached);
+  EXPECT_EQ(r.moves, 11);
+  EXPECT_DOUBLE_EQ(r.distance, 7.0);
+  // The world as run reads back with the same type and numbers.
+  const WorldDef again = LoadWorldFromString(FormatWorldYaml(world), "again.yaml");
+  EXPECT_EQ(again.planners[0].TypeName(), "test-patient");
+  EXPECT_EQ(again.planners[0].params, p.params);
+  EXPECT_EQ(again.planners[0].words, p.words);
+}
+
+void ExpectError(const std::string& yaml, const std::string& message) {
+  try {
+    LoadWorldFromString(yaml, "bad.yaml");
+    FAIL() << "no error for " << yaml;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+  }
+}
+
+TEST(PlannerRegistryTest, ARegisteredTypesKeysAreCheckedAtTheKey) {
+  ExpectError("planners:\n  P: {type: test-patient, patience: 101}\n",
+              "bad.yaml:2:37: error: planners.P.patience: must be in [0, 100], got 101");
+  ExpectError("planners:\n  P: {type: test-patient, mood: grumpy}\n", "bad.yaml:2:33: error: planners.P.mood");
+  ExpectError("planners:\n  A: {type: astar, patience: 3}\n",
+              "bad.yaml:2:20: error: planners.A.patience applies to type test-patient only, and "
+              "planner A has type astar");
+  ExpectError("planners:\n  P: {type: test-patient, influence_radius: 3}\n",
+              "planners.P.influence_radius applies to type astar-apf only");
+  ExpectError("planners:\n  P: {type: test-patiant}\n", "bad.yaml:2:13: error: planners.P.type");
+}
+
+TEST(PlannerRegistryTest, AnUnregisteredTypeIsNotBuilt) {
+  PlannerDef def;
+  def.name = "X";
+  def.type_name = "nobody";
+  EXPECT_THROW(CreatePlanner(def), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace dynav
