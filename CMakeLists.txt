@@ -59,8 +59,9 @@ add_library(dynav_core STATIC ${DYNAV_CORE_SOURCES} ${DYNAV_BUILD_INFO})
 add_dependencies(dynav_core dynav_build_info)
 add_library(dynav::core ALIAS dynav_core)
 target_include_directories(dynav_core
-  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+set_target_properties(dynav_core PROPERTIES EXPORT_NAME core)
 target_link_libraries(dynav_core
   PUBLIC Eigen3::Eigen Threads::Threads
   PRIVATE box2d::box2d yaml-cpp OpenSSL::Crypto nlohmann_json::nlohmann_json)
@@ -79,6 +80,26 @@ if(TARGET dynav::render)
   target_compile_definitions(dynav PRIVATE DYNAV_HAVE_RENDER=1)
 endif()
 target_compile_options(dynav PRIVATE -Wall -Wextra)
+
+# cmake --install: the public headers, the core library and a CMake package,
+# so that an application says find_package(dynav CONFIG) and links dynav::core
+# (docs/EMBEDDING.md).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS dynav_core EXPORT dynavTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/dynav DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS dynav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set(DYNAV_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/dynav)
+install(EXPORT dynavTargets NAMESPACE dynav:: DESTINATION ${DYNAV_CMAKE_DIR})
+configure_package_config_file(cmake/dynavConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/dynavConfig.cmake INSTALL_DESTINATION ${DYNAV_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/dynavConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/dynavConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/dynavConfigVersion.cmake
+        DESTINATION ${DYNAV_CMAKE_DIR})
 
 if(DYNAV_BUILD_TESTS)
   enable_testing()

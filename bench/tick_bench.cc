@@ -10,6 +10,7 @@
 // simulator costs from what the calibrated planner B computes.
 #include <benchmark/benchmark.h>
 
+#include "dynav/planner.h"
 #include "dynav/simulation.h"
 #include "physics/physics_world.h"
 #include "table_one_worlds.h"
@@ -48,6 +49,28 @@ void FullTick(benchmark::State& state, const WorldDef& world) {
   state.counters["per_tick"] =
       benchmark::Counter(ticks, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
+// The same runs stepped by hand through the Simulation API, as an embedding
+// application drives them (docs/EMBEDDING.md).
+void StepTick(benchmark::State& state, const WorldDef& world) {
+  const PlannerDef& def = world.planners[static_cast<size_t>(state.range(0))];
+  double ticks = 0;
+  int run = 0;
+  for (auto _ : state) {
+    Simulation sim(world, def, run);
+    std::unique_ptr<Planner> planner = CreatePlanner(def);
+    CostLayer cost(sim.grid().size());
+    while (!sim.done())
+      sim.Step(planner->Plan(sim.grid(), sim.robot(), sim.sensed(), sim.goal(), &cost).command);
+    run = (run + 1) % 20;
+    ticks += sim.tick();
+  }
+  state.SetLabel(def.name);
+  state.counters["per_tick"] =
+      benchmark::Counter(ticks, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+void BM_StepTick(benchmark::State& state) { StepTick(state, TableOneWorld()); }
+BENCHMARK(BM_StepTick)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 void BM_FullTick(benchmark::State& state) { FullTick(state, TableOneWorld()); }
 void BM_FullTickFirstValues(benchmark::State& state) { FullTick(state, FirstValuesWorld()); }
 BENCHMARK(BM_FullTick)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);

@@ -7,6 +7,11 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 ctest --test-dir build --output-on-failure -j"$(nproc)"
+
+# --- install and plugin (issue 14): the installed CMake package builds the
+# out-of-tree planner of examples/greedy_planner, which runs a paper world.
+bash scripts/install_test.sh
+# --- end install and plugin
 if [ "${DYNAV_TEST_QUICK:-0}" = 1 ]; then
   exit 0
 fi
