@@ -101,6 +101,28 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/dynavConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/dynavConfigVersion.cmake
         DESTINATION ${DYNAV_CMAKE_DIR})
 
+# The Python module (pybind11), built into build/python; not under sanitizers,
+# which a plain python3 cannot load.
+if(DYNAV_SANITIZE)
+  set(DYNAV_PYTHON_DEFAULT OFF)
+else()
+  set(DYNAV_PYTHON_DEFAULT ON)
+endif()
+option(DYNAV_BUILD_PYTHON "Build the Python module dynav (pybind11)" ${DYNAV_PYTHON_DEFAULT})
+if(DYNAV_BUILD_PYTHON)
+  # Debian's python3, which has python3-numpy and python3-pytest, over any
+  # other python3 on PATH.
+  if(NOT DEFINED PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(PYTHON_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(pybind11 CONFIG)
+  if(pybind11_FOUND)
+    # The module is a shared object that holds the static core.
+    set_target_properties(dynav_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    add_subdirectory(python)
+  endif()
+endif()
+
 if(DYNAV_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -6,6 +6,7 @@ packages=(cmake g++ make pkg-config
           libosmesa6-dev libpng-dev libgif-dev libfreetype-dev fonts-dejavu-core
           libgtest-dev libbenchmark-dev libboost-graph-dev
           libssl-dev nlohmann-json3-dev  # manifests: SHA-256, reading them back
+          pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module and its tests
           clang libclang-rt-14-dev)  # clang and its runtime: scripts/fuzz.sh
 missing=()
 for p in "${packages[@]}"; do

@@ -8,9 +8,13 @@ cd "$(dirname "$0")/.."
 bash scripts/build.sh
 ctest --test-dir build --output-on-failure -j"$(nproc)"
 
-# --- install and plugin (issue 14): the installed CMake package builds the
-# out-of-tree planner of examples/greedy_planner, which runs a paper world.
+# --- install, plugin and Python (issue 14): the installed CMake package builds
+# the out-of-tree planner of examples/greedy_planner, which runs a paper world.
 bash scripts/install_test.sh
+# The Python module's contract (tests/python), when the module was built.
+if compgen -G "build/python/dynav*.so" >/dev/null; then
+  PYTHONPATH=build/python /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/python
+fi
 # --- end install and plugin
 if [ "${DYNAV_TEST_QUICK:-0}" = 1 ]; then
   exit 0

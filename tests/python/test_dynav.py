@@ -1,0 +1,102 @@
+"""The Python module's contract (docs/EMBEDDING.md), against the dynav command."""
+import csv
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import dynav
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+DYNAV = os.path.join(ROOT, "build", "dynav")
+TABLE1 = os.path.join(ROOT, "worlds", "paper", "table1-sparse.yaml")
+
+
+def csv_text(value):
+    """A value as runs.csv writes it."""
+    if value is None:
+        return ""
+    if isinstance(value, float):
+        return "%.10g" % value
+    return str(value)
+
+
+def cli_rows(tmp_path, world, runs, planner):
+    out = tmp_path / "out"
+    subprocess.run([DYNAV, "run", world, "--runs", str(runs), "--planners", planner, "--quiet",
+                    "--out", str(out)], check=True, capture_output=True)
+    name = os.path.splitext(os.path.basename(world))[0]
+    with open(out / name / "runs.csv", newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def test_run_by_name_equals_the_command_line(tmp_path):
+    world = dynav.load_world(TABLE1)
+    rows = dynav.run(world, "A", runs=20, jobs=2)
+    expected = cli_rows(tmp_path, TABLE1, 20, "A")
+    assert len(rows) == len(expected) == 20
+    for got, want in zip(rows, expected):
+        assert set(got) == set(want)
+        for key in want:
+            assert csv_text(got[key]) == want[key], (key, got, want)
+
+
+def greedy(sim):
+    """Steps toward the goal unless a sensed cell blocks the way; waits otherwise."""
+    x, y = sim.robot_cell
+    gx, gy = sim.goal
+    vx = (gx > x) - (gx < x)
+    vy = (gy > y) - (gy < y)
+    if sim.grid[y + vy, x + vx]:
+        return (0, 0)
+    return (vx, vy)
+
+
+def test_a_python_planner_through_run_equals_stepping_by_hand():
+    world = dynav.load_world(TABLE1)
+    through_run = dynav.run(world, greedy, runs=4)
+    by_hand = []
+    for run in range(4):
+        sim = dynav.Simulation(world, run=run)
+        status = "running"
+        while status == "running":
+            assert sim.record is None
+            status = sim.step(greedy(sim))
+        assert status == sim.record["outcome"]
+        assert status in ("reached", "crashed", "timeout")
+        by_hand.append(sim.record)
+    assert through_run == by_hand
+    assert [r["run"] for r in by_hand] == [0, 1, 2, 3]
+
+
+def test_the_initial_state_is_the_worlds():
+    world = dynav.load_world(TABLE1)
+    sim = dynav.Simulation(world, run=0)
+    assert sim.tick == 0
+    assert sim.robot_cell == (1, 1)
+    assert sim.goal == (98, 98)
+    assert sim.max_speed == 1
+    obstacles = sim.obstacles
+    assert obstacles.dtype == np.float64 and obstacles.shape[1] == 5
+    grid = sim.grid
+    assert grid.dtype == np.uint8 and grid.shape == (100, 100)
+    for x, y, _, _, radius in obstacles:
+        assert radius > 0
+        assert grid[int(y), int(x)] != 0  # indexed [y, x]
+    assert sim.step((1, 1)) == "running"
+    assert sim.tick == 1 and sim.robot_cell == (2, 2)
+    with pytest.raises(ValueError):
+        sim.step((2, 0))  # faster than max_speed
+
+
+def test_a_bad_world_raises_the_command_lines_message(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: x\nrobot:\n  max_speed: 0\n")
+    with pytest.raises(dynav.InputError) as caught:
+        dynav.load_world(str(bad))
+    assert isinstance(caught.value, ValueError)
+    cli = subprocess.run([DYNAV, "check", str(bad)], capture_output=True, text=True)
+    assert cli.returncode == 2
+    assert str(caught.value) in cli.stderr
+    assert str(caught.value).startswith(str(bad) + ":3:")
