@@ -1,5 +1,6 @@
 // The Python module `dynav` (docs/EMBEDDING.md): load_world, Simulation,
-// run and the runs.csv text, over the C++ Simulation API.
+// run and Env (python/env.py), over the C++ Simulation API.
+#include <pybind11/eval.h>
 #include <pybind11/functional.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -14,6 +15,7 @@
 #include "dynav/report_files.h"
 #include "dynav/simulation.h"
 #include "dynav/world_loader.h"
+#include "env_py.h"
 
 namespace py = pybind11;
 using namespace dynav;
@@ -180,4 +182,6 @@ PYBIND11_MODULE(dynav, m) {
   }, py::arg("world"), py::arg("planner"), py::arg("runs") = 20, py::arg("jobs") = 1,
   "Runs 0..runs-1 with a planner of the world (by name) or a callable that takes the Simulation "
   "at the start of each tick and returns (vx, vy); a list of dicts with the runs.csv columns.");
+
+  py::exec(kEnvPy, m.attr("__dict__"));  // dynav.Env
 }

@@ -100,3 +100,25 @@ def test_a_bad_world_raises_the_command_lines_message(tmp_path):
     assert cli.returncode == 2
     assert str(caught.value) in cli.stderr
     assert str(caught.value).startswith(str(bad) + ":3:")
+
+
+def test_env_plays_the_run_its_seed_names():
+    world = dynav.load_world(TABLE1)
+    env = dynav.Env(world)
+    obs, info = env.reset(seed=3)
+    assert info == {"run": 3, "outcome": "running"}
+    assert tuple(obs["robot"]) == (1, 1) and tuple(obs["goal"]) == (98, 98)
+    assert obs["grid"].shape == (100, 100) and obs["obstacles"].shape[1] == 5
+    total, steps = 0.0, 0
+    terminated = truncated = False
+    while not (terminated or truncated):
+        sim = env.sim
+        obs, reward, terminated, truncated, info = env.step(greedy(sim))
+        total += reward
+        steps += 1
+    by_hand = dynav.run(world, greedy, runs=4)[3]
+    assert info["record"] == by_hand
+    assert reward == {"reached": 1.0, "crashed": -1.0, "timeout": -0.001}[by_hand["outcome"]]
+    assert terminated == (by_hand["outcome"] != "timeout") and truncated == (not terminated)
+    assert steps == by_hand["ticks"]
+    assert env.reset()[1]["run"] == 4  # then the next run
