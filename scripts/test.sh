@@ -13,8 +13,13 @@
 # docs/REPRODUCIBILITY.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# Each step's wall time, so a slow CI run says where its minutes went.
+step_start=$SECONDS
+step_done() { echo "== $1: $((SECONDS - step_start)) s (total ${SECONDS} s)"; step_start=$SECONDS; }
 bash scripts/build.sh
+step_done "Release build"
 ctest --test-dir build --output-on-failure -j"$(nproc)"
+step_done "Release suite"
 
 # --- install, plugin and Python (issue 14): the installed CMake package builds
 # the out-of-tree planner of examples/greedy_planner, which runs a paper world.
@@ -23,30 +28,38 @@ bash scripts/install_test.sh
 if compgen -G "build/python/dynav*.so" >/dev/null; then
   PYTHONPATH=build/python /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/python
 fi
+step_done "install, plugin and Python"
 # --- end install and plugin
 if [ "${DYNAV_TEST_QUICK:-0}" = 1 ]; then
   exit 0
 fi
 
 bash scripts/compare_compilers.sh 200
+step_done "gcc vs clang"
 
 # The options apply to the build as well: gtest_discover_tests runs the tests.
 source .ci/sanitizer_env.sh
 # -O1 -g1 keeps stack traces readable (file and line) and compiles faster;
 # the sanitizer builds skip the benchmarks.
-sanitized_build() {  # FOLDER SANITIZERS
-  cmake -S . -B "$1" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
-    -DDYNAV_SANITIZE="$2" -DDYNAV_BUILD_BENCH=OFF >/dev/null
-  cmake --build "$1" -j"$(nproc)"
-  ctest --test-dir "$1" --output-on-failure -j"$(nproc)"
+sanitized_build() {  # FOLDER SANITIZERS [CMAKE OPTIONS...]
+  local folder="$1" sanitizers="$2"
+  shift 2
+  cmake -S . -B "$folder" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
+    -DDYNAV_SANITIZE="$sanitizers" -DDYNAV_BUILD_BENCH=OFF "$@" >/dev/null
+  cmake --build "$folder" -j"$(nproc)"
+  ctest --test-dir "$folder" --output-on-failure -j"$(nproc)"
+  step_done "$sanitizers build and suite"
 }
 sanitized_build build-asan address,undefined
-sanitized_build build-tsan thread
+# The renderer runs on one thread and is covered by the ASan build above.
+sanitized_build build-tsan thread -DDYNAV_BUILD_RENDER=OFF
 # The worker threads with the trace writers on, beyond what the suite runs.
 tsan_out="$(mktemp -d)"
 build-tsan/dynav run worlds/paper/table2-fast-obstacles.yaml --runs 16 --jobs 2 --trace --quiet \
   --out "$tsan_out" >/dev/null
 rm -rf "$tsan_out"
 echo "ThreadSanitizer: --jobs 2 --trace batch clean"
+step_done "ThreadSanitizer batch"
 
 bash scripts/fuzz.sh "${DYNAV_FUZZ_SECONDS:-30}"
+step_done "fuzzers"

@@ -20,7 +20,7 @@ struct TestGrid {
   OracleGrid oracle;
 };
 
-TestGrid RandomGrid(std::mt19937* rng, int width, int height, double density) {
+inline TestGrid RandomGrid(std::mt19937* rng, int width, int height, double density) {
   TestGrid t{PlanningGrid(width, height), OracleGrid{width, height, {}}};
   t.oracle.blocked.assign(width * height, 0);
   std::bernoulli_distribution blocked(density);
@@ -43,19 +43,19 @@ inline TestGrid RandomSizedGrid(std::mt19937* rng, int min_side, int max_side, d
   return RandomGrid(rng, width, height, density);
 }
 
-Cell RandomCell(std::mt19937* rng, const PlanningGrid& grid) {
+inline Cell RandomCell(std::mt19937* rng, const PlanningGrid& grid) {
   return Cell{std::uniform_int_distribution<int>(0, grid.width() - 1)(*rng),
               std::uniform_int_distribution<int>(0, grid.height() - 1)(*rng)};
 }
 
-std::vector<std::pair<int, int>> AsPairs(const std::vector<Cell>& cells) {
+inline std::vector<std::pair<int, int>> AsPairs(const std::vector<Cell>& cells) {
   std::vector<std::pair<int, int>> pairs;
   for (Cell c : cells) pairs.push_back({c.x, c.y});
   return pairs;
 }
 
 // Checks the path's cells against the oracle and returns its recomputed length.
-double ExpectValidPath(const TestGrid& t, const PathResult& result, Cell start) {
+inline double ExpectValidPath(const TestGrid& t, const PathResult& result, Cell start) {
   double length = 0.0;
   EXPECT_EQ(CheckPath(t.oracle, AsPairs(result.cells), {start.x, start.y}, &length), "");
   EXPECT_NEAR(result.length, length, 1e-9);
