@@ -88,6 +88,33 @@ TEST(ResumeTest, TraceOfAResumedBatchEqualsTheWholeTrace) {
   }
 }
 
+TEST(ResumeTest, ARunFailingTheEnergyGuardIsLeftOutAndResumeCompletesIt) {
+  // The guard never fires on correct physics; the test hook makes run 3's
+  // first check fail (src/sim/energy_guard.h).
+  const auto dir = FreshTempDir("resume-energy");
+  const std::string command = "run worlds/paper/table1-sparse.yaml --runs 6 --jobs 2 --quiet --out ";
+  const auto whole = dir / "whole", parts = dir / "parts";
+  ASSERT_EQ(RunDynav(command + "'" + whole.string() + "'").status, 0);
+
+  const auto failed = RunDynav(command + "'" + parts.string() + "'", "DYNAV_TEST_FAIL_ENERGY_RUN=3");
+  EXPECT_EQ(failed.status, 1) << failed.err;
+  EXPECT_NE(failed.err.find("run 3, tick 0: the obstacles' kinetic energy changed"), std::string::npos)
+      << failed.err;
+  const auto folder = parts / "table1-sparse";
+  EXPECT_NE(ReadFile(folder / "RESUME.txt").find("failed: world "), std::string::npos);
+  std::multiset<std::pair<std::string, int>> expected;
+  for (const char* planner : {"A", "B"})
+    for (int run : {0, 1, 2, 4, 5}) expected.insert({planner, run});
+  EXPECT_EQ(RowsOf(ReadFile(folder / "runs.csv")), expected);
+
+  const auto resumed = RunDynav(command + "'" + parts.string() + "' --resume");
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_FALSE(std::filesystem::exists(folder / "RESUME.txt"));
+  for (const char* file : {"runs.csv", "summary.md", "summary.json", "world.yaml"}) {
+    EXPECT_TRUE(ReadFile(whole / "table1-sparse" / file) == ReadFile(folder / file)) << file;
+  }
+}
+
 TEST(ResumeTest, ResumeWithAnotherSeedIsRefused) {
   const auto out = FreshTempDir("resume-seed");
   const std::string command = "run worlds/paper/table1-sparse.yaml --runs 3 --quiet --out '" + out.string() + "'";

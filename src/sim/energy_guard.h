@@ -31,4 +31,10 @@ void CheckObstacleEnergy(double initial, double now, Where where) {
     FailObstacleEnergy(initial, now, where());
 }
 
+// The starting energy a run's guard compares with: initial, or NaN (so the
+// first check fails) when the test hook DYNAV_TEST_FAIL_ENERGY_RUN names
+// run_index. The hook lets tests reach the failed-run path, which correct
+// physics never takes.
+double GuardedStartingEnergy(double initial, int run_index);
+
 }  // namespace dynav

@@ -96,7 +96,7 @@ Simulation::Simulation(const WorldDef& world, const PlannerDef& planner, int run
   st.record.seed = RunSeed(world.seed, static_cast<std::uint64_t>(run_index));
   st.grid.ResetToStatic(world.arena.blocked);
   InflateStatic(world.robot.radius, &st.grid);
-  st.initial_energy = st.physics.ObstacleKineticEnergy();
+  st.initial_energy = GuardedStartingEnergy(st.physics.ObstacleKineticEnergy(), run_index);
   if (AtGoal(world, st.robot.cell))
     st.Finish(Outcome::kReached);
   else if (world.max_ticks <= 0)
