@@ -35,7 +35,7 @@ inline WorldDef CorridorScene(const Vec2& obstacle_position, const Vec2& obstacl
   world.obstacles.has_list = true;
   world.obstacles.list = {ObstacleSpec{obstacle_position, obstacle_velocity, 1.5}};
   world.physics.substeps = substeps;
-  for (PlannerDef& p : world.planners) p.sensing_radius = 1e-9;
+  for (PlannerDef& p : world.planners) p.sensing.sensing_radius = 1e-9;
   return world;
 }
 

@@ -44,7 +44,7 @@ TEST(SimulationApiTest, SteppingByHandIsSimulateRun) {
       while (!sim.done()) {
         EXPECT_EQ(sim.tick(), steps);
         const PlanOutput plan = planner->Plan(sim.grid(), sim.robot(), sim.sensed(), sim.goal(), &cost);
-        repulsion += plan.repulsion_active ? 1 : 0;
+        repulsion += plan.diagnostics.repulsion ? 1 : 0;
         const bool done = sim.Step(plan.command);
         ++steps;
         EXPECT_EQ(done, sim.done());
@@ -74,7 +74,7 @@ TEST(SimulationApiTest, DrivingStraightIntoAnObstacleEndsOnTheCrashingTick) {
 TEST(SimulationApiTest, SensingFollowsTheRobot) {
   // One still obstacle at (30.5, 50.5); the planner senses 5 units around the robot.
   WorldDef world = testing::CorridorScene(Vec2(30.5, 50.5), Vec2(0, 0));
-  world.planners[0].sensing_radius = 5.0;
+  world.planners[0].sensing.sensing_radius = 5.0;
   Simulation sim(world, world.planners[0], 0);
   int first_seen = -1;
   while (!sim.done() && first_seen < 0) {

@@ -53,7 +53,7 @@ TEST(ValidateWorldTest, EachBoundNamesItsField) {
                 "arena.blocked: holds 7 cells, the arena 10000");
   ExpectInvalid([](WorldDef* w) { w->planners[1].opposite_discount = 0; },
                 "planners.B.opposite_discount: must be in (0, 1], got 0");
-  ExpectInvalid([](WorldDef* w) { w->planners[0].sensing_radius = -1; },
+  ExpectInvalid([](WorldDef* w) { w->planners[0].sensing.sensing_radius = -1; },
                 "planners.A.sensing_radius: must be > 0, got -1");
   ExpectInvalid([](WorldDef* w) { w->planners[1].name = "A"; }, "planners.A: is named twice");
   ExpectInvalid([](WorldDef* w) { w->planners[0].type_name = "nobody"; },

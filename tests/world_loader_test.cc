@@ -108,8 +108,8 @@ TEST(WorldLoader, EveryKeyIsRead) {
   EXPECT_EQ(z.name, "Z");
   EXPECT_EQ(z.type, PlannerType::kAstarApf);
   EXPECT_EQ(z.heuristic, Heuristic::kOctile);
-  EXPECT_DOUBLE_EQ(z.safety_margin, 0.0);
-  EXPECT_DOUBLE_EQ(z.sensing_radius, 12.5);
+  EXPECT_DOUBLE_EQ(z.sensing.safety_margin, 0.0);
+  EXPECT_DOUBLE_EQ(z.sensing.sensing_radius, 12.5);
   EXPECT_DOUBLE_EQ(z.influence_radius, 6.0);
   EXPECT_DOUBLE_EQ(z.repulsion_gain, 2.5);
   EXPECT_DOUBLE_EQ(z.repulsion_radius, 5.0);
@@ -164,7 +164,7 @@ std::string Describe(const WorldDef& w) {
       << w.obstacles.has_list << " substeps " << w.physics.substeps;
   for (const PlannerDef& p : w.planners)
     out << " planner " << p.name << ' ' << static_cast<int>(p.type) << ' '
-        << static_cast<int>(p.heuristic) << ' ' << p.safety_margin << ' ' << p.sensing_radius
+        << static_cast<int>(p.heuristic) << ' ' << p.sensing.safety_margin << ' ' << p.sensing.sensing_radius
         << ' ' << p.influence_radius << ' ' << p.repulsion_gain << ' ' << p.repulsion_radius
         << ' ' << p.opposite_discount;
   return out.str();

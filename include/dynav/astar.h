@@ -13,6 +13,7 @@
 
 #include "dynav/geometry.h"
 #include "dynav/planning_grid.h"
+#include "dynav/search_status.h"
 #include "dynav/world_def.h"
 
 namespace dynav {
@@ -28,13 +29,6 @@ struct SearchOptions {
   // length from far fewer open-list operations, though the path may be
   // another of the equally short ones. false forces plain A*.
   bool allow_jump_points = true;
-};
-
-enum class SearchStatus {
-  kFound,     // path ends at the goal
-  kPartial,   // goal unreachable; path ends at the reachable cell nearest it
-  kNoPath,    // goal unreachable and partial paths not asked for
-  kInvalid,   // start or goal outside the grid
 };
 
 struct PathResult {

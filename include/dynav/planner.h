@@ -5,53 +5,51 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
-#include "dynav/astar.h"
 #include "dynav/cost_layer.h"
 #include "dynav/geometry.h"
 #include "dynav/planning_grid.h"
+#include "dynav/robot_state.h"
+#include "dynav/search_status.h"
+#include "dynav/sensed_obstacle.h"
 #include "dynav/world_def.h"
 
 namespace dynav {
 
-// An obstacle as the robot senses it at the start of a tick.
-struct SensedObstacle {
-  int id = 0;                    // obstacle index in the world
-  Vec2 position = Vec2::Zero();  // centre
-  Vec2 velocity = Vec2::Zero();  // units per tick
-  double radius = 0.0;
+// What a planner may report about how it chose, beyond the command. Only the
+// planners that have such a figure fill it; the frame code and SimulateRun
+// (B's repulsion_ticks) read it (docs/EMBEDDING.md, "A planner of one's own").
+struct SearchDiagnostics {
+  SearchStatus status = SearchStatus::kNoPath;
+  int expanded = 0;  // nodes taken off the open list
 };
-
-struct RobotState {
-  Cell cell;          // the robot sits at this cell's centre
-  int max_speed = 1;  // v_max, cells per tick along each axis
-  double radius = 0.5;
+struct RepulsionDiagnostics {
+  // The obstacles on a collision course this tick, by id (never empty).
+  std::vector<int> collision_course_ids;
 };
-
-// An integer velocity (paper eqs. 1-2): the robot moves from its cell to
-// cell + (vx, vy) in one tick. (0, 0) waits.
-struct MoveCommand {
-  int vx = 0;
-  int vy = 0;
+struct PlanDiagnostics {
+  std::optional<SearchDiagnostics> search;        // planners that search the grid (A, B)
+  std::optional<RepulsionDiagnostics> repulsion;  // B, on the ticks its repulsion is on
 };
 
 struct PlanOutput {
   MoveCommand command;
-  std::vector<Cell> path;        // the A* path of this tick, robot cell first
-  SearchStatus status = SearchStatus::kNoPath;
-  int expanded = 0;              // A* nodes expanded
-  bool repulsion_active = false; // B: some obstacle was on a collision course
-  std::vector<int> collision_course_ids;  // B: those obstacles' ids
+  std::vector<Cell> path;  // the cells the planner means to cross, robot cell first; may be empty
+  PlanDiagnostics diagnostics;
 };
 
 class Planner {
  public:
   virtual ~Planner() = default;
 
-  // grid holds the static cells and the margins of the sensed obstacles;
-  // cost is this planner's own layer, which it may reshape each tick (it is
-  // reset by the planner, and read afterwards to draw the shaded cells).
+  // grid holds the static cells and the margins of the sensed obstacles
+  // (marked with the planner's SensingDef). cost is scratch the caller owns,
+  // one per run and the grid's size: a planner that shapes costs (B) resets
+  // and writes it, and the frame code draws the cells it touched; any other
+  // planner may ignore it. It stays an argument, not part of a context
+  // struct, so that planners written against the first interface compile.
   virtual PlanOutput Plan(const PlanningGrid& grid, const RobotState& robot,
                           const std::vector<SensedObstacle>& obstacles, Cell goal,
                           CostLayer* cost) = 0;

@@ -71,6 +71,14 @@ struct PhysicsDef {
   int substeps = 4;  // Box2D steps per tick
 };
 
+// What the Sense step of a run uses (Simulation::Sense): which obstacles the
+// robot sees and how wide it marks them in the planning grid. A world file
+// gives both as keys of the planner (safety_margin, sensing_radius).
+struct SensingDef {
+  double safety_margin = 0.5;    // added to r_o + r_r when marking cells
+  double sensing_radius = 15.0;  // obstacles farther than this are not seen
+};
+
 enum class PlannerType { kAstar, kAstarApf };
 
 // Algorithm B's readings of the paper where its text is open
@@ -95,8 +103,7 @@ struct PlannerDef {
   std::map<std::string, double> params;
   std::map<std::string, std::string> words;
   Heuristic heuristic = Heuristic::kEuclidean;
-  double safety_margin = 0.5;    // added to r_o + r_r when marking cells
-  double sensing_radius = 15.0;  // obstacles farther than this are not seen
+  SensingDef sensing;  // the Sense step's parameters; the rest are the planner's
   // Algorithm B only.
   double influence_radius = 8.0;  // collision-course test radius
   double repulsion_gain = 4.0;    // eta in eta (1/rho - 1/rho0)^2

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "dynav/planner.h"
+#include "dynav/sensed_obstacle.h"
 #include "dynav/planning_grid.h"
 
 namespace dynav {

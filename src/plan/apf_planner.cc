@@ -163,7 +163,6 @@ PlanOutput ApfPlanner::Plan(const PlanningGrid& grid, const RobotState& robot,
     // The direction nearest the force; of two cells on it the farther.
     out.command = BestReachableMove(grid, robot,
                                     [&](Cell c) { return -(CellCentre(c) - robot_centre).normalized().dot(force); });
-    out.status = SearchStatus::kFound;
     out.path = {robot.cell, Cell{robot.cell.x + out.command.vx, robot.cell.y + out.command.vy}};
   } else {
     std::vector<Vec2> away;
@@ -183,14 +182,13 @@ PlanOutput ApfPlanner::Plan(const PlanningGrid& grid, const RobotState& robot,
         const double g = (CellCentre(c) - robot_centre).norm() * cost->Factor(grid.Index(c));
         return g + GoalEstimate(def_, c, goal);
       }, def_.local_moves == ApfMoves::kEight);
-      out.status = SearchStatus::kFound;
       out.path = {robot.cell, Cell{robot.cell.x + out.command.vx, robot.cell.y + out.command.vy}};
     } else {
       out = SearchAndMove(grid, robot, goal, cost);
     }
   }
-  out.repulsion_active = true;
-  for (const SensedObstacle* o : on_course) out.collision_course_ids.push_back(o->id);
+  RepulsionDiagnostics& repulsion = out.diagnostics.repulsion.emplace();
+  for (const SensedObstacle* o : on_course) repulsion.collision_course_ids.push_back(o->id);
   return out;
 }
 

@@ -19,8 +19,7 @@ PlanOutput AstarPlanner::SearchAndMove(const PlanningGrid& grid, const RobotStat
   PathResult found = search_.Find(grid, robot.cell, goal, options,
                                   cost != nullptr && !cost->empty() ? cost : nullptr);
   PlanOutput out;
-  out.status = found.status;
-  out.expanded = found.expanded;
+  out.diagnostics.search = SearchDiagnostics{found.status, found.expanded};
   out.path = std::move(found.cells);
   out.command = FarthestReachableMove(grid, out.path, robot.max_speed, robot.radius);
   return out;

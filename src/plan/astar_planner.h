@@ -2,6 +2,7 @@
 // on the planning grid, then one move to the farthest reachable path cell.
 #pragma once
 
+#include "dynav/astar.h"
 #include "dynav/planner.h"
 #include "dynav/planner_registry.h"
 

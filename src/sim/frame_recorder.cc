@@ -62,7 +62,8 @@ void FrameRecorder::OnTick(const TickView& view) {
   frame_.tick = view.tick;
   frame_.robot_position = CellCentre(view.robot_cell);
   frame_.planned_path = view.plan->path;
-  for (int id : view.plan->collision_course_ids) frame_.obstacles[static_cast<size_t>(id)].on_collision_course = true;
+  if (const auto& repulsion = view.plan->diagnostics.repulsion)
+    for (int id : repulsion->collision_course_ids) frame_.obstacles[static_cast<size_t>(id)].on_collision_course = true;
   frame_.repulsion_cells.clear();
   for (int index : view.cost->touched()) {
     if (view.cost->Factor(index) != 1.0f) frame_.repulsion_cells.push_back(view.grid->CellOf(index));

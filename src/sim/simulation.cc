@@ -122,11 +122,11 @@ void Simulation::Sense() {
   if (st.done) return;
   // Sense: the obstacles at the start of the tick.
   st.physics.GetObstacles(&st.before);
-  SenseObstacles(st.before, CellCentre(st.robot.cell), st.planner.sensing_radius, &st.sensed);
+  SenseObstacles(st.before, CellCentre(st.robot.cell), st.planner.sensing.sensing_radius, &st.sensed);
   // Rasterize: static cells, then the sensed obstacles with their margins.
   // Only last tick's marks are cleared: a full reset costs O(cells).
   st.grid.ClearObstacles();
-  RasterizeObstacles(st.sensed, st.world.robot.radius + st.planner.safety_margin, &st.grid);
+  RasterizeObstacles(st.sensed, st.world.robot.radius + st.planner.sensing.safety_margin, &st.grid);
 }
 
 bool Simulation::Step(MoveCommand command) {
@@ -229,7 +229,7 @@ RunRecord SimulateRun(const WorldDef& world, const PlannerDef& planner_def, Plan
     const auto plan_start = std::chrono::steady_clock::now();
     const PlanOutput plan = planner->Plan(sim.grid(), sim.robot(), sim.sensed(), sim.goal(), &cost);
     timer.Add(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - plan_start).count());
-    if (plan.repulsion_active) ++repulsion_ticks;
+    if (plan.diagnostics.repulsion) ++repulsion_ticks;
     const Cell robot_cell = sim.robot().cell;
     sim.Advance(plan.command, observer != nullptr ? &samples : nullptr);
     if (observer != nullptr) {

@@ -126,8 +126,8 @@ void CheckPlanner(const Checker& check, const PlannerDef& p) {
   const std::string at = "planners." + p.name;
   if (FindPlannerType(p.TypeName()) == nullptr)
     check.Fail(at + ".type", "'" + p.TypeName() + "' is not a registered planner type");
-  check.Real(at + ".safety_margin", p.safety_margin, 0, false);
-  check.Real(at + ".sensing_radius", p.sensing_radius, 0, true);
+  check.Real(at + ".safety_margin", p.sensing.safety_margin, 0, false);
+  check.Real(at + ".sensing_radius", p.sensing.sensing_radius, 0, true);
   if (!p.type_name.empty() || p.type != PlannerType::kAstarApf) return;
   check.Real(at + ".influence_radius", p.influence_radius, 0, true);
   check.Real(at + ".repulsion_gain", p.repulsion_gain, 0, false);

@@ -295,8 +295,8 @@ PlannerDef ReadPlanner(const std::string& name, const Value& value) {
   if (const auto v = map.Get("heuristic"))
     planner.heuristic = v->AsChoice<Heuristic>({{"euclidean", Heuristic::kEuclidean},
                                                 {"octile", Heuristic::kOctile}});
-  if (const auto v = map.Get("safety_margin")) planner.safety_margin = v->AsDouble(Range::AtLeast(0));
-  if (const auto v = map.Get("sensing_radius")) planner.sensing_radius = v->AsDouble(Range::Positive());
+  if (const auto v = map.Get("safety_margin")) planner.sensing.safety_margin = v->AsDouble(Range::AtLeast(0));
+  if (const auto v = map.Get("sensing_radius")) planner.sensing.sensing_radius = v->AsDouble(Range::Positive());
   if (type.read) type.read(YamlPlannerParams(map), &planner);
   // Built-in types are named by planner.type (their read sets it).
   if (type.type != planner.TypeName()) planner.type_name = type.type;

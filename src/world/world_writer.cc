@@ -63,8 +63,8 @@ void AddPlanner(const PlannerDef& p, FieldList* f) {
   };
   f->Add(key("type"), p.TypeName());
   f->Add(key("heuristic"), p.heuristic == Heuristic::kOctile ? "octile" : "euclidean");
-  f->Add(key("safety_margin"), Number(p.safety_margin));
-  f->Add(key("sensing_radius"), Number(p.sensing_radius));
+  f->Add(key("safety_margin"), Number(p.sensing.safety_margin));
+  f->Add(key("sensing_radius"), Number(p.sensing.sensing_radius));
   for (const auto& [name, value] : p.params) f->Add(key(name.c_str()), Number(value));
   for (const auto& [name, word] : p.words) f->Add(key(name.c_str()), Quoted(word));
   if (!p.type_name.empty() || p.type != PlannerType::kAstarApf) return;  // B's keys are B's only
