@@ -1,11 +1,11 @@
 # libFuzzer targets (DYNAV_BUILD_FUZZERS, clang only); scripts/fuzz.sh builds
 # and runs them. Seed corpora are in corpus/, dictionaries beside the sources.
 #
-# Both parsers live in src/world/; the loader also finds planner types in the
+# Both parsers live in src/world/ (over src/base/); the loader also finds planner types in the
 # registry (src/plan/create_planner.cc), which builds the planners, so src/plan/
 # and the swept-box test it uses come along. A fuzz build does not compile the
 # physics, grid, simulation and reports.
-file(GLOB DYNAV_WORLD_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/world/*.cc
+file(GLOB DYNAV_WORLD_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/base/*.cc ${PROJECT_SOURCE_DIR}/src/world/*.cc
      ${PROJECT_SOURCE_DIR}/src/plan/*.cc ${PROJECT_SOURCE_DIR}/src/collision/*.cc)
 add_library(dynav_fuzz_world STATIC ${DYNAV_WORLD_SOURCES})
 target_include_directories(dynav_fuzz_world

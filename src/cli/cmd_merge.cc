@@ -8,17 +8,17 @@
 #include <set>
 #include <sstream>
 
+#include "base/text_input.h"
 #include "cli/arg_parser.h"
 #include "cli/command.h"
 #include "cli/world_outputs.h"
 #include "dynav/atomic_file.h"
 #include "dynav/build_info.h"
 #include "dynav/experiment_check.h"
-#include "dynav/sha256.h"
 #include "dynav/input_error.h"
 #include "dynav/report_files.h"
+#include "dynav/sha256.h"
 #include "dynav/world_loader.h"
-#include "world/text_input.h"
 
 namespace dynav::cli {
 namespace {

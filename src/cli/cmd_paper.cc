@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "base/number_format.h"
+#include "base/text_input.h"
 #include "cli/arg_parser.h"
 #include "cli/run_figures.h"
 #include "cli/world_outputs.h"
@@ -17,7 +19,6 @@
 #include "dynav/paper_report.h"
 #include "dynav/report_files.h"
 #include "dynav/world_loader.h"
-#include "world/text_input.h"
 
 namespace dynav::cli {
 namespace {
@@ -148,13 +149,14 @@ int PaperCommand(const Args& args) {
   }
   const auto [tested, consistent] = CountConsistentMetrics(tables);
   if (tested > 0) {
-    std::printf("\nThe paper's published metrics: %d of %d consistent (p >= %g)\n", consistent, tested,
-                kPaperConsistentP);
+    std::printf("\nThe paper's published metrics: %d of %d consistent (p >= %s)\n", consistent, tested,
+                FormatSignificant(kPaperConsistentP, 6).c_str());
     for (const PaperTableResult& t : tables)
       for (const PaperMetric& m : t.metrics)
         if (m.tested && m.p < kPaperConsistentP)
-          std::printf("  Table %-3s %-4s %-40s paper %.4g dynav %.4g p %.2g\n", m.table.c_str(), m.planner.c_str(),
-                      m.metric.c_str(), m.paper, m.ours, m.p);
+          std::printf("  Table %-3s %-4s %-40s paper %s dynav %s p %s\n", m.table.c_str(), m.planner.c_str(),
+                      m.metric.c_str(), FormatSignificant(m.paper, 4).c_str(),
+                      FormatSignificant(m.ours, 4).c_str(), FormatSignificant(m.p, 2).c_str());
   }
   std::printf("\nThe paper's orderings:\n");
   for (const OrderingCheck& c : CheckPaperOrderings(tables))

@@ -4,13 +4,14 @@
 #include <string>
 #include <vector>
 
+#include "base/number_format.h"
+#include "base/text_input.h"
 #include "cli/arg_parser.h"
 #include "cli/command.h"
 #include "cli/static_map.h"
 #include "dynav/astar.h"
 #include "dynav/input_error.h"
 #include "dynav/movingai.h"
-#include "world/text_input.h"
 
 namespace dynav::cli {
 namespace {
@@ -56,7 +57,7 @@ int RunPlan(const Args& args) {
     std::printf("no path\nexpanded: %d\n", r.expanded);
     return kExitOk;
   }
-  std::printf("length: %.8f\nexpanded: %d\npath:", r.length, r.expanded);
+  std::printf("length: %s\nexpanded: %d\npath:", FormatFixed(r.length, 8).c_str(), r.expanded);
   for (Cell c : r.cells) {
     const Cell f = map.ArenaToFile(c);
     std::printf(" %d,%d", f.x, f.y);

@@ -2,6 +2,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "base/number_format.h"
 #include "cli/arg_parser.h"
 #include "cli/run_figures.h"
 #include "cli/world_outputs.h"
@@ -60,9 +61,9 @@ int RenderCommand(const Args& args) {
       return (std::filesystem::path(folder) / std::filesystem::path(staged).lexically_relative(staging)).string();
     };
     set.Commit();
-    std::printf("%s run %lld, planner %s: %s after %d iterations, distance %.4f\n", world.name.c_str(), run,
+    std::printf("%s run %lld, planner %s: %s after %d iterations, distance %s\n", world.name.c_str(), run,
                 planners[0].name.c_str(), OutcomeName(drawn.record.outcome), drawn.record.iterations,
-                drawn.record.distance);
+                FormatFixed(drawn.record.distance, 4).c_str());
     std::printf("  figure %s\n", final_path(drawn.figure_path).c_str());
     if (gif) std::printf("  gif    %s (%d frames)\n", final_path(drawn.gif_path).c_str(), drawn.frame_count);
     if (frames) std::printf("  frames %s/%s-frames/\n", folder.c_str(), stem.c_str());

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "base/text_input.h"
 #include "cli/arg_parser.h"
 #include "cli/interrupt.h"
 #include "cli/world_outputs.h"
@@ -19,7 +20,6 @@
 #include "dynav/report_files.h"
 #include "dynav/summary.h"
 #include "dynav/world_loader.h"
-#include "world/text_input.h"
 #include "report/trace_csv.h"
 
 namespace dynav::cli {

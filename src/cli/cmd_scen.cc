@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "base/number_format.h"
 #include "cli/arg_parser.h"
 #include "cli/command.h"
 #include "cli/static_map.h"
@@ -57,10 +58,9 @@ int RunScen(const Args& args) {
     const std::chrono::duration<double, std::micro> us = std::chrono::steady_clock::now() - begin;
     const bool found = r.status == SearchStatus::kFound;
     if (found && IsOptimal(r.length, in.optimal)) ++optimal_count;
-    char length[32] = "none";
-    if (found) std::snprintf(length, sizeof length, "%.8f", r.length);
-    std::printf("%zu,%d,%d,%d,%d,%.8f,%s,%d,%.1f\n", id, in.start.x, in.start.y, in.goal.x, in.goal.y,
-                in.optimal, length, r.expanded, us.count());
+    const std::string length = found ? FormatFixed(r.length, 8) : "none";
+    std::printf("%zu,%d,%d,%d,%d,%s,%s,%d,%s\n", id, in.start.x, in.start.y, in.goal.x, in.goal.y,
+                FormatFixed(in.optimal, 8).c_str(), length.c_str(), r.expanded, FormatFixed(us.count(), 1).c_str());
   }
   std::printf("%d of %zu optimal\n", optimal_count, instances.size());
   return optimal_count == static_cast<int>(instances.size()) ? kExitOk : kExitInternal;

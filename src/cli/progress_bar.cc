@@ -4,6 +4,8 @@
 
 #include <cstdio>
 
+#include "base/number_format.h"
+
 namespace dynav::cli {
 
 ProgressBar::ProgressBar(std::string label, bool quiet)
@@ -27,8 +29,8 @@ void ProgressBar::Update(int done, int total) {
   const int filled = kWidth * done / total;
   std::string bar(filled, '#');
   bar.resize(kWidth, '.');
-  std::fprintf(stderr, "\r%s [%s] %d/%d runs  %.1f runs/s  ETA %.0fs ", label_.c_str(), bar.c_str(),
-               done, total, rate, eta);
+  std::fprintf(stderr, "\r%s [%s] %d/%d runs  %s runs/s  ETA %ss ", label_.c_str(), bar.c_str(),
+               done, total, FormatFixed(rate, 1).c_str(), FormatFixed(eta, 0).c_str());
   std::fflush(stderr);
   drawn_ = true;
 }

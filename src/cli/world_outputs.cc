@@ -2,11 +2,11 @@
 
 #include <filesystem>
 
+#include "base/text_input.h"
 #include "cli/progress_bar.h"
 #include "dynav/report_files.h"
 #include "dynav/sha256.h"
 #include "dynav/world_writer.h"
-#include "world/text_input.h"
 
 namespace dynav::cli {
 

@@ -2,12 +2,12 @@
 
 #include <filesystem>
 
+#include "base/text_input.h"
 #include "dynav/input_error.h"
 #include "dynav/sha256.h"
 #include "dynav/world_loader.h"
 #include "dynav/world_writer.h"
 #include "sim/random.h"
-#include "world/text_input.h"
 
 namespace dynav {
 

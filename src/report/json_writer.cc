@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "report/number_format.h"
+#include "base/number_format.h"
 
 namespace dynav::report {
 

@@ -9,11 +9,11 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "base/text_input.h"
 #include "dynav/build_info.h"
 #include "dynav/input_error.h"
 #include "dynav/sha256.h"
 #include "report/json_writer.h"
-#include "world/text_input.h"
 
 namespace dynav {
 namespace {

@@ -1,9 +1,9 @@
 #include "dynav/paper_report.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <map>
 
+#include "base/number_format.h"
 #include "dynav/report_files.h"
 #include "report/json_writer.h"
 
@@ -24,11 +24,7 @@ const PaperTableResult* FindTable(const std::vector<PaperTableResult>& tables, c
   return nullptr;
 }
 
-std::string Fixed(double value, int decimals) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", decimals, value);
-  return text;
-}
+std::string Fixed(double value, int decimals) { return FormatFixed(value, decimals); }
 
 std::string RateWithInterval(double rate, const Interval& interval) {
   return Fixed(rate, 3) + " [" + Fixed(interval.lo, 3) + ", " + Fixed(interval.hi, 3) + "]";
@@ -65,9 +61,7 @@ std::string MetricValue(const PaperMetric& m, double value) {
 std::string PValue(const PaperMetric& m) {
   if (!m.tested) return "-";
   if (m.p <= 0.0) return "< 1e-4";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", m.p);
-  return text;
+  return FormatSignificant(m.p, 3);
 }
 
 std::string FormatMetricSection(const std::vector<PaperTableResult>& tables) {
@@ -164,8 +158,7 @@ std::string FormatPaperIndex(const std::vector<PaperTableResult>& tables) {
         "| --- | --- | --- | --- |\n";
   for (const PaperTableResult& t : tables) {
     for (const PairSummary& pair : t.summary.pairs) {
-      char p_text[32];
-      std::snprintf(p_text, sizeof p_text, "%.3g", pair.mcnemar_p);
+      const std::string p_text = FormatSignificant(pair.mcnemar_p, 3);
       md += "| " + t.summary.reference_table + " (" + pair.first + " vs " + pair.second + ") | " +
             std::to_string(pair.first_only_crashed) + " | " + std::to_string(pair.second_only_crashed) + " | " +
             p_text + " |\n";

@@ -5,17 +5,16 @@
 #include <set>
 #include <tuple>
 
+#include "base/number_format.h"
 #include "dynav/input_error.h"
 #include "dynav/report_files.h"
 #include "report/csv.h"
-#include "report/number_format.h"
 
 namespace dynav {
 namespace {
 
 using report::CsvField;
 using report::CsvRow;
-using report::FormatG10;
 
 constexpr char kRunsHeader[] =
     "world,planner,run,seed,outcome,crashed,iterations,moves,ticks,distance,min_clearance,"

@@ -2,16 +2,11 @@
 #include <map>
 #include <set>
 
+#include "base/number_format.h"
 #include "dynav/report_files.h"
-#include "report/number_format.h"
 
 namespace dynav {
 namespace {
-
-using report::FormatFixed;
-using report::FormatInterval;
-using report::FormatSignificant;
-using report::FormatTrimmed;
 
 constexpr int kDistanceDecimals = 4;  // as the paper prints distances
 

@@ -1,12 +1,8 @@
 // The console summary `dynav run` prints.
+#include "base/number_format.h"
 #include "dynav/report_files.h"
-#include "report/number_format.h"
 
 namespace dynav {
-
-using report::FormatFixed;
-using report::FormatInterval;
-using report::FormatSignificant;
 
 std::string FormatSummaryText(const WorldDef& world, const WorldSummary& summary) {
   std::string text = world.name;

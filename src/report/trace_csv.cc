@@ -1,20 +1,26 @@
 #include "report/trace_csv.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <map>
 #include <sstream>
+
+#include "base/number_format.h"
 
 namespace dynav {
 
 void TraceCsvWriter::OnTick(const TickView& view) {
-  char line[320];
+  const std::string tick = "," + std::to_string(view.tick) + ",";
   for (const BodySample& b : *view.samples) {
-    const int n = std::snprintf(line, sizeof line, "%s,%d,%d,%d,%s,%d,%.10g,%.10g,%.10g,%.10g,%.10g\n",
-                                planner_.c_str(), run_, view.tick, b.substep,
-                                b.is_robot ? "robot" : "obstacle", b.id, b.position.x(),
-                                b.position.y(), b.velocity.x(), b.velocity.y(), b.radius);
-    text_.append(line, static_cast<size_t>(n));
+    text_ += row_start_;
+    text_ += tick;
+    text_ += std::to_string(b.substep);
+    text_ += b.is_robot ? ",robot," : ",obstacle,";
+    text_ += std::to_string(b.id);
+    for (double x : {b.position.x(), b.position.y(), b.velocity.x(), b.velocity.y(), b.radius}) {
+      text_ += ',';
+      AppendG10(x, &text_);
+    }
+    text_ += '\n';
   }
 }
 

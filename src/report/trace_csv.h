@@ -14,13 +14,12 @@ inline constexpr const char* kTraceCsvHeader = "planner,run,tick,substep,kind,id
 // Appends the rows of each tick of one run to a string.
 class TraceCsvWriter : public RunObserver {
  public:
-  TraceCsvWriter(std::string planner, int run) : planner_(std::move(planner)), run_(run) {}
+  TraceCsvWriter(const std::string& planner, int run) : row_start_(planner + "," + std::to_string(run)) {}
   void OnTick(const TickView& view) override;
   std::string& text() { return text_; }
 
  private:
-  std::string planner_;
-  int run_;
+  std::string row_start_;  // "planner,run"
   std::string text_;
 };
 

@@ -1,8 +1,8 @@
 // Initial obstacles of a run: the explicit list, or seeded random placement.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
+#include "base/number_format.h"
 #include "dynav/input_error.h"
 #include "dynav/simulation.h"
 #include "sim/random.h"
@@ -41,8 +41,7 @@ std::vector<ObstacleSpec> PlaceObstacles(const WorldDef& world, int run_index) {
       if (found) placed.push_back(ObstacleSpec{p, Vec2::Zero(), r});
     }
     if (!found) {
-      char radius[32];
-      std::snprintf(radius, sizeof radius, "%g", r);
+      const std::string radius = FormatSignificant(r, 6);
       throw InputError(world.source_path,
                        "cannot place obstacle " + std::to_string(i + 1) + " of " +
                            std::to_string(def.count) + " (radius " + radius +

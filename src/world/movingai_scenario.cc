@@ -3,9 +3,9 @@
 #include <string_view>
 #include <vector>
 
+#include "base/text_input.h"
 #include "dynav/input_error.h"
 #include "dynav/movingai.h"
-#include "world/text_input.h"
 
 namespace dynav {
 namespace {

@@ -3,19 +3,16 @@
 #include "dynav/world_writer.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cstdio>
 #include <map>
+
+#include "base/number_format.h"
 
 namespace dynav {
 namespace {
 
 // Shortest text that strtod reads back to the same double.
-std::string Number(double x) {
-  char text[64];
-  const auto [end, ec] = std::to_chars(text, text + sizeof text, x);
-  return std::string(text, ec == std::errc() ? end : text);
-}
+std::string Number(double x) { return FormatShortest(x); }
 
 // A YAML double-quoted scalar; control characters escaped, so that a line
 // break inside a value survives (YAML would fold it to a space).

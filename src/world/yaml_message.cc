@@ -4,6 +4,8 @@
 #include <cctype>
 #include <cstdio>
 
+#include "base/number_format.h"
+
 namespace dynav::yaml {
 namespace {
 
@@ -67,11 +69,7 @@ std::string Quote(const std::string& text) {
   return quoted + "'";
 }
 
-std::string FormatNumber(double x) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.10g", x);
-  return text;
-}
+std::string FormatNumber(double x) { return FormatG10(x); }
 
 std::string JoinNames(const std::vector<std::string>& names, const char* separator) {
   std::string joined;

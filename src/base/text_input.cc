@@ -1,4 +1,4 @@
-#include "world/text_input.h"
+#include "base/text_input.h"
 
 #include <cerrno>
 #include <charconv>
