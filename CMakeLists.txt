@@ -56,11 +56,22 @@ add_custom_target(dynav_build_info
   COMMENT "Recording dynav's source commit"
   VERBATIM)
 
+# The base layer every module stands on (src/base/: InputError, AtomicFile,
+# text input, number formatting); the renderer links it alone.
+file(GLOB DYNAV_BASE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/base/*.cc)
+add_library(dynav_base STATIC ${DYNAV_BASE_SOURCES})
+add_library(dynav::base ALIAS dynav_base)
+target_include_directories(dynav_base
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+set_target_properties(dynav_base PROPERTIES EXPORT_NAME base)
+target_compile_options(dynav_base PRIVATE -Wall -Wextra)
+
 # The simulation core: world files, physics, planning, metrics, reports.
 # Each folder under src/ is one stage of the data flow (see docs/ARCHITECTURE.md).
 file(GLOB_RECURSE DYNAV_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
-list(FILTER DYNAV_CORE_SOURCES EXCLUDE REGEX "/src/cli/")
+list(FILTER DYNAV_CORE_SOURCES EXCLUDE REGEX "/src/(cli|base)/")
 add_library(dynav_core STATIC ${DYNAV_CORE_SOURCES} ${DYNAV_BUILD_INFO})
 add_dependencies(dynav_core dynav_build_info)
 add_library(dynav::core ALIAS dynav_core)
@@ -69,7 +80,7 @@ target_include_directories(dynav_core
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set_target_properties(dynav_core PROPERTIES EXPORT_NAME core)
 target_link_libraries(dynav_core
-  PUBLIC Eigen3::Eigen Threads::Threads
+  PUBLIC dynav::base Eigen3::Eigen Threads::Threads
   PRIVATE box2d::box2d yaml-cpp OpenSSL::Crypto nlohmann_json::nlohmann_json)
 target_compile_options(dynav_core PRIVATE -Wall -Wextra)
 
@@ -92,7 +103,7 @@ target_compile_options(dynav PRIVATE -Wall -Wextra)
 # (docs/EMBEDDING.md).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS dynav_core EXPORT dynavTargets
+install(TARGETS dynav_base dynav_core EXPORT dynavTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/dynav DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -124,7 +135,7 @@ if(DYNAV_BUILD_PYTHON)
   find_package(pybind11 CONFIG)
   if(pybind11_FOUND)
     # The module is a shared object that holds the static core.
-    set_target_properties(dynav_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    set_target_properties(dynav_base dynav_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
     add_subdirectory(python)
   endif()
 endif()

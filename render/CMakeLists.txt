@@ -16,7 +16,9 @@ target_include_directories(dynav_render
 # libOSMesa (which exports the gl* entry points itself) is loaded at run time
 # by gl_library.cc, so only its headers are needed here.
 target_include_directories(dynav_render PRIVATE ${OSMESA_INCLUDE_DIRS})
+# Of dynav it needs the frame types (headers, over Eigen) and AtomicFile
+# (dynav::base), not the simulation core.
 target_link_libraries(dynav_render
-  PUBLIC dynav::core
+  PUBLIC dynav::base Eigen3::Eigen
   PRIVATE PNG::PNG GIF::GIF Freetype::Freetype ${CMAKE_DL_LIBS})
 target_compile_options(dynav_render PRIVATE -Wall -Wextra)

@@ -119,5 +119,46 @@ TEST(SimulationApiTest, AnyPlannerRunsThroughSimulateRunAndRunBatch) {
   EXPECT_EQ(built.load(), 7);
 }
 
+// Counts the ticks of the one run it was made for.
+class TickCounter : public RunObserver {
+ public:
+  TickCounter(std::string planner, int run) : planner(std::move(planner)), run(run) {}
+  void OnTick(const TickView& view) override {
+    EXPECT_EQ(view.tick, ticks);
+    ++ticks;
+  }
+  void OnRunEnd(const RunRecord& record) override { ended = record; }
+  std::string planner;
+  int run;
+  int ticks = 0;
+  RunRecord ended;
+};
+
+TEST(SimulationApiTest, BatchObserversComeBackInTheOrderOfTheRecords) {
+  WorldDef world = testing::TableOneLike();
+  world.obstacles.count = 10;
+  BatchOptions options;
+  options.runs = 3;
+  options.jobs = 2;
+  options.skip_runs = {1};
+  options.observer = [](const PlannerDef& planner, int run) {
+    return std::make_unique<TickCounter>(planner.name, run);
+  };
+  const BatchResult batch = RunBatch(world, options);
+  ASSERT_EQ(batch.records.size(), 4u);  // runs 0 and 2 of A and B
+  ASSERT_EQ(batch.observers.size(), batch.records.size());
+  for (size_t i = 0; i < batch.records.size(); ++i) {
+    const RunRecord& record = batch.records[i];
+    const auto* counter = dynamic_cast<const TickCounter*>(batch.observers[i].get());
+    ASSERT_NE(counter, nullptr);
+    EXPECT_EQ(counter->planner, record.planner);
+    EXPECT_EQ(counter->run, record.run);
+    EXPECT_EQ(counter->ticks, record.ticks);
+    EXPECT_EQ(counter->ended.iterations, record.iterations);
+  }
+  options.observer = nullptr;
+  EXPECT_TRUE(RunBatch(world, options).observers.empty());
+}
+
 }  // namespace
 }  // namespace dynav

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -14,6 +15,11 @@
 
 namespace dynav {
 
+// The observer of one run of one planner, or null for none; it watches that
+// run only.
+using RunObserverFactory =
+    std::function<std::unique_ptr<RunObserver>(const PlannerDef& planner, int run_index)>;
+
 struct BatchOptions {
   int runs = 20;                      // run indices 0 .. runs-1
   std::vector<std::string> planners;  // names to run; empty means all
@@ -21,7 +27,9 @@ struct BatchOptions {
   // Run only the indices i with i mod shard_count == shard_index - 1.
   int shard_index = 1;
   int shard_count = 1;
-  bool trace = false;  // also produce trace.csv rows
+  // Makes an observer for each run (traces, frames; e.g. TraceCsvObservers()
+  // of dynav/trace_csv.h); empty means none. Called from worker threads.
+  RunObserverFactory observer;
   // Run indices already done (e.g. by an interrupted batch); skipped.
   std::set<int> skip_runs;
   // When set and it becomes true, workers start no new run index; the batch
@@ -37,7 +45,9 @@ struct BatchOptions {
 struct BatchResult {
   // Sorted by (planner, run); every planner for each finished run index.
   std::vector<RunRecord> records;
-  std::string trace_csv;     // with header; empty unless options.trace
+  // The observers options.observer made, one per record in the order of
+  // records (null where it made none); empty without options.observer.
+  std::vector<std::unique_ptr<RunObserver>> observers;
   bool interrupted = false;  // options.stop ended the batch early, or a run failed
   // One message per run index that failed the energy guard (in run order);
   // the batch's other runs are finished and in records.

@@ -19,8 +19,8 @@
 #include "dynav/output_set.h"
 #include "dynav/report_files.h"
 #include "dynav/summary.h"
+#include "dynav/trace_csv.h"
 #include "dynav/world_loader.h"
-#include "report/trace_csv.h"
 
 namespace dynav::cli {
 namespace {
@@ -123,7 +123,7 @@ int RunCommand(const Args& args) {
   BatchOptions options;
   options.planners = SplitList(planners);
   options.jobs = static_cast<int>(jobs);
-  options.trace = trace;
+  if (trace) options.observer = TraceCsvObservers();
   if (!shard.empty()) ParseShard(shard, &options.shard_index, &options.shard_count);
 
   // Read and check every world before running any, so bad input stops the
@@ -163,7 +163,7 @@ int RunCommand(const Args& args) {
     if (trace) {
       std::vector<std::string> order;
       for (const PlannerDef& p : planners) order.push_back(p.name);
-      files.push_back({"trace.csv", MergeTraceCsv(earlier.trace_csv, result.trace_csv, order)});
+      files.push_back({"trace.csv", MergeTraceCsv(earlier.trace_csv, TraceCsvText(result), order)});
     }
     if (result.interrupted) {
       // A run that failed the energy guard is saved like an interruption:

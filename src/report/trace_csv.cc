@@ -1,7 +1,8 @@
-#include "report/trace_csv.h"
+#include "dynav/trace_csv.h"
 
 #include <algorithm>
 #include <map>
+#include <memory>
 #include <sstream>
 
 #include "base/number_format.h"
@@ -22,6 +23,17 @@ void TraceCsvWriter::OnTick(const TickView& view) {
     }
     text_ += '\n';
   }
+}
+
+RunObserverFactory TraceCsvObservers() {
+  return [](const PlannerDef& planner, int run) { return std::make_unique<TraceCsvWriter>(planner.name, run); };
+}
+
+std::string TraceCsvText(const BatchResult& result) {
+  std::string text = kTraceCsvHeader;
+  for (const std::unique_ptr<RunObserver>& observer : result.observers)
+    if (auto* trace = dynamic_cast<TraceCsvWriter*>(observer.get())) text += trace->text();
+  return text;
 }
 
 std::string MergeTraceCsv(const std::string& first, const std::string& second,

@@ -8,7 +8,6 @@
 
 #include "dynav/input_error.h"
 #include "dynav/simulation.h"
-#include "report/trace_csv.h"
 #include "sim/energy_guard.h"
 
 namespace dynav {
@@ -41,7 +40,7 @@ BatchResult RunBatch(const WorldDef& world, const BatchOptions& options) {
   // result does not depend on scheduling.
   const size_t np = planners.size();
   std::vector<RunRecord> records(run_indices.size() * np);
-  std::vector<std::string> traces(options.trace ? records.size() : 0);
+  std::vector<std::unique_ptr<RunObserver>> observers(records.size());
   std::vector<char> finished(run_indices.size(), 0);
   std::atomic<size_t> next{0};
   std::mutex report_mutex;
@@ -55,13 +54,9 @@ BatchResult RunBatch(const WorldDef& world, const BatchOptions& options) {
       try {
         for (size_t p = 0; p < np; ++p) {
           const size_t slot = task * np + p;
-          if (options.trace) {
-            TraceCsvWriter trace(planners[p].name, run_indices[task]);
-            records[slot] = SimulateRun(world, planners[p], run_indices[task], &trace, options.factory);
-            traces[slot] = std::move(trace.text());
-          } else {
-            records[slot] = SimulateRun(world, planners[p], run_indices[task], nullptr, options.factory);
-          }
+          if (options.observer) observers[slot] = options.observer(planners[p], run_indices[task]);
+          records[slot] = SimulateRun(world, planners[p], run_indices[task], observers[slot].get(),
+                                      options.factory);
         }
       } catch (const EnergyGuardFailure& e) {
         // One run's physics failed: leave its index unfinished, keep the rest.
@@ -95,12 +90,11 @@ BatchResult RunBatch(const WorldDef& world, const BatchOptions& options) {
     if (!f.empty()) result.failures.push_back(f);
   result.interrupted = done < result.runs_total;
   result.records.reserve(records.size());
-  if (options.trace) result.trace_csv = kTraceCsvHeader;
   for (size_t p = 0; p < np; ++p) {
     for (size_t task = 0; task < run_indices.size(); ++task) {
       if (!finished[task]) continue;
       result.records.push_back(records[task * np + p]);
-      if (options.trace) result.trace_csv += traces[task * np + p];
+      if (options.observer) result.observers.push_back(std::move(observers[task * np + p]));
     }
   }
   return result;

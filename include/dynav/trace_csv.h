@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "dynav/batch.h"
 #include "dynav/simulation.h"
 
 namespace dynav {
@@ -22,6 +23,13 @@ class TraceCsvWriter : public RunObserver {
   std::string row_start_;  // "planner,run"
   std::string text_;
 };
+
+// BatchOptions::observer for trace.csv: a TraceCsvWriter for every run.
+RunObserverFactory TraceCsvObservers();
+
+// trace.csv of a batch run with TraceCsvObservers(): the header, then each
+// run's rows in the order of result.records.
+std::string TraceCsvText(const BatchResult& result);
 
 // Joins two trace.csv texts (each with the header, rows grouped by run) into
 // one, runs ordered by (position of the planner in planner_order, run).
