@@ -71,6 +71,44 @@ void StepTick(benchmark::State& state, const WorldDef& world) {
 void BM_StepTick(benchmark::State& state) { StepTick(state, TableOneWorld()); }
 BENCHMARK(BM_StepTick)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
+// bench/python_tick.py's trivial policies in C++: one diagonal step toward
+// the goal every tick, or the same step unless the grid blocks its cell (then
+// wait).
+class TowardGoal : public Planner {
+ public:
+  explicit TowardGoal(bool reads_grid) : reads_grid_(reads_grid) {}
+  PlanOutput Plan(const PlanningGrid& grid, const RobotState& robot, const std::vector<SensedObstacle>&,
+                  Cell goal, CostLayer*) override {
+    PlanOutput out;
+    const Cell c = robot.cell;
+    out.command = {(goal.x > c.x) - (goal.x < c.x), (goal.y > c.y) - (goal.y < c.y)};
+    if (reads_grid_ && grid.IsBlocked(Cell{c.x + out.command.vx, c.y + out.command.vy})) out.command = {};
+    return out;
+  }
+
+ private:
+  bool reads_grid_;
+};
+
+// Table I's runs 0-19 stepped through the Simulation API with TowardGoal
+// (range(0): whether it reads the grid), as python_tick.py steps them from
+// Python: the C++ side of that comparison, which python_tick.py runs.
+void BM_TowardGoalTick(benchmark::State& state) {
+  const WorldDef& world = TableOneWorld();
+  double ticks = 0;
+  int run = 0;
+  TowardGoal policy(state.range(0) != 0);
+  for (auto _ : state) {
+    Simulation sim(world, world.planners[0], run);
+    while (!sim.done()) sim.Step(policy.Plan(sim.grid(), sim.robot(), sim.sensed(), sim.goal(), nullptr).command);
+    run = (run + 1) % 20;
+    ticks += sim.tick();
+  }
+  state.counters["per_tick"] =
+      benchmark::Counter(ticks, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_TowardGoalTick)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 void BM_FullTick(benchmark::State& state) { FullTick(state, TableOneWorld()); }
 void BM_FullTickFirstValues(benchmark::State& state) { FullTick(state, FirstValuesWorld()); }
 BENCHMARK(BM_FullTick)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);

@@ -58,13 +58,50 @@ const PlannerDef& PlannerNamed(const WorldDef& world, const std::string& name) {
                        [&](const PlannerDef& p) { return p.name == name; });
 }
 
-// A Simulation that keeps its world alive.
+// A Simulation that keeps its world alive, and the arrays of this tick.
 struct PySimulation {
   PySimulation(WorldPtr w, int run, const std::string& planner)
       : world(std::move(w)), sim(*world, PlannerNamed(*world, planner), run) {}
   WorldPtr world;
   Simulation sim;
+  // .obstacles and .grid are built once a tick, on the first read, as new
+  // read-only arrays: an array taken earlier keeps its tick's values, and
+  // reading .grid twice in a tick costs one build (docs/PERFORMANCE.md).
+  py::object obstacles;
+  py::object grid;
+  int obstacles_tick = -1;
+  int grid_tick = -1;
 };
+
+py::object ReadOnly(py::array array) {
+  array.attr("flags").attr("writeable") = false;
+  return std::move(array);
+}
+
+py::object ObstacleArray(const Simulation& sim) {
+  const auto& sensed = sim.sensed();
+  py::array_t<double> out({static_cast<py::ssize_t>(sensed.size()), py::ssize_t{5}});
+  double* row = out.mutable_data();
+  for (const SensedObstacle& o : sensed) {
+    *row++ = o.position.x();
+    *row++ = o.position.y();
+    *row++ = o.velocity.x();
+    *row++ = o.velocity.y();
+    *row++ = o.radius;
+  }
+  return ReadOnly(std::move(out));
+}
+
+// [y, x] is the grid's own row-major index y * width + x.
+py::object GridArray(const Simulation& sim) {
+  const PlanningGrid& g = sim.grid();
+  py::array_t<std::uint8_t> out({static_cast<py::ssize_t>(g.height()), static_cast<py::ssize_t>(g.width())});
+  std::uint8_t* cell = out.mutable_data();
+  const CellState* state = g.data();
+  const int n = g.size();
+  for (int i = 0; i < n; ++i) cell[i] = state[i] != CellState::kFree;
+  return ReadOnly(std::move(out));
+}
 
 const char* Status(const Simulation& sim) {
   return sim.done() ? OutcomeName(sim.record().outcome) : "running";
@@ -123,24 +160,19 @@ PYBIND11_MODULE(dynav, m) {
         return std::make_pair(s.sim.goal().x, s.sim.goal().y);
       })
       .def_property_readonly("max_speed", [](const PySimulation& s) { return s.sim.robot().max_speed; })
-      .def_property_readonly("obstacles", [](const PySimulation& s) {
-        const auto& sensed = s.sim.sensed();
-        py::array_t<double> out({static_cast<py::ssize_t>(sensed.size()), py::ssize_t{5}});
-        auto a = out.mutable_unchecked<2>();
-        for (size_t i = 0; i < sensed.size(); ++i) {
-          const SensedObstacle& o = sensed[i];
-          const double row[5] = {o.position.x(), o.position.y(), o.velocity.x(), o.velocity.y(), o.radius};
-          for (int k = 0; k < 5; ++k) a(static_cast<py::ssize_t>(i), k) = row[k];
+      .def_property_readonly("obstacles", [](PySimulation& s) {
+        if (s.obstacles_tick != s.sim.tick()) {
+          s.obstacles = ObstacleArray(s.sim);
+          s.obstacles_tick = s.sim.tick();
         }
-        return out;
+        return s.obstacles;
       })
-      .def_property_readonly("grid", [](const PySimulation& s) {
-        const PlanningGrid& g = s.sim.grid();
-        py::array_t<std::uint8_t> out({static_cast<py::ssize_t>(g.height()), static_cast<py::ssize_t>(g.width())});
-        auto a = out.mutable_unchecked<2>();
-        for (int y = 0; y < g.height(); ++y)
-          for (int x = 0; x < g.width(); ++x) a(y, x) = g.IsBlocked(Cell{x, y}) ? 1 : 0;
-        return out;
+      .def_property_readonly("grid", [](PySimulation& s) {
+        if (s.grid_tick != s.sim.tick()) {
+          s.grid = GridArray(s.sim);
+          s.grid_tick = s.sim.tick();
+        }
+        return s.grid;
       })
       .def("step", [](PySimulation& s, const py::object& v) {
         const MoveCommand c = ToCommand(v);

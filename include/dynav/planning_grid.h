@@ -42,6 +42,8 @@ class PlanningGrid {
   Cell CellOf(int index) const { return Cell{index % width_, index / width_}; }
 
   CellState At(int index) const { return cells_[index]; }
+  // All cells, row-major (index y * width + x), size() of them.
+  const CellState* data() const { return cells_.data(); }
   CellState At(Cell c) const { return cells_[Index(c)]; }
   bool IsBlocked(int index) const { return cells_[index] != CellState::kFree; }
   bool IsBlocked(Cell c) const { return IsBlocked(Index(c)); }

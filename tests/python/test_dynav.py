@@ -90,6 +90,23 @@ def test_the_initial_state_is_the_worlds():
         sim.step((2, 0))  # faster than max_speed
 
 
+def test_the_arrays_of_a_tick_are_read_only_and_keep_their_tick():
+    world = dynav.load_world(TABLE1)
+    sim = dynav.Simulation(world, run=0)
+    grid, obstacles = sim.grid, sim.obstacles
+    assert sim.grid is grid and sim.obstacles is obstacles  # built once a tick
+    for array in (grid, obstacles):
+        with pytest.raises(ValueError):
+            array[0, 0] = 7
+    before_grid, before_obstacles = grid.copy(), obstacles.copy()
+    while sim.step((1, 1)) == "running" and np.array_equal(sim.obstacles[:, :2], before_obstacles[:, :2]):
+        pass
+    # The obstacles moved: the new tick has new arrays, the old ones their values.
+    assert sim.obstacles is not obstacles and sim.grid is not grid
+    assert not np.array_equal(sim.obstacles[:, :2], before_obstacles[:, :2])
+    assert np.array_equal(grid, before_grid) and np.array_equal(obstacles, before_obstacles)
+
+
 def test_a_bad_world_raises_the_command_lines_message(tmp_path):
     bad = tmp_path / "bad.yaml"
     bad.write_text("name: x\nrobot:\n  max_speed: 0\n")
