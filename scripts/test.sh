@@ -51,8 +51,7 @@ sanitized_build() {  # FOLDER SANITIZERS [CMAKE OPTIONS...]
   step_done "$sanitizers build and suite"
 }
 sanitized_build build-asan address,undefined
-# The renderer runs on one thread and is covered by the ASan build above.
-sanitized_build build-tsan thread -DDYNAV_BUILD_RENDER=OFF
+sanitized_build build-tsan thread
 # The worker threads with the trace writers on, beyond what the suite runs.
 tsan_out="$(mktemp -d)"
 build-tsan/dynav run worlds/paper/table2-fast-obstacles.yaml --runs 16 --jobs 2 --trace --quiet \
