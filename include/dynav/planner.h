@@ -43,11 +43,24 @@ struct PlanOutput {
   int expanded = 0;              // A* nodes expanded
   bool repulsion_active = false; // B: some obstacle was on a collision course
   std::vector<int> collision_course_ids;  // B: those obstacles' ids
+  // C: each sensed obstacle's predicted centres at the coming tick
+  // boundaries, now first (drawn in the frames).
+  std::vector<std::vector<Vec2>> predicted_paths;
+};
+
+// What a planner may know of its run before the first tick.
+struct RunContext {
+  const WorldDef* world = nullptr;  // the model; outlives the run
+  int run_index = 0;                // only the oracle may use it (its true future)
 };
 
 class Planner {
  public:
   virtual ~Planner() = default;
+
+  // Called once before the first Plan of a run (SimulateRun does); planners
+  // that need the world's geometry or the run's future take it here.
+  virtual void StartRun(const RunContext& /*context*/) {}
 
   // grid holds the static cells and the margins of the sensed obstacles;
   // cost is this planner's own layer, which it may reshape each tick (it is

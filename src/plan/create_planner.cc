@@ -6,6 +6,8 @@
 #include "dynav/planner_registry.h"
 #include "plan/apf_planner.h"
 #include "plan/astar_planner.h"
+#include "plan/oracle_planner.h"
+#include "plan/predictive_planner.h"
 
 namespace dynav {
 namespace {
@@ -13,7 +15,8 @@ namespace {
 // Built in: listed here rather than registered statically, because a static
 // library drops an object file nothing refers to (and its registrar with it).
 std::vector<PlannerRegistration>& Registry() {
-  static std::vector<PlannerRegistration> registry = {AstarRegistration(), ApfRegistration()};
+  static std::vector<PlannerRegistration> registry = {AstarRegistration(), ApfRegistration(),
+                                                        PredictiveRegistration(), OracleRegistration()};
   return registry;
 }
 

@@ -221,6 +221,7 @@ void Simulation::Advance(MoveCommand command, std::vector<BodySample>* samples) 
 RunRecord SimulateRun(const WorldDef& world, const PlannerDef& planner_def, Planner* planner,
                       int run_index, RunObserver* observer) {
   Simulation sim(world, planner_def, run_index);
+  planner->StartRun(RunContext{&world, run_index});
   CostLayer cost(sim.grid().size());
   std::vector<BodySample> samples;
   PlanTimer timer;

@@ -1,0 +1,20 @@
+// Planner C's model of the sensed obstacles' motion: each keeps its sensed
+// velocity and reflects elastically off the border and static cells.
+// Collisions between obstacles are not predicted (replanning every tick and
+// the margin absorb them).
+#pragma once
+
+#include <vector>
+
+#include "dynav/planner.h"
+#include "dynav/world_def.h"
+#include "plan/obstacle_future.h"
+
+namespace dynav {
+
+// The sensed obstacles' centres at every substep boundary of the next
+// `ticks` ticks, boundary 0 being where they were sensed.
+ObstacleFuture PredictObstacles(const std::vector<SensedObstacle>& sensed, const ArenaDef& arena,
+                                int substeps, int ticks);
+
+}  // namespace dynav

@@ -1,0 +1,51 @@
+#include "plan/oracle_planner.h"
+
+#include <stdexcept>
+
+namespace dynav {
+
+void OraclePlanner::StartRun(const RunContext& context) {
+  world_ = context.world;
+  search_ = std::make_unique<SpaceTimeSearch>(*world_);
+  truth_ = std::make_unique<TrueObstacleFuture>(*world_, context.run_index);
+  path_ = SpaceTimePath{};
+  path_start_ = -1;
+  tick_ = 0;
+}
+
+void OraclePlanner::SearchFrom(Cell cell) {
+  SpaceTimeQuery query;
+  query.start = cell;
+  query.start_tick = tick_;
+  query.horizon = world_->max_ticks - tick_;
+  query.terminal_cost = &search_->CostToGo();
+  TrueObstacleFuture* truth = truth_.get();
+  path_ = search_->Search(truth->future(), query, [truth](int ticks) { truth->ExtendTo(ticks); });
+  path_start_ = tick_;
+}
+
+PlanOutput OraclePlanner::Plan(const PlanningGrid&, const RobotState& robot, const std::vector<SensedObstacle>&,
+                               Cell, CostLayer*) {
+  if (!search_) throw std::logic_error("the oracle needs its run (Planner::StartRun) before it plans");
+  // One search for the whole run; again only if the robot is not where the
+  // plan put it (a caller that did not follow it).
+  const int k = tick_ - path_start_;
+  if (path_start_ < 0 || k > path_.ticks || path_.cells[k] != robot.cell) SearchFrom(robot.cell);
+  const int at = tick_ - path_start_;
+  PlanOutput out;
+  out.status = path_.reached ? SearchStatus::kFound : SearchStatus::kPartial;
+  if (at < path_.ticks) out.command = path_.moves[at];
+  out.path.assign(path_.cells.begin() + at, path_.cells.end());
+  out.expanded = at == 0 ? path_.cells_swept : 0;
+  ++tick_;
+  return out;
+}
+
+PlannerRegistration OracleRegistration() {
+  PlannerRegistration r;
+  r.type = "oracle";
+  r.create = [](const PlannerDef& def) { return std::make_unique<OraclePlanner>(def); };
+  return r;
+}
+
+}  // namespace dynav

@@ -1,0 +1,83 @@
+#include "plan/predictive_planner.h"
+
+#include <cmath>
+
+#include "plan/obstacle_prediction.h"
+
+namespace dynav {
+
+PredictivePlanner::PredictivePlanner(const PlannerDef& def)
+    : horizon_(def.params.count("horizon") ? static_cast<int>(def.params.at("horizon")) : kDefaultHorizon),
+      margin_(def.params.count("margin") ? def.params.at("margin") : kDefaultMargin) {}
+
+void PredictivePlanner::StartRun(const RunContext& context) {
+  // Only the world's geometry, never the run index: C knows what it senses.
+  world_ = *context.world;
+  world_.planners.clear();
+  search_ = std::make_unique<SpaceTimeSearch>(world_);
+}
+
+PlanOutput PredictivePlanner::Plan(const PlanningGrid& grid, const RobotState& robot,
+                                   const std::vector<SensedObstacle>& obstacles, Cell goal, CostLayer*) {
+  if (!search_) {
+    // Called without StartRun (a caller's own loop): the grid's static
+    // cells, the robot and the goal are all C needs, with default substeps.
+    world_.arena.width = grid.width();
+    world_.arena.height = grid.height();
+    world_.arena.blocked.assign(static_cast<size_t>(grid.size()), 0);
+    bool any = false;
+    for (int i = 0; i < grid.size(); ++i)
+      if (grid.At(i) == CellState::kStatic) world_.arena.blocked[i] = 1, any = true;
+    if (!any) world_.arena.blocked.clear();
+    world_.robot.max_speed = robot.max_speed;
+    world_.robot.radius = robot.radius;
+    world_.robot.goal = goal;
+    search_ = std::make_unique<SpaceTimeSearch>(world_);
+  }
+  const ObstacleFuture future = PredictObstacles(obstacles, world_.arena, world_.physics.substeps, horizon_);
+  SpaceTimeQuery query;
+  query.start = robot.cell;
+  query.horizon = horizon_;
+  query.margin = margin_;
+  query.terminal_cost = &search_->CostToGo();
+  SpaceTimePath path = search_->Search(future, query);
+  if (!path.reached && path.ticks < horizon_ && margin_ > 0.0) {
+    // Boxed in with the margin: without it there may still be a way out.
+    query.margin = 0.0;
+    SpaceTimePath bare = search_->Search(future, query);
+    if (bare.reached || bare.ticks > path.ticks) path = std::move(bare);
+  }
+  PlanOutput out;
+  out.status = path.reached ? SearchStatus::kFound : SearchStatus::kPartial;
+  if (path.ticks > 0) out.command = path.moves[0];
+  out.path = path.cells;
+  out.expanded = path.cells_swept;
+  out.predicted_paths.resize(obstacles.size());
+  for (int i = 0; i < future.count(); ++i)
+    for (int t = 0; t <= horizon_; ++t) out.predicted_paths[i].push_back(future.At(t * future.substeps, i));
+  return out;
+}
+
+namespace {
+
+void ReadPredictiveKeys(const PlannerParams& params, PlannerDef* def) {
+  if (params.Has("horizon")) {
+    const double h = params.Number("horizon", 1, 1000);
+    if (h != std::floor(h)) params.Fail("horizon", "expected a whole number of ticks");
+    def->params["horizon"] = h;
+  }
+  if (params.Has("margin")) def->params["margin"] = params.Number("margin", 0, 100);
+}
+
+}  // namespace
+
+PlannerRegistration PredictiveRegistration() {
+  PlannerRegistration r;
+  r.type = "predictive";
+  r.keys = {"horizon", "margin"};
+  r.read = ReadPredictiveKeys;
+  r.create = [](const PlannerDef& def) { return std::make_unique<PredictivePlanner>(def); };
+  return r;
+}
+
+}  // namespace dynav

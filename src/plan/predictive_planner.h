@@ -1,0 +1,35 @@
+// Planner C (`type: predictive`): predicts the sensed obstacles' motion over
+// a horizon and plans in space-time against it, waits included, every tick
+// (docs/MODEL.md, "Planners C and O").
+#pragma once
+
+#include <memory>
+
+#include "dynav/planner.h"
+#include "dynav/planner_registry.h"
+#include "plan/space_time_search.h"
+
+namespace dynav {
+
+inline constexpr int kDefaultHorizon = 20;       // ticks
+inline constexpr double kDefaultMargin = 0.5;   // added to r_o + r_r
+
+class PredictivePlanner : public Planner {
+ public:
+  explicit PredictivePlanner(const PlannerDef& def);
+  void StartRun(const RunContext& context) override;
+  PlanOutput Plan(const PlanningGrid& grid, const RobotState& robot,
+                  const std::vector<SensedObstacle>& obstacles, Cell goal,
+                  CostLayer* cost) override;
+
+ private:
+  int horizon_;
+  double margin_;
+  WorldDef world_;  // the geometry C may know: arena, robot, substeps
+  std::unique_ptr<SpaceTimeSearch> search_;
+};
+
+// type: predictive, keys horizon (ticks) and margin (units).
+PlannerRegistration PredictiveRegistration();
+
+}  // namespace dynav
