@@ -31,6 +31,10 @@ struct RunRecord {
   // Time of the first contact in ticks (tick index + fraction); -1 when none.
   double crash_time = -1.0;
   int repulsion_ticks = 0;  // ticks in which B's repulsion was active
+  // Success weighted by path length (dynav/spl.h): the obstacle-free
+  // shortest distance over max(it, distance) when reached, else 0. Set by
+  // RunBatch, which knows the world's shortest distance.
+  double spl = 0.0;
   // What the robot crashed into: an obstacle id (>= 0), kHitStatic for a
   // static cell or the border, kHitNone when it did not crash.
   int hit = kHitNone;

@@ -37,6 +37,15 @@ struct PlannerSummary {
   // n == 0 when no run had one.
   MeanSd min_clearance;
   double mean_repulsion_ticks = 0.0;
+  MeanSd spl;            // over all runs (0 for a run that did not reach)
+  MeanSd ticks_to_goal;  // over reached runs
+  // Against the world's oracle (the first planner of type oracle), over the
+  // run indices both have: regret is this crash rate minus the oracle's, and
+  // unavoidable_crashes counts this planner's crashes in runs the oracle did
+  // not finish (no move sequence reaches the goal there without contact).
+  bool has_oracle = false;
+  double regret = 0.0;
+  std::int64_t unavoidable_crashes = 0;
   bool has_paper = false;
   PaperComparison paper;
 };

@@ -1,5 +1,7 @@
 #include "plan/obstacle_prediction.h"
 
+#include <cmath>
+
 namespace dynav {
 namespace {
 
@@ -27,6 +29,25 @@ void BounceOffCells(const ArenaDef& arena, double r, double dt, const Vec2& from
   if (arena.DiskOverlapsBlocked(*p, r)) *p = from;
 }
 
+// Elastic collisions between the predicted disks (mass ~ r^2, as Box2D's
+// density-1 disks), resolved when two overlap while closing.
+void CollideDisks(const std::vector<double>& radii, const std::vector<Vec2>& p, std::vector<Vec2>* v) {
+  for (size_t i = 0; i < p.size(); ++i) {
+    for (size_t j = i + 1; j < p.size(); ++j) {
+      const Vec2 d = p[i] - p[j];
+      const double reach = radii[i] + radii[j];
+      const double dd = d.squaredNorm();
+      if (dd >= reach * reach || dd <= 0.0) continue;
+      const Vec2 n = d / std::sqrt(dd);
+      const double closing = ((*v)[i] - (*v)[j]).dot(n);
+      if (closing >= 0.0) continue;
+      const double mi = radii[i] * radii[i], mj = radii[j] * radii[j];
+      (*v)[i] -= (2.0 * mj / (mi + mj) * closing) * n;
+      (*v)[j] += (2.0 * mi / (mi + mj) * closing) * n;
+    }
+  }
+}
+
 }  // namespace
 
 ObstacleFuture PredictObstacles(const std::vector<SensedObstacle>& sensed, const ArenaDef& arena,
@@ -48,6 +69,7 @@ ObstacleFuture PredictObstacles(const std::vector<SensedObstacle>& sensed, const
       StepInArena(arena.width, arena.height, future.radii[i], dt, &p[i], &v[i]);
       if (!arena.blocked.empty()) BounceOffCells(arena, future.radii[i], dt, from, &p[i], &v[i]);
     }
+    CollideDisks(future.radii, p, &v);
     future.AddBoundary(p);
   }
   return future;

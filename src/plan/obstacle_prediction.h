@@ -1,7 +1,8 @@
 // Planner C's model of the sensed obstacles' motion: each keeps its sensed
-// velocity and reflects elastically off the border and static cells.
-// Collisions between obstacles are not predicted (replanning every tick and
-// the margin absorb them).
+// velocity, reflects elastically off the border and static cells, and
+// collides elastically with the other sensed obstacles. Obstacles it does
+// not sense are not predicted (replanning every tick and the margin absorb
+// them).
 #pragma once
 
 #include <vector>

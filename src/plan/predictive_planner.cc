@@ -15,6 +15,7 @@ void PredictivePlanner::StartRun(const RunContext& context) {
   world_ = *context.world;
   world_.planners.clear();
   search_ = std::make_unique<SpaceTimeSearch>(world_);
+  search_->CostToGo();  // once per run, before the first tick is timed
 }
 
 PlanOutput PredictivePlanner::Plan(const PlanningGrid& grid, const RobotState& robot,

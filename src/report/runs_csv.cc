@@ -19,7 +19,7 @@ using report::FormatG10;
 
 constexpr char kRunsHeader[] =
     "world,planner,run,seed,outcome,crashed,iterations,moves,ticks,distance,min_clearance,"
-    "crash_time,repulsion_ticks,hit";
+    "crash_time,repulsion_ticks,hit,spl,ticks_to_goal";
 constexpr char kTimingsHeader[] = "planner,run,plan_us_mean,plan_us_max";
 constexpr std::int64_t kIntMax = std::numeric_limits<int>::max();
 
@@ -38,6 +38,9 @@ std::string HitText(int hit) {
   if (hit == RunRecord::kHitStatic) return "static";
   return std::to_string(hit);
 }
+
+// The ticks to the goal of a reached run; -1 for the others.
+int TicksToGoal(const RunRecord& r) { return r.outcome == Outcome::kReached ? r.ticks : -1; }
 
 std::vector<RunRecord> Sorted(const std::vector<RunRecord>& records) {
   std::vector<RunRecord> sorted = records;
@@ -73,6 +76,10 @@ RunRecord ParseRunRow(const CsvRow& row) {
   }
   if ((r.hit != RunRecord::kHitNone) != (r.outcome == Outcome::kCrashed))
     row.Fail(13, "hit must name what was hit (an obstacle id or static) exactly when outcome is crashed");
+  r.spl = row.Double(14);
+  if (!(r.spl >= 0.0 && r.spl <= 1.0)) row.Fail(14, "spl must lie in [0, 1]");
+  if (row.Int(15, -1, kIntMax) != TicksToGoal(r))
+    row.Fail(15, "ticks_to_goal must be ticks for a reached run and -1 otherwise");
   return r;
 }
 
@@ -92,7 +99,8 @@ std::string FormatRunsCsv(const std::vector<RunRecord>& records) {
            "," + std::to_string(r.iterations) + "," + std::to_string(r.moves) + "," +
            std::to_string(r.ticks) + "," + FormatG10(r.distance) + "," +
            FormatG10(r.min_clearance) + "," + FormatG10(r.crash_time) + "," +
-           std::to_string(r.repulsion_ticks) + "," + HitText(r.hit) + "\n";
+           std::to_string(r.repulsion_ticks) + "," + HitText(r.hit) + "," + FormatG10(r.spl) + "," +
+           std::to_string(TicksToGoal(r)) + "\n";
   }
   return out;
 }

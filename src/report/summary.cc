@@ -47,7 +47,8 @@ PlannerSummary SummarizePlanner(const WorldDef& world, const std::string& planne
   PlannerSummary s;
   s.planner = planner;
   s.runs = static_cast<std::int64_t>(records.size());
-  std::vector<double> iterations_all, distance_all, iterations_reached, distance_reached, clearance;
+  std::vector<double> iterations_all, distance_all, iterations_reached, distance_reached, clearance, spl,
+      ticks_to_goal;
   double repulsion_sum = 0.0;
   for (const RunRecord* r : records) {
     switch (r->outcome) {
@@ -55,6 +56,7 @@ PlannerSummary SummarizePlanner(const WorldDef& world, const std::string& planne
         ++s.reached;
         iterations_reached.push_back(r->iterations);
         distance_reached.push_back(r->distance);
+        ticks_to_goal.push_back(r->ticks);
         break;
       case Outcome::kCrashed:
         ++s.crashed;
@@ -67,6 +69,7 @@ PlannerSummary SummarizePlanner(const WorldDef& world, const std::string& planne
     distance_all.push_back(r->distance);
     if (std::isfinite(r->min_clearance)) clearance.push_back(r->min_clearance);
     repulsion_sum += r->repulsion_ticks;
+    spl.push_back(r->spl);
   }
   s.failure_rate = s.runs > 0 ? static_cast<double>(s.crashed) / s.runs : 0.0;
   s.failure_interval = WilsonInterval(s.crashed, s.runs);
@@ -76,6 +79,8 @@ PlannerSummary SummarizePlanner(const WorldDef& world, const std::string& planne
   s.distance_reached = DescribeSample(distance_reached);
   s.min_clearance = DescribeSample(clearance);
   s.mean_repulsion_ticks = s.runs > 0 ? repulsion_sum / s.runs : 0.0;
+  s.spl = DescribeSample(spl);
+  s.ticks_to_goal = DescribeSample(ticks_to_goal);
   if (const ReferenceRow* row = FindReference(world, planner)) {
     s.has_paper = true;
     s.paper = ComparePaper(*row, s.failure_rate);
@@ -84,6 +89,30 @@ PlannerSummary SummarizePlanner(const WorldDef& world, const std::string& planne
 }
 
 using CrashByRun = std::map<int, bool>;
+
+// The world's oracle: the first planner of type oracle.
+const PlannerDef* FindOracle(const WorldDef& world) {
+  for (const PlannerDef& p : world.planners)
+    if (p.TypeName() == "oracle") return &p;
+  return nullptr;
+}
+
+// Regret and unavoidable crashes of s against the oracle's runs.
+void CompareWithOracle(const std::vector<const RunRecord*>& runs, const std::map<int, Outcome>& oracle,
+                       PlannerSummary* s) {
+  std::int64_t paired = 0, crashed = 0, oracle_crashed = 0;
+  for (const RunRecord* r : runs) {
+    const auto o = oracle.find(r->run);
+    if (o == oracle.end()) continue;
+    ++paired;
+    crashed += r->outcome == Outcome::kCrashed;
+    oracle_crashed += o->second == Outcome::kCrashed;
+    if (r->outcome == Outcome::kCrashed && o->second != Outcome::kReached) ++s->unavoidable_crashes;
+  }
+  if (paired == 0) return;
+  s->has_oracle = true;
+  s->regret = static_cast<double>(crashed - oracle_crashed) / paired;
+}
 
 PairSummary SummarizePair(const std::string& first, const CrashByRun& first_crashes,
                           const std::string& second, const CrashByRun& second_crashes) {
@@ -119,8 +148,13 @@ WorldSummary Summarize(const WorldDef& world, const std::vector<RunRecord>& reco
     for (const RunRecord* r : runs) crashes[planner][r->run] = r->outcome == Outcome::kCrashed;
   }
 
+  const PlannerDef* oracle = FindOracle(world);
+  std::map<int, Outcome> oracle_outcomes;
+  if (oracle != nullptr)
+    for (const RunRecord* r : by_planner[oracle->name]) oracle_outcomes[r->run] = r->outcome;
   for (const std::string& planner : order) {
     summary.planners.push_back(SummarizePlanner(world, planner, by_planner[planner]));
+    if (!oracle_outcomes.empty()) CompareWithOracle(by_planner[planner], oracle_outcomes, &summary.planners.back());
   }
   for (size_t i = 0; i < order.size(); ++i) {
     for (size_t j = i + 1; j < order.size(); ++j) {

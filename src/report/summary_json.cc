@@ -71,6 +71,14 @@ void WritePlanner(JsonWriter* json, const PlannerSummary& p) {
   WriteSample(json, "min_clearance", p.min_clearance);
   json->Key("mean_repulsion_ticks");
   json->Number(p.mean_repulsion_ticks);
+  WriteSample(json, "spl", p.spl);
+  WriteSample(json, "ticks_to_goal", p.ticks_to_goal);
+  if (p.has_oracle) {
+    json->Key("regret");
+    json->Number(p.regret);
+    json->Key("unavoidable_crashes");
+    json->Integer(p.unavoidable_crashes);
+  }
   if (p.has_paper) WritePaper(json, p.paper);
   json->EndObject();
 }

@@ -67,6 +67,28 @@ std::string McNemarSection(const WorldSummary& summary) {
   return md + "\n";
 }
 
+// SPL, ticks to the goal and, when the world has an oracle, regret and the
+// crashes no planner could have avoided (docs/STATISTICS.md).
+std::string BeyondSection(const WorldSummary& summary) {
+  bool oracle = false;
+  for (const PlannerSummary& p : summary.planners) oracle |= p.has_oracle;
+  std::string md = "## Path efficiency and the oracle bound\n\n";
+  std::vector<std::string> head = {"planner", "SPL", "ticks to goal, reached"};
+  if (oracle) head.insert(head.end(), {"regret (crash rate - oracle's)", "unavoidable crashes"});
+  md += TableHead(head);
+  for (const PlannerSummary& p : summary.planners) {
+    std::vector<std::string> row = {p.planner, MeanPlusSd(p.spl, 4), MeanPlusSd(p.ticks_to_goal, 2)};
+    if (oracle) {
+      row.push_back(p.has_oracle ? FormatFixed(p.regret, 4) : "-");
+      row.push_back(p.has_oracle ? std::to_string(p.unavoidable_crashes) + " of " + std::to_string(p.crashed) : "-");
+    }
+    md += Row(row);
+  }
+  md += "\nSPL: success weighted by the obstacle-free shortest distance over the distance taken. ";
+  if (oracle) md += "Unavoidable: crashes in runs the oracle did not finish, where no move sequence reaches the goal.";
+  return md + "\n\n";
+}
+
 std::string PaperSection(const WorldSummary& summary) {
   const PlannerSummary* first = nullptr;
   for (const PlannerSummary& p : summary.planners) {
@@ -146,7 +168,7 @@ std::string FormatSummaryMarkdown(const WorldDef& world, const WorldSummary& sum
   std::string md = "# dynav summary: " + world.name + "\n\n";
   if (!summary.reference_table.empty())
     md += "Reproduces Table " + summary.reference_table + " of the paper.\n\n";
-  md += StatisticsSection(summary) + McNemarSection(summary) + PaperSection(summary) +
+  md += StatisticsSection(summary) + McNemarSection(summary) + BeyondSection(summary) + PaperSection(summary) +
         FormatPaperStyleTable(summary, records, kPaperTableMaxRows);
   return md;
 }

@@ -8,6 +8,7 @@
 
 #include "dynav/input_error.h"
 #include "dynav/simulation.h"
+#include "dynav/spl.h"
 #include "report/trace_csv.h"
 #include "sim/energy_guard.h"
 
@@ -40,6 +41,7 @@ BatchResult RunBatch(const WorldDef& world, const BatchOptions& options) {
   // Slot [task][planner]: each worker writes only its own slots, so the
   // result does not depend on scheduling.
   const size_t np = planners.size();
+  const double shortest = FreeShortestDistance(world);  // once per world, for SPL
   std::vector<RunRecord> records(run_indices.size() * np);
   std::vector<std::string> traces(options.trace ? records.size() : 0);
   std::vector<char> finished(run_indices.size(), 0);
@@ -62,6 +64,7 @@ BatchResult RunBatch(const WorldDef& world, const BatchOptions& options) {
           } else {
             records[slot] = SimulateRun(world, planners[p], run_indices[task], nullptr, options.factory);
           }
+          records[slot].spl = Spl(shortest, records[slot]);
         }
       } catch (const EnergyGuardFailure& e) {
         // One run's physics failed: leave its index unfinished, keep the rest.

@@ -1,0 +1,90 @@
+// What planner C's tick and oracle O's whole-run search cost on Table IV's
+// world (10 obstacles), the densest paper world.
+//
+//   build/bench/space_time_bench --benchmark_counters_tabular=true
+//
+// BM_PredictiveTick plays runs 0, 1, 2, ... of C through the Simulation API
+// and times every Plan call: `mean_us` and `worst_us` are over all ticks of
+// all runs played. BM_OracleSearch times O's one search of a run (its true
+// future simulated as far as the search reads it, and the sweep to the
+// goal or max_ticks): `mean_ms` and `worst_ms` over the runs.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "dynav/planner.h"
+#include "dynav/simulation.h"
+#include "dynav/world_loader.h"
+
+namespace dynav {
+namespace {
+
+const WorldDef& TableFourWorld() {
+  static const WorldDef world = LoadWorld(DYNAV_SOURCE_DIR "/worlds/paper/table4-dense.yaml");
+  return world;
+}
+
+const PlannerDef& PlannerOfType(const WorldDef& world, const std::string& type) {
+  for (const PlannerDef& p : world.planners)
+    if (p.TypeName() == type) return p;
+  throw std::runtime_error("table4-dense.yaml lists no planner of type " + type);
+}
+
+double MicrosSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+}
+
+void BM_PredictiveTick(benchmark::State& state) {
+  const WorldDef& world = TableFourWorld();
+  const PlannerDef& def = PlannerOfType(world, "predictive");
+  double total = 0.0, worst = 0.0;
+  long ticks = 0;
+  int run = 0;
+  for (auto _ : state) {
+    Simulation sim(world, def, run);
+    std::unique_ptr<Planner> planner = CreatePlanner(def);
+    planner->StartRun(RunContext{&world, run});
+    CostLayer cost(sim.grid().size());
+    while (!sim.done()) {
+      const auto start = std::chrono::steady_clock::now();
+      const PlanOutput plan = planner->Plan(sim.grid(), sim.robot(), sim.sensed(), sim.goal(), &cost);
+      const double us = MicrosSince(start);
+      total += us, worst = std::max(worst, us), ++ticks;
+      sim.Step(plan.command);
+    }
+    ++run;
+  }
+  state.counters["runs"] = run;
+  state.counters["ticks"] = static_cast<double>(ticks);
+  state.counters["mean_us"] = total / std::max(1L, ticks);
+  state.counters["worst_us"] = worst;
+}
+BENCHMARK(BM_PredictiveTick)->Unit(benchmark::kMillisecond)->Iterations(100);
+
+void BM_OracleSearch(benchmark::State& state) {
+  const WorldDef& world = TableFourWorld();
+  const PlannerDef& def = PlannerOfType(world, "oracle");
+  double total = 0.0, worst = 0.0;
+  int run = 0;
+  for (auto _ : state) {
+    Simulation sim(world, def, run);
+    std::unique_ptr<Planner> planner = CreatePlanner(def);
+    CostLayer cost(sim.grid().size());
+    const auto start = std::chrono::steady_clock::now();
+    planner->StartRun(RunContext{&world, run});
+    benchmark::DoNotOptimize(planner->Plan(sim.grid(), sim.robot(), sim.sensed(), sim.goal(), &cost));
+    const double ms = MicrosSince(start) / 1000.0;
+    total += ms, worst = std::max(worst, ms);
+    ++run;
+  }
+  state.counters["runs"] = run;
+  state.counters["mean_ms"] = total / std::max(1, run);
+  state.counters["worst_ms"] = worst;
+}
+BENCHMARK(BM_OracleSearch)->Unit(benchmark::kMillisecond)->Iterations(100);
+
+}  // namespace
+}  // namespace dynav
+
+BENCHMARK_MAIN();
