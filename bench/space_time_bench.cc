@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 
 #include "dynav/planner.h"
 #include "dynav/simulation.h"
@@ -35,10 +36,18 @@ double MicrosSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
 }
 
+// This thread's CPU time in microseconds: on a shared machine a wall-clock
+// worst case mostly measures the scheduler, so both are reported.
+double ThreadCpuMicros() {
+  timespec t;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return t.tv_sec * 1e6 + t.tv_nsec / 1e3;
+}
+
 void BM_PredictiveTick(benchmark::State& state) {
   const WorldDef& world = TableFourWorld();
   const PlannerDef& def = PlannerOfType(world, "predictive");
-  double total = 0.0, worst = 0.0;
+  double total = 0.0, worst = 0.0, cpu_total = 0.0, cpu_worst = 0.0;
   long ticks = 0;
   int run = 0;
   for (auto _ : state) {
@@ -47,10 +56,12 @@ void BM_PredictiveTick(benchmark::State& state) {
     planner->StartRun(RunContext{&world, run});
     CostLayer cost(sim.grid().size());
     while (!sim.done()) {
+      const double cpu_start = ThreadCpuMicros();
       const auto start = std::chrono::steady_clock::now();
       const PlanOutput plan = planner->Plan(sim.grid(), sim.robot(), sim.sensed(), sim.goal(), &cost);
-      const double us = MicrosSince(start);
+      const double us = MicrosSince(start), cpu_us = ThreadCpuMicros() - cpu_start;
       total += us, worst = std::max(worst, us), ++ticks;
+      cpu_total += cpu_us, cpu_worst = std::max(cpu_worst, cpu_us);
       sim.Step(plan.command);
     }
     ++run;
@@ -59,28 +70,34 @@ void BM_PredictiveTick(benchmark::State& state) {
   state.counters["ticks"] = static_cast<double>(ticks);
   state.counters["mean_us"] = total / std::max(1L, ticks);
   state.counters["worst_us"] = worst;
+  state.counters["cpu_mean_us"] = cpu_total / std::max(1L, ticks);
+  state.counters["cpu_worst_us"] = cpu_worst;
 }
 BENCHMARK(BM_PredictiveTick)->Unit(benchmark::kMillisecond)->Iterations(100);
 
 void BM_OracleSearch(benchmark::State& state) {
   const WorldDef& world = TableFourWorld();
   const PlannerDef& def = PlannerOfType(world, "oracle");
-  double total = 0.0, worst = 0.0;
+  double total = 0.0, worst = 0.0, cpu_total = 0.0, cpu_worst = 0.0;
   int run = 0;
   for (auto _ : state) {
     Simulation sim(world, def, run);
     std::unique_ptr<Planner> planner = CreatePlanner(def);
     CostLayer cost(sim.grid().size());
+    const double cpu_start = ThreadCpuMicros();
     const auto start = std::chrono::steady_clock::now();
     planner->StartRun(RunContext{&world, run});
     benchmark::DoNotOptimize(planner->Plan(sim.grid(), sim.robot(), sim.sensed(), sim.goal(), &cost));
-    const double ms = MicrosSince(start) / 1000.0;
+    const double ms = MicrosSince(start) / 1000.0, cpu_ms = (ThreadCpuMicros() - cpu_start) / 1000.0;
     total += ms, worst = std::max(worst, ms);
+    cpu_total += cpu_ms, cpu_worst = std::max(cpu_worst, cpu_ms);
     ++run;
   }
   state.counters["runs"] = run;
   state.counters["mean_ms"] = total / std::max(1, run);
   state.counters["worst_ms"] = worst;
+  state.counters["cpu_mean_ms"] = cpu_total / std::max(1, run);
+  state.counters["cpu_worst_ms"] = cpu_worst;
 }
 BENCHMARK(BM_OracleSearch)->Unit(benchmark::kMillisecond)->Iterations(100);
 

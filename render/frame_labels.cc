@@ -125,6 +125,13 @@ void DrawLabels(const FrameSnapshot& frame, const FrameLayout& layout, TextDrawe
     x += DrawSwatch(entry.swatch, entry.colour, x, legend_baseline - side, side, image);
     x = legend->Draw(entry.label, x + swatch_gap, legend_baseline, kTextColour, image) + side;
   }
+  // Only frames that carry planner C's predictions name them.
+  const bool predicted = std::any_of(frame.obstacles.begin(), frame.obstacles.end(),
+                                     [](const FrameObstacle& o) { return !o.predicted.empty(); });
+  if (predicted) {
+    x += DrawSwatch(Swatch::kDashedLine, kPredictedColour, x, legend_baseline - side, side, image);
+    legend->Draw("predicted", x + swatch_gap, legend_baseline, kTextColour, image);
+  }
 }
 
 }  // namespace dynav

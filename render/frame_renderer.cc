@@ -86,6 +86,7 @@ class FigurePainter {
     PaintScope();
     PaintPlannedPath();
     PaintTrails();
+    PaintPredicted();
     PaintRobotPath();
     PaintStartAndGoal();
     PaintObstacles();
@@ -229,6 +230,30 @@ class FigurePainter {
         point(i);
         point(i + 1);
       }
+    }
+    Gl().End();
+  }
+
+  // Planner C's predicted obstacle centres: a dashed line over its horizon
+  // and a thin ring where it expects the disk at the horizon's end.
+  void PaintPredicted() const {
+    Gl().Enable(GL_LINE_STIPPLE);
+    Gl().LineStipple(std::max(1, static_cast<int>(std::lround(Px(2)))), 0x3333);
+    Gl().LineWidth(static_cast<float>(std::max(1.0, Px(1.5))));
+    SetColour(kPredictedColour);
+    for (const FrameObstacle& obstacle : frame_.obstacles) {
+      if (obstacle.predicted.size() < 2) continue;
+      Gl().Begin(GL_LINE_STRIP);
+      for (const Vec2& p : obstacle.predicted) Gl().Vertex2d(layout_.X(p.x()), layout_.Y(p.y()));
+      Gl().End();
+    }
+    Gl().Disable(GL_LINE_STIPPLE);
+    Gl().Begin(GL_QUADS);
+    for (const FrameObstacle& obstacle : frame_.obstacles) {
+      if (obstacle.predicted.size() < 2) continue;
+      const Vec2& end = obstacle.predicted.back();
+      const double radius = std::max(obstacle.radius * layout_.cell_px, 1.0);
+      AnnulusVertices(layout_.X(end.x()), layout_.Y(end.y()), radius - std::max(1.0, Px(1)), radius);
     }
     Gl().End();
   }

@@ -16,6 +16,9 @@ struct FrameObstacle {
   double radius = 1.5;
   std::vector<Vec2> trail;  // earlier centres, oldest first
   bool on_collision_course = false;  // B's test fired for it this tick
+  // Planner C's prediction of its centre, now and at the end of each tick
+  // of its horizon; empty for other planners and unsensed obstacles.
+  std::vector<Vec2> predicted;
 };
 
 struct FrameSnapshot {

@@ -39,6 +39,16 @@ struct OrderingCheck {
 // Tables are found by their reference table name; missing ones are skipped.
 std::vector<OrderingCheck> CheckPaperOrderings(const std::vector<PaperTableResult>& tables);
 
+// The oracle's bound over every table: the runs in which some planner
+// reached the goal, and those of them in which the world's oracle did not
+// (which would mean the oracle is not exact; expected none).
+struct OracleBoundCheck {
+  bool has_oracle = false;
+  int runs_checked = 0;        // (table, run) pairs in which another planner reached
+  std::vector<std::string> violations;  // "Table IV run 12: C reached, O crashed"
+};
+OracleBoundCheck CheckOracleBound(const std::vector<PaperTableResult>& tables);
+
 // (metrics tested, metrics consistent with the paper: p >= kPaperConsistentP)
 // over every table's metrics.
 std::pair<int, int> CountConsistentMetrics(const std::vector<PaperTableResult>& tables);

@@ -36,6 +36,13 @@ struct MoveCommand {
   int vy = 0;
 };
 
+// Where a planner expects an obstacle to be: its centre now, then at the
+// end of each tick ahead.
+struct PredictedObstacle {
+  int id = 0;  // obstacle index in the world
+  std::vector<Vec2> centres;
+};
+
 struct PlanOutput {
   MoveCommand command;
   std::vector<Cell> path;        // the A* path of this tick, robot cell first
@@ -44,8 +51,8 @@ struct PlanOutput {
   bool repulsion_active = false; // B: some obstacle was on a collision course
   std::vector<int> collision_course_ids;  // B: those obstacles' ids
   // C: each sensed obstacle's predicted centres at the coming tick
-  // boundaries, now first (drawn in the frames).
-  std::vector<std::vector<Vec2>> predicted_paths;
+  // boundaries (drawn in the frames).
+  std::vector<PredictedObstacle> predicted;
 };
 
 // What a planner may know of its run before the first tick.

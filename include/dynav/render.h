@@ -49,6 +49,7 @@ inline constexpr Rgba kGoalColour{255, 165, 0, 255};          // goal star
 inline constexpr Rgba kScopeColour{148, 103, 189, 255};       // local scope outline
 inline constexpr Rgba kRepulsionColour{0, 200, 0, 90};        // B's shaded cells
 inline constexpr Rgba kPlannedPathColour{120, 180, 255, 255}; // dashed plan
+inline constexpr Rgba kPredictedColour{227, 119, 194, 255};   // C's predicted obstacle paths
 inline constexpr Rgba kTextColour{0, 0, 0, 255};
 inline constexpr Rgba kReachedColour{0, 140, 0, 255};
 inline constexpr Rgba kCrashedColour{200, 0, 0, 255};

@@ -68,7 +68,8 @@ std::vector<PaperRun> ReadPaperRows(const std::string& worlds_folder) {
 int PaperCommand(const Args& args) {
   ArgParser parser("paper [--runs N] [--out DIR] [options]",
                    "Runs the four worlds of worlds/paper/ (Tables I-IV of the paper) with paired\n"
-                   "runs of A and B, and writes DIR/index.md (our failure rates, intervals, means\n"
+                   "runs of their planners (A and B, the paper's; C, predictive, and O, the oracle\n"
+                   "bound, beyond it), and writes DIR/index.md (our failure rates, intervals, means\n"
                    "and McNemar p-values beside the paper's, every metric the paper publishes with\n"
                    "a p-value against its 20 rows (paper_runs.csv in the worlds folder), and its\n"
                    "orderings), DIR/summary.json (the same numbers), per table\n"

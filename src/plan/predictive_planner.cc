@@ -53,9 +53,11 @@ PlanOutput PredictivePlanner::Plan(const PlanningGrid& grid, const RobotState& r
   if (path.ticks > 0) out.command = path.moves[0];
   out.path = path.cells;
   out.expanded = path.cells_swept;
-  out.predicted_paths.resize(obstacles.size());
-  for (int i = 0; i < future.count(); ++i)
-    for (int t = 0; t <= horizon_; ++t) out.predicted_paths[i].push_back(future.At(t * future.substeps, i));
+  out.predicted.resize(obstacles.size());
+  for (int i = 0; i < future.count(); ++i) {
+    out.predicted[i].id = obstacles[i].id;
+    for (int t = 0; t <= horizon_; ++t) out.predicted[i].centres.push_back(future.At(t * future.substeps, i));
+  }
   return out;
 }
 

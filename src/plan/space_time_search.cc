@@ -16,6 +16,8 @@ namespace {
 // test: far above the rounding of SweepCircles on arena-sized numbers
 // (about 1e-13), far below any distance that matters.
 constexpr double kEdgeBand = 1e-7;
+// A relative path bent by more than this is rasterised substep by substep.
+constexpr double kMaxBend = 1e-3;
 
 struct Interval {
   double lo = std::numeric_limits<double>::infinity();
@@ -27,45 +29,81 @@ struct Interval {
   }
 };
 
-// The x for which (x, py) is closer than r to the segment a-b: the row's
-// chord of the capsule, a convex set, so the union of the chords of its two
-// end disks and of its band is one interval.
-Interval CapsuleRow(const Vec2& a, const Vec2& b, double r, double py) {
-  Interval out;
-  for (const Vec2* end : {&a, &b}) {
-    const double dy = py - end->y();
-    if (dy * dy < r * r) {
-      const double h = std::sqrt(r * r - dy * dy);
-      out.Join(end->x() - h, end->x() + h);
+// A segment a-b with what every row's chord of its capsules needs.
+struct Segment {
+  Segment(const Vec2& from, const Vec2& to) : a(from), b(to), u(to - from), l2(u.squaredNorm()), len(std::sqrt(l2)) {}
+  Vec2 a, b, u;
+  double l2, len;
+};
+
+// The x for which (x, py) is closer than r to the segment, for r = outer and
+// r = inner: the row's chords of the two capsules, convex sets, so each is
+// the union of the chords of its two end disks and of its band, one
+// interval. The band's extent along the segment is the same for both radii.
+void CapsuleChords(const Segment& s, double outer, double inner, double py, Interval* out, Interval* in) {
+  const double dya = py - s.a.y(), dyb = py - s.b.y();
+  for (const auto& [x, dy] : {std::pair<double, double>{s.a.x(), dya}, {s.b.x(), dyb}}) {
+    const double d2 = dy * dy;
+    if (d2 < outer * outer) {
+      const double h = std::sqrt(outer * outer - d2);
+      out->Join(x - h, x + h);
+      if (d2 < inner * inner) {
+        const double hi = std::sqrt(inner * inner - d2);
+        in->Join(x - hi, x + hi);
+      }
     }
   }
-  const Vec2 u = b - a;
-  const double l2 = u.squaredNorm();
-  if (l2 <= 0.0) return out;
-  const double dy = py - a.y();
+  if (s.l2 <= 0.0) return;
+  const Vec2& u = s.u;
   const double inf = std::numeric_limits<double>::infinity();
   // 0 <= u . (x - a.x, dy) <= l2: the point projects inside the segment.
   double p_lo = -inf, p_hi = inf;
   if (u.x() != 0.0) {
-    p_lo = a.x() + (0.0 - u.y() * dy) / u.x();
-    p_hi = a.x() + (l2 - u.y() * dy) / u.x();
+    p_lo = s.a.x() + (0.0 - u.y() * dya) / u.x();
+    p_hi = s.a.x() + (s.l2 - u.y() * dya) / u.x();
     if (p_lo > p_hi) std::swap(p_lo, p_hi);
-  } else if (u.y() * dy < 0.0 || u.y() * dy > l2) {
-    return out;
+  } else if (u.y() * dya < 0.0 || u.y() * dya > s.l2) {
+    return;
   }
   // |u x (x - a.x, dy)| < r |u|: the point is within r of the line.
-  const double rl = r * std::sqrt(l2);
-  double c_lo = -inf, c_hi = inf;
-  if (u.y() != 0.0) {
-    c_lo = a.x() + (u.x() * dy - rl) / u.y();
-    c_hi = a.x() + (u.x() * dy + rl) / u.y();
-    if (c_lo > c_hi) std::swap(c_lo, c_hi);
-  } else if (std::abs(u.x() * dy) >= rl) {
-    return out;
+  for (const auto& [r, chord] : {std::pair<double, Interval*>{outer, out}, {inner, in}}) {
+    if (r <= 0.0) continue;
+    const double rl = r * s.len;
+    double c_lo = -inf, c_hi = inf;
+    if (u.y() != 0.0) {
+      c_lo = s.a.x() + (u.x() * dya - rl) / u.y();
+      c_hi = s.a.x() + (u.x() * dya + rl) / u.y();
+      if (c_lo > c_hi) std::swap(c_lo, c_hi);
+    } else if (std::abs(u.x() * dya) >= rl) {
+      continue;
+    }
+    const double lo = std::max(p_lo, c_lo), hi = std::min(p_hi, c_hi);
+    if (lo < hi) chord->Join(lo, hi);
   }
-  const double lo = std::max(p_lo, c_lo), hi = std::min(p_hi, c_hi);
-  if (lo < hi) out.Join(lo, hi);
-  return out;
+}
+
+// How far the polyline q[0..n] strays from the segment q[0]-q[n]: the
+// largest distance of a vertex from it, or infinity when the vertices do
+// not progress monotonically along it (then the segment may not lie within
+// that distance of the polyline). Within the bend, the union of the
+// polyline's capsules lies between the segment's capsules of radius
+// contact - bend and contact + bend.
+double PolylineBend(const Vec2* q, int n) {
+  const Vec2 u = q[n] - q[0];
+  const double l2 = u.squaredNorm();
+  double bend = 0.0, last = 0.0;
+  for (int k = 1; k < n; ++k) {
+    const Vec2 w = q[k] - q[0];
+    if (l2 <= 0.0) {
+      bend = std::max(bend, w.norm());
+      continue;
+    }
+    const double t = w.dot(u) / l2;
+    if (t < last || t > 1.0) return std::numeric_limits<double>::infinity();
+    last = t;
+    bend = std::max(bend, (w - t * u).norm());
+  }
+  return bend;
 }
 
 // First and last cell x whose centre x + 0.5 lies strictly inside (lo, hi).
@@ -178,6 +216,39 @@ bool SpaceTimeSearch::MoveIsFree(const ObstacleFuture& future, Cell from, int mo
   return StaticMoveIsFree(from, move) && !ExactObstacleHit(future, from, move, tick, margin);
 }
 
+void SpaceTimeSearch::RasterCapsule(const Vec2& q0, const Vec2& q1, double contact, double band, int m,
+                                    const Box& box) {
+  const double outer = contact + band, inner = contact - band;
+  const int y0 = std::max(box.y0, static_cast<int>(std::floor(std::min(q0.y(), q1.y()) - outer - 0.5)));
+  const int y1 = std::min(box.y1, static_cast<int>(std::ceil(std::max(q0.y(), q1.y()) + outer - 0.5)));
+  const Segment segment(q0, q1);
+  for (int y = y0; y <= y1; ++y) {
+    Interval out, in;
+    CapsuleChords(segment, outer, inner, y + 0.5, &out, &in);
+    if (out.empty()) continue;
+    int ox0, ox1;
+    CentresInside(out.lo, out.hi, &ox0, &ox1);
+    ox0 = std::max(ox0, box.x0);
+    ox1 = std::min(ox1, box.x1);
+    if (ox0 > ox1) continue;
+    // Centres inside the inner chord are hit for certain; the cells between
+    // the chords are settled by the exact test (MarkObstacleMoves).
+    int ix0 = ox1 + 1, ix1 = ox1;
+    if (!in.empty()) {
+      CentresInside(in.lo, in.hi, &ix0, &ix1);
+      ix0 = std::max(ix0, ox0);
+      ix1 = std::min(ix1, ox1);
+    }
+    if (ix0 > ix1) {
+      for (int x = ox0; x <= ox1; ++x) uncertain_.push_back({Cell{x, y}, m});
+      continue;
+    }
+    SetRange(&blocked_[m], y, ix0, ix1);
+    for (int x = ox0; x < ix0; ++x) uncertain_.push_back({Cell{x, y}, m});
+    for (int x = ix1 + 1; x <= ox1; ++x) uncertain_.push_back({Cell{x, y}, m});
+  }
+}
+
 void SpaceTimeSearch::MarkObstacleMoves(const ObstacleFuture& future, int tick, double margin, const Box& box,
                                         const Bits& reach) {
   const int s_count = future.substeps;
@@ -185,6 +256,7 @@ void SpaceTimeSearch::MarkObstacleMoves(const ObstacleFuture& future, int tick, 
     std::fill(bits.begin() + static_cast<size_t>(box.y0) * words_per_row_,
               bits.begin() + static_cast<size_t>(box.y1 + 1) * words_per_row_, 0);
   uncertain_.clear();
+  relative_.resize(static_cast<size_t>(s_count) + 1);
   for (int i = 0; i < future.count(); ++i) {
     const double contact = future.radii[i] + robot_radius_ + margin;
     // Cull: start cells that can meet this obstacle lie within contact plus
@@ -198,44 +270,20 @@ void SpaceTimeSearch::MarkObstacleMoves(const ObstacleFuture& future, int tick, 
     if (hi.x() + reach_out < box.x0 || lo.x() - reach_out > box.x1 + 1 || hi.y() + reach_out < box.y0 ||
         lo.y() - reach_out > box.y1 + 1)
       continue;
-    for (int s = 0; s < s_count; ++s) {
-      const Vec2& b0 = future.At(tick * s_count + s, i);
-      const Vec2& b1 = future.At(tick * s_count + s + 1, i);
-      for (size_t m = 0; m < moves_.size(); ++m) {
-        // Start cells p that collide: |p - q(t)| < contact for some t, with
-        // q(t) the obstacle minus the robot's own displacement.
-        const Vec2 v(moves_[m].vx, moves_[m].vy);
-        const Vec2 q0 = b0 - v * (double(s) / s_count);
-        const Vec2 q1 = b1 - v * (double(s + 1) / s_count);
-        const double outer = contact + kEdgeBand, inner = contact - kEdgeBand;
-        const int y0 = std::max(box.y0, static_cast<int>(std::floor(std::min(q0.y(), q1.y()) - outer - 0.5)));
-        const int y1 = std::min(box.y1, static_cast<int>(std::ceil(std::max(q0.y(), q1.y()) + outer - 0.5)));
-        for (int y = y0; y <= y1; ++y) {
-          const Interval out = CapsuleRow(q0, q1, outer, y + 0.5);
-          if (out.empty()) continue;
-          int ox0, ox1;
-          CentresInside(out.lo, out.hi, &ox0, &ox1);
-          ox0 = std::max(ox0, box.x0);
-          ox1 = std::min(ox1, box.x1);
-          if (ox0 > ox1) continue;
-          // Centres inside the inner chord are hit for certain; the cells
-          // between the chords are settled by the exact test (below).
-          const Interval in = inner > 0.0 ? CapsuleRow(q0, q1, inner, y + 0.5) : Interval{};
-          int ix0 = ox1 + 1, ix1 = ox1;
-          if (!in.empty()) {
-            CentresInside(in.lo, in.hi, &ix0, &ix1);
-            ix0 = std::max(ix0, ox0);
-            ix1 = std::min(ix1, ox1);
-          }
-          const int m_index = static_cast<int>(m);
-          if (ix0 > ix1) {
-            for (int x = ox0; x <= ox1; ++x) uncertain_.push_back({Cell{x, y}, m_index});
-            continue;
-          }
-          SetRange(&blocked_[m], y, ix0, ix1);
-          for (int x = ox0; x < ix0; ++x) uncertain_.push_back({Cell{x, y}, m_index});
-          for (int x = ix1 + 1; x <= ox1; ++x) uncertain_.push_back({Cell{x, y}, m_index});
-        }
+    for (size_t m = 0; m < moves_.size(); ++m) {
+      // Start cells p that collide: |p - q(t)| < contact for some t, with
+      // q(t) the obstacle minus the robot's own displacement, a polyline
+      // through q_k (k = 0..substeps).
+      const Vec2 v(moves_[m].vx, moves_[m].vy);
+      for (int k = 0; k <= s_count; ++k) relative_[k] = future.At(tick * s_count + k, i) - v * (double(k) / s_count);
+      const double bend = PolylineBend(relative_.data(), s_count);
+      if (bend <= kMaxBend) {
+        // Straight to within bend (an obstacle moving uniformly over the
+        // tick): one capsule, its edge band widened by the bend.
+        RasterCapsule(relative_[0], relative_[s_count], contact, kEdgeBand + bend, static_cast<int>(m), box);
+      } else {
+        for (int k = 0; k < s_count; ++k)
+          RasterCapsule(relative_[k], relative_[k + 1], contact, kEdgeBand, static_cast<int>(m), box);
       }
     }
   }

@@ -81,6 +81,9 @@ class SpaceTimeSearch {
   bool Test(const Bits& bits, Cell c) const;
   void Set(Bits* bits, Cell c) const;
   void SetRange(Bits* bits, int y, int x0, int x1) const;
+  // Marks in blocked_[m] the cells whose centre lies closer than contact -
+  // band to the segment q0-q1 and queues those within band of its edge.
+  void RasterCapsule(const Vec2& q0, const Vec2& q1, double contact, double band, int m, const Box& box);
   void MarkObstacleMoves(const ObstacleFuture& future, int tick, double margin, const Box& box,
                          const Bits& reach);
   bool ExactObstacleHit(const ObstacleFuture& future, Cell from, int move, int tick, double margin) const;
@@ -96,6 +99,7 @@ class SpaceTimeSearch {
   // Scratch of Search: per move the start cells that meet an obstacle.
   std::vector<Bits> blocked_;
   std::vector<std::pair<Cell, int>> uncertain_;
+  std::vector<Vec2> relative_;
 };
 
 }  // namespace dynav

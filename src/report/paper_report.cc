@@ -95,7 +95,81 @@ std::string FormatMetricSection(const std::vector<PaperTableResult>& tables) {
   return md;
 }
 
+const PlannerDef* FindOracle(const WorldDef& world) {
+  for (const PlannerDef& p : world.planners)
+    if (p.TypeName() == "oracle") return &p;
+  return nullptr;
+}
+
+std::string MeanOrDash(const MeanSd& sample, int decimals) {
+  return sample.n == 0 ? "-" : Fixed(sample.mean, decimals);
+}
+
+// Planners C and O beside A and B: the metrics beyond the paper's.
+std::string FormatBeyondSection(const std::vector<PaperTableResult>& tables) {
+  bool any = false;
+  for (const PaperTableResult& t : tables)
+    for (const PlannerSummary& p : t.summary.planners) any |= p.has_oracle;
+  if (!any) return "";
+  std::string md =
+      "\n## Beyond the paper: predictive C and the oracle bound O\n\n"
+      "O searches each run's true obstacle future (the robot never moves an obstacle) over every move "
+      "sequence of the robot, so a run O does not finish is unavoidable: no planner with this robot's moves "
+      "reaches the goal there without contact. Regret is a planner's crash rate minus O's; \"unavoidable\" "
+      "counts its crashes in such runs. SPL weighs success by the obstacle-free shortest distance over the "
+      "distance taken (docs/STATISTICS.md).\n\n"
+      "| table | planner | crash rate [95% Wilson] | regret | unavoidable crashes | SPL | ticks to goal | "
+      "min clearance |\n| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+  for (const PaperTableResult& t : tables) {
+    for (const PlannerSummary& p : t.summary.planners) {
+      std::string unavoidable = "-";
+      if (p.has_oracle)
+        unavoidable = std::to_string(p.unavoidable_crashes) + " of " + std::to_string(p.crashed) +
+                      (p.crashed > 0 ? " (" + Fixed(100.0 * p.unavoidable_crashes / p.crashed, 1) + " %)" : "");
+      md += "| " + t.summary.reference_table + " | " + p.planner + " | " +
+            RateWithInterval(p.failure_rate, p.failure_interval) + " | " +
+            (p.has_oracle ? Fixed(p.regret, 3) : "-") + " | " + unavoidable + " | " + MeanOrDash(p.spl, 3) +
+            " | " + MeanOrDash(p.ticks_to_goal, 1) + " | " + MeanOrDash(p.min_clearance, 3) + " |\n";
+    }
+  }
+  const OracleBoundCheck bound = CheckOracleBound(tables);
+  if (bound.has_oracle) {
+    md += "\nThe bound holds when O reaches the goal in every run in which another planner did: " +
+          std::string(bound.violations.empty() ? "it does" : "**it does not**") + " (" +
+          std::to_string(bound.runs_checked) + " runs in which some planner reached, " +
+          std::to_string(bound.violations.size()) + " without O).\n";
+    for (const std::string& v : bound.violations) md += "- " + v + "\n";
+  }
+  return md;
+}
+
 }  // namespace
+
+OracleBoundCheck CheckOracleBound(const std::vector<PaperTableResult>& tables) {
+  OracleBoundCheck check;
+  for (const PaperTableResult& t : tables) {
+    const PlannerDef* oracle = FindOracle(t.world);
+    if (oracle == nullptr) continue;
+    check.has_oracle = true;
+    std::map<int, const RunRecord*> oracle_runs;
+    std::map<int, std::string> reached_by;
+    for (const RunRecord& r : t.records) {
+      if (r.planner == oracle->name)
+        oracle_runs[r.run] = &r;
+      else if (r.outcome == Outcome::kReached)
+        reached_by[r.run] += (reached_by[r.run].empty() ? "" : ", ") + r.planner;
+    }
+    for (const auto& [run, names] : reached_by) {
+      const auto o = oracle_runs.find(run);
+      if (o == oracle_runs.end()) continue;
+      ++check.runs_checked;
+      if (o->second->outcome != Outcome::kReached)
+        check.violations.push_back("Table " + t.summary.reference_table + " run " + std::to_string(run) + ": " +
+                                   names + " reached, " + oracle->name + " " + OutcomeName(o->second->outcome));
+    }
+  }
+  return check;
+}
 
 std::pair<int, int> CountConsistentMetrics(const std::vector<PaperTableResult>& tables) {
   int tested = 0, consistent = 0;
@@ -160,13 +234,15 @@ std::string FormatPaperIndex(const std::vector<PaperTableResult>& tables) {
       md += " | " + std::to_string(p.timeouts) + " |\n";
     }
   }
-  md += "\n## Paired crash outcomes (exact McNemar, A vs B)\n\n| table | only A crashed | only B crashed | p |\n"
-        "| --- | --- | --- | --- |\n";
+  md += FormatBeyondSection(tables);
+  md += "\n## Paired crash outcomes (exact McNemar)\n\nEvery pair of planners per table; the paper's is A vs "
+        "B, the question beyond it C vs B.\n\n| table | pair | only the first crashed | only the second crashed | p |\n"
+        "| --- | --- | --- | --- | --- |\n";
   for (const PaperTableResult& t : tables) {
     for (const PairSummary& pair : t.summary.pairs) {
       char p_text[32];
       std::snprintf(p_text, sizeof p_text, "%.3g", pair.mcnemar_p);
-      md += "| " + t.summary.reference_table + " (" + pair.first + " vs " + pair.second + ") | " +
+      md += "| " + t.summary.reference_table + " | " + pair.first + " vs " + pair.second + " | " +
             std::to_string(pair.first_only_crashed) + " | " + std::to_string(pair.second_only_crashed) + " | " +
             p_text + " |\n";
     }
@@ -178,7 +254,7 @@ std::string FormatPaperIndex(const std::vector<PaperTableResult>& tables) {
   bool any_figure = false;
   for (const PaperTableResult& t : tables) any_figure |= !t.figure_path.empty();
   if (any_figure) {
-    md += "\n## Figures (A left, B right, as the paper pairs them)\n\n";
+    md += "\n## Figures (the world's planners left to right: A and B as the paper pairs them, then C and O)\n\n";
     for (const PaperTableResult& t : tables) {
       if (t.figure_path.empty()) continue;
       md += "### Table " + t.summary.reference_table + ", run " + std::to_string(t.figure_run) + "\n\n![" +
@@ -216,6 +292,49 @@ std::string FormatPaperSummaryJson(const std::vector<PaperTableResult>& tables) 
     json.String(t.world.name);
     json.Key("runs");
     json.Integer(t.summary.planners.empty() ? 0 : t.summary.planners.front().runs);
+    json.Key("planners");
+    json.BeginArray();
+    for (const PlannerSummary& p : t.summary.planners) {
+      json.BeginObject();
+      json.Key("planner");
+      json.String(p.planner);
+      json.Key("crash_rate");
+      json.Number(p.failure_rate);
+      json.Key("crash_rate_wilson95");
+      json.BeginArray();
+      json.Number(p.failure_interval.lo);
+      json.Number(p.failure_interval.hi);
+      json.EndArray();
+      json.Key("spl");
+      json.Number(p.spl.mean);
+      json.Key("ticks_to_goal");
+      p.ticks_to_goal.n > 0 ? json.Number(p.ticks_to_goal.mean) : json.Null();
+      json.Key("min_clearance");
+      p.min_clearance.n > 0 ? json.Number(p.min_clearance.mean) : json.Null();
+      json.Key("regret");
+      p.has_oracle ? json.Number(p.regret) : json.Null();
+      json.Key("unavoidable_crashes");
+      p.has_oracle ? json.Integer(p.unavoidable_crashes) : json.Null();
+      json.EndObject();
+    }
+    json.EndArray();
+    json.Key("mcnemar");
+    json.BeginArray();
+    for (const PairSummary& pair : t.summary.pairs) {
+      json.BeginObject();
+      json.Key("first");
+      json.String(pair.first);
+      json.Key("second");
+      json.String(pair.second);
+      json.Key("first_only_crashed");
+      json.Integer(pair.first_only_crashed);
+      json.Key("second_only_crashed");
+      json.Integer(pair.second_only_crashed);
+      json.Key("p");
+      json.Number(pair.mcnemar_p);
+      json.EndObject();
+    }
+    json.EndArray();
     json.Key("metrics");
     json.BeginArray();
     for (const PaperMetric& m : t.metrics) {
@@ -244,6 +363,20 @@ std::string FormatPaperSummaryJson(const std::vector<PaperTableResult>& tables) 
     json.EndObject();
   }
   json.EndArray();
+  const OracleBoundCheck bound = CheckOracleBound(tables);
+  json.Key("oracle_bound");
+  if (bound.has_oracle) {
+    json.BeginObject();
+    json.Key("runs_checked");
+    json.Integer(bound.runs_checked);
+    json.Key("violations");
+    json.BeginArray();
+    for (const std::string& v : bound.violations) json.String(v);
+    json.EndArray();
+    json.EndObject();
+  } else {
+    json.Null();
+  }
   json.Key("orderings");
   json.BeginArray();
   for (const OrderingCheck& c : CheckPaperOrderings(tables)) {

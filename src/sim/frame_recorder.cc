@@ -63,6 +63,8 @@ void FrameRecorder::OnTick(const TickView& view) {
   frame_.robot_position = CellCentre(view.robot_cell);
   frame_.planned_path = view.plan->path;
   for (int id : view.plan->collision_course_ids) frame_.obstacles[static_cast<size_t>(id)].on_collision_course = true;
+  for (FrameObstacle& o : frame_.obstacles) o.predicted.clear();
+  for (const PredictedObstacle& p : view.plan->predicted) frame_.obstacles[static_cast<size_t>(p.id)].predicted = p.centres;
   frame_.repulsion_cells.clear();
   for (int index : view.cost->touched()) {
     if (view.cost->Factor(index) != 1.0f) frame_.repulsion_cells.push_back(view.grid->CellOf(index));
@@ -80,6 +82,7 @@ void FrameRecorder::OnRunEnd(const RunRecord& record) {
   frame_.outcome = OutcomeName(record.outcome);
   frame_.tick = record.iterations;  // the count the tables print
   frame_.planned_path.clear();
+  for (FrameObstacle& o : frame_.obstacles) o.predicted.clear();
   if (!last_samples_.empty()) {
     // The last tick ends at its end, or for a crash at the first contact.
     const double fraction =

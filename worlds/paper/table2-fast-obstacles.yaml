@@ -22,6 +22,10 @@ planners:
       repulsion_gain: 1.0, repulsion_radius: 8.0, opposite_discount: 0.35,
       search: local, opposite_cost: raise, opposite_of: threat, repulsion: cost, shade: scope,
       local_moves: eight}
+  # Beyond the paper (issue 15): C predicts and plans in space-time; O is the
+  # oracle bound (docs/MODEL.md, "Planners C and O"; horizon and margin: docs/CALIBRATION.md).
+  C: {type: predictive, safety_margin: 0.0, sensing_radius: 15.0, horizon: 20, margin: 0.5}
+  O: {type: oracle, safety_margin: 0.0, sensing_radius: 15.0}
 reference:                 # the paper's MEAN/AVERAGE row of Table II
   table: II
   A: {iterations: 61.65, distance: 80.3894, failure_rate: 0.65}
