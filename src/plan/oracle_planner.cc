@@ -33,10 +33,10 @@ PlanOutput OraclePlanner::Plan(const PlanningGrid&, const RobotState& robot, con
   if (path_start_ < 0 || k > path_.ticks || path_.cells[k] != robot.cell) SearchFrom(robot.cell);
   const int at = tick_ - path_start_;
   PlanOutput out;
-  out.status = path_.reached ? SearchStatus::kFound : SearchStatus::kPartial;
   if (at < path_.ticks) out.command = path_.moves[at];
   out.path.assign(path_.cells.begin() + at, path_.cells.end());
-  out.expanded = at == 0 ? path_.cells_swept : 0;
+  out.diagnostics.search = SearchDiagnostics{path_.reached ? SearchStatus::kFound : SearchStatus::kPartial,
+                                             at == 0 ? path_.cells_swept : 0};
   ++tick_;
   return out;
 }

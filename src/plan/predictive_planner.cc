@@ -49,15 +49,17 @@ PlanOutput PredictivePlanner::Plan(const PlanningGrid& grid, const RobotState& r
     if (bare.reached || bare.ticks > path.ticks) path = std::move(bare);
   }
   PlanOutput out;
-  out.status = path.reached ? SearchStatus::kFound : SearchStatus::kPartial;
   if (path.ticks > 0) out.command = path.moves[0];
   out.path = path.cells;
-  out.expanded = path.cells_swept;
-  out.predicted.resize(obstacles.size());
+  out.diagnostics.search = SearchDiagnostics{path.reached ? SearchStatus::kFound : SearchStatus::kPartial,
+                                             path.cells_swept};
+  PredictionDiagnostics prediction;
+  prediction.obstacles.resize(obstacles.size());
   for (int i = 0; i < future.count(); ++i) {
-    out.predicted[i].id = obstacles[i].id;
-    for (int t = 0; t <= horizon_; ++t) out.predicted[i].centres.push_back(future.At(t * future.substeps, i));
+    prediction.obstacles[i].id = obstacles[i].id;
+    for (int t = 0; t <= horizon_; ++t) prediction.obstacles[i].centres.push_back(future.At(t * future.substeps, i));
   }
+  out.diagnostics.prediction = std::move(prediction);
   return out;
 }
 

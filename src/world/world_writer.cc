@@ -3,19 +3,16 @@
 #include "dynav/world_writer.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cstdio>
 #include <map>
+
+#include "base/number_format.h"
 
 namespace dynav {
 namespace {
 
 // Shortest text that strtod reads back to the same double.
-std::string Number(double x) {
-  char text[64];
-  const auto [end, ec] = std::to_chars(text, text + sizeof text, x);
-  return std::string(text, ec == std::errc() ? end : text);
-}
+std::string Number(double x) { return FormatShortest(x); }
 
 // A YAML double-quoted scalar; control characters escaped, so that a line
 // break inside a value survives (YAML would fold it to a space).
@@ -63,8 +60,8 @@ void AddPlanner(const PlannerDef& p, FieldList* f) {
   };
   f->Add(key("type"), p.TypeName());
   f->Add(key("heuristic"), p.heuristic == Heuristic::kOctile ? "octile" : "euclidean");
-  f->Add(key("safety_margin"), Number(p.safety_margin));
-  f->Add(key("sensing_radius"), Number(p.sensing_radius));
+  f->Add(key("safety_margin"), Number(p.sensing.safety_margin));
+  f->Add(key("sensing_radius"), Number(p.sensing.sensing_radius));
   for (const auto& [name, value] : p.params) f->Add(key(name.c_str()), Number(value));
   for (const auto& [name, word] : p.words) f->Add(key(name.c_str()), Quoted(word));
   if (!p.type_name.empty() || p.type != PlannerType::kAstarApf) return;  // B's keys are B's only
