@@ -121,13 +121,15 @@ void DrawLabels(const FrameSnapshot& frame, const FrameLayout& layout, TextDrawe
   const int side = std::max(5, layout.legend_font_px * 3 / 4);
   const int swatch_gap = std::max(2, side / 2);
   x = left;
+  // Frames that carry planner C's predictions name them in place of B's
+  // repulsion shading, which C never draws (the line has no room for both).
+  const bool predicted = std::any_of(frame.obstacles.begin(), frame.obstacles.end(),
+                                     [](const FrameObstacle& o) { return !o.predicted.empty(); });
   for (const LegendEntry& entry : kLegend) {
+    if (predicted && entry.swatch == Swatch::kShade) continue;
     x += DrawSwatch(entry.swatch, entry.colour, x, legend_baseline - side, side, image);
     x = legend->Draw(entry.label, x + swatch_gap, legend_baseline, kTextColour, image) + side;
   }
-  // Only frames that carry planner C's predictions name them.
-  const bool predicted = std::any_of(frame.obstacles.begin(), frame.obstacles.end(),
-                                     [](const FrameObstacle& o) { return !o.predicted.empty(); });
   if (predicted) {
     x += DrawSwatch(Swatch::kDashedLine, kPredictedColour, x, legend_baseline - side, side, image);
     legend->Draw("predicted", x + swatch_gap, legend_baseline, kTextColour, image);

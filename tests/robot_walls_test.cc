@@ -110,14 +110,14 @@ TEST(RobotWallsTest, NoTickOverlapsStaticGeometryAndEveryContactIsACrash) {
                                          out.string() + "'");
         ASSERT_EQ(r.status, 0) << world << " " << speed << " " << radius << ": " << r.err;
         const auto runs = testing::ParseCsv(testing::ReadFile(out / world / "runs.csv"));
-        ASSERT_EQ(runs.at(0).back(), "hit");
+        ASSERT_EQ(runs.at(0).at(13), "hit");
         // (planner, run) -> (crash tick or -1, crash fraction, hit)
         std::map<std::pair<std::string, int>, std::tuple<int, double, std::string>> ends;
         for (size_t i = 1; i < runs.size(); ++i) {
           const auto& row = runs[i];
           const bool crashed = row.at(4) == "crashed";
           const double crash_time = std::stod(row.at(11));
-          const std::string hit = row.size() > 13 ? row[13] : "";
+          const std::string hit = row.at(13);
           EXPECT_EQ(crashed, !hit.empty());
           static_crashes += hit == "static";
           ends[{row[1], std::stoi(row[2])}] = {crashed ? std::stoi(row.at(8)) - 1 : -1,
