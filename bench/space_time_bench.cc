@@ -3,9 +3,10 @@
 //
 //   build/bench/space_time_bench --benchmark_counters_tabular=true
 //
-// BM_PredictiveTick plays runs 0, 1, 2, ... of C through the Simulation API
-// and times every Plan call: `mean_us` and `worst_us` are over all ticks of
-// all runs played. BM_OracleSearch times O's one search of a run (its true
+// BM_PredictiveTick plays runs 0-99 of C three times through the Simulation
+// API and times every Plan call: `mean_us` and `worst_us` (wall clock) and
+// `cpu_*` (this thread's CPU time) over all ticks played, `least3_*` over
+// each tick's least CPU time of its three plays. BM_OracleSearch times O's one search of a run (its true
 // future simulated as far as the search reads it, and the sweep to the
 // goal or max_ticks): `mean_ms` and `worst_ms` over the runs.
 #include <benchmark/benchmark.h>
@@ -13,6 +14,7 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <map>
 
 #include "dynav/planner.h"
 #include "dynav/simulation.h"
@@ -47,10 +49,15 @@ double ThreadCpuMicros() {
 void BM_PredictiveTick(benchmark::State& state) {
   const WorldDef& world = TableFourWorld();
   const PlannerDef& def = PlannerOfType(world, "predictive");
+  constexpr int kRuns = 100;
   double total = 0.0, worst = 0.0, cpu_total = 0.0, cpu_worst = 0.0;
   long ticks = 0;
-  int run = 0;
+  int played = 0;
+  // Each run is played three times; a tick's least CPU time of the three is
+  // its cost with the scheduler's and the neighbours' share taken out.
+  std::map<std::pair<int, int>, double> least_cpu;
   for (auto _ : state) {
+    const int run = played++ % kRuns;
     Simulation sim(world, def, run);
     std::unique_ptr<Planner> planner = CreatePlanner(def);
     planner->StartRun(RunContext{&world, run});
@@ -62,18 +69,23 @@ void BM_PredictiveTick(benchmark::State& state) {
       const double us = MicrosSince(start), cpu_us = ThreadCpuMicros() - cpu_start;
       total += us, worst = std::max(worst, us), ++ticks;
       cpu_total += cpu_us, cpu_worst = std::max(cpu_worst, cpu_us);
+      auto [slot, fresh] = least_cpu.emplace(std::make_pair(run, sim.tick()), cpu_us);
+      if (!fresh) slot->second = std::min(slot->second, cpu_us);
       sim.Step(plan.command);
     }
-    ++run;
   }
-  state.counters["runs"] = run;
+  double least_total = 0.0, least_worst = 0.0;
+  for (const auto& [key, us] : least_cpu) least_total += us, least_worst = std::max(least_worst, us);
+  state.counters["runs"] = played;
   state.counters["ticks"] = static_cast<double>(ticks);
   state.counters["mean_us"] = total / std::max(1L, ticks);
   state.counters["worst_us"] = worst;
   state.counters["cpu_mean_us"] = cpu_total / std::max(1L, ticks);
   state.counters["cpu_worst_us"] = cpu_worst;
+  state.counters["least3_mean_us"] = least_total / std::max<size_t>(1, least_cpu.size());
+  state.counters["least3_worst_us"] = least_worst;
 }
-BENCHMARK(BM_PredictiveTick)->Unit(benchmark::kMillisecond)->Iterations(100);
+BENCHMARK(BM_PredictiveTick)->Unit(benchmark::kMillisecond)->Iterations(300);
 
 void BM_OracleSearch(benchmark::State& state) {
   const WorldDef& world = TableFourWorld();
