@@ -42,8 +42,8 @@ TEST(ArgParserTest, ShortOptionsBeforeTheWorld) {
   const auto out = FreshTempDir("short-options");
   const CliResult r = RunDynav("run -j 2 -n 3 -q -o '" + out.string() + "' " + kWorld);
   ASSERT_EQ(r.status, 0) << r.err;
-  // Header plus 3 runs for each of A and B.
-  EXPECT_EQ(CountLines(ReadFile(out / "table1-sparse" / "runs.csv")), 7u);
+  // Header plus 3 runs for each of A, B, C and O.
+  EXPECT_EQ(CountLines(ReadFile(out / "table1-sparse" / "runs.csv")), 13u);
 }
 
 TEST(ArgParserTest, ShortOptionWithTheValueAttachedIsTheLongOne) {

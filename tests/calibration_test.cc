@@ -71,7 +71,7 @@ void ExpectLikeThePaper(const std::string& table, const std::vector<PaperRun>& p
 
 TEST(CalibrationTest, TablesIAndIVLieInsideThePapersIntervals) {
   const auto out = FreshTempDir("calibration");
-  const auto r = RunDynav("run worlds/paper/table1-sparse.yaml worlds/paper/table4-dense.yaml --runs 100 --jobs 2 "
+  const auto r = RunDynav("run worlds/paper/table1-sparse.yaml worlds/paper/table4-dense.yaml --runs 100 --planners A,B --jobs 2 "
                           "--quiet --out '" + out.string() + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto sparse = OurMeans(ParseRunsCsv(ReadFile(out / "table1-sparse" / "runs.csv"), "runs.csv"));

@@ -103,7 +103,7 @@ TEST(CheckCommand, PaperWorldsPass) {
   const std::vector<std::string> lines = Lines(result.output);
   ASSERT_EQ(lines.size(), 4u) << result.output;
   EXPECT_EQ(lines[0], "OK " + files[0].string() +
-                          " (table1-sparse, 100x100, 5 obstacles, planners A,B)");
+                          " (table1-sparse, 100x100, 5 obstacles, planners A,B,C,O)");
   EXPECT_NE(lines[3].find("table4-dense, 100x100, 10 obstacles"), std::string::npos);
 }
 

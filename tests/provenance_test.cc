@@ -78,7 +78,7 @@ TEST(Provenance, RunManifestHoldsAndItsWorldAsRunRepeatsTheRuns) {
   EXPECT_EQ(m.at("command"), "run");
   EXPECT_EQ(m.at("world").at("seed"), "5");
   EXPECT_EQ(m.at("world").at("runs"), 4);
-  EXPECT_EQ(m.at("world").at("planners"), nlohmann::json::array({"A", "B"}));
+  EXPECT_EQ(m.at("world").at("planners"), nlohmann::json::array({"A", "B", "C", "O"}));
   EXPECT_EQ(m.at("world").at("shard"), "1/1");
   EXPECT_EQ(m.at("sources").at(0).at("path"), kWorld);
   // The copy is the world as run: the overrides are in it.

@@ -40,7 +40,7 @@ InputError ParseError(const std::string& text) {
 
 constexpr char kHeader[] =
     "world,planner,run,seed,outcome,crashed,iterations,moves,ticks,distance,min_clearance,"
-    "crash_time,repulsion_ticks,hit";
+    "crash_time,repulsion_ticks,hit,spl,ticks_to_goal";
 
 TEST(RunsCsvTest, HeaderSortedRowsAndNumberFormat) {
   std::vector<RunRecord> records = TableOneRecords();
@@ -50,8 +50,8 @@ TEST(RunsCsvTest, HeaderSortedRowsAndNumberFormat) {
   const std::vector<std::string> lines = Lines(FormatRunsCsv(records));
   ASSERT_EQ(lines.size(), 41u);
   EXPECT_EQ(lines[0], kHeader);
-  EXPECT_EQ(lines[1], "table1,A,0,1000003,crashed,1,75,74,75,0.3333333333,inf,74.375,0,0");
-  EXPECT_EQ(lines[2], "table1,A,1,2000006,reached,0,99,97,97,137.1787,0.26,-1,0,");
+  EXPECT_EQ(lines[1], "table1,A,0,1000003,crashed,1,75,74,75,0.3333333333,inf,74.375,0,0,0,-1");
+  EXPECT_EQ(lines[2], "table1,A,1,2000006,reached,0,99,97,97,137.1787,0.26,-1,0,,0,97");
   EXPECT_EQ(lines[21].substr(0, 11), "table1,B,0,");
   EXPECT_EQ(lines[40].substr(0, 12), "table1,B,19,");
 }
@@ -106,28 +106,30 @@ TEST(RunsCsvTest, RoundTrip) {
 }
 
 TEST(RunsCsvTest, MalformedRowsNameFileLineAndColumn) {
-  const std::string good = "w,A,0,1,reached,0,99,97,97,137.1787,inf,-1,0,\n";
+  const std::string good = "w,A,0,1,reached,0,99,97,97,137.1787,inf,-1,0,,0,97\n";
   struct Case {
     std::string row;
     int column;
     std::string says;
   };
   for (const Case& c : {
-           Case{"w,A,1,1,reached,0,99,97,97,137.1787,inf,-1,0\n", 1, "expected 14 fields, found 13"},
-           Case{"w,A,x,1,reached,0,99,97,97,137.1787,inf,-1,0,\n", 5, "column 'run'"},
-           Case{"w,A,-1,1,reached,0,99,97,97,137.1787,inf,-1,0,\n", 5, "column 'run'"},
-           Case{"w,A,1,1,arrived,0,99,97,97,137.1787,inf,-1,0,\n", 9, "column 'outcome'"},
-           Case{"w,A,1,1,reached,1,99,97,97,137.1787,inf,-1,0,\n", 17, "column 'crashed'"},
-           Case{"w,A,1,1,reached,0,99,97,97,13x,inf,-1,0,\n", 28, "column 'distance'"},
-           Case{"w,A,1,1,reached,0,99,97,97,1,nan,-1,0,\n", 30, "column 'min_clearance'"},
-           Case{"w,,1,1,reached,0,99,97,97,1,inf,-1,0,\n", 3, "column 'planner'"},
-           Case{"w,A,1,-5,reached,0,99,97,97,1,inf,-1,0,\n", 7, "column 'seed'"},
-           Case{"\"w,A,1,1,reached,0,99,97,97,1,inf,-1,0,\n", 1, "unterminated"},
-           Case{"\n", 1, "expected 14 fields, found 1"},
-           Case{"w,A,0,1,reached,0,99,97,97,137.1787,inf,-1,0,\n", 1, "duplicate row"},
-           Case{"w,A,1,1,reached,0,99,97,97,1,inf,-1,0,static\n", 39, "column 'hit'"},
-           Case{"w,A,1,1,crashed,1,99,97,97,1,0,5.5,0,\n", 38, "column 'hit'"},
-           Case{"w,A,1,1,crashed,1,99,97,97,1,0,5.5,0,x\n", 38, "column 'hit'"},
+           Case{"w,A,1,1,reached,0,99,97,97,137.1787,inf,-1,0,0,97\n", 1, "expected 16 fields, found 15"},
+           Case{"w,A,x,1,reached,0,99,97,97,137.1787,inf,-1,0,,0,97\n", 5, "column 'run'"},
+           Case{"w,A,-1,1,reached,0,99,97,97,137.1787,inf,-1,0,,0,97\n", 5, "column 'run'"},
+           Case{"w,A,1,1,arrived,0,99,97,97,137.1787,inf,-1,0,,0,97\n", 9, "column 'outcome'"},
+           Case{"w,A,1,1,reached,1,99,97,97,137.1787,inf,-1,0,,0,97\n", 17, "column 'crashed'"},
+           Case{"w,A,1,1,reached,0,99,97,97,13x,inf,-1,0,,0,97\n", 28, "column 'distance'"},
+           Case{"w,A,1,1,reached,0,99,97,97,1,nan,-1,0,,0,97\n", 30, "column 'min_clearance'"},
+           Case{"w,,1,1,reached,0,99,97,97,1,inf,-1,0,,0,97\n", 3, "column 'planner'"},
+           Case{"w,A,1,-5,reached,0,99,97,97,1,inf,-1,0,,0,97\n", 7, "column 'seed'"},
+           Case{"\"w,A,1,1,reached,0,99,97,97,1,inf,-1,0,,0,97\n", 1, "unterminated"},
+           Case{"\n", 1, "expected 16 fields, found 1"},
+           Case{"w,A,0,1,reached,0,99,97,97,137.1787,inf,-1,0,,0,97\n", 1, "duplicate row"},
+           Case{"w,A,1,1,reached,0,99,97,97,1,inf,-1,0,static,0,97\n", 39, "column 'hit'"},
+           Case{"w,A,1,1,crashed,1,99,97,97,1,0,5.5,0,,0,-1\n", 38, "column 'hit'"},
+           Case{"w,A,1,1,crashed,1,99,97,97,1,0,5.5,0,x,0,-1\n", 38, "column 'hit'"},
+           Case{"w,A,1,1,reached,0,99,97,97,1,inf,-1,0,,1.5,97\n", 40, "spl must lie in [0, 1]"},
+           Case{"w,A,1,1,reached,0,99,97,97,1,inf,-1,0,,0.5,96\n", 44, "ticks_to_goal must be ticks"},
        }) {
     const InputError e = ParseError(std::string(kHeader) + "\n" + good + c.row);
     EXPECT_EQ(e.file(), "shard/runs.csv");

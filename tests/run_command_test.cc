@@ -170,7 +170,7 @@ TEST(RunCommandTest, BadUsageExitsTwo) {
   EXPECT_EQ(RunDynav("run").status, 2);
   EXPECT_EQ(RunDynav("run worlds/paper/table1-sparse.yaml --runs 0").status, 2);
   EXPECT_EQ(RunDynav("run worlds/paper/table1-sparse.yaml --shard 3/2").status, 2);
-  EXPECT_EQ(RunDynav("run worlds/paper/table1-sparse.yaml --planners C").status, 2);
+  EXPECT_EQ(RunDynav("run worlds/paper/table1-sparse.yaml --planners Z").status, 2);
   EXPECT_EQ(RunDynav("run worlds/paper/table1-sparse.yaml --bogus").status, 2);
   EXPECT_EQ(RunDynav("run --help").status, 0);
   EXPECT_EQ(RunDynav("--help").status, 0);

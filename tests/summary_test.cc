@@ -130,3 +130,50 @@ TEST(SummarizeTest, PairsOnlyCommonRuns) {
 
 }  // namespace
 }  // namespace dynav
+
+namespace dynav {
+namespace {
+
+RunRecord Outcome3(const std::string& planner, int run, Outcome outcome, double spl = 0.0) {
+  RunRecord r;
+  r.planner = planner;
+  r.run = run;
+  r.outcome = outcome;
+  r.crashed = outcome == Outcome::kCrashed;
+  r.ticks = 100 + run;
+  r.spl = spl;
+  return r;
+}
+
+// Regret and unavoidable crashes against the world's oracle, worked by hand:
+// P crashes in runs 0, 1, 2; the oracle crashes in run 1 and times out in
+// run 2, so two of P's three crashes were unavoidable and its regret is
+// 3/4 - 1/4.
+TEST(SummarizeTest, RegretAndUnavoidableCrashesAgainstTheOracle) {
+  WorldDef world;
+  PlannerDef p, o;
+  p.name = "P";
+  o.name = "O";
+  o.type_name = "oracle";
+  world.planners = {p, o};
+  const std::vector<RunRecord> records = {
+      Outcome3("P", 0, Outcome::kCrashed), Outcome3("P", 1, Outcome::kCrashed), Outcome3("P", 2, Outcome::kCrashed),
+      Outcome3("P", 3, Outcome::kReached, 0.5), Outcome3("O", 0, Outcome::kReached, 1.0),
+      Outcome3("O", 1, Outcome::kCrashed), Outcome3("O", 2, Outcome::kTimeout), Outcome3("O", 3, Outcome::kReached, 0.9)};
+  const WorldSummary s = Summarize(world, records);
+  ASSERT_EQ(s.planners.size(), 2u);
+  const PlannerSummary& ps = s.planners[0];
+  ASSERT_TRUE(ps.has_oracle);
+  EXPECT_DOUBLE_EQ(ps.regret, 0.5);
+  EXPECT_EQ(ps.unavoidable_crashes, 2);
+  EXPECT_DOUBLE_EQ(ps.spl.mean, 0.125);
+  EXPECT_EQ(ps.ticks_to_goal.n, 1);
+  EXPECT_DOUBLE_EQ(ps.ticks_to_goal.mean, 103.0);
+  EXPECT_DOUBLE_EQ(s.planners[1].regret, 0.0);
+  // Without an oracle in the world there is no regret.
+  world.planners[1].type_name.clear();
+  EXPECT_FALSE(Summarize(world, records).planners[0].has_oracle);
+}
+
+}  // namespace
+}  // namespace dynav

@@ -205,8 +205,10 @@ TEST(WorldLoader, PaperWorldsDifferOnlyInWhatTheTablesState) {
   EXPECT_EQ(sparse.max_ticks, 2000);
   EXPECT_DOUBLE_EQ(sparse.obstacles.radius, 5.5);
   EXPECT_DOUBLE_EQ(sparse.obstacles.spawn_clearance, 3.0);
-  ASSERT_EQ(sparse.planners.size(), 2u);
+  ASSERT_EQ(sparse.planners.size(), 4u);  // A and B, then C and O beyond the paper
   EXPECT_EQ(sparse.planners[1].type, PlannerType::kAstarApf);
+  EXPECT_EQ(sparse.planners[2].TypeName(), "predictive");
+  EXPECT_EQ(sparse.planners[3].TypeName(), "oracle");
   EXPECT_DOUBLE_EQ(sparse.planners[1].influence_radius, 16.0);
 
   // Distinct seeds, names and tables.

@@ -73,7 +73,12 @@ TEST(PaperCommandTest, WritesTablesComparisonAndFigures) {
   // planners x 7, less Table III B's 2 undefined, plus 4 shares and 2 ratios.
   EXPECT_NE(index.find("## Every metric the paper publishes"), std::string::npos);
   EXPECT_NE(index.find("| III | A/B | A's mean distance over B's | 52.5 % (20) |"), std::string::npos) << index;
+  // C and O beside A and B, and the oracle's bound checked over every run.
+  EXPECT_NE(index.find("## Beyond the paper: predictive C and the oracle bound O"), std::string::npos);
+  EXPECT_NE(index.find("| IV | B vs C |"), std::string::npos);
+  EXPECT_NE(index.find("The bound holds when O reaches the goal"), std::string::npos);
   const std::string summary = ReadFile(out / "summary.json");
+  EXPECT_NE(summary.find("\"oracle_bound\": {"), std::string::npos);
   EXPECT_NE(summary.find("\"metrics_tested\": "), std::string::npos) << summary.substr(0, 300);
   EXPECT_NE(summary.find("\"key\": \"same_as_A\""), std::string::npos);
   for (const char* world : {"table1-sparse", "table2-fast-obstacles", "table3-fast-robot", "table4-dense"}) {
@@ -81,7 +86,7 @@ TEST(PaperCommandTest, WritesTablesComparisonAndFigures) {
     EXPECT_TRUE(std::filesystem::exists(out / world / "table.md")) << world;
     bool pair_figure = false;
     for (const auto& e : std::filesystem::directory_iterator(out / world / "figures"))
-      pair_figure |= e.path().filename().string().rfind("A-B-run", 0) == 0;
+      pair_figure |= e.path().filename().string().rfind("A-B-C-O-run", 0) == 0;  // the world's planners in order
     EXPECT_TRUE(pair_figure) << world;
   }
 }
