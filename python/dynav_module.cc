@@ -14,6 +14,7 @@
 #include "dynav/input_error.h"
 #include "dynav/report_files.h"
 #include "dynav/simulation.h"
+#include "dynav/spl.h"
 #include "dynav/world_loader.h"
 #include "env_py.h"
 
@@ -47,6 +48,8 @@ py::dict RecordDict(const RunRecord& r) {
     d["hit"] = "static";
   else
     d["hit"] = r.hit;
+  d["spl"] = r.spl;
+  d["ticks_to_goal"] = r.outcome == Outcome::kReached ? r.ticks : -1;
   return d;
 }
 
@@ -154,7 +157,9 @@ PYBIND11_MODULE(dynav, m) {
       .def_property_readonly("done", [](const PySimulation& s) { return s.sim.done(); })
       .def_property_readonly("record", [](const PySimulation& s) -> py::object {
         if (!s.sim.done()) return py::none();
-        return RecordDict(s.sim.record());
+        RunRecord r = s.sim.record();
+        r.spl = Spl(FreeShortestDistance(s.sim.world()), r);  // as RunBatch sets it
+        return RecordDict(r);
       });
 
   m.def("run", [](std::shared_ptr<WorldDef> world, const py::object& planner, int runs, int jobs) {
@@ -174,8 +179,10 @@ PYBIND11_MODULE(dynav, m) {
     }
     const py::function policy = planner.cast<py::function>();
     PlannerDef def = world->planners.at(0);
+    const double shortest = FreeShortestDistance(*world);  // SPL, as RunBatch sets it
     for (int run = 0; run < runs; ++run) {
       RunRecord r = RunPolicy(world, def, run, policy);
+      r.spl = Spl(shortest, r);
       rows.append(RecordDict(r));
     }
     return rows;
