@@ -29,9 +29,20 @@ struct RepulsionDiagnostics {
   // The obstacles on a collision course this tick, by id (never empty).
   std::vector<int> collision_course_ids;
 };
+// Where a planner expects an obstacle to be: its centre now, then at the
+// end of each tick ahead.
+struct PredictedObstacle {
+  int id = 0;  // obstacle index in the world
+  std::vector<Vec2> centres;
+};
+
+struct PredictionDiagnostics {
+  std::vector<PredictedObstacle> obstacles;  // every sensed obstacle
+};
 struct PlanDiagnostics {
-  std::optional<SearchDiagnostics> search;        // planners that search the grid (A, B)
+  std::optional<SearchDiagnostics> search;        // planners that search the grid (A, B, C, O)
   std::optional<RepulsionDiagnostics> repulsion;  // B, on the ticks its repulsion is on
+  std::optional<PredictionDiagnostics> prediction;  // C: the motion it planned against
 };
 
 struct PlanOutput {
@@ -40,9 +51,19 @@ struct PlanOutput {
   PlanDiagnostics diagnostics;
 };
 
+// What a planner may know of its run before the first tick.
+struct RunContext {
+  const WorldDef* world = nullptr;  // the model; outlives the run
+  int run_index = 0;                // only the oracle may use it (its true future)
+};
+
 class Planner {
  public:
   virtual ~Planner() = default;
+
+  // Called once before the first Plan of a run (SimulateRun does); planners
+  // that need the world's geometry or the run's future take it here.
+  virtual void StartRun(const RunContext& /*context*/) {}
 
   // grid holds the static cells and the margins of the sensed obstacles
   // (marked with the planner's SensingDef). cost is scratch the caller owns,

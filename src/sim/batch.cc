@@ -8,6 +8,7 @@
 
 #include "dynav/input_error.h"
 #include "dynav/simulation.h"
+#include "dynav/spl.h"
 #include "sim/energy_guard.h"
 
 namespace dynav {
@@ -39,6 +40,7 @@ BatchResult RunBatch(const WorldDef& world, const BatchOptions& options) {
   // Slot [task][planner]: each worker writes only its own slots, so the
   // result does not depend on scheduling.
   const size_t np = planners.size();
+  const double shortest = FreeShortestDistance(world);  // once per world, for SPL
   std::vector<RunRecord> records(run_indices.size() * np);
   std::vector<std::unique_ptr<RunObserver>> observers(records.size());
   std::vector<char> finished(run_indices.size(), 0);
@@ -57,6 +59,7 @@ BatchResult RunBatch(const WorldDef& world, const BatchOptions& options) {
           if (options.observer) observers[slot] = options.observer(planners[p], run_indices[task]);
           records[slot] = SimulateRun(world, planners[p], run_indices[task], observers[slot].get(),
                                       options.factory);
+          records[slot].spl = Spl(shortest, records[slot]);
         }
       } catch (const EnergyGuardFailure& e) {
         // One run's physics failed: leave its index unfinished, keep the rest.
