@@ -45,8 +45,8 @@ constexpr const char* kResumeRuns = "2500";
 
 TEST(ResumeTest, InterruptedThenResumedEqualsUninterrupted) {
   const auto dir = FreshTempDir("resume");
-  const std::string command = std::string("run worlds/paper/table3-fast-robot.yaml --runs ") + kResumeRuns +
-                              " --jobs 2 --quiet --out ";
+  const std::string command = std::string("run worlds/paper/table3-fast-robot.yaml --planners A,B --runs ") +
+                              kResumeRuns + " --jobs 2 --quiet --out ";
   const auto whole = dir / "whole", parts = dir / "parts";
   ASSERT_EQ(RunDynav(command + "'" + whole.string() + "'").status, 0);
 
@@ -92,7 +92,8 @@ TEST(ResumeTest, ARunFailingTheEnergyGuardIsLeftOutAndResumeCompletesIt) {
   // The guard never fires on correct physics; the test hook makes run 3's
   // first check fail (src/sim/energy_guard.h).
   const auto dir = FreshTempDir("resume-energy");
-  const std::string command = "run worlds/paper/table1-sparse.yaml --runs 6 --jobs 2 --quiet --out ";
+  const std::string command =
+      "run worlds/paper/table1-sparse.yaml --planners A,B --runs 6 --jobs 2 --quiet --out ";
   const auto whole = dir / "whole", parts = dir / "parts";
   ASSERT_EQ(RunDynav(command + "'" + whole.string() + "'").status, 0);
 
