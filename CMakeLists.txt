@@ -86,6 +86,9 @@ if(TARGET dynav::render)
   target_compile_definitions(dynav PRIVATE DYNAV_HAVE_RENDER=1)
 endif()
 target_compile_options(dynav PRIVATE -Wall -Wextra)
+# dynav sweep's plotting script: the source tree's, else the installed copy.
+target_compile_definitions(dynav PRIVATE
+  DYNAV_SOURCE_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/scripts/sweep_plots.py")
 
 # cmake --install: the public headers, the core library and a CMake package,
 # so that an application says find_package(dynav CONFIG) and links dynav::core
@@ -97,6 +100,7 @@ install(TARGETS dynav_core EXPORT dynavTargets
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/dynav DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS dynav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS scripts/sweep_plots.py DESTINATION ${CMAKE_INSTALL_DATADIR}/dynav)
 set(DYNAV_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/dynav)
 install(EXPORT dynavTargets NAMESPACE dynav:: DESTINATION ${DYNAV_CMAKE_DIR})
 configure_package_config_file(cmake/dynavConfig.cmake.in

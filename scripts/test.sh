@@ -24,6 +24,11 @@ if compgen -G "build/python/dynav*.so" >/dev/null; then
   PYTHONPATH=build/python /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/python
 fi
 # --- end install and plugin
+# --- sweeps (issue 16): report.html in headless Chromium, and a real
+# single-node Slurm cluster running `dynav sweep --slurm` (docs/SWEEPS.md).
+bash tests/report/report_browser_test.sh build
+bash tests/cluster/slurm_sweep_test.sh build
+# --- end sweeps
 if [ "${DYNAV_TEST_QUICK:-0}" = 1 ]; then
   exit 0
 fi

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <sstream>
 
 #include <CLI/CLI.hpp>
 
@@ -98,6 +99,15 @@ void ArgParser::AddInt(const std::string& names, long long* out, const std::stri
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
 }
 
+void ArgParser::AddRepeatedString(const std::string& names, std::vector<std::string>* out,
+                                  const std::string& metavar, const std::string& help) {
+  impl_->app.add_option(OptionNames(names), *out, help + " (may be repeated)")
+      ->type_name(metavar)
+      ->option_text(metavar)
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+}
+
 void ArgParser::AddPositionals(const std::string& name, std::vector<std::string>* out,
                                const std::string& help) {
   impl_->app.add_option(name, *out, help)->option_text("...");
@@ -124,11 +134,30 @@ bool ArgParser::Parse(const Args& args) {
   // CLI11 keeps the last of a repeated option; a repeat is more likely a
   // mistake (an edited command line) than a wish, so it is an error.
   for (const CLI::Option* option : app.get_options()) {
-    if (option->get_positional() || option->count() < 2) continue;
+    if (option->get_positional() || option->count() < 2 ||
+        option->get_multi_option_policy() == CLI::MultiOptionPolicy::TakeAll)
+      continue;
     throw InputError("dynav", "option " + option->get_name() + " given " + std::to_string(option->count()) +
                                   " times; give it once" + see);
   }
   return true;
+}
+
+std::vector<std::string> SplitList(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) parts.push_back(item);
+  return parts;
+}
+
+void ParseShard(const std::string& text, int* index, int* count) {
+  int k = 0, n = 0;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%d/%d%c", &k, &n, &tail) != 2 || n < 1 || k < 1 || k > n)
+    throw InputError("dynav", "--shard expects K/N with 1 <= K <= N, got '" + text + "'");
+  *index = k;
+  *count = n;
 }
 
 void ArgParser::PrintHelp() const { std::fputs(impl_->app.help().c_str(), stdout); }

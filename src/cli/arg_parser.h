@@ -32,6 +32,10 @@ class ArgParser {
                  const std::string& help);
   void AddInt(const std::string& names, long long* out, const std::string& metavar,
               const std::string& help, long long min_value, long long max_value);
+  // An option that may be given many times, one value each time, kept in
+  // order (e.g. --vary A=1 --vary B=2); the repeat check skips it.
+  void AddRepeatedString(const std::string& names, std::vector<std::string>* out, const std::string& metavar,
+                         const std::string& help);
   // The arguments that are not options, in order; name is shown in the help.
   void AddPositionals(const std::string& name, std::vector<std::string>* out, const std::string& help);
 
@@ -45,5 +49,11 @@ class ArgParser {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// "A,B" -> {"A", "B"} (empty items dropped): --planners.
+std::vector<std::string> SplitList(const std::string& text);
+
+// --shard K/N with 1 <= K <= N; anything else is an InputError.
+void ParseShard(const std::string& text, int* index, int* count);
 
 }  // namespace dynav::cli

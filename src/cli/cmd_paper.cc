@@ -12,6 +12,7 @@
 #include "cli/world_outputs.h"
 #include "dynav/atomic_file.h"
 #include "dynav/batch.h"
+#include "dynav/html_report.h"
 #include "dynav/input_error.h"
 #include "dynav/output_set.h"
 #include "dynav/paper_report.h"
@@ -137,7 +138,14 @@ int PaperCommand(const Args& args) {
                      {{"table.md", table_pages[i]}}, WorldManifest("paper", as_run, 1, 1, sources[i]));
     top.sources.insert(top.sources.end(), sources[i].begin(), sources[i].end());
   }
-  set.Add("index.md", FormatPaperIndex(tables));
+  const std::string index = FormatPaperIndex(tables);
+  set.Add("index.md", index);
+  std::vector<std::string> world_folders;
+  for (const PaperTableResult& t : tables) world_folders.push_back(t.world.name);
+  const std::string staging = set.staging();
+  set.Add("report.html", FormatPaperHtmlReport(index, world_folders, [&staging](const std::string& path) {
+            return ReadTextFile((fs::path(staging) / path).string(), "file");
+          }));
   set.Add("summary.json", FormatPaperSummaryJson(tables));
   StageManifest(&set, "", top);
   set.Commit();

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "cli/arg_parser.h"
+#include "cli/earlier_runs.h"
 #include "cli/interrupt.h"
 #include "cli/world_outputs.h"
 #include "dynav/atomic_file.h"
@@ -24,68 +25,6 @@
 
 namespace dynav::cli {
 namespace {
-
-std::vector<std::string> SplitList(const std::string& text) {
-  std::vector<std::string> parts;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');)
-    if (!item.empty()) parts.push_back(item);
-  return parts;
-}
-
-void ParseShard(const std::string& text, int* index, int* count) {
-  int k = 0, n = 0;
-  char tail = 0;
-  if (std::sscanf(text.c_str(), "%d/%d%c", &k, &n, &tail) != 2 || n < 1 || k < 1 || k > n)
-    throw InputError("dynav", "--shard expects K/N with 1 <= K <= N, got '" + text + "'");
-  *index = k;
-  *count = n;
-}
-
-constexpr char kResumeNote[] = "RESUME.txt";
-
-// What an interrupted earlier `dynav run` left in a world's folder.
-struct EarlierRuns {
-  std::vector<RunRecord> records;
-  std::string trace_csv;
-  std::set<int> done;  // run indices finished for every selected planner
-};
-
-// Reads the folder of an earlier, interrupted run of the same command, and
-// checks it was made by the same dynav, world as run, seed, planners and shard.
-EarlierRuns ReadEarlierRuns(const Experiment& now, const std::vector<PlannerDef>& planners,
-                            const std::filesystem::path& folder, bool trace) {
-  namespace fs = std::filesystem;
-  EarlierRuns earlier;
-  const fs::path runs_csv = folder / "runs.csv";
-  if (!fs::exists(runs_csv)) return earlier;  // nothing to resume: start afresh
-  const WorldDef& world = now.world;
-  RequireSameExperiment(ReadFolderExperiment(folder.string()), now,
-                        {true, true, "--resume continues the same experiment only"});
-  earlier.records = ParseRunsCsv(ReadTextFile(runs_csv.string(), "file"), runs_csv.string());
-  RequireRunSeeds(world, earlier.records, runs_csv.string());
-  if (fs::exists(folder / "timings.csv"))
-    ParseTimingsCsv(ReadTextFile((folder / "timings.csv").string(), "file"), (folder / "timings.csv").string(),
-                    &earlier.records);
-  std::map<int, size_t> planners_done;
-  for (const RunRecord& r : earlier.records) {
-    const bool selected = std::any_of(planners.begin(), planners.end(),
-                                      [&](const PlannerDef& p) { return p.name == r.planner; });
-    if (!selected || r.run >= world.runs)
-      throw InputError(runs_csv.string(), "holds planner " + r.planner + " run " + std::to_string(r.run) +
-                                              ", outside this command's --runs and --planners");
-    ++planners_done[r.run];
-  }
-  for (const auto& [run, count] : planners_done)
-    if (count == planners.size()) earlier.done.insert(run);
-  // Keep only whole run indices, so the batch redoes any half-written one.
-  std::vector<RunRecord> whole;
-  for (const RunRecord& r : earlier.records)
-    if (earlier.done.count(r.run)) whole.push_back(r);
-  earlier.records = std::move(whole);
-  if (trace && fs::exists(folder / "trace.csv")) earlier.trace_csv = ReadTextFile((folder / "trace.csv").string(), "file");
-  return earlier;
-}
 
 // The world's folder, as one output set with its manifest.
 void WriteRunFolder(const std::string& folder, const Experiment& now, const WorldDef& world,

@@ -16,6 +16,7 @@
 #include "dynav/planner_registry.h"
 #include "dynav/validate_world.h"
 #include "world/world_limits.h"
+#include "world/world_overrides.h"
 #include "world/yaml_document.h"
 #include "world/yaml_message.h"
 #include "world/yaml_value.h"
@@ -386,10 +387,8 @@ WorldDef ReadWorld(const Mapping& root, const std::string& source) {
   return world;
 }
 
-}  // namespace
-
-WorldDef LoadWorldFromString(const std::string& yaml_text, const std::string& source_name) {
-  const YAML::Node document = yaml::ParseDocument(yaml_text, source_name);
+// Reads the parsed document of source_name.
+WorldDef ReadDocument(const YAML::Node& document, const std::string& source_name) {
   if (!document.IsDefined() || document.IsNull())
     throw InputError(source_name, "the world file is empty; expected a map of keys such as "
                                   "name, arena, robot and obstacles");
@@ -402,7 +401,7 @@ WorldDef LoadWorldFromString(const std::string& yaml_text, const std::string& so
   }
 }
 
-WorldDef LoadWorld(const std::string& path) {
+std::string ReadWorldText(const std::string& path) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error))
     throw InputError(path, "cannot read world file: it is a folder");
@@ -414,7 +413,33 @@ WorldDef LoadWorld(const std::string& path) {
                                std::to_string(kMaxFileBytes) + " allowed");
   std::ostringstream text;
   text << file.rdbuf();
-  return LoadWorldFromString(text.str(), path);
+  return text.str();
+}
+
+}  // namespace
+
+WorldDef LoadWorldFromString(const std::string& yaml_text, const std::string& source_name) {
+  return ReadDocument(yaml::ParseDocument(yaml_text, source_name), source_name);
+}
+
+WorldDef LoadWorld(const std::string& path) { return LoadWorldFromString(ReadWorldText(path), path); }
+
+WorldDef LoadWorld(const std::string& path, const std::vector<WorldOverride>& overrides) {
+  const YAML::Node document = yaml::ParseDocument(ReadWorldText(path), path);
+  if (!document.IsMap()) return ReadDocument(document, path);  // the file's own error
+  const std::vector<yaml::Where> places = yaml::ApplyOverrides(document, overrides, path);
+  try {
+    return ReadDocument(document, path);
+  } catch (const InputError& e) {
+    // An overridden value has no place in the file: report at its key's.
+    yaml::Where at{e.line(), e.column()};
+    for (size_t i = 0; at.line == 0 && i < places.size(); ++i) {
+      const std::string& key = overrides[i].key;
+      const std::string last = key.substr(key.rfind('.') + 1);
+      if (i + 1 == places.size() || e.message().find(last) != std::string::npos) at = places[i];
+    }
+    throw InputError(e.file(), at.line, at.column, e.message() + " " + yaml::DescribeOverrides(overrides));
+  }
 }
 
 }  // namespace dynav

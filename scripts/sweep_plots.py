@@ -1,0 +1,158 @@
+#!/usr/bin/python3
+"""Plots of a dynav sweep (called by `dynav sweep`; docs/SWEEPS.md).
+
+usage: sweep_plots.py SWEEP_CSV OUT_DIR [--title TEXT]
+
+Reads sweep.csv (the varied keys are the columns before `planner`) and
+writes, as PNG and SVG into OUT_DIR:
+  crash-rate-KEY   crash rate against the first varied key, one line and
+                   95 % Wilson band per planner (and per value of the other
+                   keys), the paper's rate with its 20-run interval where
+                   the sweep passes through a paper world;
+  heatmap-PLANNER  for two or more keys, the crash rate over the first two
+                   (the others at their first value).
+The output is byte-identical for the same sweep.csv and matplotlib.
+"""
+import argparse
+import csv
+import itertools
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+matplotlib.rcParams["svg.hashsalt"] = "dynav"  # stable element ids in SVG
+matplotlib.rcParams["path.simplify"] = False
+import matplotlib.pyplot as plt  # noqa: E402
+
+COLOURS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"]
+STYLES = ["-", "--", ":", "-."]
+
+
+def read_rows(path):
+    with open(path, newline="") as f:
+        reader = csv.reader(f)
+        header = next(reader)
+        rows = [dict(zip(header, r)) for r in reader]
+    keys = header[: header.index("planner")]
+    return keys, rows
+
+
+def as_number(text):
+    try:
+        return float(text)
+    except ValueError:
+        return None
+
+
+def axis_values(rows, key):
+    """The key's values in sweep order, and their x positions."""
+    values = list(dict.fromkeys(r[key] for r in rows))
+    numbers = [as_number(v) for v in values]
+    numeric = all(n is not None for n in numbers)
+    return values, ({v: n for v, n in zip(values, numbers)} if numeric else {v: i for i, v in enumerate(values)}), numeric
+
+
+def save(fig, out_dir, name):
+    for ext, meta in (("png", {"Software": None}), ("svg", {"Date": None})):
+        fig.savefig(os.path.join(out_dir, name + "." + ext), dpi=110, metadata=meta)
+    plt.close(fig)
+
+
+def safe(text):
+    return "".join(c if c.isalnum() or c in "._-" else "-" for c in text)
+
+
+def line_plot(keys, rows, out_dir, title):
+    key = keys[0]
+    values, x_of, numeric = axis_values(rows, key)
+    planners = list(dict.fromkeys(r["planner"] for r in rows))
+    others = keys[1:]
+    groups = list(dict.fromkeys(tuple(r[k] for k in others) for r in rows))
+    fig, ax = plt.subplots(figsize=(7.5, 4.8))
+    paper_seen = set()
+    xs_all = sorted(x_of.values())
+    # The paper's points of different planners side by side, not on top.
+    nudge = 0.012 * ((xs_all[-1] - xs_all[0]) or 1.0)
+    for p_index, planner in enumerate(planners):
+        colour = COLOURS[p_index % len(COLOURS)]
+        for g_index, group in enumerate(groups):
+            sel = [r for r in rows if r["planner"] == planner and tuple(r[k] for k in others) == group]
+            sel.sort(key=lambda r: x_of[r[key]])
+            xs = [x_of[r[key]] for r in sel]
+            label = planner + "".join(", %s=%s" % (k, v) for k, v in zip(others, group))
+            ax.plot(xs, [float(r["crash_rate"]) for r in sel], STYLES[g_index % len(STYLES)], color=colour,
+                    marker="o", markersize=3.5, label=label)
+            ax.fill_between(xs, [float(r["crash_lo"]) for r in sel], [float(r["crash_hi"]) for r in sel],
+                            color=colour, alpha=0.15, linewidth=0)
+            for r in sel:
+                if not r["paper_crash_rate"]:
+                    continue
+                rate = float(r["paper_crash_rate"])
+                err = [[rate - float(r["paper_crash_lo"])], [float(r["paper_crash_hi"]) - rate]]
+                tag = "paper " + planner
+                x = x_of[r[key]] + nudge * (p_index - (len(planners) - 1) / 2.0)
+                ax.errorbar([x], [rate], yerr=err, fmt="D", color=colour, markerfacecolor="white",
+                            markersize=7, capsize=4, label=None if tag in paper_seen else tag + " (20 runs)")
+                ax.annotate("Table " + r["paper_table"], (x, rate), textcoords="offset points",
+                            xytext=(6, 4), fontsize=8, color=colour)
+                paper_seen.add(tag)
+    if not numeric:
+        ax.set_xticks(range(len(values)), values)
+    ax.set_xlabel(key)
+    ax.set_ylabel("crash rate (95 % Wilson band)")
+    ax.set_ylim(-0.02, 1.02)
+    ax.grid(True, alpha=0.3)
+    ax.set_title(title)
+    ax.legend(fontsize=8, loc="best")
+    fig.tight_layout()
+    save(fig, out_dir, "crash-rate-" + safe(key))
+
+
+def heatmaps(keys, rows, out_dir, title):
+    kx, ky = keys[0], keys[1]
+    rest = keys[2:]
+    first_rest = tuple(rows[0][k] for k in rest)
+    rows = [r for r in rows if tuple(r[k] for k in rest) == first_rest]
+    xs, _, _ = axis_values(rows, kx)
+    ys, _, _ = axis_values(rows, ky)
+    for planner in dict.fromkeys(r["planner"] for r in rows):
+        grid = [[float("nan")] * len(xs) for _ in ys]
+        for r in rows:
+            if r["planner"] == planner:
+                grid[ys.index(r[ky])][xs.index(r[kx])] = float(r["crash_rate"])
+        fig, ax = plt.subplots(figsize=(1.2 + 0.75 * len(xs), 1.4 + 0.55 * len(ys)))
+        image = ax.imshow(grid, origin="lower", cmap="viridis", vmin=0, vmax=1, aspect="auto")
+        for (j, i) in itertools.product(range(len(ys)), range(len(xs))):
+            value = grid[j][i]
+            ax.text(i, j, "%.2f" % value, ha="center", va="center", fontsize=7,
+                    color="white" if value < 0.6 else "black")
+        ax.set_xticks(range(len(xs)), xs)
+        ax.set_yticks(range(len(ys)), ys)
+        ax.set_xlabel(kx)
+        ax.set_ylabel(ky)
+        ax.set_title("%s: crash rate of %s" % (title, planner) +
+                     "".join(", %s=%s" % (k, v) for k, v in zip(rest, first_rest)), fontsize=9)
+        fig.colorbar(image, ax=ax, label="crash rate")
+        fig.tight_layout()
+        save(fig, out_dir, "heatmap-" + safe(planner))
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("sweep_csv")
+    parser.add_argument("out_dir")
+    parser.add_argument("--title", default="dynav sweep")
+    args = parser.parse_args()
+    keys, rows = read_rows(args.sweep_csv)
+    if not keys or not rows:
+        sys.exit("sweep_plots.py: %s has no varied key or no rows" % args.sweep_csv)
+    os.makedirs(args.out_dir, exist_ok=True)
+    line_plot(keys, rows, args.out_dir, args.title)
+    if len(keys) >= 2:
+        heatmaps(keys, rows, args.out_dir, args.title)
+
+
+if __name__ == "__main__":
+    main()

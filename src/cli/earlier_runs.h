@@ -1,0 +1,32 @@
+// Reading back the folder of an interrupted `dynav run` or `dynav sweep`
+// for --resume (docs/CLUSTER.md).
+#pragma once
+
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "dynav/experiment_check.h"
+#include "dynav/run_record.h"
+#include "dynav/world_def.h"
+
+namespace dynav::cli {
+
+// The note an interrupted command leaves in its folder.
+inline constexpr char kResumeNote[] = "RESUME.txt";
+
+// What an interrupted earlier `dynav run` left in a world's folder.
+struct EarlierRuns {
+  std::vector<RunRecord> records;
+  std::string trace_csv;
+  std::set<int> done;  // run indices finished for every selected planner
+};
+
+// Reads the folder of an earlier, interrupted run of the same command, and
+// checks it was made by the same dynav, world as run, seed, planners and
+// shard (InputError otherwise). A folder without runs.csv gives nothing.
+EarlierRuns ReadEarlierRuns(const Experiment& now, const std::vector<PlannerDef>& planners,
+                            const std::filesystem::path& folder, bool trace);
+
+}  // namespace dynav::cli

@@ -1,0 +1,27 @@
+// Joining the world folders of shards (`dynav merge`, `dynav sweep --merge`).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "dynav/manifest.h"
+#include "dynav/run_record.h"
+#include "dynav/world_def.h"
+
+namespace dynav::cli {
+
+// One world's merged folder, read and checked, not yet written.
+struct MergedWorld {
+  WorldDef world;  // the world as run, read from the first shard
+  std::vector<RunRecord> records;
+  std::vector<ManifestSource> sources;  // the shards' manifests
+};
+
+// Reads and joins the shards of world name (folders holding runs.csv,
+// world.yaml and manifest.json), refusing shards of different experiments,
+// another dynav, rows of another world and duplicate rows (docs/CLUSTER.md);
+// warns on stderr about gaps in the run indices.
+MergedWorld MergeWorld(const std::string& name, const std::vector<std::filesystem::path>& folders);
+
+}  // namespace dynav::cli
