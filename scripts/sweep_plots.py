@@ -25,9 +25,9 @@ matplotlib.use("Agg")
 matplotlib.rcParams["svg.hashsalt"] = "dynav"  # stable element ids in SVG
 matplotlib.rcParams["path.simplify"] = False
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 
 COLOURS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"]
-STYLES = ["-", "--", ":", "-."]
 
 
 def read_rows(path):
@@ -64,48 +64,65 @@ def safe(text):
     return "".join(c if c.isalnum() or c in "._-" else "-" for c in text)
 
 
+def draw_lines(ax, rows, key, x_of, colour, label, nudge):
+    """One line and Wilson band, and the paper's points, for rows of one group."""
+    rows = sorted(rows, key=lambda r: x_of[r[key]])
+    xs = [x_of[r[key]] for r in rows]
+    ax.plot(xs, [float(r["crash_rate"]) for r in rows], "-", color=colour, marker="o", markersize=3.5, label=label)
+    ax.fill_between(xs, [float(r["crash_lo"]) for r in rows], [float(r["crash_hi"]) for r in rows],
+                    color=colour, alpha=0.15, linewidth=0)
+    points = 0
+    for r in rows:
+        if not r["paper_crash_rate"]:
+            continue
+        rate = float(r["paper_crash_rate"])
+        err = [[rate - float(r["paper_crash_lo"])], [float(r["paper_crash_hi"]) - rate]]
+        x = x_of[r[key]] + nudge
+        ax.errorbar([x], [rate], yerr=err, fmt="D", color=colour, markerfacecolor="white", markersize=7, capsize=4,
+                    label=None if points else "paper, " + label + " (20 runs)")
+        ax.annotate("Table " + r["paper_table"], (x, rate), textcoords="offset points", xytext=(6, 4), fontsize=8,
+                    color=colour)
+        points += 1
+
+
 def line_plot(keys, rows, out_dir, title):
     key = keys[0]
     values, x_of, numeric = axis_values(rows, key)
     planners = list(dict.fromkeys(r["planner"] for r in rows))
-    others = keys[1:]
+    # Keys with one value are constants of the sweep: they name no line.
+    others = [k for k in keys[1:] if len(set(r[k] for r in rows)) > 1]
     groups = list(dict.fromkeys(tuple(r[k] for k in others) for r in rows))
-    fig, ax = plt.subplots(figsize=(7.5, 4.8))
-    paper_seen = set()
     xs_all = sorted(x_of.values())
     # The paper's points of different planners side by side, not on top.
     nudge = 0.012 * ((xs_all[-1] - xs_all[0]) or 1.0)
+    panels = len(planners) if others else 1
+    fig, axes = plt.subplots(1, panels, figsize=(7.5 if panels == 1 else 5.2 * panels, 4.8), sharey=True,
+                             squeeze=False)
     for p_index, planner in enumerate(planners):
-        colour = COLOURS[p_index % len(COLOURS)]
+        ax = axes[0][p_index if others else 0]
+        mine = [r for r in rows if r["planner"] == planner]
+        if not others:
+            draw_lines(ax, mine, key, x_of, COLOURS[p_index % len(COLOURS)], planner,
+                       nudge * (p_index - (len(planners) - 1) / 2.0))
+            continue
+        cmap = matplotlib.colormaps["viridis"]
         for g_index, group in enumerate(groups):
-            sel = [r for r in rows if r["planner"] == planner and tuple(r[k] for k in others) == group]
-            sel.sort(key=lambda r: x_of[r[key]])
-            xs = [x_of[r[key]] for r in sel]
-            label = planner + "".join(", %s=%s" % (k, v) for k, v in zip(others, group))
-            ax.plot(xs, [float(r["crash_rate"]) for r in sel], STYLES[g_index % len(STYLES)], color=colour,
-                    marker="o", markersize=3.5, label=label)
-            ax.fill_between(xs, [float(r["crash_lo"]) for r in sel], [float(r["crash_hi"]) for r in sel],
-                            color=colour, alpha=0.15, linewidth=0)
-            for r in sel:
-                if not r["paper_crash_rate"]:
-                    continue
-                rate = float(r["paper_crash_rate"])
-                err = [[rate - float(r["paper_crash_lo"])], [float(r["paper_crash_hi"]) - rate]]
-                tag = "paper " + planner
-                x = x_of[r[key]] + nudge * (p_index - (len(planners) - 1) / 2.0)
-                ax.errorbar([x], [rate], yerr=err, fmt="D", color=colour, markerfacecolor="white",
-                            markersize=7, capsize=4, label=None if tag in paper_seen else tag + " (20 runs)")
-                ax.annotate("Table " + r["paper_table"], (x, rate), textcoords="offset points",
-                            xytext=(6, 4), fontsize=8, color=colour)
-                paper_seen.add(tag)
-    if not numeric:
-        ax.set_xticks(range(len(values)), values)
-    ax.set_xlabel(key)
-    ax.set_ylabel("crash rate (95 % Wilson band)")
-    ax.set_ylim(-0.02, 1.02)
-    ax.grid(True, alpha=0.3)
-    ax.set_title(title)
-    ax.legend(fontsize=8, loc="best")
+            colour = cmap(0.75 * g_index / max(1, len(groups) - 1))  # 0.75: no pale yellow on white
+            label = ", ".join("%s=%s" % (k, v) for k, v in zip(others, group))
+            draw_lines(ax, [r for r in mine if tuple(r[k] for k in others) == group], key, x_of, colour, label, 0)
+        ax.set_title("planner " + planner, fontsize=10)
+    constants = ", ".join("%s=%s" % (k, rows[0][k]) for k in keys[1:] if k not in others)
+    for ax in axes[0]:
+        if not numeric:
+            ax.set_xticks(range(len(values)), values)
+        elif all(float(v).is_integer() for v in values):
+            ax.xaxis.set_major_locator(matplotlib.ticker.MaxNLocator(integer=True))
+        ax.set_xlabel(key)
+        ax.set_ylim(-0.02, 1.02)
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7, loc="best")
+    axes[0][0].set_ylabel("crash rate (95 % Wilson band)")
+    fig.suptitle(title + (" (" + constants + ")" if constants else ""), fontsize=11)
     fig.tight_layout()
     save(fig, out_dir, "crash-rate-" + safe(key))
 

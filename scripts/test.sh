@@ -27,6 +27,7 @@ fi
 # --- sweeps (issue 16): report.html in headless Chromium, and a real
 # single-node Slurm cluster running `dynav sweep --slurm` (docs/SWEEPS.md).
 bash tests/report/report_browser_test.sh build
+bash tests/cluster/parallel_sweep_test.sh build
 bash tests/cluster/slurm_sweep_test.sh build
 # --- end sweeps
 if [ "${DYNAV_TEST_QUICK:-0}" = 1 ]; then
