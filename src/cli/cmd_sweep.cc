@@ -344,6 +344,8 @@ int SweepCommand(const Args& args) {
           }));
   StageManifest(&set, "", top);
   set.Commit();
+  std::error_code ignored;
+  fs::remove(fs::path(o.out) / kResumeNote, ignored);  // an interrupted sweep, now whole
 
   for (size_t i = 0; i < results.size(); ++i) {
     std::printf("%-40s", plans[i].cell.folder.c_str());
