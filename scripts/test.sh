@@ -30,6 +30,12 @@ if compgen -G "build/python/dynav*.so" >/dev/null; then
 fi
 step_done "install, plugin and Python"
 # --- end install and plugin
+# --- sweeps (issue 16): report.html in headless Chromium, and a real
+# single-node Slurm cluster running `dynav sweep --slurm` (docs/SWEEPS.md).
+bash tests/report/report_browser_test.sh build
+bash tests/cluster/parallel_sweep_test.sh build
+bash tests/cluster/slurm_sweep_test.sh build
+# --- end sweeps
 if [ "${DYNAV_TEST_QUICK:-0}" = 1 ]; then
   exit 0
 fi
