@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Builds dynav and runs the whole test suite (what .ci/run calls):
 #   1. Release build and suite (./build, gcc), including the pinned runs.csv
-#      digests (scripts/runs_digests.sh);
+#      digests (scripts/runs_digests.sh); the installed package with the
+#      example plugin, the Python module's pytest; report.html in headless
+#      Chromium, and a sweep run by GNU parallel and by a one-node Slurm
+#      cluster;
 #   2. a clang Release build of the dynav program alone (./build-clang), whose
 #      runs.csv must equal gcc's byte for byte (scripts/compare_compilers.sh);
 #   3. the suite under AddressSanitizer and UndefinedBehaviorSanitizer
@@ -35,6 +38,7 @@ step_done "install, plugin and Python"
 bash tests/report/report_browser_test.sh build
 bash tests/cluster/parallel_sweep_test.sh build
 bash tests/cluster/slurm_sweep_test.sh build
+step_done "browser, GNU parallel and Slurm"
 # --- end sweeps
 if [ "${DYNAV_TEST_QUICK:-0}" = 1 ]; then
   exit 0
