@@ -3,15 +3,17 @@
 #
 # Both parsers live in src/world/ (over src/base/); the loader also finds planner types in the
 # registry (src/plan/create_planner.cc), which builds the planners, so src/plan/
-# and the swept-box test it uses come along. A fuzz build does not compile the
-# physics, grid, simulation and reports.
+# and the swept tests it uses come along, and with the oracle (which simulates
+# a run's obstacles) the simulation, grid and physics. A fuzz build does not
+# compile the reports.
 file(GLOB DYNAV_WORLD_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/base/*.cc ${PROJECT_SOURCE_DIR}/src/world/*.cc
-     ${PROJECT_SOURCE_DIR}/src/plan/*.cc ${PROJECT_SOURCE_DIR}/src/collision/*.cc)
+     ${PROJECT_SOURCE_DIR}/src/plan/*.cc ${PROJECT_SOURCE_DIR}/src/collision/*.cc
+     ${PROJECT_SOURCE_DIR}/src/sim/*.cc ${PROJECT_SOURCE_DIR}/src/grid/*.cc ${PROJECT_SOURCE_DIR}/src/physics/*.cc)
 add_library(dynav_fuzz_world STATIC ${DYNAV_WORLD_SOURCES})
 target_include_directories(dynav_fuzz_world
   PUBLIC ${PROJECT_SOURCE_DIR}/include
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(dynav_fuzz_world PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+target_link_libraries(dynav_fuzz_world PUBLIC Eigen3::Eigen Threads::Threads PRIVATE yaml-cpp box2d::box2d)
 
 function(dynav_fuzzer name)
   add_executable(${name} ${name}.cc)

@@ -9,8 +9,8 @@
 #      runs.csv must equal gcc's byte for byte (scripts/compare_compilers.sh);
 #   3. the suite under AddressSanitizer and UndefinedBehaviorSanitizer
 #      (./build-asan);
-#   4. the suite under ThreadSanitizer (./build-tsan), then a --jobs 2 batch
-#      with --trace;
+#   4. the dynav program under ThreadSanitizer (./build-tsan), running every
+#      command that runs a batch on two workers;
 #   5. each fuzzer for DYNAV_FUZZ_SECONDS (default 30).
 # DYNAV_TEST_QUICK=1 stops after step 1. See docs/ROBUSTNESS.md and
 # docs/REPRODUCIBILITY.md.
@@ -61,14 +61,28 @@ sanitized_build() {  # FOLDER SANITIZERS [CMAKE OPTIONS...]
   step_done "$sanitizers build and suite"
 }
 sanitized_build build-asan address,undefined
-sanitized_build build-tsan thread
-# The worker threads with the trace writers on, beyond what the suite runs.
+# ThreadSanitizer finds races between threads only, and the only threads are
+# RunBatch's workers (and the Ctrl-C flag they poll): so the TSan build is the
+# dynav program alone, driven through every command that runs a batch on two
+# workers, rather than the whole single-threaded suite again.
+cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
+  -DDYNAV_SANITIZE=thread -DDYNAV_BUILD_TESTS=OFF -DDYNAV_BUILD_BENCH=OFF >/dev/null
+cmake --build build-tsan -j"$(nproc)" --target dynav
 tsan_out="$(mktemp -d)"
-build-tsan/dynav run worlds/paper/table2-fast-obstacles.yaml --runs 16 --jobs 2 --trace --quiet \
-  --out "$tsan_out" >/dev/null
+tsan() { build-tsan/dynav "$@" --jobs 2 --quiet >/dev/null; }
+tsan run worlds/paper/table2-fast-obstacles.yaml --runs 16 --trace --out "$tsan_out/run"
+tsan paper --runs 3 --no-figures --out "$tsan_out/paper"
+tsan sweep worlds/paper/table1-sparse.yaml --vary obstacles.count=2,6 --runs 4 --no-plots --out "$tsan_out/sweep"
+# Ctrl-C while the workers run (exit 130; 0 if the batch beat the signal),
+# then --resume.
+status=0
+timeout --preserve-status -s INT 3 build-tsan/dynav run worlds/paper/table3-fast-robot.yaml \
+  --planners A,B --runs 400 --jobs 2 --quiet --out "$tsan_out/resume" >/dev/null 2>&1 || status=$?
+[ "$status" = 0 ] || [ "$status" = 130 ] || { echo "TSan: interrupted run exited $status" >&2; exit 1; }
+tsan run worlds/paper/table3-fast-robot.yaml --planners A,B --runs 400 --resume --out "$tsan_out/resume"
 rm -rf "$tsan_out"
-echo "ThreadSanitizer: --jobs 2 --trace batch clean"
-step_done "ThreadSanitizer batch"
+echo "ThreadSanitizer: run --trace, paper, sweep and an interrupted, resumed run on 2 workers: clean"
+step_done "ThreadSanitizer"
 
 bash scripts/fuzz.sh "${DYNAV_FUZZ_SECONDS:-30}"
 step_done "fuzzers"

@@ -35,10 +35,13 @@ std::multiset<std::pair<std::string, int>> RowsOf(const std::string& csv) {
 }
 
 // The batch must outlast the signal below. Under ThreadSanitizer (gcc defines
-// __SANITIZE_THREAD__) dynav runs about 60 times slower: fewer runs still
-// take seconds, and spare CI minutes.
-#ifdef __SANITIZE_THREAD__
+// __SANITIZE_THREAD__) dynav runs about 60 times slower and under
+// AddressSanitizer about 4 times: fewer runs still take seconds, and spare CI
+// minutes.
+#if defined(__SANITIZE_THREAD__)
 constexpr const char* kResumeRuns = "200";
+#elif defined(__SANITIZE_ADDRESS__)
+constexpr const char* kResumeRuns = "800";
 #else
 constexpr const char* kResumeRuns = "2500";
 #endif
