@@ -8,8 +8,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 runs="${1:-200}"
 
-CXX=clang++ cmake -S . -B build-clang -DCMAKE_BUILD_TYPE=Release -DDYNAV_BUILD_TESTS=OFF \
-  -DDYNAV_BUILD_BENCH=OFF -DDYNAV_BUILD_RENDER=ON >/dev/null  # the command links the renderer
+CXX=clang++ bash scripts/configure.sh build-clang -DCMAKE_BUILD_TYPE=Release -DDYNAV_BUILD_TESTS=OFF \
+  -DDYNAV_BUILD_BENCH=OFF -DDYNAV_BUILD_RENDER=ON  # the command links the renderer
 cmake --build build-clang -j"$(nproc)" --target dynav
 
 compiler() { sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$1/CMakeCache.txt"; }

@@ -7,9 +7,9 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-60}"
 bash scripts/install_deps.sh
-CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+CXX=clang++ bash scripts/configure.sh build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DDYNAV_SANITIZE=address,undefined -DDYNAV_BUILD_FUZZERS=ON \
-  -DDYNAV_BUILD_TESTS=OFF -DDYNAV_BUILD_BENCH=OFF -DDYNAV_BUILD_RENDER=OFF >/dev/null
+  -DDYNAV_BUILD_TESTS=OFF -DDYNAV_BUILD_BENCH=OFF -DDYNAV_BUILD_RENDER=OFF
 cmake --build build-fuzz -j"$(nproc)" --target world_loader_fuzzer movingai_map_fuzzer
 source .ci/sanitizer_env.sh
 status=0

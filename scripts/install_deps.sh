@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages dynav builds against, when any is missing.
 set -euo pipefail
-packages=(cmake g++ make pkg-config
+packages=(cmake g++ make ninja-build pkg-config
           libbox2d-dev libeigen3-dev libyaml-cpp-dev libcli11-dev
           libosmesa6-dev libpng-dev libgif-dev libfreetype-dev fonts-dejavu-core
           libgtest-dev libbenchmark-dev libboost-graph-dev

@@ -54,8 +54,8 @@ source .ci/sanitizer_env.sh
 sanitized_build() {  # FOLDER SANITIZERS [CMAKE OPTIONS...]
   local folder="$1" sanitizers="$2"
   shift 2
-  cmake -S . -B "$folder" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
-    -DDYNAV_SANITIZE="$sanitizers" -DDYNAV_BUILD_BENCH=OFF "$@" >/dev/null
+  bash scripts/configure.sh "$folder" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
+    -DDYNAV_SANITIZE="$sanitizers" -DDYNAV_BUILD_BENCH=OFF "$@"
   cmake --build "$folder" -j"$(nproc)"
   ctest --test-dir "$folder" --output-on-failure -j"$(nproc)"
   step_done "$sanitizers build and suite"
@@ -65,8 +65,8 @@ sanitized_build build-asan address,undefined
 # RunBatch's workers (and the Ctrl-C flag they poll): so the TSan build is the
 # dynav program alone, driven through every command that runs a batch on two
 # workers, rather than the whole single-threaded suite again.
-cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
-  -DDYNAV_SANITIZE=thread -DDYNAV_BUILD_TESTS=OFF -DDYNAV_BUILD_BENCH=OFF >/dev/null
+bash scripts/configure.sh build-tsan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
+  -DDYNAV_SANITIZE=thread -DDYNAV_BUILD_TESTS=OFF -DDYNAV_BUILD_BENCH=OFF
 cmake --build build-tsan -j"$(nproc)" --target dynav
 tsan_out="$(mktemp -d)"
 tsan() { build-tsan/dynav "$@" --jobs 2 --quiet >/dev/null; }

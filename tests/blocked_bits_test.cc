@@ -6,15 +6,14 @@
 #include <random>
 #include <vector>
 
+#include "test_grids.h"
+
 namespace dynav {
 namespace {
 
-PlanningGrid RandomGrid(std::mt19937* rng, int width, int height, double density) {
-  PlanningGrid grid(width, height);
-  std::bernoulli_distribution blocked(density);
-  for (int i = 0; i < grid.size(); ++i)
-    if (blocked(*rng)) grid.Set(i, i % 3 ? CellState::kObstacle : CellState::kStatic);
-  return grid;
+// Shared with the A* tests: random static and obstacle cells.
+PlanningGrid RandomPlanningGrid(std::mt19937* rng, int width, int height, double density) {
+  return testing::RandomGrid(rng, width, height, density).grid;
 }
 
 bool Outside(const PlanningGrid& g, int x, int y) { return !g.Contains(Cell{x, y}); }
@@ -26,7 +25,7 @@ TEST(BlockedBitsTest, RowsAndColumnsMatchTheGridInsideAndOut) {
   for (int trial = 0; trial < 60; ++trial) {
     const int width = std::uniform_int_distribution<int>(1, 200)(rng);
     const int height = std::uniform_int_distribution<int>(1, 200)(rng);
-    const PlanningGrid grid = RandomGrid(&rng, width, height, 0.3);
+    const PlanningGrid grid = RandomPlanningGrid(&rng, width, height, 0.3);
     bits.Build(grid);
     for (int y = -1; y <= height; ++y)
       for (int x = -1; x <= width + 64; ++x) {
@@ -38,7 +37,7 @@ TEST(BlockedBitsTest, RowsAndColumnsMatchTheGridInsideAndOut) {
 
 TEST(BlockedBitsTest, RebuildOfTheSameSizeFollowsChanges) {
   std::mt19937 rng(5);
-  PlanningGrid grid = RandomGrid(&rng, 130, 70, 0.2);
+  PlanningGrid grid = RandomPlanningGrid(&rng, 130, 70, 0.2);
   BlockedBits bits;
   bits.Build(grid);
   std::uniform_int_distribution<int> cell(0, grid.size() - 1);
@@ -83,7 +82,7 @@ TEST(BlockedBitsTest, ScansStopAtTheFirstBlockedOrForcedCell) {
   for (int trial = 0; trial < 40; ++trial) {
     const int width = std::uniform_int_distribution<int>(1, 150)(rng);
     const int height = std::uniform_int_distribution<int>(1, 20)(rng);
-    const PlanningGrid grid = RandomGrid(&rng, width, height, std::uniform_real_distribution<double>(0.0, 0.5)(rng));
+    const PlanningGrid grid = RandomPlanningGrid(&rng, width, height, std::uniform_real_distribution<double>(0.0, 0.5)(rng));
     bits.Build(grid);
     for (int y = 0; y < height; ++y) {
       for (int from = 0; from < width; ++from) {

@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include "cli_runner.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -21,22 +23,15 @@ struct Result {
   std::string output;
 };
 
-// Runs `dynav ARGS` in a shell; redirect decides which stream is captured.
-Result RunDynav(const std::string& args, const std::string& redirect) {
-  const std::string command = std::string("'") + DYNAV_EXE + "' " + args + " " + redirect;
-  Result result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  char buffer[4096];
-  size_t n;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) result.output.append(buffer, n);
-  const int status = pclose(pipe);
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+// What one stream of `dynav ARGS` printed, and the exit status.
+Result Stderr(const std::string& args) {
+  const auto r = dynav::testing::RunDynav(args);
+  return {r.status, r.err};
 }
-
-Result Stderr(const std::string& args) { return RunDynav(args, "2>&1 1>/dev/null"); }
-Result Stdout(const std::string& args) { return RunDynav(args, "2>/dev/null"); }
+Result Stdout(const std::string& args) {
+  const auto r = dynav::testing::RunDynav(args);
+  return {r.status, r.out};
+}
 
 std::vector<std::string> Lines(const std::string& text) {
   std::vector<std::string> lines;

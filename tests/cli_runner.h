@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -35,6 +36,20 @@ inline std::filesystem::path FreshTempDir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+// Every entry under folder, files with their bytes: a stray or changed file
+// shows. Staging folders beside an output folder (".NAME.staging-XXXXXX",
+// what a killed dynav leaves) are left out: they are not outputs.
+inline std::map<std::string, std::string> Snapshot(const std::filesystem::path& folder, bool list_folders = true) {
+  std::map<std::string, std::string> entries;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(folder)) {
+    const std::string name = std::filesystem::relative(e.path(), folder).string();
+    if (name[0] == '.' && name.substr(0, name.find('/')).find(".staging-") != std::string::npos) continue;
+    if (e.is_regular_file()) entries[name] = ReadFile(e.path());
+    else if (list_folders) entries[name] = "(folder)";
+  }
+  return entries;
 }
 
 // Runs `dynav ARGS` (ARGS already shell-quoted as needed) from the source

@@ -17,19 +17,7 @@ using testing::FreshTempDir;
 using testing::Quote;
 using testing::ReadFile;
 using testing::RunDynav;
-
-// Every entry under folder, files with their bytes: a stray or changed file
-// shows. Staging folders beside an output folder (".NAME.staging-XXXXXX",
-// what a killed dynav leaves) are left out: they are not outputs.
-std::map<std::string, std::string> Snapshot(const fs::path& folder) {
-  std::map<std::string, std::string> entries;
-  for (const auto& e : fs::recursive_directory_iterator(folder)) {
-    const std::string name = fs::relative(e.path(), folder).string();
-    if (name[0] == '.' && name.substr(0, name.find('/')).find(".staging-") != std::string::npos) continue;
-    entries[name] = e.is_regular_file() ? ReadFile(e.path()) : "(folder)";
-  }
-  return entries;
-}
+using testing::Snapshot;
 
 struct Phase {
   std::string env;

@@ -21,14 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::FreshTempDir;
 using testing::ReadFile;
-
-// Every file under folder (relative name -> bytes), so any change shows.
-std::map<std::string, std::string> Snapshot(const fs::path& folder) {
-  std::map<std::string, std::string> files;
-  for (const auto& entry : fs::recursive_directory_iterator(folder))
-    if (entry.is_regular_file()) files[fs::relative(entry.path(), folder).string()] = ReadFile(entry.path());
-  return files;
-}
+using testing::Snapshot;
 
 std::vector<std::string> Entries(const fs::path& folder) {
   std::vector<std::string> names;
@@ -61,7 +54,7 @@ fs::path OldFolder(const fs::path& dir) {
 TEST(OutputSet, NewFolderAppearsWhole) {
   const auto dir = FreshTempDir("set-new");
   WriteFilesAtomic((dir / "out" / "world").string(), kNewSet);
-  EXPECT_EQ(Snapshot(dir / "out" / "world"),
+  EXPECT_EQ(Snapshot(dir / "out" / "world", /*list_folders=*/false),
             (std::map<std::string, std::string>{{"runs.csv", "new rows\n"}, {"summary.md", "# new\n"},
                                                 {"figures/A.png", "new png"}}));
   EXPECT_EQ(Entries(dir / "out"), std::vector<std::string>{"world"});  // no staging folder left
@@ -73,7 +66,7 @@ TEST(OutputSet, ExistingFolderKeepsTheFilesTheSetDoesNotReplace) {
     const auto dir = FreshTempDir(std::string("set-keep") + no_exchange);
     const fs::path folder = OldFolder(dir);
     WriteFilesAtomic(folder.string(), kNewSet);
-    EXPECT_EQ(Snapshot(folder), (std::map<std::string, std::string>{{"runs.csv", "new rows\n"},
+    EXPECT_EQ(Snapshot(folder, /*list_folders=*/false), (std::map<std::string, std::string>{{"runs.csv", "new rows\n"},
                                                                      {"summary.md", "# new\n"},
                                                                      {"figures/A.png", "new png"},
                                                                      {"figures/B.png", "b"},

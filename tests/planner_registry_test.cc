@@ -40,7 +40,7 @@ const PlannerRegistrar kPatient({"test-patient",
                                  },
                                  [](const PlannerDef& def) { return std::make_unique<PatientPlanner>(def); }});
 
-const char* kWorld =
+const char* kPatientWorld =
     "name: patient\n"
     "arena: {width: 20, height: 20}\n"
     "robot: {start: [1, 1], goal: [6, 3]}\n"
@@ -60,7 +60,7 @@ TEST(PlannerRegistryTest, BuiltInTypesComeFirst) {
 }
 
 TEST(PlannerRegistryTest, AWorldFileFindsARegisteredTypeAndItsKeys) {
-  const WorldDef world = LoadWorldFromString(kWorld, "patient.yaml");
+  const WorldDef world = LoadWorldFromString(kPatientWorld, "patient.yaml");
   ASSERT_EQ(world.planners.size(), 2u);
   const PlannerDef& p = world.planners[0];
   EXPECT_EQ(p.TypeName(), "test-patient");

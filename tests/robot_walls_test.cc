@@ -94,13 +94,22 @@ std::string WorldText(const Config& c) {
   return text;
 }
 
+// Under AddressSanitizer (about 4 times slower) the fastest robot alone,
+// whose moves are the ones that used to cut corners: the Release suite runs
+// every speed.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kRobotSpeeds[] = {3};
+#else
+constexpr int kRobotSpeeds[] = {1, 2, 3};
+#endif
+
 TEST(RobotWallsTest, NoTickOverlapsStaticGeometryAndEveryContactIsACrash) {
   int ticks_checked = 0, worst_case_moves = 0, static_crashes = 0;
   double closest = INFINITY;
   for (const char* world : {"maps-den312d", "maps-room-64-64-8", "maps-random-64-64-10"}) {
     const std::string map_name = std::regex_replace(world, std::regex("^maps-"), "");
     const Map map = ReadMap(std::string(DYNAV_SOURCE_DIR) + "/worlds/maps/" + map_name + ".map");
-    for (const int speed : {1, 2, 3}) {
+    for (const int speed : kRobotSpeeds) {
       for (const double radius : {0.5, 0.8}) {
         const Config config{world, speed, radius};
         const auto out = testing::FreshTempDir("walls-" + map_name);

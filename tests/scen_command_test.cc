@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_runner.h"
 #include "grid_oracle.h"
 #include "movingai_files.h"
 
@@ -22,25 +23,10 @@ namespace dynav {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::CliResult;
 using testing::OracleDistances;
 using testing::OracleGrid;
-
-struct CommandOutput {
-  int status = -1;
-  std::string out;
-};
-
-CommandOutput RunDynav(const std::string& arguments) {
-  CommandOutput result;
-  const std::string command = std::string(DYNAV_EXE) + " " + arguments + " 2>/dev/null";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return result;
-  char buffer[4096];
-  for (size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) result.out.append(buffer, n);
-  const int raw = pclose(pipe);
-  result.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return result;
-}
+using testing::RunDynav;
 
 std::string LastLine(const std::string& text) {
   const size_t end = text.find_last_not_of('\n');
@@ -67,7 +53,7 @@ void WriteFile(const std::string& path, const std::string& text) { std::ofstream
 TEST(ScenCommandTest, ProjectScenariosAreAllOptimal) {
   for (const testing::MovingAiFiles& f : testing::kMovingAiFiles) {
     SCOPED_TRACE(f.scen);
-    const CommandOutput r = RunDynav("scen " + testing::MovingAiMapPath(f) + " " + testing::MovingAiScenPath(f));
+    const CliResult r = RunDynav("scen " + testing::MovingAiMapPath(f) + " " + testing::MovingAiScenPath(f));
     const std::string n = std::to_string(f.instances);
     EXPECT_EQ(r.status, 0);
     EXPECT_EQ(LastLine(r.out), n + " of " + n + " optimal");
@@ -77,7 +63,7 @@ TEST(ScenCommandTest, ProjectScenariosAreAllOptimal) {
 
 TEST(ScenCommandTest, LimitAndOctileHeuristic) {
   const testing::MovingAiFiles& brc202d = testing::kMovingAiFiles[6];
-  const CommandOutput r = RunDynav("scen " + testing::MovingAiMapPath(brc202d) + " " +
+  const CliResult r = RunDynav("scen " + testing::MovingAiMapPath(brc202d) + " " +
                                    testing::MovingAiScenPath(brc202d) + " --limit 50 --heuristic octile");
   EXPECT_EQ(r.status, 0);
   EXPECT_EQ(LastLine(r.out), "50 of 50 optimal");
@@ -167,7 +153,7 @@ TEST(ScenCommandTest, GeneratedMapsMatchTheOracle) {
     WriteFile(dir.File("gen.map"), m.Text());
     WriteFile(dir.File("gen.scen"), scen);
     for (const char* heuristic : {"euclidean", "octile"}) {
-      const CommandOutput r = RunDynav("scen " + dir.File("gen.map") + " " + dir.File("gen.scen") + " --heuristic " + heuristic);
+      const CliResult r = RunDynav("scen " + dir.File("gen.map") + " " + dir.File("gen.scen") + " --heuristic " + heuristic);
       const std::string n = std::to_string(CountInstances(scen));
       EXPECT_EQ(r.status, 0) << heuristic;
       EXPECT_EQ(LastLine(r.out), n + " of " + n + " optimal") << heuristic;
@@ -179,7 +165,7 @@ TEST(ScenCommandTest, WrongOptimumExitsOne) {
   TempDir dir;
   WriteFile(dir.File("open.map"), "type octile\nheight 3\nwidth 3\nmap\n...\n...\n...\n");
   WriteFile(dir.File("open.scen"), "version 1\n0\topen.map\t3\t3\t0\t0\t2\t2\t2.8284\n0\topen.map\t3\t3\t0\t0\t2\t0\t2.5\n");
-  const CommandOutput r = RunDynav("scen " + dir.File("open.map") + " " + dir.File("open.scen"));
+  const CliResult r = RunDynav("scen " + dir.File("open.map") + " " + dir.File("open.scen"));
   EXPECT_EQ(r.status, 1);
   EXPECT_EQ(LastLine(r.out), "1 of 2 optimal");
 }
@@ -196,7 +182,7 @@ TEST(ScenCommandTest, BadInputExitsTwo) {
 TEST(PlanCommandTest, PrintsLengthAndAValidPath) {
   TempDir dir;
   WriteFile(dir.File("wall.map"), "type octile\nheight 4\nwidth 5\nmap\n.....\n.@@@.\n...@.\n.....\n");
-  const CommandOutput r = RunDynav("plan " + dir.File("wall.map") + " --from 2,2 --to 4,0");
+  const CliResult r = RunDynav("plan " + dir.File("wall.map") + " --from 2,2 --to 4,0");
   EXPECT_EQ(r.status, 0);
   // Below and around the wall's right end; every diagonal there would cut a
   // corner of the wall, so the only shortest path is six straight moves.

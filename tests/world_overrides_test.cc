@@ -16,9 +16,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kTableOne = DYNAV_SOURCE_DIR "/worlds/paper/table1-sparse.yaml";
+const std::string kTableOnePath = DYNAV_SOURCE_DIR "/worlds/paper/table1-sparse.yaml";
 
-std::string ErrorOf(const std::vector<WorldOverride>& overrides, const std::string& path = kTableOne) {
+std::string ErrorOf(const std::vector<WorldOverride>& overrides, const std::string& path = kTableOnePath) {
   try {
     LoadWorld(path, overrides);
   } catch (const InputError& e) {
@@ -28,16 +28,16 @@ std::string ErrorOf(const std::vector<WorldOverride>& overrides, const std::stri
 }
 
 TEST(WorldOverridesTest, SetsOnlyTheGivenKey) {
-  const WorldDef file = LoadWorld(kTableOne);
-  const WorldDef seven = LoadWorld(kTableOne, {{"obstacles.count", "7", "--vary"}});
+  const WorldDef file = LoadWorld(kTableOnePath);
+  const WorldDef seven = LoadWorld(kTableOnePath, {{"obstacles.count", "7", "--vary"}});
   EXPECT_EQ(seven.obstacles.count, 7);
   const FieldDifference d = FirstDifference(file, seven);
   EXPECT_EQ(d.name, "obstacles.count");
   EXPECT_EQ(d.a, "5");
   EXPECT_EQ(d.b, "7");
   // The file's own value given again changes nothing.
-  EXPECT_TRUE(FirstDifference(file, LoadWorld(kTableOne, {{"obstacles.count", "5", "--vary"}})).name.empty());
-  const WorldDef b = LoadWorld(kTableOne, {{"planners.B.influence_radius", "4.5", "--vary"},
+  EXPECT_TRUE(FirstDifference(file, LoadWorld(kTableOnePath, {{"obstacles.count", "5", "--vary"}})).name.empty());
+  const WorldDef b = LoadWorld(kTableOnePath, {{"planners.B.influence_radius", "4.5", "--vary"},
                                            {"obstacles.speed", "uniform", "--vary"}});
   EXPECT_EQ(b.planners[1].influence_radius, 4.5);
   EXPECT_EQ(b.obstacles.speed, SpeedMode::kUniform);
@@ -56,7 +56,7 @@ TEST(WorldOverridesTest, CreatesKeysAndMapsTheFileLeavesOut) {
 TEST(WorldOverridesTest, ABadValueIsReportedAtItsKeyNamingTheOverride) {
   // obstacles.count is on line 13, column 3 of table1-sparse.yaml.
   EXPECT_EQ(ErrorOf({{"obstacles.count", "abc", "--vary"}}),
-            kTableOne + ":13:3: error: obstacles.count: expected an integer, got 'abc' (obstacles.count=abc from --vary)");
+            kTableOnePath + ":13:3: error: obstacles.count: expected an integer, got 'abc' (obstacles.count=abc from --vary)");
   // A check across keys still applies: 30 obstacles at speed 3 exceed Box2D's clamp.
   const std::string fast = ErrorOf({{"obstacles.count", "30", "--vary"}, {"obstacles.max_speed", "3", "--vary"}});
   EXPECT_NE(fast.find("raise physics.substeps"), std::string::npos) << fast;
@@ -66,7 +66,7 @@ TEST(WorldOverridesTest, ABadValueIsReportedAtItsKeyNamingTheOverride) {
 TEST(WorldOverridesTest, AnUnknownKeyGetsTheLoadersSuggestion) {
   // A new key has no place of its own: the error names its map's (obstacles:, line 12).
   EXPECT_EQ(ErrorOf({{"obstacles.cout", "5", "--vary"}}),
-            kTableOne + ":12:1: error: unknown key 'cout' in obstacles; did you mean 'count'? "
+            kTableOnePath + ":12:1: error: unknown key 'cout' in obstacles; did you mean 'count'? "
                         "(obstacles.cout=5 from --vary)");
 }
 

@@ -52,7 +52,7 @@ int RunCheck(const Args& args) {
   return all_valid ? kExitOk : kExitBadInput;
 }
 
-const CommandRegistration kRegistration(
+const CommandRegistration kCheckRegistration(
     {"check", "validate world files without running them", RunCheck});
 
 }  // namespace

@@ -174,7 +174,7 @@ int PaperCommand(const Args& args) {
   return kExitOk;
 }
 
-const CommandRegistration kRegistration(
+const CommandRegistration kPaperRegistration(
     {"paper", "reproduce the paper's Tables I-IV and Figs. 4-7", PaperCommand});
 
 }  // namespace

@@ -66,7 +66,7 @@ int RunPlan(const Args& args) {
   return kExitOk;
 }
 
-const CommandRegistration kRegistration({"plan", "shortest path between two cells of a MovingAI map", RunPlan});
+const CommandRegistration kPlanRegistration({"plan", "shortest path between two cells of a MovingAI map", RunPlan});
 
 }  // namespace
 }  // namespace dynav::cli

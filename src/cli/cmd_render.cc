@@ -74,7 +74,7 @@ int RenderCommand(const Args& args) {
   return kExitOk;
 }
 
-const CommandRegistration kRegistration(
+const CommandRegistration kRenderRegistration(
     {"render", "draw a run off-screen: figure PNG, frames, animated GIF", RenderCommand});
 
 }  // namespace

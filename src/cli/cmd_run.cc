@@ -129,7 +129,7 @@ int RunCommand(const Args& args) {
   return kExitOk;
 }
 
-const CommandRegistration kRegistration(
+const CommandRegistration kRunRegistration(
     {"run", "simulate worlds and write runs.csv, summary.md, summary.json", RunCommand});
 
 }  // namespace

@@ -66,7 +66,7 @@ int RunScen(const Args& args) {
   return optimal_count == static_cast<int>(instances.size()) ? kExitOk : kExitInternal;
 }
 
-const CommandRegistration kRegistration({"scen", "answer a MovingAI scenario file and check optimality", RunScen});
+const CommandRegistration kScenRegistration({"scen", "answer a MovingAI scenario file and check optimality", RunScen});
 
 }  // namespace
 }  // namespace dynav::cli

@@ -363,7 +363,7 @@ int SweepCommand(const Args& args) {
   return kExitOk;
 }
 
-const CommandRegistration kRegistration(
+const CommandRegistration kSweepRegistration(
     {"sweep", "run a grid of worlds varying world keys; sweep.csv, plots, report.html", SweepCommand});
 
 }  // namespace

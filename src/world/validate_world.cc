@@ -70,20 +70,18 @@ class Checker {
   std::string file_;
 };
 
-std::string CellText(Cell c) { return "[" + std::to_string(c.x) + ", " + std::to_string(c.y) + "]"; }
-
 void CheckRobotCell(const Checker& check, const std::string& field, Cell cell, const WorldDef& world) {
   const ArenaDef& arena = world.arena;
-  if (!arena.Contains(cell)) check.Fail(field, CellText(cell) + " lies outside the arena");
-  if (arena.IsBlocked(cell)) check.Fail(field, CellText(cell) + " is a blocked cell");
+  if (!arena.Contains(cell)) check.Fail(field, yaml::CellText(cell) + " lies outside the arena");
+  if (arena.IsBlocked(cell)) check.Fail(field, yaml::CellText(cell) + " is a blocked cell");
   const Vec2 c = CellCentre(cell);
   const double r = world.robot.radius;
   if (c.x() < r || c.y() < r || arena.width - c.x() < r || arena.height - c.y() < r)
-    check.Fail(field, "the robot's disk on " + CellText(cell) + " reaches out of the arena");
+    check.Fail(field, "the robot's disk on " + yaml::CellText(cell) + " reaches out of the arena");
   Cell blocked;
   if (arena.DiskOverlapsBlocked(c, r, &blocked))
-    check.Fail(field, "the robot's disk on " + CellText(cell) + " overlaps the blocked cell " +
-                          CellText(blocked));
+    check.Fail(field, "the robot's disk on " + yaml::CellText(cell) + " overlaps the blocked cell " +
+                          yaml::CellText(blocked));
 }
 
 void CheckObstacles(const Checker& check, const WorldDef& world) {
@@ -108,7 +106,7 @@ void CheckObstacles(const Checker& check, const WorldDef& world) {
     if (!std::isfinite(s.velocity.x()) || !std::isfinite(s.velocity.y()))
       check.Fail(field + ".velocity", "must be finite");
     if ((s.position - start).norm() < r + world.robot.radius)
-      check.Fail(field, "overlaps the robot at its start " + CellText(world.robot.start));
+      check.Fail(field, "overlaps the robot at its start " + yaml::CellText(world.robot.start));
     for (size_t j = 0; j < i; ++j)
       if ((s.position - o.list[j].position).norm() < r + o.list[j].radius)
         check.Fail(field, "overlaps obstacles.list[" + std::to_string(j) + "]");
@@ -156,7 +154,7 @@ void ValidateWorld(const WorldDef& world) {
     check.Real("robot.goal_tolerance", robot.goal_tolerance, 0, false);
   CheckRobotCell(check, "robot.start", robot.start, world);
   CheckRobotCell(check, "robot.goal", robot.goal, world);
-  if (robot.start == robot.goal) check.Fail("robot.goal", "the goal " + CellText(robot.goal) + " equals the start");
+  if (robot.start == robot.goal) check.Fail("robot.goal", "the goal " + yaml::CellText(robot.goal) + " equals the start");
   if (2 * world.obstacles.radius > std::min(arena.width, arena.height))
     check.Fail("obstacles.radius", "a disk of radius " + yaml::FormatNumber(world.obstacles.radius) +
                                        " does not fit in the arena");

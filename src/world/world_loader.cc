@@ -36,8 +36,6 @@ std::string ReadSafeName(const Value& value) {
   return name;
 }
 
-std::string CellText(Cell c) { return "[" + std::to_string(c.x) + ", " + std::to_string(c.y) + "]"; }
-
 std::string ArenaText(const ArenaDef& arena) {
   return std::to_string(arena.width) + " x " + std::to_string(arena.height) + " arena" +
          (arena.map_path.empty() ? "" : " of map '" + arena.map_path + "'");
@@ -51,7 +49,7 @@ std::string MapCellText(Cell cell, const ArenaDef& arena) {
 }
 
 std::string BlockedCellText(Cell cell, const ArenaDef& arena) {
-  return CellText(cell) + " is a blocked cell of " + MapCellText(cell, arena);
+  return yaml::CellText(cell) + " is a blocked cell of " + MapCellText(cell, arena);
 }
 
 void ReadArena(const Value& value, const std::string& world_folder, ArenaDef* arena) {
@@ -95,7 +93,7 @@ void ReadPhysics(const Value& value, PhysicsDef* physics) {
 Cell ReadCellInArena(const Value& value, const ArenaDef& arena) {
   const Cell cell = value.AsCell();
   if (!arena.Contains(cell))
-    value.Fail(CellText(cell) + " lies outside the " + ArenaText(arena) + " (cells 0.." +
+    value.Fail(yaml::CellText(cell) + " lies outside the " + ArenaText(arena) + " (cells 0.." +
                std::to_string(arena.width - 1) + " x 0.." + std::to_string(arena.height - 1) + ")");
   if (arena.IsBlocked(cell)) value.Fail(BlockedCellText(cell, arena));
   return cell;
@@ -105,14 +103,14 @@ Cell ReadCellInArena(const Value& value, const ArenaDef& arena) {
 // touching the border or a blocked cell is allowed, overlapping is not.
 std::string RobotDiskConflict(Cell cell, double radius, const ArenaDef& arena) {
   const Vec2 c = CellCentre(cell);
-  const std::string disk = "the robot's disk of radius " + yaml::FormatNumber(radius) + " on " + CellText(cell);
+  const std::string disk = "the robot's disk of radius " + yaml::FormatNumber(radius) + " on " + yaml::CellText(cell);
   if (c.x() < radius || c.y() < radius || arena.width - c.x() < radius || arena.height - c.y() < radius)
     return disk + " reaches out of the " + ArenaText(arena) +
            " (a cell's centre is 0.5 from its sides: a robot on a border cell may touch the "
            "border, not cross it)";
   Cell blocked;
   if (arena.DiskOverlapsBlocked(c, radius, &blocked))
-    return disk + " overlaps the blocked cell " + CellText(blocked) + " of " + MapCellText(blocked, arena);
+    return disk + " overlaps the blocked cell " + yaml::CellText(blocked) + " of " + MapCellText(blocked, arena);
   return "";
 }
 
@@ -124,7 +122,7 @@ void ReadRobot(const Value& value, const ArenaDef& arena, RobotDef* robot) {
   if (const auto v = map.Get("goal")) robot->goal = ReadCellInArena(*v, arena);
   if (robot->start == robot->goal) {
     const Value at = map.Get("goal") ? *map.Get("goal") : value;
-    at.Fail("the goal " + CellText(robot->goal) + " equals the start");
+    at.Fail("the goal " + yaml::CellText(robot->goal) + " equals the start");
   }
   // The disk must fit at both ends; defaults that do not fit the arena at
   // all are reported by the caller.
@@ -185,7 +183,7 @@ void CheckListedPlacement(const std::vector<Value>& items, const WorldDef& world
                     yaml::FormatNumber(o.position.x()) + ", " + yaml::FormatNumber(o.position.y()) +
                     ") does not lie inside the " + ArenaText(arena));
     if ((o.position - start).norm() < r + world.robot.radius)
-      items[i].Fail("overlaps the robot at its start " + CellText(world.robot.start));
+      items[i].Fail("overlaps the robot at its start " + yaml::CellText(world.robot.start));
     for (size_t j = 0; j < i; ++j)
       if ((o.position - list[j].position).norm() < r + list[j].radius)
         items[i].Fail("overlaps " + items[j].path());
@@ -193,7 +191,7 @@ void CheckListedPlacement(const std::vector<Value>& items, const WorldDef& world
     if (arena.DiskOverlapsBlocked(o.position, r, &blocked))
       items[i].Fail("the disk of radius " + yaml::FormatNumber(r) + " at (" +
                     yaml::FormatNumber(o.position.x()) + ", " + yaml::FormatNumber(o.position.y()) +
-                    ") overlaps the blocked cell " + CellText(blocked) + " of " +
+                    ") overlaps the blocked cell " + yaml::CellText(blocked) + " of " +
                     MapCellText(blocked, arena));
   }
 }

@@ -80,4 +80,6 @@ std::string JoinNames(const std::vector<std::string>& names, const char* separat
   return joined;
 }
 
+std::string CellText(Cell cell) { return "[" + std::to_string(cell.x) + ", " + std::to_string(cell.y) + "]"; }
+
 }  // namespace dynav::yaml

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "dynav/geometry.h"
+
 namespace dynav::yaml {
 
 // Edit distance with adjacent transpositions (optimal string alignment), so
@@ -21,6 +23,9 @@ std::string Quote(const std::string& text);
 
 // A real number as a person would write it: 2, 0.5, 1e+06.
 std::string FormatNumber(double x);
+
+// "[x, y]": a grid cell as world files write it.
+std::string CellText(Cell cell);
 
 // "a, b, c": for messages that list what is allowed.
 std::string JoinNames(const std::vector<std::string>& names, const char* separator = ", ");
