@@ -20,6 +20,13 @@ set(DYNAV_SANITIZE "" CACHE STRING
 # there is nothing to contract, so this changes no result there.
 add_compile_options(-ffp-contract=off)
 
+# A unity build (scripts/configure.sh) #includes each .cc into a batch file,
+# so gcc takes a file's own Impl class holding an anonymous-namespace type for
+# a header's and warns; inside one .cc that is what the namespace is for.
+if(CMAKE_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-subobject-linkage)
+endif()
+
 # Set before any target so that libraries, tools, tests and fuzzers agree.
 if(DYNAV_SANITIZE)
   add_compile_options(-fsanitize=${DYNAV_SANITIZE} -fno-omit-frame-pointer

@@ -129,7 +129,6 @@ SpaceTimeSearch::SpaceTimeSearch(const WorldDef& world)
     : width_(world.arena.width),
       height_(world.arena.height),
       words_per_row_((world.arena.width + 63) / 64),
-      substeps_(world.physics.substeps),
       robot_radius_(world.robot.radius),
       max_speed_(world.robot.max_speed),
       arena_(world.arena) {

@@ -88,7 +88,7 @@ class SpaceTimeSearch {
                          const Bits& reach);
   bool ExactObstacleHit(const ObstacleFuture& future, Cell from, int move, int tick, double margin) const;
 
-  int width_, height_, words_per_row_, substeps_;
+  int width_, height_, words_per_row_;
   double robot_radius_;
   int max_speed_;
   ArenaDef arena_;

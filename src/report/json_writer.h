@@ -2,7 +2,9 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace dynav::report {
@@ -22,6 +24,21 @@ class JsonWriter {
   void Bool(bool value);
   void Null();
 
+  // Key and value in one call. An empty optional is written as null.
+  void Field(const std::string& key, const std::string& value) { Key(key), String(value); }
+  void Field(const std::string& key, const char* value) { Key(key), String(value); }
+  void Field(const std::string& key, double value) { Key(key), Number(value); }
+  void Field(const std::string& key, bool value) { Key(key), Bool(value); }
+  template <typename Int, std::enable_if_t<std::is_integral_v<Int>, int> = 0>
+  void Field(const std::string& key, Int value) {
+    Key(key), Integer(static_cast<std::int64_t>(value));
+  }
+  template <typename T>
+  void Field(const std::string& key, const std::optional<T>& value) {
+    if (value) return Field(key, *value);
+    Key(key), Null();
+  }
+
   // The document, ending in a newline.
   std::string Finish() const { return out_ + "\n"; }
 
@@ -35,5 +52,12 @@ class JsonWriter {
   std::vector<int> counts_;  // values written so far in each open container
   bool after_key_ = false;
 };
+
+// value where it is defined, else an empty optional (written as null):
+// json.Field("regret", WhenDefined(p.has_oracle, p.regret)).
+template <typename T>
+std::optional<T> WhenDefined(bool defined, T value) {
+  return defined ? std::optional<T>(value) : std::nullopt;
+}
 
 }  // namespace dynav::report

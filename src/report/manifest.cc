@@ -49,20 +49,16 @@ std::string HostName() {
 void WriteWorld(const ManifestWorld& w, report::JsonWriter* json) {
   json->Key("world");
   json->BeginObject();
-  json->Key("file");
-  json->String("world.yaml");
-  json->Key("name");
-  json->String(w.name);
+  json->Field("file", "world.yaml");
+  json->Field("name", w.name);
   json->Key("seed");  // a string: seeds reach 2^64, past JSON's exact integers
   json->String(std::to_string(w.seed));
-  json->Key("runs");
-  json->Integer(w.runs);
+  json->Field("runs", w.runs);
   json->Key("planners");
   json->BeginArray();
   for (const std::string& p : w.planners) json->String(p);
   json->EndArray();
-  json->Key("shard");
-  json->String(std::to_string(w.shard_index) + "/" + std::to_string(w.shard_count));
+  json->Field("shard", std::to_string(w.shard_index) + "/" + std::to_string(w.shard_count));
   json->EndObject();
 }
 
@@ -81,42 +77,30 @@ std::string FormatManifestJson(const Manifest& manifest, const std::string& fold
   const Invocation& inv = TheInvocation();
   report::JsonWriter json;
   json.BeginObject();
-  json.Key("manifest_version");
-  json.Integer(1);
+  json.Field("manifest_version", 1);
   json.Key("dynav");
   json.BeginObject();
-  json.Key("version");
-  json.String(DynavVersion());
-  json.Key("commit");
-  json.String(DynavCommit());
+  json.Field("version", DynavVersion());
+  json.Field("commit", DynavCommit());
   json.EndObject();
-  json.Key("command");
-  json.String(manifest.command);
+  json.Field("command", manifest.command);
   json.Key("command_line");
   json.BeginArray();
   for (const std::string& arg : inv.argv) json.String(arg);
   json.EndArray();
-  json.Key("cwd");
-  json.String(inv.cwd);
-  json.Key("started");
-  json.String(inv.started.empty() ? "unknown" : inv.started);
-  json.Key("finished");
-  json.String(UtcNow());
-  json.Key("host");
-  json.String(HostName());
-  json.Key("cores");
-  json.Integer(std::max(1u, std::thread::hardware_concurrency()));
+  json.Field("cwd", inv.cwd);
+  json.Field("started", inv.started.empty() ? "unknown" : inv.started);
+  json.Field("finished", UtcNow());
+  json.Field("host", HostName());
+  json.Field("cores", std::max(1u, std::thread::hardware_concurrency()));
   if (manifest.has_world) WriteWorld(manifest.world, &json);
   json.Key("sources");
   json.BeginArray();
   for (const ManifestSource& s : manifest.sources) {
     json.BeginObject();
-    json.Key("role");
-    json.String(s.role);
-    json.Key("path");
-    json.String(s.path);
-    json.Key("sha256");
-    json.String(s.sha256);
+    json.Field("role", s.role);
+    json.Field("path", s.path);
+    json.Field("sha256", s.sha256);
     json.EndObject();
   }
   json.EndArray();
@@ -131,12 +115,9 @@ std::string FormatManifestJson(const Manifest& manifest, const std::string& fold
   for (const std::string& name : files) {
     const std::string path = (fs::path(folder) / name).string();
     json.BeginObject();
-    json.Key("file");
-    json.String(name);
-    json.Key("bytes");
-    json.Integer(static_cast<std::int64_t>(fs::file_size(path)));
-    json.Key("sha256");
-    json.String(Sha256OfFile(path));
+    json.Field("file", name);
+    json.Field("bytes", static_cast<std::int64_t>(fs::file_size(path)));
+    json.Field("sha256", Sha256OfFile(path));
     json.EndObject();
   }
   json.EndArray();

@@ -265,49 +265,34 @@ std::string FormatPaperSummaryJson(const std::vector<PaperTableResult>& tables) 
   report::JsonWriter json;
   json.BeginObject();
   const auto [tested, consistent] = CountConsistentMetrics(tables);
-  json.Key("metrics_tested");
-  json.Integer(tested);
-  json.Key("metrics_consistent");
-  json.Integer(consistent);
-  json.Key("consistent_p");
-  json.Number(kPaperConsistentP);
-  json.Key("bootstrap_replicates");
-  json.Integer(kPaperBootstrapReplicates);
-  json.Key("bootstrap_seed");
-  json.Integer(static_cast<std::int64_t>(kPaperBootstrapSeed));
+  json.Field("metrics_tested", tested);
+  json.Field("metrics_consistent", consistent);
+  json.Field("consistent_p", kPaperConsistentP);
+  json.Field("bootstrap_replicates", kPaperBootstrapReplicates);
+  json.Field("bootstrap_seed", static_cast<std::int64_t>(kPaperBootstrapSeed));
   json.Key("tables");
   json.BeginArray();
   for (const PaperTableResult& t : tables) {
     json.BeginObject();
-    json.Key("table");
-    json.String(t.summary.reference_table);
-    json.Key("world");
-    json.String(t.world.name);
-    json.Key("runs");
-    json.Integer(t.summary.planners.empty() ? 0 : t.summary.planners.front().runs);
+    json.Field("table", t.summary.reference_table);
+    json.Field("world", t.world.name);
+    json.Field("runs", t.summary.planners.empty() ? 0 : t.summary.planners.front().runs);
     json.Key("planners");
     json.BeginArray();
     for (const PlannerSummary& p : t.summary.planners) {
       json.BeginObject();
-      json.Key("planner");
-      json.String(p.planner);
-      json.Key("crash_rate");
-      json.Number(p.failure_rate);
+      json.Field("planner", p.planner);
+      json.Field("crash_rate", p.failure_rate);
       json.Key("crash_rate_wilson95");
       json.BeginArray();
       json.Number(p.failure_interval.lo);
       json.Number(p.failure_interval.hi);
       json.EndArray();
-      json.Key("spl");
-      json.Number(p.spl.mean);
-      json.Key("ticks_to_goal");
-      p.ticks_to_goal.n > 0 ? json.Number(p.ticks_to_goal.mean) : json.Null();
-      json.Key("min_clearance");
-      p.min_clearance.n > 0 ? json.Number(p.min_clearance.mean) : json.Null();
-      json.Key("regret");
-      p.has_oracle ? json.Number(p.regret) : json.Null();
-      json.Key("unavoidable_crashes");
-      p.has_oracle ? json.Integer(p.unavoidable_crashes) : json.Null();
+      json.Field("spl", p.spl.mean);
+      json.Field("ticks_to_goal", report::WhenDefined(p.ticks_to_goal.n > 0, p.ticks_to_goal.mean));
+      json.Field("min_clearance", report::WhenDefined(p.min_clearance.n > 0, p.min_clearance.mean));
+      json.Field("regret", report::WhenDefined(p.has_oracle, p.regret));
+      json.Field("unavoidable_crashes", report::WhenDefined(p.has_oracle, p.unavoidable_crashes));
       json.EndObject();
     }
     json.EndArray();
@@ -315,16 +300,11 @@ std::string FormatPaperSummaryJson(const std::vector<PaperTableResult>& tables) 
     json.BeginArray();
     for (const PairSummary& pair : t.summary.pairs) {
       json.BeginObject();
-      json.Key("first");
-      json.String(pair.first);
-      json.Key("second");
-      json.String(pair.second);
-      json.Key("first_only_crashed");
-      json.Integer(pair.first_only_crashed);
-      json.Key("second_only_crashed");
-      json.Integer(pair.second_only_crashed);
-      json.Key("p");
-      json.Number(pair.mcnemar_p);
+      json.Field("first", pair.first);
+      json.Field("second", pair.second);
+      json.Field("first_only_crashed", pair.first_only_crashed);
+      json.Field("second_only_crashed", pair.second_only_crashed);
+      json.Field("p", pair.mcnemar_p);
       json.EndObject();
     }
     json.EndArray();
@@ -332,24 +312,15 @@ std::string FormatPaperSummaryJson(const std::vector<PaperTableResult>& tables) 
     json.BeginArray();
     for (const PaperMetric& m : t.metrics) {
       json.BeginObject();
-      json.Key("planner");
-      json.String(m.planner);
-      json.Key("key");
-      json.String(m.key);
-      json.Key("metric");
-      json.String(m.metric);
-      json.Key("paper");
-      m.paper_defined ? json.Number(m.paper) : json.Null();
-      json.Key("paper_n");
-      json.Integer(m.paper_n);
-      json.Key("dynav");
-      m.ours_defined ? json.Number(m.ours) : json.Null();
-      json.Key("dynav_n");
-      json.Integer(m.ours_n);
-      json.Key("p");
-      m.tested ? json.Number(m.p) : json.Null();
-      json.Key("consistent");
-      m.tested ? json.Bool(m.p >= kPaperConsistentP) : json.Null();
+      json.Field("planner", m.planner);
+      json.Field("key", m.key);
+      json.Field("metric", m.metric);
+      json.Field("paper", report::WhenDefined(m.paper_defined, m.paper));
+      json.Field("paper_n", m.paper_n);
+      json.Field("dynav", report::WhenDefined(m.ours_defined, m.ours));
+      json.Field("dynav_n", m.ours_n);
+      json.Field("p", report::WhenDefined(m.tested, m.p));
+      json.Field("consistent", report::WhenDefined(m.tested, m.p >= kPaperConsistentP));
       json.EndObject();
     }
     json.EndArray();
@@ -360,8 +331,7 @@ std::string FormatPaperSummaryJson(const std::vector<PaperTableResult>& tables) 
   json.Key("oracle_bound");
   if (bound.has_oracle) {
     json.BeginObject();
-    json.Key("runs_checked");
-    json.Integer(bound.runs_checked);
+    json.Field("runs_checked", bound.runs_checked);
     json.Key("violations");
     json.BeginArray();
     for (const std::string& v : bound.violations) json.String(v);
@@ -374,12 +344,9 @@ std::string FormatPaperSummaryJson(const std::vector<PaperTableResult>& tables) 
   json.BeginArray();
   for (const OrderingCheck& c : CheckPaperOrderings(tables)) {
     json.BeginObject();
-    json.Key("statement");
-    json.String(c.statement);
-    json.Key("holds");
-    json.Bool(c.holds);
-    json.Key("detail");
-    json.String(c.detail);
+    json.Field("statement", c.statement);
+    json.Field("holds", c.holds);
+    json.Field("detail", c.detail);
     json.EndObject();
   }
   json.EndArray();
