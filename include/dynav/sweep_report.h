@@ -1,5 +1,6 @@
 // The tidy tables of `dynav sweep` (docs/SWEEPS.md): sweep.csv, one row per
-// cell and planner, and sweep_runs.csv, the per-run rows of every cell.
+// cell and planner, sweep_runs.csv, the per-run rows of every cell, and the
+// body of its report.html.
 #pragma once
 
 #include <string>
@@ -34,6 +35,12 @@ std::string FormatSweepCsv(const std::vector<std::string>& keys, const std::vect
 // sweep_runs.csv: KEY... then the columns of runs.csv, the rows of each
 // cell's runs.csv in grid order.
 std::string FormatSweepRunsCsv(const std::vector<std::string>& keys, const std::vector<SweepCellResult>& cells);
+
+// report.html's body for a sweep of base over keys: the plots (PNG names
+// under plots/) and one table row per cell and planner, with the paper's
+// rate where the cell is a paper world.
+std::string FormatSweepMarkdown(const WorldDef& base, const std::vector<std::string>& keys,
+                                const std::vector<SweepCellResult>& cells, const std::vector<std::string>& plots);
 
 // Whether two loaded worlds run alike but for name, seed, runs and
 // reference: the test by which a sweep cell is a paper world.

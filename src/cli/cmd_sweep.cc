@@ -163,37 +163,6 @@ std::string PlotTitle(const WorldDef& world) {
   return world.name + ", " + std::to_string(world.runs) + " runs per cell";
 }
 
-// report.html's body: the plots and the rows of sweep.csv.
-std::string SweepMarkdown(const WorldDef& base, const std::vector<SweepAxis>& axes,
-                          const std::vector<SweepCellResult>& cells, const std::vector<std::string>& plots) {
-  std::string keys;
-  for (const SweepAxis& a : axes) keys += (keys.empty() ? "" : " x ") + a.key;
-  std::string md = "# Sweep of " + base.name + " over " + keys + "\n\n" + std::to_string(cells.size()) +
-                   " cells, " + std::to_string(base.runs) + " paired runs per cell and planner, world seed " +
-                   std::to_string(base.seed) + " in every cell (run k of every cell and planner has the seed of "
-                   "(seed, k)). Crash rates with 95 % Wilson intervals; diamonds are the paper's rates with "
-                   "their 20-run intervals where a cell is a paper world.\n\n## Plots\n\n";
-  for (const std::string& plot : plots) md += "![" + plot + "](plots/" + plot + ")\n";
-  md += "\n## Cells\n\n|";
-  for (const SweepAxis& a : axes) md += " " + a.key + " |";
-  md += " planner | runs | crash rate | 95 % interval | iterations | distance | paper |\n|";
-  for (size_t i = 0; i < axes.size() + 7; ++i) md += "---|";
-  md += "\n";
-  for (const SweepCellResult& cell : cells)
-    for (const PlannerSummary& p : cell.summary.planners) {
-      md += "|";
-      for (const std::string& v : cell.values) md += " " + v + " |";
-      std::string paper;
-      for (const ReferenceRow& row : cell.paper.rows)
-        if (row.planner == p.planner) paper = "Table " + cell.paper.table + ": " + FormatTrimmed(row.failure_rate, 3);
-      md += " " + p.planner + " | " + std::to_string(p.runs) + " | " + FormatFixed(p.failure_rate, 3) +
-            " | " + FormatInterval(p.failure_interval.lo, p.failure_interval.hi, 3) + " | " +
-            FormatFixed(p.iterations_all.mean, 2) + " | " + FormatFixed(p.distance_all.mean, 2) +
-            " | " + paper + " |\n";
-    }
-  return md;
-}
-
 int SweepCommand(const Args& args) {
   ArgParser parser("sweep WORLD.yaml --vary KEY=VALUES [--vary ...] [options]",
                    "Runs a grid of worlds: WORLD.yaml with each combination of the --vary values\n"
@@ -329,7 +298,7 @@ int SweepCommand(const Args& args) {
   }
   HtmlReport page;
   page.title = "dynav sweep: " + plans.front().world.name;
-  page.markdown = SweepMarkdown(plans.front().world, axes, results, plots);
+  page.markdown = FormatSweepMarkdown(plans.front().world, keys, results, plots);
   page.files = {{"sweep.csv (one row per cell and planner)", "sweep.csv"},
                 {"sweep_runs.csv (every run of every cell)", "sweep_runs.csv"}};
   for (const std::string& plot : plots) {

@@ -86,4 +86,34 @@ bool SameWorldButRuns(const WorldDef& a, const WorldDef& b) {
   return FirstDifference(a, like_a).name.empty();
 }
 
+std::string FormatSweepMarkdown(const WorldDef& base, const std::vector<std::string>& keys,
+                                const std::vector<SweepCellResult>& cells, const std::vector<std::string>& plots) {
+  std::string over;
+  for (const std::string& key : keys) over += (over.empty() ? "" : " x ") + key;
+  std::string md = "# Sweep of " + base.name + " over " + over + "\n\n" + std::to_string(cells.size()) +
+                   " cells, " + std::to_string(base.runs) + " paired runs per cell and planner, world seed " +
+                   std::to_string(base.seed) + " in every cell (run k of every cell and planner has the seed of "
+                   "(seed, k)). Crash rates with 95 % Wilson intervals; diamonds are the paper's rates with "
+                   "their 20-run intervals where a cell is a paper world.\n\n## Plots\n\n";
+  for (const std::string& plot : plots) md += "![" + plot + "](plots/" + plot + ")\n";
+  md += "\n## Cells\n\n|";
+  for (const std::string& key : keys) md += " " + key + " |";
+  md += " planner | runs | crash rate | 95 % interval | iterations | distance | paper |\n|";
+  for (size_t i = 0; i < keys.size() + 7; ++i) md += "---|";
+  md += "\n";
+  for (const SweepCellResult& cell : cells)
+    for (const PlannerSummary& p : cell.summary.planners) {
+      md += "|";
+      for (const std::string& v : cell.values) md += " " + v + " |";
+      std::string paper;
+      for (const ReferenceRow& row : cell.paper.rows)
+        if (row.planner == p.planner) paper = "Table " + cell.paper.table + ": " + FormatTrimmed(row.failure_rate, 3);
+      md += " " + p.planner + " | " + std::to_string(p.runs) + " | " + FormatFixed(p.failure_rate, 3) +
+            " | " + FormatInterval(p.failure_interval.lo, p.failure_interval.hi, 3) + " | " +
+            FormatFixed(p.iterations_all.mean, 2) + " | " + FormatFixed(p.distance_all.mean, 2) +
+            " | " + paper + " |\n";
+    }
+  return md;
+}
+
 }  // namespace dynav
