@@ -11,11 +11,6 @@
 namespace dynav {
 namespace {
 
-// Shared with the A* tests: random static and obstacle cells.
-PlanningGrid RandomPlanningGrid(std::mt19937* rng, int width, int height, double density) {
-  return testing::RandomGrid(rng, width, height, density).grid;
-}
-
 bool Outside(const PlanningGrid& g, int x, int y) { return !g.Contains(Cell{x, y}); }
 bool BlockedAt(const PlanningGrid& g, int x, int y) { return Outside(g, x, y) || g.IsBlocked(Cell{x, y}); }
 
@@ -25,7 +20,7 @@ TEST(BlockedBitsTest, RowsAndColumnsMatchTheGridInsideAndOut) {
   for (int trial = 0; trial < 60; ++trial) {
     const int width = std::uniform_int_distribution<int>(1, 200)(rng);
     const int height = std::uniform_int_distribution<int>(1, 200)(rng);
-    const PlanningGrid grid = RandomPlanningGrid(&rng, width, height, 0.3);
+    const PlanningGrid grid = testing::RandomGrid(&rng, width, height, 0.3).grid;
     bits.Build(grid);
     for (int y = -1; y <= height; ++y)
       for (int x = -1; x <= width + 64; ++x) {
@@ -37,7 +32,7 @@ TEST(BlockedBitsTest, RowsAndColumnsMatchTheGridInsideAndOut) {
 
 TEST(BlockedBitsTest, RebuildOfTheSameSizeFollowsChanges) {
   std::mt19937 rng(5);
-  PlanningGrid grid = RandomPlanningGrid(&rng, 130, 70, 0.2);
+  PlanningGrid grid = testing::RandomGrid(&rng, 130, 70, 0.2).grid;
   BlockedBits bits;
   bits.Build(grid);
   std::uniform_int_distribution<int> cell(0, grid.size() - 1);
@@ -82,7 +77,8 @@ TEST(BlockedBitsTest, ScansStopAtTheFirstBlockedOrForcedCell) {
   for (int trial = 0; trial < 40; ++trial) {
     const int width = std::uniform_int_distribution<int>(1, 150)(rng);
     const int height = std::uniform_int_distribution<int>(1, 20)(rng);
-    const PlanningGrid grid = RandomPlanningGrid(&rng, width, height, std::uniform_real_distribution<double>(0.0, 0.5)(rng));
+    const double density = std::uniform_real_distribution<double>(0.0, 0.5)(rng);
+    const PlanningGrid grid = testing::RandomGrid(&rng, width, height, density).grid;
     bits.Build(grid);
     for (int y = 0; y < height; ++y) {
       for (int from = 0; from < width; ++from) {

@@ -1,9 +1,6 @@
 // dynav check, run as a program: every malformed world is one clear error
 // line and exit status 2; the paper worlds pass.
-#include <sys/wait.h>
-
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -18,20 +15,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int status = -1;
-  std::string output;
-};
-
-// What one stream of `dynav ARGS` printed, and the exit status.
-Result Stderr(const std::string& args) {
-  const auto r = dynav::testing::RunDynav(args);
-  return {r.status, r.err};
-}
-Result Stdout(const std::string& args) {
-  const auto r = dynav::testing::RunDynav(args);
-  return {r.status, r.out};
-}
+using dynav::testing::CliResult;
+using dynav::testing::RunDynav;
 
 std::vector<std::string> Lines(const std::string& text) {
   std::vector<std::string> lines;
@@ -72,10 +57,10 @@ TEST(CheckCommand, EveryMalformedWorldIsOneErrorLine) {
   ASSERT_GE(files.size(), 20u);
   for (const fs::path& file : files) {
     SCOPED_TRACE(file.filename().string());
-    const Result result = Stderr("check '" + file.string() + "'");
+    const CliResult result = RunDynav("check '" + file.string() + "'");
     EXPECT_EQ(result.status, 2);
-    const std::vector<std::string> lines = Lines(result.output);
-    ASSERT_EQ(lines.size(), 1u) << result.output;
+    const std::vector<std::string> lines = Lines(result.err);
+    ASSERT_EQ(lines.size(), 1u) << result.err;
     EXPECT_NE(lines[0].find(": error: "), std::string::npos) << lines[0];
     const std::string expected = ExpectedError(file);
     EXPECT_EQ(lines[0].rfind(expected.empty() ? file.string() : expected, 0), 0u) << lines[0];
@@ -83,9 +68,9 @@ TEST(CheckCommand, EveryMalformedWorldIsOneErrorLine) {
 }
 
 TEST(CheckCommand, MalformedWorldsPrintNothingOnStdout) {
-  const Result result = Stdout("check '" + (kMalformed / "unknown_key.yaml").string() + "'");
+  const CliResult result = RunDynav("check '" + (kMalformed / "unknown_key.yaml").string() + "'");
   EXPECT_EQ(result.status, 2);
-  EXPECT_EQ(result.output, "");
+  EXPECT_EQ(result.out, "");
 }
 
 TEST(CheckCommand, PaperWorldsPass) {
@@ -93,10 +78,10 @@ TEST(CheckCommand, PaperWorldsPass) {
   const std::vector<fs::path> files = Files(kPaper, ".yaml");
   ASSERT_EQ(files.size(), 4u);
   for (const fs::path& file : files) args += " '" + file.string() + "'";
-  const Result result = Stdout(args);
+  const CliResult result = RunDynav(args);
   EXPECT_EQ(result.status, 0);
-  const std::vector<std::string> lines = Lines(result.output);
-  ASSERT_EQ(lines.size(), 4u) << result.output;
+  const std::vector<std::string> lines = Lines(result.out);
+  ASSERT_EQ(lines.size(), 4u) << result.out;
   EXPECT_EQ(lines[0], "OK " + files[0].string() +
                           " (table1-sparse, 100x100, 5 obstacles, planners A,B,C,O)");
   EXPECT_NE(lines[3].find("table4-dense, 100x100, 10 obstacles"), std::string::npos);
@@ -114,34 +99,33 @@ TEST(CheckCommand, EveryShippedWorldPasses) {
     }
   }
   ASSERT_GE(count, 10u);
-  const Result result = Stdout(args);
-  EXPECT_EQ(result.status, 0) << result.output;
-  EXPECT_EQ(Lines(result.output).size(), count) << result.output;
+  const CliResult result = RunDynav(args);
+  EXPECT_EQ(result.status, 0) << result.out;
+  EXPECT_EQ(Lines(result.out).size(), count) << result.out;
 }
 
 TEST(CheckCommand, ChecksEveryFileAndFailsIfAnyIsBad) {
   const std::string good = (kPaper / "table1-sparse.yaml").string();
   const std::string bad = (kMalformed / "nan_radius.yaml").string();
   const std::string args = "check '" + bad + "' '" + good + "'";
-  const Result out = Stdout(args);
-  EXPECT_EQ(out.status, 2);
-  EXPECT_EQ(out.output.rfind("OK " + good, 0), 0u) << out.output;
-  const Result err = Stderr(args);
-  EXPECT_EQ(Lines(err.output).size(), 1u) << err.output;
+  const CliResult result = RunDynav(args);
+  EXPECT_EQ(result.status, 2);
+  EXPECT_EQ(result.out.rfind("OK " + good, 0), 0u) << result.out;
+  EXPECT_EQ(Lines(result.err).size(), 1u) << result.err;
 }
 
 TEST(CheckCommand, UnreadableFile) {
-  const Result result = Stderr("check /nonexistent/world.yaml");
+  const CliResult result = RunDynav("check /nonexistent/world.yaml");
   EXPECT_EQ(result.status, 2);
-  EXPECT_EQ(result.output,
+  EXPECT_EQ(result.err,
             "/nonexistent/world.yaml: error: cannot read world file: No such file or directory\n");
 }
 
 TEST(CheckCommand, UsageAndHelp) {
-  EXPECT_EQ(Stderr("check").status, 2);
-  const Result help = Stdout("check --help");
+  EXPECT_EQ(RunDynav("check").status, 2);
+  const CliResult help = RunDynav("check --help");
   EXPECT_EQ(help.status, 0);
-  EXPECT_NE(help.output.find("usage: dynav check WORLD.yaml..."), std::string::npos);
+  EXPECT_NE(help.out.find("usage: dynav check WORLD.yaml..."), std::string::npos);
 }
 
 }  // namespace

@@ -1,7 +1,6 @@
 // Runs the dynav binary: `scen` on the project's MovingAI files and on
 // generated maps whose optima come from the test's own Dijkstra, and `plan`.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <unistd.h>
 

@@ -29,7 +29,8 @@ class JsonWriter {
   void Field(const std::string& key, const char* value) { Key(key), String(value); }
   void Field(const std::string& key, double value) { Key(key), Number(value); }
   void Field(const std::string& key, bool value) { Key(key), Bool(value); }
-  template <typename Int, std::enable_if_t<std::is_integral_v<Int>, int> = 0>
+  template <typename Int,
+            std::enable_if_t<std::is_integral_v<Int> && !std::is_same_v<Int, bool>, int> = 0>
   void Field(const std::string& key, Int value) {
     Key(key), Integer(static_cast<std::int64_t>(value));
   }

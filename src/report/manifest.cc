@@ -51,8 +51,7 @@ void WriteWorld(const ManifestWorld& w, report::JsonWriter* json) {
   json->BeginObject();
   json->Field("file", "world.yaml");
   json->Field("name", w.name);
-  json->Key("seed");  // a string: seeds reach 2^64, past JSON's exact integers
-  json->String(std::to_string(w.seed));
+  json->Field("seed", std::to_string(w.seed));  // a string: seeds reach 2^64, past JSON's exact integers
   json->Field("runs", w.runs);
   json->Key("planners");
   json->BeginArray();
