@@ -54,12 +54,19 @@ TEST(ResumeTest, InterruptedThenResumedEqualsUninterrupted) {
   ASSERT_EQ(RunDynav(command + "'" + whole.string() + "'").status, 0);
 
   // SIGINT after a moment: the exit status is 128 + 2. The batch takes about
-  // 2 s here; a signal before dynav has started it (a loaded machine can
-  // delay the start by tenths of a second) would leave nothing to resume.
-  const auto interrupted = RunDynav(command + "'" + parts.string() + "'", "timeout --preserve-status -s INT 1");
+  // 2 s here. A signal before dynav has installed its handler (a loaded
+  // machine, say ctest's other job, can delay the start by a second) ends it
+  // at once with the same status and nothing written: then try a later one.
+  const auto folder = parts / "table3-fast-robot";
+  testing::CliResult interrupted;
+  for (const char* delay : {"1", "1.5", "2"}) {
+    std::filesystem::remove_all(parts);
+    interrupted =
+        RunDynav(command + "'" + parts.string() + "'", std::string("timeout --preserve-status -s INT ") + delay);
+    if (interrupted.status != 130 || std::filesystem::exists(folder / "RESUME.txt")) break;
+  }
   ASSERT_EQ(interrupted.status, 130) << "the batch finished before the signal; " << interrupted.err;
   EXPECT_NE(interrupted.err.find("continue with --resume"), std::string::npos) << interrupted.err;
-  const auto folder = parts / "table3-fast-robot";
   EXPECT_TRUE(std::filesystem::exists(folder / "RESUME.txt"));
   const auto partial = RowsOf(ReadFile(folder / "runs.csv"));
   EXPECT_GT(partial.size(), 0u);
