@@ -60,7 +60,7 @@ void BM_PredictiveTick(benchmark::State& state) {
     const int run = played++ % kRuns;
     Simulation sim(world, def, run);
     std::unique_ptr<Planner> planner = CreatePlanner(def);
-    planner->StartRun(RunContext{&world, run});
+    planner->StartRun(sim.run_context());
     CostLayer cost(sim.grid().size());
     while (!sim.done()) {
       const double cpu_start = ThreadCpuMicros();
@@ -98,7 +98,7 @@ void BM_OracleSearch(benchmark::State& state) {
     CostLayer cost(sim.grid().size());
     const double cpu_start = ThreadCpuMicros();
     const auto start = std::chrono::steady_clock::now();
-    planner->StartRun(RunContext{&world, run});
+    planner->StartRun(sim.run_context());
     benchmark::DoNotOptimize(planner->Plan(sim.grid(), sim.robot(), sim.sensed(), sim.goal(), &cost));
     const double ms = MicrosSince(start) / 1000.0, cpu_ms = (ThreadCpuMicros() - cpu_start) / 1000.0;
     total += ms, worst = std::max(worst, ms);

@@ -85,22 +85,5 @@ TEST(PhysicsWorldTest, StaticOutlinesRunBetweenSolidAndFreeCells) {
   EXPECT_EQ(traced_sides, boundary_sides);
 }
 
-TEST(PhysicsWorldTest, RobotSensorDoesNotPushObstacles) {
-  // An obstacle driving straight through the robot keeps its velocity.
-  const WorldDef world = testing::CorridorScene(Vec2(20.5, 50.5), Vec2(-1, 0));
-  PhysicsWorld physics(world, world.obstacles.list);
-  physics.SetRobot(CellCentre(world.robot.start), Vec2::Zero());
-  bool touched = false;
-  std::vector<ObstacleState> states;
-  for (int s = 0; s < 48; ++s) {  // 12 ticks: through the robot, short of the wall
-    physics.Step(0.25);
-    touched |= physics.RobotTouchingObstacle();
-  }
-  physics.GetObstacles(&states);
-  EXPECT_TRUE(touched);
-  EXPECT_FLOAT_EQ(states[0].velocity.x(), -1.0f);
-  EXPECT_FLOAT_EQ(states[0].velocity.y(), 0.0f);
-}
-
 }  // namespace
 }  // namespace dynav

@@ -15,7 +15,7 @@
 #include "dynav/planner_registry.h"
 #include "dynav/simulation.h"
 #include "dynav/world_loader.h"
-#include "sim/true_obstacle_future.h"
+#include "sim/obstacle_course.h"
 
 namespace dynav {
 namespace {
@@ -150,16 +150,16 @@ TEST(SpaceTimeSearchTest, AgreesWithBruteForceOverEveryMoveSequence) {
   int reached = 0, crashed = 0, timeouts = 0;
   for (int k = 0; k < kWorlds; ++k) {
     const WorldDef world = RandomSmallWorld(&rng);
-    TrueObstacleFuture truth(world, 0);
-    truth.ExtendTo(world.max_ticks);
+    ObstacleCourse course(world, 0);
+    const ObstacleFuture& truth = course.Cover(world.max_ticks);
     const double margin = k % 9 == 8 ? 0.25 : 0.0;
-    const Best best = BruteForce(world, truth.future(), margin).Solve();
+    const Best best = BruteForce(world, truth, margin).Solve();
     SpaceTimeSearch search(world);
     SpaceTimeQuery query;
     query.start = world.robot.start;
     query.horizon = world.max_ticks;
     query.margin = margin;
-    const SpaceTimePath path = search.Search(truth.future(), query);
+    const SpaceTimePath path = search.Search(truth, query);
     SCOPED_TRACE("world " + std::to_string(k));
     ASSERT_EQ(path.reached, best.reached);
     ASSERT_EQ(path.ticks, best.ticks);
@@ -216,26 +216,26 @@ TEST(SpaceTimeSearchTest, GrazingIsNoContact) {
   EXPECT_NE(search.Search(future, query).cells[1], (Cell{1, 1}));
 }
 
-// The robot is a sensor: the obstacles of a run move the same, bit for bit,
-// whatever it does, so the future simulated before the run is the run's.
+// The robot is not in the physics world: a run's obstacles move the same,
+// bit for bit, whatever it does, so a course simulated apart is the run's.
 TEST(SpaceTimeSearchTest, TrueFutureIsTheRunsObstacleMotion) {
   const WorldDef world = LoadWorld(DYNAV_SOURCE_DIR "/worlds/paper/table4-dense.yaml");
   PlannerDef def = world.planners.front();  // A: it moves and crashes
   Simulation sim(world, def, 3);
   std::unique_ptr<Planner> planner = CreatePlanner(def);
   CostLayer cost(sim.grid().size());
-  TrueObstacleFuture truth(world, 3);
+  ObstacleCourse truth(world, 3);  // a second course of the same run
   std::vector<BodySample> samples;
   const int s_count = world.physics.substeps;
   int compared = 0;
   while (!sim.done()) {
     const int tick = sim.tick();
-    truth.ExtendTo(tick + 1);
+    const ObstacleFuture& future = truth.Cover(tick + 1);
     sim.Advance(planner->Plan(sim.grid(), sim.robot(), sim.sensed(), sim.goal(), &cost).command, &samples);
     for (const BodySample& b : samples) {
       if (b.is_robot) continue;
-      ASSERT_EQ(b.position.x(), truth.future().At(tick * s_count + b.substep, b.id).x());
-      ASSERT_EQ(b.position.y(), truth.future().At(tick * s_count + b.substep, b.id).y());
+      ASSERT_EQ(b.position.x(), future.At(tick * s_count + b.substep, b.id).x());
+      ASSERT_EQ(b.position.y(), future.At(tick * s_count + b.substep, b.id).y());
       ++compared;
     }
     sim.Sense();

@@ -10,6 +10,7 @@
 
 #include "dynav/cost_layer.h"
 #include "dynav/geometry.h"
+#include "dynav/obstacle_future.h"
 #include "dynav/planning_grid.h"
 #include "dynav/robot_state.h"
 #include "dynav/search_status.h"
@@ -51,10 +52,23 @@ struct PlanOutput {
   PlanDiagnostics diagnostics;
 };
 
+// The run's true obstacle motion: the very course the run's obstacles
+// follow, simulated once per run and shared (docs/MODEL.md, "Pairing"). Only
+// the oracle reads it.
+class ObstacleTruth {
+ public:
+  virtual ~ObstacleTruth() = default;
+  // The obstacles' centres from the current tick's start on (boundaries the
+  // run has left behind may be gone), covering at least `ticks` ticks of the
+  // run. The reference stays valid for the run; its contents grow.
+  virtual const ObstacleFuture& Cover(int ticks) = 0;
+};
+
 // What a planner may know of its run before the first tick.
 struct RunContext {
   const WorldDef* world = nullptr;  // the model; outlives the run
-  int run_index = 0;                // only the oracle may use it (its true future)
+  int run_index = 0;
+  ObstacleTruth* truth = nullptr;   // only the oracle may use it
 };
 
 class Planner {

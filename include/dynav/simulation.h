@@ -52,8 +52,9 @@ std::vector<ObstacleSpec> PlaceObstacles(const WorldDef& world, int run_index);
 
 // The mutable state of one run (docs/EMBEDDING.md). The WorldDef is the
 // read-only model and must outlive the Simulation; the Simulation owns what
-// changes as the run goes: the physics world, the planning grid, the tick,
-// the robot and the record.
+// changes as the run goes: the obstacles' course (simulated once, the same
+// for every planner of the run), the planning grid, the tick, the robot and
+// the record.
 //
 // At every tick the robot has sensed the obstacles (sensed()) and the grid
 // holds the static cells and those obstacles' margins; a planner reads both
@@ -83,6 +84,9 @@ class Simulation {
   // The record so far; complete (outcome, iterations) once done().
   const RunRecord& record() const;
   RunRecord& mutable_record();  // for the planner's own columns
+  // What the planner of this run is told before its first Plan: the world,
+  // the run and the run's obstacle course (the oracle's truth).
+  RunContext run_context();
 
   // Plays one tick with command (|vx|, |vy| <= max_speed) and senses the
   // next. Returns done(). Must not be called once done.

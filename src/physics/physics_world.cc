@@ -19,27 +19,6 @@ constexpr int kPositionIterations = 3;
 // default skin of 2 slops let disks sink 0.006 into them).
 constexpr float kStaticSkin = 4.0f * b2_linearSlop;
 
-// Counts the robot sensor's contacts with obstacles.
-class RobotContactCounter : public b2ContactListener {
- public:
-  explicit RobotContactCounter(const b2Body* robot) : robot_(robot) {}
-  void BeginContact(b2Contact* contact) override {
-    if (InvolvesRobot(contact)) ++touching_;
-  }
-  void EndContact(b2Contact* contact) override {
-    if (InvolvesRobot(contact)) --touching_;
-  }
-  int touching() const { return touching_; }
-
- private:
-  bool InvolvesRobot(b2Contact* contact) const {
-    return contact->GetFixtureA()->GetBody() == robot_ ||
-           contact->GetFixtureB()->GetBody() == robot_;
-  }
-  const b2Body* robot_;
-  int touching_ = 0;
-};
-
 double BodyEnergy(const b2Body* body) {
   const b2Vec2 v = body->GetLinearVelocity();
   return 0.5 * body->GetMass() * (static_cast<double>(v.x) * v.x + static_cast<double>(v.y) * v.y);
@@ -57,9 +36,6 @@ struct PhysicsWorld::Impl {
   double energy = 0.0;                    // the obstacles' kinetic energy at the start
   double corrected = 0.0;                 // sum of |energy restored| / energy
   double projection_tolerance = 0.0;
-  b2Body* robot = nullptr;
-  std::unique_ptr<RobotContactCounter> contacts;
-  int static_loops = 0;
 
   void AddWalls(int width, int height) {
     b2BodyDef def;
@@ -100,7 +76,6 @@ struct PhysicsWorld::Impl {
       body->CreateFixture(&fixture)->GetShape()->m_radius = kStaticSkin;
     }
     body->SetEnabled(true);
-    static_loops = static_cast<int>(loops.size());
   }
 
   void AddObstacle(const ObstacleSpec& spec) {
@@ -125,24 +100,6 @@ struct PhysicsWorld::Impl {
     body->CreateFixture(&fixture);
     obstacles.push_back(body);
   }
-
-  void AddRobot(const RobotDef& def_robot) {
-    b2BodyDef def;
-    def.type = b2_kinematicBody;
-    def.position = ToB2(CellCentre(def_robot.start));
-    def.allowSleep = false;
-    robot = world.CreateBody(&def);
-    b2CircleShape circle;
-    circle.m_radius = static_cast<float>(def_robot.radius);
-    b2FixtureDef fixture;
-    fixture.shape = &circle;
-    // A sensor: obstacles pass through it, so the robot senses without
-    // pushing (a solid kinematic body would pump energy into them).
-    fixture.isSensor = true;
-    robot->CreateFixture(&fixture);
-    contacts = std::make_unique<RobotContactCounter>(robot);
-    world.SetContactListener(contacts.get());
-  }
 };
 
 PhysicsWorld::PhysicsWorld(const WorldDef& world, const std::vector<ObstacleSpec>& obstacles,
@@ -157,7 +114,6 @@ PhysicsWorld::PhysicsWorld(const WorldDef& world, const std::vector<ObstacleSpec
     impl_->AddStaticOutlines(world.arena);
   }
   for (const ObstacleSpec& spec : obstacles) impl_->AddObstacle(spec);
-  impl_->AddRobot(world.robot);
   impl_->energy = ObstacleKineticEnergy();
 }
 
@@ -175,13 +131,6 @@ void PhysicsWorld::GetObstacles(std::vector<ObstacleState>* out) const {
     s.radius = body->GetFixtureList()->GetShape()->m_radius;
   }
 }
-
-void PhysicsWorld::SetRobot(const Vec2& position, const Vec2& velocity) {
-  impl_->robot->SetTransform(ToB2(position), 0.0f);
-  impl_->robot->SetLinearVelocity(ToB2(velocity));
-}
-
-Vec2 PhysicsWorld::robot_position() const { return FromB2(impl_->robot->GetPosition()); }
 
 void PhysicsWorld::Step(double dt) {
   Impl& m = *impl_;
@@ -212,14 +161,10 @@ void PhysicsWorld::Step(double dt) {
 
 double PhysicsWorld::EnergyCorrected() const { return impl_->corrected; }
 
-bool PhysicsWorld::RobotTouchingObstacle() const { return impl_->contacts->touching() > 0; }
-
 double PhysicsWorld::ObstacleKineticEnergy() const {
   double energy = 0.0;
   for (const b2Body* body : impl_->obstacles) energy += BodyEnergy(body);
   return energy;
 }
-
-int PhysicsWorld::static_loop_count() const { return impl_->static_loops; }
 
 }  // namespace dynav

@@ -1,4 +1,10 @@
-// The Box2D side of a run: walls, static cells, obstacles and the robot.
+// The Box2D side of a run: walls, static cells and obstacles.
+//
+// The robot is not a body here: it never pushes an obstacle, and its
+// crashes are found by exact swept tests (src/collision), so leaving it out
+// keeps the obstacles' motion the same whatever the robot does (a body that
+// moves, even a sensor, changes Box2D's broad-phase tree and with it the
+// order contacts are solved in; docs/MODEL.md, "Pairing").
 //
 // Box2D types stay inside physics_world.cc; the rest of dynav sees obstacle
 // ids (indices) and plain geometry.
@@ -26,8 +32,7 @@ inline constexpr double kEnergyProjectionTolerance = 1e-4;
 class PhysicsWorld {
  public:
   // Builds the arena walls or, on a map, the outline of its static cells,
-  // one dynamic circle per obstacle and the robot (a kinematic sensor at the
-  // start cell centre).
+  // and one dynamic circle per obstacle.
   // Every step that leaves the obstacles' kinetic energy further than
   // projection_tolerance (a fraction) from its starting value is projected
   // back onto it; tests pass infinity to see Box2D's own result.
@@ -41,25 +46,14 @@ class PhysicsWorld {
   // Positions and velocities of every obstacle, in id order.
   void GetObstacles(std::vector<ObstacleState>* out) const;
 
-  // Places the robot at position moving with velocity (units per tick) for
-  // the steps that follow.
-  void SetRobot(const Vec2& position, const Vec2& velocity);
-  Vec2 robot_position() const;
-
   // Advances Box2D by dt ticks (one substep).
   void Step(double dt);
-
-  // Whether Box2D reports the robot sensor overlapping any obstacle now.
-  bool RobotTouchingObstacle() const;
 
   // Total kinetic energy of the obstacles (density 1, so mass = pi r^2).
   double ObstacleKineticEnergy() const;
   // Sum over the run's steps of the energy the projection restored, as a
   // fraction of the starting energy (docs/MODEL.md, "Energy").
   double EnergyCorrected() const;
-
-  // Number of closed outlines the map's static space was traced into.
-  int static_loop_count() const;
 
  private:
   struct Impl;

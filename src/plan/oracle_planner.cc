@@ -5,9 +5,11 @@
 namespace dynav {
 
 void OraclePlanner::StartRun(const RunContext& context) {
+  if (context.truth == nullptr)
+    throw std::logic_error("the oracle needs its run's obstacle course (RunContext::truth; Simulation::run_context)");
   world_ = context.world;
   search_ = std::make_unique<SpaceTimeSearch>(*world_);
-  truth_ = std::make_unique<TrueObstacleFuture>(*world_, context.run_index);
+  truth_ = context.truth;
   path_ = SpaceTimePath{};
   path_start_ = -1;
   tick_ = 0;
@@ -19,8 +21,8 @@ void OraclePlanner::SearchFrom(Cell cell) {
   query.start_tick = tick_;
   query.horizon = world_->max_ticks - tick_;
   query.terminal_cost = &search_->CostToGo();
-  TrueObstacleFuture* truth = truth_.get();
-  path_ = search_->Search(truth->future(), query, [truth](int ticks) { truth->ExtendTo(ticks); });
+  ObstacleTruth* truth = truth_;
+  path_ = search_->Search(truth->Cover(tick_), query, [truth](int ticks) { truth->Cover(ticks); });
   path_start_ = tick_;
 }
 

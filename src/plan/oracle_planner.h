@@ -1,8 +1,9 @@
 // Oracle O (`type: oracle`): the space-time search of planner C run once over
-// the run's true obstacle future to max_ticks, with no sensing limit and no
-// margin. Exact for the robot's move set: when O crashes or times out, no
-// sequence of moves reaches the goal in that run without contact
-// (docs/MODEL.md, "Planners C and O").
+// the run's true obstacle course (RunContext::truth, the very motion the run
+// then shows) to max_ticks, with no sensing limit and no margin. Exact for
+// the robot's move set: when O crashes or times out, no sequence of moves
+// reaches the goal in that run without contact (docs/MODEL.md, "Planners C
+// and O").
 #pragma once
 
 #include <memory>
@@ -10,7 +11,6 @@
 #include "dynav/planner.h"
 #include "dynav/planner_registry.h"
 #include "plan/space_time_search.h"
-#include "sim/true_obstacle_future.h"
 
 namespace dynav {
 
@@ -27,7 +27,7 @@ class OraclePlanner : public Planner {
 
   const WorldDef* world_ = nullptr;
   std::unique_ptr<SpaceTimeSearch> search_;
-  std::unique_ptr<TrueObstacleFuture> truth_;
+  ObstacleTruth* truth_ = nullptr;  // the run's own obstacle course
   SpaceTimePath path_;
   int path_start_ = 0;  // the tick at which path_ begins
   int tick_ = 0;

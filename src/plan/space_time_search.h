@@ -25,7 +25,7 @@
 
 #include "dynav/planner.h"
 #include "dynav/world_def.h"
-#include "plan/obstacle_future.h"
+#include "dynav/obstacle_future.h"
 
 namespace dynav {
 

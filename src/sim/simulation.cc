@@ -11,8 +11,7 @@
 #include "collision/swept_circle.h"
 #include "grid/inflation.h"
 #include "grid/rasterizer.h"
-#include "physics/physics_world.h"
-#include "sim/energy_guard.h"
+#include "sim/obstacle_course.h"
 #include "sim/random.h"
 
 namespace dynav {
@@ -63,19 +62,18 @@ struct Simulation::State {
   State(const WorldDef& w, const PlannerDef& p, int run_index)
       : world(w),
         planner(p),
-        physics(w, PlaceObstacles(w, run_index)),
+        course(w, run_index),
         grid(w.arena.width, w.arena.height),
         robot{w.robot.start, w.robot.max_speed, w.robot.radius} {}
 
   const WorldDef& world;
   const PlannerDef planner;
-  PhysicsWorld physics;
+  ObstacleCourse course;  // the run's obstacles, the same for every planner
   PlanningGrid grid;
   RobotState robot;
   RunRecord record;
   int tick = 0;
   bool done = false;
-  double initial_energy = 0.0;
   std::vector<ObstacleState> before, after;
   std::vector<SensedObstacle> sensed;
 
@@ -96,7 +94,6 @@ Simulation::Simulation(const WorldDef& world, const PlannerDef& planner, int run
   st.record.seed = RunSeed(world.seed, static_cast<std::uint64_t>(run_index));
   st.grid.ResetToStatic(world.arena.blocked);
   InflateStatic(world.robot.radius, &st.grid);
-  st.initial_energy = GuardedStartingEnergy(st.physics.ObstacleKineticEnergy(), run_index);
   if (AtGoal(world, st.robot.cell))
     st.Finish(Outcome::kReached);
   else if (world.max_ticks <= 0)
@@ -116,12 +113,15 @@ const std::vector<SensedObstacle>& Simulation::sensed() const { return state_->s
 const PlanningGrid& Simulation::grid() const { return state_->grid; }
 const RunRecord& Simulation::record() const { return state_->record; }
 RunRecord& Simulation::mutable_record() { return state_->record; }
+RunContext Simulation::run_context() {
+  return RunContext{&state_->world, state_->record.run, &state_->course};
+}
 
 void Simulation::Sense() {
   State& st = *state_;
   if (st.done) return;
   // Sense: the obstacles at the start of the tick.
-  st.physics.GetObstacles(&st.before);
+  st.course.StatesAt(st.tick * st.course.substeps(), &st.before);
   SenseObstacles(st.before, CellCentre(st.robot.cell), st.planner.sensing.sensing_radius, &st.sensed);
   // Rasterize: static cells, then the sensed obstacles with their margins.
   // Only last tick's marks are cleared: a full reset costs O(cells).
@@ -143,16 +143,15 @@ void Simulation::Advance(MoveCommand command, std::vector<BodySample>* samples) 
   RobotState& robot = st.robot;
   RunRecord& record = st.record;
   const int substeps = world.physics.substeps;
-  const double dt = 1.0 / substeps;
   const int tick = st.tick;
   const auto is_static = [&arena](int x, int y) { return arena.IsBlocked(Cell{x, y}); };
   const Vec2 p = CellCentre(robot.cell);
   const Vec2 v(command.vx, command.vy);
   assert(std::abs(command.vx) <= robot.max_speed && std::abs(command.vy) <= robot.max_speed);
 
-  // Act and collide: the robot moves from p to p + v while Box2D steps the
-  // obstacles; each substep is swept exactly against every obstacle, and
-  // the whole move against the static cells and the border.
+  // Act and collide: the robot moves from p to p + v while the obstacles
+  // follow their course; each substep is swept exactly against every
+  // obstacle, and the whole move against the static cells and the border.
   if (samples != nullptr) {
     samples->clear();
     AppendSamples(0, p, v, robot.radius, st.before, samples);
@@ -164,9 +163,7 @@ void Simulation::Advance(MoveCommand command, std::vector<BodySample>* samples) 
     int substep_hit = RunRecord::kHitNone;
     const Vec2 robot_from = p + v * (double(s) / substeps);
     const Vec2 robot_to = p + v * (double(s + 1) / substeps);
-    st.physics.SetRobot(robot_from, v);
-    st.physics.Step(dt);
-    st.physics.GetObstacles(&st.after);
+    st.course.StatesAt(tick * substeps + s + 1, &st.after);
     double substep_min_distance = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < st.after.size() && first_contact < 0.0; ++i) {
       const double contact = st.after[i].radius + robot.radius;
@@ -192,11 +189,7 @@ void Simulation::Advance(MoveCommand command, std::vector<BodySample>* samples) 
     if (samples != nullptr) AppendSamples(s + 1, robot_to, v, robot.radius, st.after, samples);
     std::swap(st.before, st.after);
   }
-  CheckObstacleEnergy(st.initial_energy, st.physics.ObstacleKineticEnergy(), [&] {
-    return "world " + world.name + ", planner " + st.planner.name + ", run " +
-           std::to_string(record.run) + ", tick " + std::to_string(tick);
-  });
-  st.physics.SetRobot(p + v, Vec2::Zero());
+  st.course.ForgetBefore((tick + 1) * substeps);
   record.ticks = tick + 1;
   st.tick = tick + 1;
 
@@ -221,7 +214,7 @@ void Simulation::Advance(MoveCommand command, std::vector<BodySample>* samples) 
 RunRecord SimulateRun(const WorldDef& world, const PlannerDef& planner_def, Planner* planner,
                       int run_index, RunObserver* observer) {
   Simulation sim(world, planner_def, run_index);
-  planner->StartRun(RunContext{&world, run_index});
+  planner->StartRun(sim.run_context());
   CostLayer cost(sim.grid().size());
   std::vector<BodySample> samples;
   PlanTimer timer;

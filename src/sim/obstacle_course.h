@@ -1,0 +1,55 @@
+// The obstacles' motion in one run, simulated once and read by everything
+// that needs it: the tick loop (what the robot meets, what it senses) and
+// the oracle (what it plans against). The robot is not in the physics world,
+// so the course is a function of (world, seed, run) alone and every planner
+// of a run meets it bit for bit (docs/MODEL.md, "Pairing").
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dynav/obstacle_future.h"
+#include "dynav/planner.h"
+#include "dynav/world_def.h"
+#include "physics/physics_world.h"
+
+namespace dynav {
+
+class ObstacleCourse : public ObstacleTruth {
+ public:
+  // Run run_index of world, its obstacles placed as PlaceObstacles places
+  // them. Throws InputError when random placement finds no room.
+  ObstacleCourse(const WorldDef& world, int run_index);
+  ~ObstacleCourse() override;
+
+  int substeps() const { return substeps_; }
+  // The obstacles at boundary b = tick * substeps + k, simulated as far as
+  // needed. b must not precede the last ForgetBefore. Every tick the
+  // simulation ends is checked by the energy guard (sim/energy_guard.h).
+  void StatesAt(int boundary, std::vector<ObstacleState>* out);
+  // Boundaries before b will not be asked for again.
+  void ForgetBefore(int boundary);
+  // The kinetic energy the guard compares with (density 1).
+  double initial_energy() const { return initial_energy_; }
+
+  // ObstacleTruth: centres from the last ForgetBefore on.
+  const ObstacleFuture& Cover(int ticks) override;
+
+ private:
+  void SimulateOneStep();
+
+  std::unique_ptr<PhysicsWorld> physics_;
+  std::string where_;  // "world W, run R", for the energy guard
+  int substeps_;
+  double initial_energy_ = 0.0;
+  int last_boundary_ = 0;  // the last boundary simulated
+  // Centres (in future_) and velocities of every boundary kept, from
+  // future_.first_boundary to the last simulated.
+  ObstacleFuture future_;
+  std::vector<Vec2> velocities_;
+  std::vector<ObstacleState> scratch_;
+  std::vector<Vec2> centres_;
+};
+
+}  // namespace dynav
