@@ -2,8 +2,8 @@
 # The oracle bound over thousands of dense and fast runs (issue 21):
 #   bash scripts/oracle_bound.sh [RUNS_PER_CELL] [ARRIVAL_EVERY]
 # plays RUNS_PER_CELL runs (default 334: 5010 in all) of each of the 15
-# cells of tests/oracle_bound_test.cc (20 to 60 obstacles of radius 3 at
-# speeds 2 to 4) on every core, checks that O loses no run to A, B or C and
+# cells of tests/oracle_bound_test.cc (20 to 60 obstacles at speeds 2 to 4;
+# radius 5.5 up to 40 obstacles, then 3) on every core, checks that O loses no run to A, B or C and
 # that the independent search confirms every run O fails (and, on one run in
 # ARRIVAL_EVERY (default 10) that O reached, that no earlier arrival
 # exists), and writes the table to docs/calibration/oracle_bound.md. Needs a

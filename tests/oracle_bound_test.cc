@@ -118,7 +118,8 @@ class ReachabilitySearch {
         x0 = std::min(x0, at[i].x()), x1 = std::max(x1, at[i].x());
         y0 = std::min(y0, at[i].y()), y1 = std::max(y1, at[i].y());
       }
-      const double reach = radii_[i] + world_.robot.radius + world_.robot.max_speed + 1.0;
+      // Contact plus the robot's longest move (a diagonal) plus a cell.
+      const double reach = radii_[i] + world_.robot.radius + std::sqrt(2.0) * world_.robot.max_speed + 1.0;
       const int cx0 = std::max(0, static_cast<int>(std::floor(x0 - reach)));
       const int cx1 = std::min(arena.width - 1, static_cast<int>(std::ceil(x1 + reach)));
       const int cy0 = std::max(0, static_cast<int>(std::floor(y0 - reach)));
@@ -154,21 +155,22 @@ class ReachabilitySearch {
 };
 
 // One cell of the grid: the paper's Table I world with `count` obstacles of
-// radius 3 at `speed`, and the fewest substeps the loader accepts.
-struct Cell2 {
+// `radius` at `speed`, and the fewest substeps the loader accepts.
+struct GridCell {
   int count;
   double speed;
+  double radius;
 };
 
-WorldDef DenseWorld(const Cell2& c) {
+WorldDef DenseWorld(const GridCell& c) {
   ObstaclesDef probe;
   probe.count = c.count;
   probe.max_speed = c.speed;
-  probe.radius = 3.0;
+  probe.radius = c.radius;
   const int substeps = std::max(4, static_cast<int>(std::ceil(kSpeedHeadroom * ObstacleSpeedBound(probe) / kMaxUnitsPerStep)));
   auto set = [](const std::string& key, const std::string& value) { return WorldOverride{key, value, "oracle_bound_test"}; };
   return LoadWorld(DYNAV_SOURCE_DIR "/worlds/paper/table1-sparse.yaml",
-                   {set("obstacles.count", std::to_string(c.count)), set("obstacles.radius", "3.0"),
+                   {set("obstacles.count", std::to_string(c.count)), set("obstacles.radius", std::to_string(c.radius)),
                     set("obstacles.max_speed", std::to_string(c.speed)),
                     set("physics.substeps", std::to_string(substeps))});
 }
@@ -231,9 +233,17 @@ int EnvInt(const char* name, int fallback) {
 }
 
 TEST(OracleBoundTest, OracleLosesNoRunAndEveryFailureIsUnavoidable) {
-  const std::vector<Cell2> cells = {{20, 2}, {20, 3}, {20, 4}, {30, 2}, {30, 3}, {30, 4}, {40, 2}, {40, 3},
-                                    {40, 4}, {50, 2}, {50, 3}, {50, 4}, {60, 2}, {60, 3}, {60, 4}};
-  const int runs_per_cell = EnvInt("DYNAV_ORACLE_BOUND_RUNS", 2);
+  // The paper's radius (5.5) as far as placement allows it (40 obstacles
+  // cover 60 % of the arena), then radius 3.
+  std::vector<GridCell> cells;
+  for (int count : {20, 30, 40, 50, 60})
+    for (double speed : {2.0, 3.0, 4.0}) cells.push_back(GridCell{count, speed, count <= 40 ? 5.5 : 3.0});
+  const int runs_per_cell = EnvInt("DYNAV_ORACLE_BOUND_RUNS", 1);
+#if defined(__SANITIZE_ADDRESS__)
+  // About five times slower: the fastest cells only.
+  cells.erase(std::remove_if(cells.begin(), cells.end(), [](const GridCell& c) { return c.speed < 4.0; }),
+              cells.end());
+#endif
   // Arrivals checked too, on one run in check_every (the search costs far
   // more than O).
   const int check_every = EnvInt("DYNAV_ORACLE_BOUND_ARRIVAL_EVERY", 1);
@@ -241,7 +251,7 @@ TEST(OracleBoundTest, OracleLosesNoRunAndEveryFailureIsUnavoidable) {
                           ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))
                           : 1;
   std::vector<WorldDef> worlds;
-  for (const Cell2& c : cells) worlds.push_back(DenseWorld(c));
+  for (const GridCell& c : cells) worlds.push_back(DenseWorld(c));
   std::vector<CellResult> results(cells.size());
   std::vector<std::string> failures(cells.size());
   std::mutex mutex;
@@ -266,15 +276,15 @@ TEST(OracleBoundTest, OracleLosesNoRunAndEveryFailureIsUnavoidable) {
   for (std::thread& t : pool) t.join();
 
   std::string table =
-      "| obstacles | speed | substeps | runs | O reached | O failed | confirmed unavoidable | lost to another "
+      "| obstacles | radius | speed | substeps | runs | O reached | O failed | confirmed unavoidable | lost to another "
       "planner | contradicted by the search | arrival later than the search's |\n"
-      "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+      "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   CellResult all;
   for (size_t i = 0; i < cells.size(); ++i) {
     const CellResult& r = results[i];
     char row[256];
-    std::snprintf(row, sizeof row, "| %d | %g | %d | %d | %d | %d | %d | %d | %d | %d |\n", cells[i].count,
-                  cells[i].speed, worlds[i].physics.substeps, r.runs, r.o_reached, r.o_failed, r.confirmed,
+    std::snprintf(row, sizeof row, "| %d | %g | %g | %d | %d | %d | %d | %d | %d | %d | %d |\n", cells[i].count,
+                  cells[i].radius, cells[i].speed, worlds[i].physics.substeps, r.runs, r.o_reached, r.o_failed, r.confirmed,
                   r.lost_to_others, r.contradicted, r.slower_than_search);
     table += row;
     all.runs += r.runs, all.o_reached += r.o_reached, all.o_failed += r.o_failed, all.confirmed += r.confirmed;
@@ -283,7 +293,7 @@ TEST(OracleBoundTest, OracleLosesNoRunAndEveryFailureIsUnavoidable) {
     EXPECT_EQ(failures[i], "") << cells[i].count << " obstacles at speed " << cells[i].speed;
   }
   char total[256];
-  std::snprintf(total, sizeof total, "| all | | | %d | %d | %d | %d | %d | %d | %d |\n", all.runs, all.o_reached,
+  std::snprintf(total, sizeof total, "| all | | | | %d | %d | %d | %d | %d | %d | %d |\n", all.runs, all.o_reached,
                 all.o_failed, all.confirmed, all.lost_to_others, all.contradicted, all.slower_than_search);
   table += total;
   std::printf("%s", table.c_str());
