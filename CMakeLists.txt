@@ -119,6 +119,9 @@ install(TARGETS dynav_base dynav_core EXPORT dynavTargets
 install(DIRECTORY include/dynav DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS dynav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS scripts/sweep_plots.py DESTINATION ${CMAKE_INSTALL_DATADIR}/dynav)
+# The worlds, so that an installed `dynav paper` finds its four worlds (and
+# paper_runs.csv) in PREFIX/share/dynav/worlds/paper from any folder.
+install(DIRECTORY worlds/ DESTINATION ${CMAKE_INSTALL_DATADIR}/dynav/worlds)
 set(DYNAV_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/dynav)
 install(EXPORT dynavTargets NAMESPACE dynav:: DESTINATION ${DYNAV_CMAKE_DIR})
 configure_package_config_file(cmake/dynavConfig.cmake.in

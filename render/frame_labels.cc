@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace dynav {
 namespace {
@@ -13,19 +15,41 @@ struct LegendEntry {
   Swatch swatch;
   Rgba colour;
   const char* label;
+  const char* final_label = nullptr;  // the final frame's, when it differs
 };
 
-constexpr LegendEntry kLegend[] = {
+constexpr LegendEntry kCommonLegend[] = {
     {Swatch::kDisk, kRobotColour, "robot"},
     {Swatch::kLine, kRobotPathColour, "path"},
     {Swatch::kDashedLine, kPlannedPathColour, "plan"},
-    {Swatch::kDisk, kObstacleColour, "obstacle + trail"},
+    {Swatch::kDisk, kObstacleColour, "obstacle + trail", "obstacle at the end + trail"},
     {Swatch::kSquare, kStartColour, "start"},
     {Swatch::kSquare, kGoalColour, "goal"},
     {Swatch::kOutline, kScopeColour, "local scope"},
-    {Swatch::kShade, kRepulsionColour, "repulsion"},
     {Swatch::kSquare, kStaticCellColour, "static"},
 };
+constexpr LegendEntry kRepulsionEntry{Swatch::kShade, kRepulsionColour, "repulsion"};
+constexpr LegendEntry kPredictedEntry{Swatch::kDashedLine, kPredictedColour, "predicted"};
+
+// The frame's legend: the common entries, then the planner's own elements
+// by its type (or by what this frame draws, for a type of one's own), each
+// with the label it has in this frame.
+std::vector<std::pair<LegendEntry, std::string>> LegendOf(const FrameSnapshot& frame) {
+  // The final frame draws the obstacles where the run ended, after the
+  // robot's whole path: say so, or a path seems to run through one.
+  const bool final_frame = !frame.outcome.empty() && frame.outcome != "running";
+  std::vector<std::pair<LegendEntry, std::string>> legend;
+  for (const LegendEntry& entry : kCommonLegend)
+    legend.emplace_back(entry, final_frame && entry.final_label != nullptr ? entry.final_label : entry.label);
+  const bool repulsion = frame.legend_repulsion || !frame.repulsion_cells.empty();
+  const bool predicted = frame.legend_predicted ||
+                         std::any_of(frame.obstacles.begin(), frame.obstacles.end(),
+                                     [](const FrameObstacle& o) { return !o.predicted.empty(); });
+  // Before "static", as the line has always read.
+  if (repulsion) legend.insert(legend.end() - 1, {kRepulsionEntry, kRepulsionEntry.label});
+  if (predicted) legend.emplace_back(kPredictedEntry, kPredictedEntry.label);
+  return legend;
+}
 
 constexpr Rgba kLabelKeyColour{96, 96, 96, 255};
 
@@ -121,19 +145,16 @@ void DrawLabels(const FrameSnapshot& frame, const FrameLayout& layout, TextDrawe
   const int side = std::max(5, layout.legend_font_px * 3 / 4);
   const int swatch_gap = std::max(2, side / 2);
   x = left;
-  // Frames that carry planner C's predictions name them in place of B's
-  // repulsion shading, which C never draws (the line has no room for both).
-  const bool predicted = std::any_of(frame.obstacles.begin(), frame.obstacles.end(),
-                                     [](const FrameObstacle& o) { return !o.predicted.empty(); });
-  for (const LegendEntry& entry : kLegend) {
-    if (predicted && entry.swatch == Swatch::kShade) continue;
+  for (const auto& [entry, label] : LegendOf(frame)) {
     x += DrawSwatch(entry.swatch, entry.colour, x, legend_baseline - side, side, image);
-    x = legend->Draw(entry.label, x + swatch_gap, legend_baseline, kTextColour, image) + side;
+    x = legend->Draw(label, x + swatch_gap, legend_baseline, kTextColour, image) + side;
   }
-  if (predicted) {
-    x += DrawSwatch(Swatch::kDashedLine, kPredictedColour, x, legend_baseline - side, side, image);
-    legend->Draw("predicted", x + swatch_gap, legend_baseline, kTextColour, image);
-  }
+}
+
+std::vector<std::string> FrameLegend(const FrameSnapshot& frame) {
+  std::vector<std::string> labels;
+  for (const auto& entry : LegendOf(frame)) labels.push_back(entry.second);
+  return labels;
 }
 
 }  // namespace dynav

@@ -4,6 +4,7 @@
 # Outputs go to ./out/paper (or the folder given); start with index.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+bash scripts/install_deps.sh
 bash scripts/build.sh
 out="${1:-out/paper}"
 ./build/dynav paper --out "$out"

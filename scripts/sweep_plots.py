@@ -28,6 +28,9 @@ import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.ticker  # noqa: E402
 
 COLOURS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"]
+# One marker per planner, so that lines which coincide (C and O both at 0)
+# stay apart by shape as well as by their sideways offset.
+MARKERS = ["o", "s", "^", "D", "v", "P"]
 
 
 def read_rows(path):
@@ -64,11 +67,21 @@ def safe(text):
     return "".join(c if c.isalnum() or c in "._-" else "-" for c in text)
 
 
-def draw_lines(ax, rows, key, x_of, colour, label, nudge):
-    """One line and Wilson band, and the paper's points, for rows of one group."""
+def planner_offsets(count, xs_all):
+    """Each planner's sideways offset along x, centred on 0: planners' lines
+    drawn side by side, so that equal rates (two planners at 0) do not hide
+    one another; the spacing is 1.2 % of the x range."""
+    step = 0.012 * ((xs_all[-1] - xs_all[0]) or 1.0)
+    return [step * (i - (count - 1) / 2.0) for i in range(count)]
+
+
+def draw_lines(ax, rows, key, x_of, colour, label, nudge, marker="o", width=1.5):
+    """One line and Wilson band, and the paper's points, for rows of one group,
+    drawn nudge to the side of their x."""
     rows = sorted(rows, key=lambda r: x_of[r[key]])
-    xs = [x_of[r[key]] for r in rows]
-    ax.plot(xs, [float(r["crash_rate"]) for r in rows], "-", color=colour, marker="o", markersize=3.5, label=label)
+    xs = [x_of[r[key]] + nudge for r in rows]
+    ax.plot(xs, [float(r["crash_rate"]) for r in rows], "-", color=colour, marker=marker, markersize=3.5,
+            linewidth=width, label=label)
     ax.fill_between(xs, [float(r["crash_lo"]) for r in rows], [float(r["crash_hi"]) for r in rows],
                     color=colour, alpha=0.15, linewidth=0)
     points = 0
@@ -93,8 +106,8 @@ def line_plot(keys, rows, out_dir, title):
     others = [k for k in keys[1:] if len(set(r[k] for r in rows)) > 1]
     groups = list(dict.fromkeys(tuple(r[k] for k in others) for r in rows))
     xs_all = sorted(x_of.values())
-    # The paper's points of different planners side by side, not on top.
-    nudge = 0.012 * ((xs_all[-1] - xs_all[0]) or 1.0)
+    # The planners' lines (and the paper's points) side by side, not on top.
+    offsets = planner_offsets(len(planners), xs_all)
     panels = len(planners) if others else 1
     fig, axes = plt.subplots(1, panels, figsize=(7.5 if panels == 1 else 5.2 * panels, 4.8), sharey=True,
                              squeeze=False)
@@ -102,8 +115,10 @@ def line_plot(keys, rows, out_dir, title):
         ax = axes[0][p_index if others else 0]
         mine = [r for r in rows if r["planner"] == planner]
         if not others:
-            draw_lines(ax, mine, key, x_of, COLOURS[p_index % len(COLOURS)], planner,
-                       nudge * (p_index - (len(planners) - 1) / 2.0))
+            # Each line thinner than the one before: a line drawn over an
+            # equal one leaves its edges showing.
+            draw_lines(ax, mine, key, x_of, COLOURS[p_index % len(COLOURS)], planner, offsets[p_index],
+                       MARKERS[p_index % len(MARKERS)], 1.2 + 0.45 * (len(planners) - 1 - p_index))
             continue
         cmap = matplotlib.colormaps["viridis"]
         for g_index, group in enumerate(groups):
@@ -123,7 +138,13 @@ def line_plot(keys, rows, out_dir, title):
         ax.legend(fontsize=7, loc="best")
     axes[0][0].set_ylabel("crash rate (95 % Wilson band)")
     fig.suptitle(title + (" (" + constants + ")" if constants else ""), fontsize=11)
-    fig.tight_layout()
+    note = None
+    if not others and len(planners) > 1:
+        spread = offsets[-1] - offsets[0]
+        note = ("planners drawn side by side, %s apart along %s, so that equal rates (e.g. two at 0) stay visible"
+                % ("%.3g" % (spread / (len(planners) - 1)), key))
+        fig.text(0.5, 0.01, note, ha="center", va="bottom", fontsize=7, color="#555555")
+    fig.tight_layout(rect=(0, 0.03, 1, 1) if note else (0, 0, 1, 1))
     save(fig, out_dir, "crash-rate-" + safe(key))
 
 

@@ -19,6 +19,7 @@ cd "$(dirname "$0")/.."
 # Each step's wall time, so a slow CI run says where its minutes went.
 step_start=$SECONDS
 step_done() { echo "== $1: $((SECONDS - step_start)) s (total ${SECONDS} s)"; step_start=$SECONDS; }
+bash scripts/install_deps.sh
 bash scripts/build.sh
 step_done "Release build"
 ctest --test-dir build --output-on-failure -j"$(nproc)"

@@ -31,3 +31,17 @@ endif()
 # The pinned SHA-256 of runs.csv for two paper worlds (docs/REPRODUCIBILITY.md).
 add_test(NAME RunsDigests.PaperWorldsAt50Runs
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/runs_digests.sh check $<TARGET_FILE:dynav>)
+
+# The installed dynav from an empty folder: `dynav paper --runs 2` finds the
+# installed paper worlds (tests/install_paper_test.sh).
+add_test(NAME Install.PaperRunsFromThePrefixInAnEmptyFolder
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_paper_test.sh ${PROJECT_BINARY_DIR})
+
+# The sweep's crash-rate plot keeps equal lines apart (scripts/sweep_plots.py),
+# where Debian's python3 has matplotlib (python3-matplotlib).
+execute_process(COMMAND /usr/bin/python3 -c "import matplotlib"
+                RESULT_VARIABLE DYNAV_NO_MATPLOTLIB OUTPUT_QUIET ERROR_QUIET)
+if(DYNAV_NO_MATPLOTLIB EQUAL 0)
+  add_test(NAME SweepPlots.EqualLinesStayApart
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/sweep_plots_test.py)
+endif()

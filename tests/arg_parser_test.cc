@@ -112,13 +112,16 @@ TEST(ArgParserTest, HelpShowsTheDefaults) {
   ASSERT_EQ(run.status, 0);
   EXPECT_EQ(run.out.rfind("usage: dynav run WORLD.yaml... [options]\n", 0), 0u) << run.out;
   EXPECT_NE(run.out.find("-j,--jobs J"), std::string::npos) << run.out;
-  EXPECT_NE(run.out.find("(output is the same for every J) (default: 1)"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("the output is the same for every J (default: 1)"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("output folder (default: out)"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("(default: the world's `runs`)"), std::string::npos) << run.out;
   const CliResult paper = RunDynav("paper --help");
   EXPECT_NE(paper.out.find("paired runs per table (default: 500)"), std::string::npos) << paper.out;
   EXPECT_NE(paper.out.find("(default: out/paper)"), std::string::npos) << paper.out;
+  // A machine's core count is no default to print: the help is the same everywhere.
+  EXPECT_NE(paper.out.find("the default is this machine's core count\n"), std::string::npos) << paper.out;
 }
+
 
 TEST(ArgParserTest, EveryCommandHasHelp) {
   const std::vector<std::string> names = CommandNames();

@@ -42,5 +42,28 @@ TEST(FrameRecorderTest, ReachedFrameEndsOnTheGoalWithTheWholePath) {
   EXPECT_EQ(last.robot_position, CellCentre(Cell{97, 97}));  // 48 moves of (2, 2)
 }
 
+// The legend follows the planner's type, not what a frame happens to show.
+TEST(FrameRecorderTest, LegendFlagsFollowThePlannersType) {
+  const WorldDef world = testing::OpenArena(1);
+  for (const PlannerDef& planner : world.planners) {
+    SCOPED_TRACE(planner.name);
+    std::vector<FrameSnapshot> frames;
+    FrameRecorder recorder(world, planner, 0, 0, [&](const FrameSnapshot& f) { frames.push_back(f); });
+    SimulateRun(world, planner, 0, &recorder);
+    ASSERT_EQ(frames.size(), 1u);
+    EXPECT_EQ(frames[0].legend_repulsion, planner.type == PlannerType::kAstarApf);
+    EXPECT_FALSE(frames[0].legend_predicted);
+  }
+  PlannerDef c;
+  c.name = "C";
+  c.type_name = "predictive";
+  std::vector<FrameSnapshot> frames;
+  FrameRecorder recorded(world, c, 0, 0, [&](const FrameSnapshot& f) { frames.push_back(f); });
+  SimulateRun(world, c, 0, &recorded);
+  ASSERT_EQ(frames.size(), 1u);
+  EXPECT_TRUE(frames[0].legend_predicted);
+  EXPECT_FALSE(frames[0].legend_repulsion);
+}
+
 }  // namespace
 }  // namespace dynav

@@ -10,7 +10,7 @@
 namespace dynav {
 namespace {
 
-PlannerSummary Planner(const std::string& name, int crashed, Interval interval, double iterations,
+PlannerSummary SummaryOf(const std::string& name, int crashed, Interval interval, double iterations,
                        double distance) {
   PlannerSummary p;
   p.planner = name;
@@ -28,12 +28,12 @@ PlannerSummary Planner(const std::string& name, int crashed, Interval interval, 
 std::vector<SweepCellResult> TwoCells() {
   SweepCellResult first;
   first.values = {"1", "1"};
-  first.summary.planners = {Planner("A", 3, {0.0524, 0.3604}, 99.5, 137.25),
-                            Planner("B", 0, {0.0, 0.1611}, 102.0, 140.004)};
+  first.summary.planners = {SummaryOf("A", 3, {0.0524, 0.3604}, 99.5, 137.25),
+                            SummaryOf("B", 0, {0.0, 0.1611}, 102.0, 140.004)};
   SweepCellResult table_one;
   table_one.values = {"5", "1"};
-  table_one.summary.planners = {Planner("A", 10, {0.2993, 0.7007}, 74.01, 100.0056),
-                                Planner("B", 1, {0.0089, 0.2361}, 131.48, 167.6992)};
+  table_one.summary.planners = {SummaryOf("A", 10, {0.2993, 0.7007}, 74.01, 100.0056),
+                                SummaryOf("B", 1, {0.0089, 0.2361}, 131.48, 167.6992)};
   table_one.paper_world = "table1-sparse";
   table_one.paper.table = "I";
   table_one.paper.rows = {{"A", 82.6, 110.8, 0.5, 20}, {"B", 136.35, 179.0, 0.05, 20}};

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "cli_runner.h"
 #include "dynav/input_error.h"
 
 namespace dynav {
@@ -16,10 +17,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Every key with a value other than its default.
+// Every key with a value other than its default (the random obstacles' keys,
+// errors beside a list, are in kRandomObstacles).
 constexpr char kFullWorld[] = R"(
 name: full_world-1.0
-seed: 18446744073709551615
+seed: 9223372036854775807
 runs: 7
 max_ticks: 300
 arena: {width: 40, height: 30}
@@ -31,9 +33,6 @@ robot:
   goal_tolerance: 1.5
 obstacles:
   radius: 2
-  max_speed: 1.25
-  speed: uniform
-  spawn_clearance: 4.5
   list:
     - {position: [10, 10], velocity: [0.5, -0.5], radius: 1}
     - {position: [20.5, 15]}
@@ -81,7 +80,7 @@ TEST(WorldLoader, DefaultsForAnAlmostEmptyWorld) {
 TEST(WorldLoader, EveryKeyIsRead) {
   const WorldDef world = LoadWorldFromString(kFullWorld, "full.yaml");
   EXPECT_EQ(world.name, "full_world-1.0");
-  EXPECT_EQ(world.seed, 18446744073709551615ull);
+  EXPECT_EQ(world.seed, 9223372036854775807ull);
   EXPECT_EQ(world.runs, 7);
   EXPECT_EQ(world.max_ticks, 300);
   EXPECT_EQ(world.arena.width, 40);
@@ -92,9 +91,6 @@ TEST(WorldLoader, EveryKeyIsRead) {
   EXPECT_DOUBLE_EQ(world.robot.radius, 0.25);
   EXPECT_DOUBLE_EQ(world.robot.EffectiveGoalTolerance(), 1.5);
   EXPECT_DOUBLE_EQ(world.obstacles.radius, 2.0);
-  EXPECT_DOUBLE_EQ(world.obstacles.max_speed, 1.25);
-  EXPECT_EQ(world.obstacles.speed, SpeedMode::kUniform);
-  EXPECT_DOUBLE_EQ(world.obstacles.spawn_clearance, 4.5);
   EXPECT_TRUE(world.obstacles.has_list);
   ASSERT_EQ(world.obstacles.list.size(), 2u);
   EXPECT_EQ(world.obstacles.list[0].position, Vec2(10, 10));
@@ -129,6 +125,15 @@ TEST(WorldLoader, EveryKeyIsRead) {
   EXPECT_DOUBLE_EQ(world.reference.rows[0].distance, 20.5);
   EXPECT_DOUBLE_EQ(world.reference.rows[0].failure_rate, 1.0);
   EXPECT_EQ(world.reference.rows[0].runs, 40);
+}
+
+TEST(WorldLoader, RandomObstacleKeysAreRead) {
+  const WorldDef world = LoadWorldFromString(
+      "obstacles: {count: 3, radius: 2, max_speed: 1.25, speed: uniform, spawn_clearance: 4.5}\n", "w.yaml");
+  EXPECT_EQ(world.obstacles.count, 3);
+  EXPECT_DOUBLE_EQ(world.obstacles.max_speed, 1.25);
+  EXPECT_EQ(world.obstacles.speed, SpeedMode::kUniform);
+  EXPECT_DOUBLE_EQ(world.obstacles.spawn_clearance, 4.5);
 }
 
 TEST(WorldLoader, ZeroRandomObstaclesAndAnEmptyList) {
@@ -313,7 +318,7 @@ TEST(WorldLoaderErrors, OutOfRange) {
   ExpectError("robot: {radius: 0}\n", 1, 17, "robot.radius: must be > 0, got 0");
   ExpectError("obstacles: {max_speed: -1}\n", 1, 24, "must be >= 0, got -1");
   ExpectError("obstacles: {spawn_clearance: -0.1}\n", 1, 30, "must be >= 0");
-  ExpectError("seed: -3\n", 1, 7, "seed: expected an integer in [0, 18446744073709551615]");
+  ExpectError("seed: -3\n", 1, 7, "seed: must be an integer in [0, 9223372036854775807], got '-3'");
   ExpectError("runs: 99999999999999999999\n", 1, 7, "must be an integer in [1, 1000000]");
   ExpectError("planners:\n  B: {type: astar-apf, opposite_discount: 0}\n", 2, 43,
               "planners.B.opposite_discount: must be in (0, 1], got 0");
@@ -403,6 +408,88 @@ TEST(WorldLoaderErrors, Names) {
   ExpectError("name: a b\n", 1, 7, "is not a safe name");
   ExpectError("planners:\n  \"A,B\": {type: astar}\n", 2, 3, "planner name 'A,B' is not a safe name");
   ExpectError("planners: {}\n", 1, 11, "planners: lists no planner");
+}
+
+// Every integer key of the page, in a document that sets it to VALUE: each
+// reads through the same reader, so each takes plain digits (and a sign)
+// and rejects `2.0`, `1e1`, `0x10` and a quoted number alike.
+struct IntegerKey {
+  const char* path;
+  std::string yaml_before, yaml_after;  // around VALUE
+  const char* good;
+};
+
+const IntegerKey kIntegerKeys[] = {
+    {"seed", "seed: ", "\n", "+7"},
+    {"runs", "runs: ", "\n", "3"},
+    {"max_ticks", "max_ticks: ", "\n", "30"},
+    {"arena.width", "arena: {height: 100, width: ", "}\n", "100"},
+    {"arena.height", "arena: {width: 100, height: ", "}\n", "100"},
+    {"robot.start[0]", "robot: {start: [", ", 1]}\n", "2"},
+    {"robot.goal[1]", "robot: {goal: [5, ", "]}\n", "6"},
+    {"robot.max_speed", "robot: {max_speed: ", "}\n", "2"},
+    {"obstacles.count", "obstacles: {count: ", "}\n", "3"},
+    {"physics.substeps", "physics: {substeps: ", "}\n", "8"},
+    {"planners.C.horizon", "planners:\n  C: {type: predictive, horizon: ", "}\n", "10"},
+    {"reference.A.runs",
+     "planners: {A: {type: astar}}\nreference:\n  table: I\n  A: {iterations: 1, distance: 2, failure_rate: 0, runs: ",
+     "}\n", "20"},
+};
+
+TEST(WorldLoaderKeyForms, EveryIntegerKeyRejectsTheSameForms) {
+  for (const IntegerKey& key : kIntegerKeys) {
+    SCOPED_TRACE(key.path);
+    EXPECT_NO_THROW(LoadWorldFromString(key.yaml_before + key.good + key.yaml_after, "w.yaml"));
+    for (const std::string bad : {"2.0", "1e1", "0x10", "\"20\"", "2.5", "twenty"}) {
+      try {
+        LoadWorldFromString(key.yaml_before + bad + key.yaml_after, "bad.yaml");
+        ADD_FAILURE() << key.path << ": " << bad << " was accepted";
+      } catch (const InputError& e) {
+        EXPECT_EQ(e.message().rfind(std::string(key.path) + ": expected an integer, got ", 0), 0u) << e.what();
+        EXPECT_GT(e.line(), 0) << e.what();
+      }
+    }
+  }
+}
+
+TEST(WorldLoaderKeyForms, SeedRangeIsTheSeedOptions) {
+  EXPECT_EQ(LoadWorldFromString("seed: 9223372036854775807\n", "w.yaml").seed, 9223372036854775807ull);
+  ExpectError("seed: 9223372036854775808\n", 1, 7, "seed: must be an integer in [0, 9223372036854775807]");
+  ExpectError("seed: 18446744073709551615\n", 1, 7, "seed: must be an integer in [0, 9223372036854775807]");
+  // --seed: the same bounds, in the same words.
+  const auto ok = testing::RunDynav("check worlds/paper/table1-sparse.yaml");
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  const auto cli = testing::RunDynav("run worlds/paper/table1-sparse.yaml --seed 9223372036854775808");
+  EXPECT_EQ(cli.status, 2);
+  EXPECT_NE(cli.err.find("--seed expects an integer in [0, 9223372036854775807]"), std::string::npos) << cli.err;
+}
+
+TEST(WorldLoaderKeyForms, ReferenceTableIsOneOfThePapers) {
+  const std::string rows = "\n  A: {iterations: 1, distance: 2, failure_rate: 0}\n";
+  for (const char* table : {"I", "II", "III", "IV", "\"IV\""})
+    EXPECT_NO_THROW(LoadWorldFromString(std::string("reference:\n  table: ") + table + rows, "w.yaml")) << table;
+  ExpectError("reference:\n  table: V" + rows, 2, 10,
+              "reference.table: unknown value 'V' (expected one of: I, II, III, IV)");
+  ExpectError("reference:\n  table: \"\"" + rows, 2, 10, "reference.table: unknown value ''");
+}
+
+TEST(WorldLoaderKeyForms, TooLongNamesSayTooLong) {
+  const std::string longest(255, 'a'), too_long(256, 'a');
+  EXPECT_EQ(LoadWorldFromString("name: " + longest + "\n", "w.yaml").name, longest);
+  ExpectError("name: " + too_long + "\n", 1, 7, "...' is too long: 256 characters, at most 255");
+  ExpectError("planners:\n  " + too_long + ": {type: astar}\n", 2, 3,
+              "planner name 'aaaa");
+  ExpectError("planners:\n  " + too_long + ": {type: astar}\n", 2, 3, "...' is too long: 256 characters, at most 255");
+}
+
+// Nothing is silently ignored: the random obstacles' keys beside a list.
+TEST(WorldLoaderKeyForms, RandomObstacleKeysBesideAListAreErrors) {
+  EXPECT_NO_THROW(LoadWorldFromString("obstacles:\n  radius: 2\n  list: [{position: [50, 50]}]\n", "w.yaml"));
+  ExpectError("obstacles:\n  list: [{position: [50, 50]}]\n  max_speed: 2\n", 3, 3,
+              "obstacles.max_speed applies to random obstacles (count) only and has no effect beside obstacles.list");
+  ExpectError("obstacles:\n  speed: uniform\n  list: []\n", 2, 3, "obstacles.speed applies to random obstacles");
+  ExpectError("obstacles:\n  list: []\n  spawn_clearance: 1\n", 3, 3,
+              "obstacles.spawn_clearance applies to random obstacles");
 }
 
 TEST(WorldLoaderErrors, Documents) {

@@ -3,6 +3,7 @@
 #include "dynav/world_writer.h"
 
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
 #include <filesystem>
 
@@ -59,8 +60,9 @@ TEST(WorldWriter, DoublesKeepEveryBit) {
 TEST(WorldWriter, StringsWithQuotesAndLineBreaksRoundTrip) {
   WorldDef world = LoadWorldFromString("name: w\nreference: {table: I}\n", "inline.yaml");
   world.reference.table = "a \"b\"\\c\nd\te";
-  const WorldDef again = LoadWorldFromString(FormatWorldYaml(world), "inline.yaml");
-  EXPECT_EQ(again.reference.table, world.reference.table);
+  // The loader takes I..IV only, so read the written scalar back as YAML.
+  const YAML::Node again = YAML::Load(FormatWorldYaml(world));
+  EXPECT_EQ(again["reference"]["table"].as<std::string>(), world.reference.table);
 }
 
 TEST(WorldWriter, ListedObstaclesRoundTrip) {

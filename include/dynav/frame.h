@@ -43,12 +43,20 @@ struct FrameSnapshot {
   // The plan of this tick, robot cell first (may be empty).
   std::vector<Cell> planned_path;
 
+  // What the legend names besides the elements every planner has, set from
+  // the planner's type (a frame that happens to shade nothing still names
+  // B's shading; C's never does): B's repulsion shading, C's predictions.
+  bool legend_repulsion = false;
+  bool legend_predicted = false;
+
   // Labels.
   std::string world_name;
   std::string planner_name;
   int run = 0;
   int tick = 0;
-  std::string outcome;  // "running", "reached", "crashed" or "timeout"
+  // "running", or for the final frame "reached", "crashed" or "timeout":
+  // that frame draws the obstacles where they were when the run ended.
+  std::string outcome;
 };
 
 }  // namespace dynav

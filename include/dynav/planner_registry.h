@@ -27,6 +27,8 @@ class PlannerParams {
   virtual double Number(const std::string& key, double min,
                         double max = std::numeric_limits<double>::infinity(),
                         bool min_open = false) const = 0;
+  // The integer at key (plain digits: `2.0` and `1e1` fail), within [min, max].
+  virtual int Integer(const std::string& key, int min, int max) const = 0;
   // The index in words of the word at key.
   virtual int Choice(const std::string& key, const std::vector<std::string>& words) const = 0;
   [[noreturn]] virtual void Fail(const std::string& key, const std::string& message) const = 0;

@@ -112,6 +112,12 @@ class FrameRenderer {
   std::unique_ptr<Impl> impl_;
 };
 
+// The labels of the figure's legend, left to right: the elements every
+// planner has, B's "repulsion" and C's "predicted" only for those planners
+// (frame.legend_*), and in the final frame "obstacle at the end + trail",
+// since it draws the obstacles where the run ended.
+std::vector<std::string> FrameLegend(const FrameSnapshot& frame);
+
 // Writes image as an 8-bit RGB PNG (zlib level 1, no row filters). The file
 // appears complete or not at all. Throws RenderError when it cannot be written.
 void WritePng(const Image& image, const std::string& path);

@@ -113,6 +113,15 @@ void ArgParser::AddPositionals(const std::string& name, std::vector<std::string>
   impl_->app.add_option(name, *out, help)->option_text("...");
 }
 
+void ArgParser::AddPositional(const std::string& name, std::string* out, const std::string& help) {
+  impl_->app.add_option(name, *out, help)->option_text(" ");
+}
+
+bool ArgParser::Given(const std::string& long_name) const {
+  const CLI::Option* option = impl_->app.get_option_no_throw(long_name);
+  return option != nullptr && option->count() > 0;
+}
+
 bool ArgParser::Parse(const Args& args) {
   CLI::App& app = impl_->app;
   const std::string see = " (see dynav " + impl_->command + " --help)";

@@ -38,12 +38,18 @@ class ArgParser {
                          const std::string& help);
   // The arguments that are not options, in order; name is shown in the help.
   void AddPositionals(const std::string& name, std::vector<std::string>* out, const std::string& help);
+  // The one argument that is not an option (a second is "unexpected
+  // argument"); *out stays empty when none is given.
+  void AddPositional(const std::string& name, std::string* out, const std::string& help);
 
   // Parses args. Returns false when --help was asked for (the help has then
   // been printed). Bad usage throws InputError.
   bool Parse(const Args& args);
 
   void PrintHelp() const;
+
+  // Whether the option (its long name, "--every") was on the command line.
+  bool Given(const std::string& long_name) const;
 
  private:
   struct Impl;

@@ -10,6 +10,7 @@
 #include "base/number_format.h"
 #include "base/text_input.h"
 #include "cli/arg_parser.h"
+#include "cli/installed_data.h"
 #include "cli/run_figures.h"
 #include "cli/world_outputs.h"
 #include "dynav/atomic_file.h"
@@ -26,14 +27,27 @@ namespace {
 
 namespace fs = std::filesystem;
 
+constexpr const char* kPaperWorlds = "worlds/paper";
+constexpr const char* kWorldsHint = " (give the folder of the paper worlds with --worlds DIR)";
+
+// Without --worlds: worlds/paper in the current folder (a source tree), else
+// the copy installed beside this dynav (PREFIX/share/dynav/worlds/paper).
+std::string DefaultPaperWorlds() {
+  std::error_code error;
+  if (fs::is_directory(kPaperWorlds, error)) return kPaperWorlds;
+  const std::string installed = InstalledDataPath(kPaperWorlds);
+  if (fs::is_directory(installed, error)) return installed;
+  throw InputError(kPaperWorlds, std::string("no such folder here, nor installed at ") + installed + kWorldsHint);
+}
+
 std::vector<std::string> PaperWorldFiles(const std::string& folder) {
   std::vector<std::string> files;
   std::error_code error;
   for (const auto& entry : fs::directory_iterator(folder, error))
     if (entry.path().extension() == ".yaml") files.push_back(entry.path().string());
-  if (error) throw InputError(folder, "cannot read the folder: " + error.message());
+  if (error) throw InputError(folder, "cannot read the folder: " + error.message() + kWorldsHint);
   std::sort(files.begin(), files.end());
-  if (files.empty()) throw InputError(folder, "holds no .yaml world files");
+  if (files.empty()) throw InputError(folder, std::string("holds no .yaml world files") + kWorldsHint);
   return files;
 }
 
@@ -69,27 +83,32 @@ std::vector<PaperRun> ReadPaperRows(const std::string& worlds_folder) {
 
 int PaperCommand(const Args& args) {
   ArgParser parser("paper [--runs N] [--out DIR] [options]",
-                   "Runs the four worlds of worlds/paper/ (Tables I-IV of the paper) with paired\n"
+                   "Runs the four paper worlds (Tables I-IV of the paper; --worlds) with paired\n"
                    "runs of their planners (A and B, the paper's; C, predictive, and O, the oracle\n"
                    "bound, beyond it), and writes DIR/index.md (our failure rates, intervals, means\n"
                    "and McNemar p-values beside the paper's, every metric the paper publishes with\n"
                    "a p-value against its 20 rows (paper_runs.csv in the worlds folder), and its\n"
                    "orderings), DIR/summary.json (the same numbers), per table\n"
                    "DIR/NAME/{runs.csv,summary.md,summary.json,table.md}, and figures like\n"
-                   "Figs. 4-7: A beside B for one run of each table, with a GIF of each.");
-  long long runs = 500, seed = -1, jobs = std::max(1u, std::thread::hardware_concurrency()), size = 800;
-  std::string out = "out/paper", worlds_folder = "worlds/paper";
+                   "Figs. 4-7: every planner side by side for one run of each table, with a GIF\n"
+                   "of each.");
+  long long runs = 500, seed = -1, jobs = 0, size = 800;  // jobs 0: the core count
+  std::string out = "out/paper", worlds_folder;
   bool quiet = false, no_figures = false;
   parser.AddInt("-n,--runs", &runs, "N", "paired runs per table", 1, 1000000);
   parser.AddInt("-s,--seed", &seed, "S", "world seed for all four tables (default: each world's own)", 0,
                 std::numeric_limits<long long>::max());
   parser.AddInt("-j,--jobs", &jobs, "J", "worker threads; the default is this machine's core count", 1, 256);
   parser.AddString("-o,--out", &out, "DIR", "output folder");
-  parser.AddString("--worlds", &worlds_folder, "DIR", "folder of the paper worlds");
+  parser.AddString("--worlds", &worlds_folder, "DIR",
+                   "folder of the paper worlds (default: worlds/paper here, else the installed "
+                   "PREFIX/share/dynav/worlds/paper)");
   parser.AddInt("--size", &size, "PX", "figure size in pixels", 64, 4096);
   parser.AddFlag("--no-figures", &no_figures, "skip the figures and GIFs");
   parser.AddFlag("-q,--quiet", &quiet, "no progress bar");
   if (!parser.Parse(args)) return kExitOk;
+  if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
+  if (worlds_folder.empty()) worlds_folder = DefaultPaperWorlds();
 
   const std::vector<PaperRun> paper_rows = ReadPaperRows(worlds_folder);
   std::vector<PaperTableResult> tables;

@@ -41,14 +41,14 @@ int RunPlan(const Args& args) {
   parser.AddString("--from", &from, "X,Y", "start cell");
   parser.AddString("--to", &to, "X,Y", "goal cell");
   parser.AddString("--heuristic", &heuristic_name, "H", kHeuristicHelp);
-  std::vector<std::string> files;
-  parser.AddPositionals("MAP.map", &files, "a MovingAI map file");
+  std::string map_path;
+  parser.AddPositional("MAP.map", &map_path, "a MovingAI map file");
   if (!parser.Parse(args)) return kExitOk;
-  if (files.size() != 1) throw InputError("dynav", "plan expects one MAP.map (see dynav plan --help)");
+  if (map_path.empty()) throw InputError("dynav", "plan expects one MAP.map (see dynav plan --help)");
   if (from.empty() || to.empty()) throw InputError("dynav", "plan needs --from X,Y and --to X,Y");
   const SearchOptions options{ParseHeuristic(heuristic_name), false};
 
-  const MovingAiMap map = LoadMovingAiMap(files[0]);
+  const MovingAiMap map = LoadMovingAiMap(map_path);
   const Cell start = ParseEndpoint("from", from, map);
   const Cell goal = ParseEndpoint("to", to, map);
   const PathResult r =

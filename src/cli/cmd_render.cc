@@ -14,11 +14,12 @@ namespace dynav::cli {
 namespace {
 
 int RenderCommand(const Args& args) {
-  ArgParser parser("render WORLD.yaml --run K --planner P [options]",
+  ArgParser parser("render WORLD.yaml [--run K] [--planner P] [options]",
                    "Simulates run K of the world with planner P and draws it off-screen\n"
                    "(OSMesa): DIR/NAME/P-runK.png, like the paper's Figs. 4-7 (grid, static\n"
                    "cells, obstacle trails, robot path, start, goal, local scope, B's\n"
-                   "repulsion shading, outcome); with --frames every N-th tick as\n"
+                   "repulsion shading, C's predictions, outcome; this last frame draws the\n"
+                   "obstacles where the run ended); with --frames every N-th tick as\n"
                    "DIR/NAME/P-runK-frames/TICK.png, with --gif DIR/NAME/P-runK.gif.");
   long long run = 0, size = kDefaultFrameSize, every = 1;
   std::string planner_name, out = "out";
@@ -29,16 +30,20 @@ int RenderCommand(const Args& args) {
   parser.AddInt("--size", &size, "PX", "image width and height in pixels", 64, 4096);
   parser.AddFlag("--frames", &frames, "also write every N-th frame as PNG");
   parser.AddFlag("--gif", &gif, "also write an animated GIF");
-  parser.AddInt("--every", &every, "N", "draw every N-th tick in frames and GIF", 1, 1000000);
-  std::vector<std::string> paths;
-  parser.AddPositionals("WORLD.yaml", &paths, "the world file");
+  parser.AddInt("--every", &every, "N", "draw every N-th tick in frames and GIF; needs --frames or --gif", 1,
+                1000000);
+  std::string path;
+  parser.AddPositional("WORLD.yaml", &path, "the world file");
   if (!parser.Parse(args)) return kExitOk;
-  if (paths.size() != 1) throw InputError("dynav", "render needs exactly one WORLD.yaml (see dynav render --help)");
+  if (path.empty()) throw InputError("dynav", "render needs a WORLD.yaml (see dynav render --help)");
+  if (parser.Given("--every") && !frames && !gif)
+    throw InputError("dynav", "--every N chooses the ticks of --frames and --gif; give one of them "
+                              "(see dynav render --help)");
 
-  const WorldDef world = LoadWorld(paths[0]);
+  const WorldDef world = LoadWorld(path);
   const std::vector<PlannerDef> planners =
       SelectPlanners(world, planner_name.empty() ? std::vector<std::string>{} : std::vector<std::string>{planner_name});
-  if (planners.empty()) throw InputError(paths[0], "the world has no planner to render");
+  if (planners.empty()) throw InputError(path, "the world has no planner to render");
 
   FigureOptions options;
   options.size_px = static_cast<int>(size);

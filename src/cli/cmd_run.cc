@@ -48,7 +48,7 @@ int RunCommand(const Args& args) {
   parser.AddInt("-s,--seed", &seed, "S", "world seed (default: the world's `seed`)", 0,
                 std::numeric_limits<long long>::max());
   parser.AddString("-p,--planners", &planners, "A,B", "planners to run (default: all in the world)");
-  parser.AddInt("-j,--jobs", &jobs, "J", "worker threads (output is the same for every J)", 1, 256);
+  parser.AddInt("-j,--jobs", &jobs, "J", "worker threads; the output is the same for every J", 1, 256);
   parser.AddString("-o,--out", &out, "DIR", "output folder");
   parser.AddString("--shard", &shard, "K/N", "run only the run indices i with i mod N == K-1");
   parser.AddFlag("--trace", &trace, "also write trace.csv: every body at every substep");

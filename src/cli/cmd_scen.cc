@@ -31,10 +31,10 @@ int RunScen(const Args& args) {
   std::string heuristic_name = "euclidean";
   ArgParser parser("scen MAP.map SCEN.scen [--limit N] [--heuristic H]",
                    "Answers every instance of a MovingAI scenario file with A* by jump point\n"
-                   "search (8-connected, no corner cutting) and prints one CSV row per instance, coordinates as in the\n"
-                   "files (y down), us = microseconds of the query. The last line counts the\n"
-                   "instances whose length matches the optimum within 1e-4 relative; the exit\n"
-                   "status is 1 when any does not.");
+                   "search (8-connected, no corner cutting) and prints one CSV row per\n"
+                   "instance, coordinates as in the files (y down), us = microseconds of the\n"
+                   "query. The last line counts the instances whose length matches the\n"
+                   "optimum within 1e-4 relative; the exit status is 1 when any does not.");
   parser.AddInt("--limit", &limit, "N", "answer only the first N instances (default: all)", 0, 1LL << 40);
   parser.AddString("--heuristic", &heuristic_name, "H", kHeuristicHelp);
   std::vector<std::string> files;

@@ -179,7 +179,7 @@ int SweepCommand(const Args& args) {
   parser.AddInt("-s,--seed", &o.seed, "S", "world seed of every cell (default: the world's `seed`)", 0,
                 std::numeric_limits<long long>::max());
   parser.AddString("-p,--planners", &o.planners, "A,B", "planners to run (default: all in the world)");
-  parser.AddInt("-j,--jobs", &o.jobs, "J", "worker threads (output is the same for every J)", 1, 256);
+  parser.AddInt("-j,--jobs", &o.jobs, "J", "worker threads; the output is the same for every J", 1, 256);
   parser.AddString("-o,--out", &o.out, "DIR", "output folder");
   parser.AddString("--shard", &o.shard, "K/N", "run only the run indices i with i mod N == K-1 of every cell");
   parser.AddFlag("--resume", &o.resume, "continue an interrupted sweep of the same command in DIR");

@@ -21,8 +21,12 @@ void PrintUsage(std::FILE* out) {
   std::fprintf(out,
                "usage: dynav COMMAND [ARGS...]\n\n"
                "Simulates a mobile robot crossing an arena of moving obstacles and\n"
-               "compares path planners (A: A* replanning, B: A* with a collision-course\n"
-               "potential field).\n\ncommands:\n");
+               "compares path planners: the paper's A (A* replanning every tick) and B\n"
+               "(A* with a potential field that switches on for obstacles on a collision\n"
+               "course), dynav's C (type predictive: a space-time search against the\n"
+               "sensed obstacles' predicted paths) and the bound O (type oracle: the same\n"
+               "search against the run's true obstacle future). A world file names its\n"
+               "planners (docs/WORLD_FORMAT.md).\n\ncommands:\n");
   for (const Command& c : Commands()) std::fprintf(out, "  %-8s %s\n", c.name, c.summary);
   std::fprintf(out, "\n`dynav COMMAND --help` describes one command.\n");
 }

@@ -18,6 +18,6 @@ Heuristic ParseHeuristic(const std::string& name);
 PlanningGrid ArenaGrid(const MovingAiMap& map);
 
 // The option text both commands show for --heuristic.
-inline constexpr const char* kHeuristicHelp = "A* heuristic, euclidean (default) or octile";
+inline constexpr const char* kHeuristicHelp = "A* heuristic: euclidean or octile";
 
 }  // namespace dynav::cli

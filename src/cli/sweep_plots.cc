@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <vector>
 
+#include "cli/installed_data.h"
+
 namespace dynav::cli {
 
 namespace fs = std::filesystem;
@@ -19,8 +21,7 @@ std::string PlotScriptPath() {
 #ifdef DYNAV_SOURCE_PLOT_SCRIPT
   if (fs::exists(DYNAV_SOURCE_PLOT_SCRIPT, error)) return DYNAV_SOURCE_PLOT_SCRIPT;
 #endif
-  const fs::path self = fs::read_symlink("/proc/self/exe", error);
-  return (self.parent_path().parent_path() / "share" / "dynav" / "sweep_plots.py").string();
+  return InstalledDataPath("sweep_plots.py");
 }
 
 std::string RunPlotScript(const std::string& sweep_csv, const std::string& out_dir, const std::string& title) {

@@ -67,9 +67,7 @@ namespace {
 
 void ReadPredictiveKeys(const PlannerParams& params, PlannerDef* def) {
   if (params.Has("horizon")) {
-    const double h = params.Number("horizon", 1, 1000);
-    if (h != std::floor(h)) params.Fail("horizon", "horizon must be a whole number of ticks");
-    def->params["horizon"] = h;
+    def->params["horizon"] = params.Integer("horizon", 1, 1000);
   }
   if (params.Has("margin")) def->params["margin"] = params.Number("margin", 0, 100);
 }

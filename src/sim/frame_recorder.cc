@@ -16,6 +16,8 @@ FrameRecorder::FrameRecorder(const WorldDef& world, const PlannerDef& planner, i
   frame_.scope_radius = world.robot.max_speed;
   frame_.world_name = world.name;
   frame_.planner_name = planner.name;
+  frame_.legend_repulsion = planner.type == PlannerType::kAstarApf && planner.type_name.empty();
+  frame_.legend_predicted = planner.TypeName() == "predictive";
   frame_.run = run;
   frame_.outcome = "running";
   frame_.robot_position = CellCentre(world.robot.start);

@@ -12,17 +12,15 @@
 
 namespace dynav {
 
-const char* const kSafeNameRule =
-    "is not a safe name (use letters, digits, '.', '_' and '-', not starting with '.')";
-
-bool IsSafeName(const std::string& name) {
-  if (name.empty() || name.size() > 255 || name[0] == '.') return false;
-  for (char c : name) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '.' || c == '_' || c == '-';
-    if (!ok) return false;
-  }
-  return true;
+std::string NameProblem(const std::string& name) {
+  if (name.size() > kMaxNameLength)
+    return "is too long: " + std::to_string(name.size()) + " characters, at most " +
+           std::to_string(kMaxNameLength);
+  bool ok = !name.empty() && name[0] != '.';
+  for (char c : name)
+    ok = ok && ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
+                c == '_' || c == '-');
+  return ok ? "" : "is not a safe name (use letters, digits, '.', '_' and '-', not starting with '.')";
 }
 
 // Friction is 0 and restitution 1, so the total kinetic energy
@@ -137,7 +135,8 @@ void CheckPlanner(const Checker& check, const PlannerDef& p) {
 
 void ValidateWorld(const WorldDef& world) {
   const Checker check(world);
-  if (!IsSafeName(world.name)) check.Fail("name", yaml::Quote(world.name) + " " + kSafeNameRule);
+  if (const std::string problem = NameProblem(world.name); !problem.empty())
+    check.Fail("name", yaml::Quote(world.name) + " " + problem);
   check.Int("runs", world.runs, 1, kMaxRuns);
   check.Int("max_ticks", world.max_ticks, 1, kMaxTicks);
   const ArenaDef& arena = world.arena;
@@ -162,7 +161,8 @@ void ValidateWorld(const WorldDef& world) {
   if (world.planners.empty()) check.Fail("planners", "lists no planner");
   std::set<std::string> names;
   for (const PlannerDef& p : world.planners) {
-    if (!IsSafeName(p.name)) check.Fail("planners", "planner name " + yaml::Quote(p.name) + " " + kSafeNameRule);
+    if (const std::string problem = NameProblem(p.name); !problem.empty())
+      check.Fail("planners", "planner name " + yaml::Quote(p.name) + " " + problem);
     if (!names.insert(p.name).second) check.Fail("planners." + p.name, "is named twice");
     CheckPlanner(check, p);
   }

@@ -15,6 +15,8 @@ constexpr int kMaxTicks = 1'000'000;
 constexpr int kMaxSubsteps = 64;
 constexpr int kMaxRobotSpeed = 10;         // cells per tick along each axis
 constexpr int kMaxObstacleCount = 100'000;
+// A world's seed: the range of --seed (a signed 64-bit integer's).
+constexpr long long kMaxSeed = 9'223'372'036'854'775'807;
 constexpr size_t kMaxListedObstacles = 10'000;  // the overlap check is pairwise
 // Box2D 2.4 clamps any body's motion to b2_maxTranslation = 2 units per step
 // and keeps the clamped velocity, so a faster obstacle would silently slow
@@ -24,9 +26,12 @@ constexpr double kMaxUnitsPerStep = 2.0;
 // contact solver does not conserve energy exactly.
 constexpr double kSpeedHeadroom = 1.05;
 
-// Names become folder names and CSV fields.
-bool IsSafeName(const std::string& name);
-extern const char* const kSafeNameRule;
+// Names become folder names and CSV fields: letters, digits, '.', '_' and
+// '-', not empty, not starting with '.', at most kMaxNameLength characters.
+constexpr size_t kMaxNameLength = 255;
+// What is wrong with name, e.g. "is too long: 256 characters, at most 255",
+// or "" when it is a safe name.
+std::string NameProblem(const std::string& name);
 
 // The fastest any obstacle can ever move, units per tick (world_loader.cc's
 // CheckSpeedsForPhysics explains the bound).

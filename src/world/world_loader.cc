@@ -15,6 +15,7 @@
 #include "dynav/movingai.h"
 #include "dynav/planner_registry.h"
 #include "dynav/validate_world.h"
+#include "world/world_keys.h"
 #include "world/world_limits.h"
 #include "world/world_overrides.h"
 #include "world/yaml_document.h"
@@ -32,7 +33,7 @@ constexpr std::uintmax_t kMaxFileBytes = 16u << 20;
 
 std::string ReadSafeName(const Value& value) {
   const std::string name = value.AsString();
-  if (!IsSafeName(name)) value.Fail(yaml::Quote(name) + " " + kSafeNameRule);
+  if (const std::string problem = NameProblem(name); !problem.empty()) value.Fail(yaml::Quote(name) + " " + problem);
   return name;
 }
 
@@ -54,7 +55,7 @@ std::string BlockedCellText(Cell cell, const ArenaDef& arena) {
 
 void ReadArena(const Value& value, const std::string& world_folder, ArenaDef* arena) {
   const Mapping map = value.AsMapping();
-  map.AllowOnly({"width", "height", "map"});
+  map.AllowOnly(kArenaKeys);
   if (const auto path = map.Get("map")) {
     for (const char* key : {"width", "height"})
       if (map.Has(key))
@@ -86,7 +87,7 @@ void ReadArena(const Value& value, const std::string& world_folder, ArenaDef* ar
 
 void ReadPhysics(const Value& value, PhysicsDef* physics) {
   const Mapping map = value.AsMapping();
-  map.AllowOnly({"substeps"});
+  map.AllowOnly(kPhysicsKeys);
   if (const auto v = map.Get("substeps")) physics->substeps = v->AsInt(1, kMaxSubsteps);
 }
 
@@ -116,7 +117,7 @@ std::string RobotDiskConflict(Cell cell, double radius, const ArenaDef& arena) {
 
 void ReadRobot(const Value& value, const ArenaDef& arena, RobotDef* robot) {
   const Mapping map = value.AsMapping();
-  map.AllowOnly({"start", "goal", "max_speed", "radius", "goal_tolerance"});
+  map.AllowOnly(kRobotKeys);
   if (const auto v = map.Get("radius")) robot->radius = v->AsDouble(Range::Positive());
   if (const auto v = map.Get("start")) robot->start = ReadCellInArena(*v, arena);
   if (const auto v = map.Get("goal")) robot->goal = ReadCellInArena(*v, arena);
@@ -159,7 +160,7 @@ void CheckSpeedsForPhysics(const Value& at, const ObstaclesDef& obstacles, const
 
 ObstacleSpec ReadListedObstacle(const Value& value, double default_radius) {
   const Mapping map = value.AsMapping();
-  map.AllowOnly({"position", "velocity", "radius"});
+  map.AllowOnly(kListedObstacleKeys);
   ObstacleSpec obstacle;
   obstacle.radius = default_radius;
   obstacle.position = map.Require("position").AsVec2(Range::Finite());
@@ -199,7 +200,7 @@ void CheckListedPlacement(const std::vector<Value>& items, const WorldDef& world
 void ReadObstacles(const Value& value, WorldDef* world) {
   ObstaclesDef& obstacles = world->obstacles;
   const Mapping map = value.AsMapping();
-  map.AllowOnly({"count", "radius", "max_speed", "speed", "spawn_clearance", "list"});
+  map.AllowOnly(kObstaclesKeys);
   if (map.Has("count") && map.Has("list")) {
     // Report at whichever of the two comes second.
     const auto& entries = map.entries();
@@ -209,6 +210,13 @@ void ReadObstacles(const Value& value, WorldDef* world) {
     map.FailKey(second, "obstacles.count and obstacles.list exclude each other: give the "
                         "number of random obstacles or list them, not both");
   }
+  // Nothing is silently ignored: the keys of random obstacles have no
+  // effect on listed ones.
+  if (map.Has("list"))
+    for (const std::string& key : kRandomObstacleKeys)
+      if (map.Has(key))
+        map.FailKey(key, "obstacles." + key + " applies to random obstacles (count) only and has no effect "
+                         "beside obstacles.list: give each listed obstacle its velocity instead");
   if (const auto v = map.Get("count")) obstacles.count = v->AsInt(0, kMaxObstacleCount);
   if (const auto v = map.Get("radius")) {
     obstacles.radius = v->AsDouble(Range::Positive());
@@ -217,9 +225,7 @@ void ReadObstacles(const Value& value, WorldDef* world) {
       v->Fail("a disk of radius " + yaml::FormatNumber(obstacles.radius) + " does not fit in the " +
               ArenaText(arena));
   }
-  if (const auto v = map.Get("max_speed")) {
-    obstacles.max_speed = v->AsDouble(Range::AtLeast(0));
-  }
+  if (const auto v = map.Get("max_speed")) obstacles.max_speed = v->AsDouble(Range::AtLeast(0));
   if (const auto v = map.Get("speed"))
     obstacles.speed = v->AsChoice<SpeedMode>({{"fixed", SpeedMode::kFixed},
                                               {"uniform", SpeedMode::kUniform}});
@@ -249,6 +255,9 @@ class YamlPlannerParams : public PlannerParams {
   double Number(const std::string& key, double min, double max, bool min_open) const override {
     return map_.Require(key).AsDouble(Range{min, max, !min_open, true});
   }
+  int Integer(const std::string& key, int min, int max) const override {
+    return map_.Require(key).AsInt(min, max);
+  }
   int Choice(const std::string& key, const std::vector<std::string>& words) const override {
     return map_.Require(key).AsWordIndex(words);
   }
@@ -259,10 +268,6 @@ class YamlPlannerParams : public PlannerParams {
  private:
   const Mapping& map_;
 };
-
-// The keys every planner has; the rest belong to its type's registration.
-const std::vector<std::string> kCommonPlannerKeys = {"type", "heuristic", "safety_margin",
-                                                     "sensing_radius"};
 
 PlannerDef ReadPlanner(const std::string& name, const Value& value) {
   const Mapping map = value.AsMapping();
@@ -316,8 +321,8 @@ std::vector<PlannerDef> ReadPlanners(const Value& value) {
   if (map.entries().empty()) value.Fail("lists no planner");
   std::vector<PlannerDef> planners;
   for (const Mapping::Entry& entry : map.entries()) {
-    if (!IsSafeName(entry.key))
-      map.FailKey(entry.key, "planner name " + yaml::Quote(entry.key) + " " + kSafeNameRule);
+    if (const std::string problem = NameProblem(entry.key); !problem.empty())
+      map.FailKey(entry.key, "planner name " + yaml::Quote(entry.key) + " " + problem);
     planners.push_back(ReadPlanner(entry.key, entry.value));
   }
   return planners;
@@ -325,7 +330,7 @@ std::vector<PlannerDef> ReadPlanners(const Value& value) {
 
 ReferenceRow ReadReferenceRow(const std::string& planner, const Value& value) {
   const Mapping map = value.AsMapping();
-  map.AllowOnly({"iterations", "distance", "failure_rate", "runs"});
+  map.AllowOnly(kReferenceRowKeys);
   ReferenceRow row;
   row.planner = planner;
   row.iterations = map.Require("iterations").AsDouble(Range::AtLeast(0));
@@ -338,7 +343,7 @@ ReferenceRow ReadReferenceRow(const std::string& planner, const Value& value) {
 // Every key but `table` names one of the world's planners.
 ReferenceDef ReadReference(const Value& value, const std::vector<PlannerDef>& planners) {
   const Mapping map = value.AsMapping();
-  std::vector<std::string> keys = {"table"};
+  std::vector<std::string> keys = kReferenceKeys;
   for (const PlannerDef& planner : planners) keys.push_back(planner.name);
   for (const Mapping::Entry& entry : map.entries())
     if (std::find(keys.begin(), keys.end(), entry.key) == keys.end())
@@ -347,20 +352,18 @@ ReferenceDef ReadReference(const Value& value, const std::vector<PlannerDef>& pl
                                  yaml::JoinNames({keys.begin() + 1, keys.end()}) + ")");
   ReferenceDef reference;
   const Value table = map.Require("table");
-  reference.table = table.AsString();
-  if (reference.table.empty()) table.Fail("expected a table name such as I, got an empty string");
+  reference.table = kPaperTables[static_cast<size_t>(table.AsWordIndex(kPaperTables))];
   for (const Mapping::Entry& entry : map.entries())
     if (entry.key != "table") reference.rows.push_back(ReadReferenceRow(entry.key, entry.value));
   return reference;
 }
 
 WorldDef ReadWorld(const Mapping& root, const std::string& source) {
-  root.AllowOnly({"name", "seed", "runs", "max_ticks", "arena", "robot", "obstacles", "physics",
-                  "planners", "reference"});
+  root.AllowOnly(kTopLevelKeys);
   WorldDef world;
   world.source_path = source;
   if (const auto v = root.Get("name")) world.name = ReadSafeName(*v);
-  if (const auto v = root.Get("seed")) world.seed = v->AsUint64();
+  if (const auto v = root.Get("seed")) world.seed = static_cast<std::uint64_t>(v->AsInteger(0, kMaxSeed));
   if (const auto v = root.Get("runs")) world.runs = v->AsInt(1, kMaxRuns);
   if (const auto v = root.Get("max_ticks")) world.max_ticks = v->AsInt(1, kMaxTicks);
   // Order matters: placement checks read the arena, speed checks the physics.

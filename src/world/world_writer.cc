@@ -93,12 +93,14 @@ std::vector<WorldField> WorldFields(const WorldDef& w) {
   // Spelled out: the default (v_max) is what this run used.
   f.Add({"robot", "goal_tolerance"}, Number(w.robot.EffectiveGoalTolerance()));
   const ObstaclesDef& o = w.obstacles;
-  if (!o.has_list) f.Add({"obstacles", "count"}, std::to_string(o.count));
   f.Add({"obstacles", "radius"}, Number(o.radius));
-  f.Add({"obstacles", "max_speed"}, Number(o.max_speed));
-  f.Add({"obstacles", "speed"}, o.speed == SpeedMode::kUniform ? "uniform" : "fixed");
-  f.Add({"obstacles", "spawn_clearance"}, Number(o.spawn_clearance));
-  if (o.has_list) {
+  // The random obstacles' keys are errors beside a list (world_keys.h).
+  if (!o.has_list) {
+    f.Add({"obstacles", "count"}, std::to_string(o.count));
+    f.Add({"obstacles", "max_speed"}, Number(o.max_speed));
+    f.Add({"obstacles", "speed"}, o.speed == SpeedMode::kUniform ? "uniform" : "fixed");
+    f.Add({"obstacles", "spawn_clearance"}, Number(o.spawn_clearance));
+  } else {
     for (size_t i = 0; i < o.list.size(); ++i) {
       const ObstacleSpec& s = o.list[i];
       f.AddItem({"obstacles", "list", std::to_string(i)},

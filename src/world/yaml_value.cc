@@ -111,25 +111,16 @@ const std::string& Value::PlainScalar(const char* expected) const {
   return node_.Scalar();
 }
 
-int Value::AsInt(int min, int max) const {
+int Value::AsInt(int min, int max) const { return static_cast<int>(AsInteger(min, max)); }
+
+long long Value::AsInteger(long long min, long long max) const {
   const std::string& text = PlainScalar("an integer");
   const Number number = ParseNumber(text);
   if (number.kind != Number::kInteger) Fail("expected an integer, got " + Describe());
   if (number.overflow || number.integer < min || number.integer > max)
     Fail("must be an integer in [" + std::to_string(min) + ", " + std::to_string(max) +
          "], got " + Quote(text));
-  return static_cast<int>(number.integer);
-}
-
-std::uint64_t Value::AsUint64() const {
-  const std::string& text = PlainScalar("an integer");
-  std::uint64_t result = 0;
-  const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), result);
-  if (!digits || ec != std::errc() || ptr != text.data() + text.size())
-    Fail("expected an integer in [0, " +
-         std::to_string(std::numeric_limits<std::uint64_t>::max()) + "], got " + Describe());
-  return result;
+  return number.integer;
 }
 
 double Value::AsDouble(const Range& range) const {

@@ -55,8 +55,10 @@ class Value {
   const std::string& file() const { return file_; }
   Where where() const;
 
+  // Plain decimal digits with an optional sign, in [min, max]: every integer
+  // key reads through these, so `2.0`, `1e1`, `0x10` and `"20"` fail alike.
   int AsInt(int min, int max) const;
-  std::uint64_t AsUint64() const;
+  long long AsInteger(long long min, long long max) const;
   double AsDouble(const Range& range) const;  // NaN and infinities never pass
   std::string AsString() const;
   Cell AsCell() const;                        // [x, y] of two integers

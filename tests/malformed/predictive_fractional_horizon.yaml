@@ -1,3 +1,3 @@
-# expect: :3:25: error: horizon must be a whole number of ticks
+# expect: :3:34: error: planners.C.horizon: expected an integer, got '2.5'
 planners:
   C: {type: predictive, horizon: 2.5}

@@ -1,2 +1,2 @@
-# expect: :2:7: error: seed: expected an integer in [0, 18446744073709551615], got '-1'
+# expect: :2:7: error: seed: must be an integer in [0, 9223372036854775807], got '-1'
 seed: -1

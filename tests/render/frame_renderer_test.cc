@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <string>
 
@@ -106,6 +107,55 @@ TEST(FrameRendererTest, OutcomeIsWrittenInItsColour) {
     for (int x = 400; x < 800; ++x) crashed_pixels += image.At(x, y) == kCrashedColour;
   }
   EXPECT_GT(crashed_pixels, 20);
+}
+
+// The legend names a planner's own elements by its type: B's repulsion,
+// C's predictions, neither for A and O; and the final frame says that the
+// obstacles are drawn where the run ended.
+TEST(FrameRendererTest, LegendNamesThePlannersOwnElements) {
+  auto has = [](const std::vector<std::string>& labels, const std::string& label) {
+    return std::find(labels.begin(), labels.end(), label) != labels.end();
+  };
+  FrameSnapshot a = KnownFrame();
+  a.repulsion_cells.clear();
+  a.outcome = "running";
+  EXPECT_FALSE(has(FrameLegend(a), "repulsion"));
+  EXPECT_FALSE(has(FrameLegend(a), "predicted"));
+  EXPECT_TRUE(has(FrameLegend(a), "obstacle + trail"));
+
+  FrameSnapshot b = a;
+  b.legend_repulsion = true;  // B names its shading even in a frame that shades nothing
+  EXPECT_TRUE(has(FrameLegend(b), "repulsion"));
+
+  FrameSnapshot c = a;
+  c.legend_predicted = true;  // C, also in its final frame, which carries no predictions
+  c.outcome = "reached";
+  const std::vector<std::string> final_c = FrameLegend(c);
+  EXPECT_TRUE(has(final_c, "predicted"));
+  EXPECT_FALSE(has(final_c, "repulsion"));
+  EXPECT_TRUE(has(final_c, "obstacle at the end + trail"));
+  EXPECT_FALSE(has(final_c, "obstacle + trail"));
+}
+
+// What the legend says is what the strip shows: no repulsion swatch in C's.
+TEST(FrameRendererTest, LegendStripHasNoRepulsionSwatchForC) {
+  FrameRenderer renderer(800);
+  auto swatch_pixels = [&](const FrameSnapshot& frame) {
+    const Image image = renderer.Render(frame);
+    const int strip = renderer.PixelAt(frame, Vec2(0.0, frame.height)).y;  // the arena's top edge
+    int count = 0;
+    for (int y = 0; y < strip; ++y)
+      for (int x = 0; x < image.width; ++x) count += image.At(x, y) == BlendOver(kRepulsionColour, kBackgroundColour);
+    return count;
+  };
+  FrameSnapshot c = KnownFrame();
+  c.planner_name = "C";
+  c.repulsion_cells.clear();
+  c.legend_predicted = true;
+  EXPECT_EQ(swatch_pixels(c), 0);
+  FrameSnapshot b = KnownFrame();
+  b.legend_repulsion = true;
+  EXPECT_GT(swatch_pixels(b), 20);
 }
 
 TEST(FrameRendererTest, EveryPixelIsOpaque) {

@@ -55,6 +55,24 @@ TEST(RenderCommandTest, MissingOsmesaIsOneClearErrorAndNoFile) {
   EXPECT_FALSE(std::filesystem::exists(out / "table1-sparse" / "A-run0.png"));
 }
 
+// --every chooses the ticks of --frames and --gif: alone it would do nothing.
+TEST(RenderCommandTest, EveryWithoutFramesOrGifIsAnError) {
+  const auto out = FreshTempDir("render-every");
+  const auto r = RunDynav("render worlds/paper/table1-sparse.yaml --every 5 --out '" + out.string() + "'");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("dynav: error: --every N chooses the ticks of --frames and --gif; give one of them"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(std::filesystem::is_empty(out));
+  // Given, not different from the default, is what counts.
+  EXPECT_EQ(RunDynav("render worlds/paper/table1-sparse.yaml --every 1 --out '" + out.string() + "'").status, 2);
+  // One world file: a second is an unexpected argument.
+  const auto two = RunDynav("render worlds/paper/table1-sparse.yaml worlds/paper/table2-fast-obstacles.yaml");
+  EXPECT_EQ(two.status, 2);
+  EXPECT_NE(two.err.find("unexpected argument 'worlds/paper/table2-fast-obstacles.yaml'"), std::string::npos)
+      << two.err;
+}
+
 TEST(RenderCommandTest, BadInputExitsTwo) {
   EXPECT_EQ(RunDynav("render").status, 2);
   EXPECT_EQ(RunDynav("render worlds/paper/table1-sparse.yaml --planner Z").status, 2);
