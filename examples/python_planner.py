@@ -16,7 +16,7 @@ CLEARANCE = 1.0  # robot radius plus a margin, arena units
 def lookahead(sim):
     x, y = sim.robot_cell
     grid = sim.grid
-    ahead = [(ox + vx, oy + vy, r + CLEARANCE) for ox, oy, vx, vy, r in sim.obstacles]
+    ahead = [(ox + vx, oy + vy, r + CLEARANCE) for ox, oy, vx, vy, r, _ in sim.obstacles]
     best, move = math.inf, (0, 0)
     for dx in range(-sim.max_speed, sim.max_speed + 1):
         for dy in range(-sim.max_speed, sim.max_speed + 1):

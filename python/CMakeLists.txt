@@ -1,11 +1,36 @@
-# env.py is Python source the module runs at import: dynav.Env.
-file(READ ${CMAKE_CURRENT_SOURCE_DIR}/env.py DYNAV_ENV_PY)
-configure_file(env_py.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/env_py.h @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS env.py)
-pybind11_add_module(dynav_python dynav_module.cc)
-target_include_directories(dynav_python PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-set_target_properties(dynav_python PROPERTIES OUTPUT_NAME dynav
-                      LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
-target_link_libraries(dynav_python PRIVATE dynav::core)
+# The Python package dynav: the extension dynav._core (pybind11) and the pure
+# Python files of python/dynav/, laid out in build/python/dynav/ so that
+# PYTHONPATH=build/python imports it from the build tree.
+set(DYNAV_PYTHON_PACKAGE ${PROJECT_BINARY_DIR}/python/dynav)
+pybind11_add_module(dynav_python module.cc args.cc records.cc py_world.cc py_simulation.cc
+                    py_run.cc py_vector_sim.cc vector_sim.cc worker_pool.cc)
+# One file per concept here, and few enough that a unity build gains nothing.
+set_target_properties(dynav_python PROPERTIES OUTPUT_NAME _core UNITY_BUILD OFF
+                      LIBRARY_OUTPUT_DIRECTORY ${DYNAV_PYTHON_PACKAGE})
+target_link_libraries(dynav_python PRIVATE dynav::core Threads::Threads)
 target_compile_options(dynav_python PRIVATE -Wall -Wextra)
-install(TARGETS dynav_python LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages)
+
+file(GLOB DYNAV_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dynav/*.py)
+set(copied)
+foreach(source ${DYNAV_PYTHON_SOURCES})
+  get_filename_component(name ${source} NAME)
+  add_custom_command(OUTPUT ${DYNAV_PYTHON_PACKAGE}/${name}
+                     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${source} ${DYNAV_PYTHON_PACKAGE}/${name}
+                     DEPENDS ${source} VERBATIM)
+  list(APPEND copied ${DYNAV_PYTHON_PACKAGE}/${name})
+endforeach()
+add_custom_target(dynav_python_files ALL DEPENDS ${copied})
+add_dependencies(dynav_python dynav_python_files)
+
+# Where the target Python looks for packages under a prefix: sysconfig's
+# platlib relative to its data directory (the prefix), e.g.
+# lib/python3.11/dist-packages for Debian's python3, which searches
+# /usr/local/lib/python3.11/dist-packages.
+execute_process(
+  COMMAND ${PYTHON_EXECUTABLE} -c
+          "import os, sysconfig; print(os.path.relpath(sysconfig.get_path('platlib'), sysconfig.get_path('data')))"
+  OUTPUT_VARIABLE DYNAV_PYTHON_SITE OUTPUT_STRIP_TRAILING_WHITESPACE)
+set(DYNAV_PYTHON_INSTALL_DIR ${DYNAV_PYTHON_SITE} CACHE STRING
+    "Folder under the install prefix for the Python package dynav")
+install(TARGETS dynav_python LIBRARY DESTINATION ${DYNAV_PYTHON_INSTALL_DIR}/dynav)
+install(FILES ${DYNAV_PYTHON_SOURCES} DESTINATION ${DYNAV_PYTHON_INSTALL_DIR}/dynav)

@@ -6,7 +6,7 @@ packages=(cmake g++ make ninja-build pkg-config
           libosmesa6-dev libpng-dev libgif-dev libfreetype-dev fonts-dejavu-core
           libgtest-dev libbenchmark-dev libboost-graph-dev
           libssl-dev nlohmann-json3-dev  # manifests: SHA-256, reading them back
-          pybind11-dev python3-dev python3-numpy python3-pytest  # the Python module and its tests
+          pybind11-dev python3-dev python3-numpy python3-pytest python3-hypothesis  # the Python module and its tests
           python3-matplotlib chromium  # dynav sweep's plots; the report.html browser test
           slurm-wlm munge parallel   # the single-node Slurm test; GNU parallel (docs/CLUSTER.md)
           libtsan2                   # ThreadSanitizer's runtime for gcc: build-tsan

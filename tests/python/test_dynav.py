@@ -53,6 +53,15 @@ def greedy(sim):
     return (vx, vy)
 
 
+class ObservedSim:
+    """What greedy reads of a Simulation, from an Env observation."""
+
+    def __init__(self, obs):
+        self.robot_cell = tuple(int(v) for v in obs["robot"])
+        self.goal = tuple(int(v) for v in obs["goal"])
+        self.grid = obs["grid"]
+
+
 def test_a_python_planner_through_run_equals_stepping_by_hand():
     world = dynav.load_world(TABLE1)
     through_run = dynav.run(world, greedy, runs=4)
@@ -66,6 +75,9 @@ def test_a_python_planner_through_run_equals_stepping_by_hand():
         assert status == sim.record["outcome"]
         assert status in ("reached", "crashed", "timeout")
         by_hand.append(sim.record)
+    # run names the records after the callable; by hand they are the world's first planner's.
+    assert [r.pop("planner") for r in through_run] == ["greedy"] * 4
+    assert [r.pop("planner") for r in by_hand] == ["A"] * 4
     assert through_run == by_hand
     assert [r["run"] for r in by_hand] == [0, 1, 2, 3]
 
@@ -78,12 +90,15 @@ def test_the_initial_state_is_the_worlds():
     assert sim.goal == (98, 98)
     assert sim.max_speed == 1
     obstacles = sim.obstacles
-    assert obstacles.dtype == np.float64 and obstacles.shape[1] == 5
+    assert obstacles.dtype == np.float64 and obstacles.shape[1] == 6
     grid = sim.grid
     assert grid.dtype == np.uint8 and grid.shape == (100, 100)
-    for x, y, _, _, radius in obstacles:
+    for x, y, _, _, radius, _ in obstacles:
         assert radius > 0
         assert grid[int(y), int(x)] != 0  # indexed [y, x]
+    # The last column is the obstacle's id: distinct indices of the world's obstacles.
+    ids = obstacles[:, 5]
+    assert len(set(ids)) == len(ids) and all(0 <= i < 5 and i == int(i) for i in ids)
     assert sim.step((1, 1)) == "running"
     assert sim.tick == 1 and sim.robot_cell == (2, 2)
     with pytest.raises(ValueError):
@@ -125,15 +140,16 @@ def test_env_plays_the_run_its_seed_names():
     obs, info = env.reset(seed=3)
     assert info == {"run": 3, "outcome": "running"}
     assert tuple(obs["robot"]) == (1, 1) and tuple(obs["goal"]) == (98, 98)
-    assert obs["grid"].shape == (100, 100) and obs["obstacles"].shape[1] == 5
+    assert obs["grid"].shape == (100, 100) and obs["obstacles"].shape == (5, 6)
     total, steps = 0.0, 0
     terminated = truncated = False
     while not (terminated or truncated):
-        sim = env.sim
-        obs, reward, terminated, truncated, info = env.step(greedy(sim))
+        obs, reward, terminated, truncated, info = env.step(greedy(ObservedSim(obs)))
         total += reward
         steps += 1
     by_hand = dynav.run(world, greedy, runs=4)[3]
+    assert by_hand["planner"] == "greedy"  # run records a callable's name
+    by_hand["planner"] = "A"  # the Env's runs are sensed and named as the world's first planner
     assert info["record"] == by_hand
     assert reward == {"reached": 1.0, "crashed": -1.0, "timeout": -0.001}[by_hand["outcome"]]
     assert terminated == (by_hand["outcome"] != "timeout") and truncated == (not terminated)

@@ -1,0 +1,103 @@
+#include "args.h"
+
+#include <cmath>
+#include <limits>
+
+namespace dynav_python {
+
+std::string Describe(py::handle value) {
+  std::string text;
+  try {
+    text = py::repr(value).cast<std::string>();
+  } catch (const py::error_already_set&) {
+    text = "<unprintable>";
+  }
+  if (text.size() > 60) text = text.substr(0, 57) + "...";
+  return text + " (" + std::string(Py_TYPE(value.ptr())->tp_name) + ")";
+}
+
+long long IntArg(py::handle value, const std::string& name, long long lo, long long hi) {
+  if (PyBool_Check(value.ptr()) || !PyIndex_Check(value.ptr()))
+    throw py::type_error(name + " must be an integer, got " + Describe(value));
+  const py::int_ number = py::reinterpret_steal<py::int_>(PyNumber_Index(value.ptr()));
+  if (!number) throw py::error_already_set();
+  int overflow = 0;
+  const long long v = PyLong_AsLongLongAndOverflow(number.ptr(), &overflow);
+  if (overflow != 0 || v < lo || v > hi)
+    throw py::value_error(name + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                          "], got " + Describe(value));
+  return v;
+}
+
+double FloatArg(py::handle value, const std::string& name) {
+  if (PyBool_Check(value.ptr()) || PyUnicode_Check(value.ptr()) || PyBytes_Check(value.ptr()) ||
+      !(PyFloat_Check(value.ptr()) || PyIndex_Check(value.ptr()) ||
+        (Py_TYPE(value.ptr())->tp_as_number && Py_TYPE(value.ptr())->tp_as_number->nb_float)))
+    throw py::type_error(name + " must be a number, got " + Describe(value));
+  const double v = PyFloat_AsDouble(value.ptr());
+  if (v == -1.0 && PyErr_Occurred()) throw py::error_already_set();
+  if (!std::isfinite(v)) throw py::value_error(name + " must be finite, got " + Describe(value));
+  return v;
+}
+
+std::string StrArg(py::handle value, const std::string& name) {
+  if (!PyUnicode_Check(value.ptr())) throw py::type_error(name + " must be a str, got " + Describe(value));
+  return value.cast<std::string>();
+}
+
+WorldPtr WorldArg(py::handle value, const std::string& name) {
+  const py::object type = py::module_::import("dynav._core").attr("World");
+  if (!py::isinstance(value, type))
+    throw py::type_error(name + " must be a dynav.World (from dynav.load_world, World.from_yaml or "
+                         "World.from_dict), got " + Describe(value));
+  return value.cast<WorldPtr>();
+}
+
+namespace {
+
+// One velocity component: an integer, or a float that is one (1.0, not 1.7).
+int Component(py::handle item, const char* axis, int max_speed, const std::string& context) {
+  const std::string expected = std::string(", expected an integer in [-") + std::to_string(max_speed) +
+                               ", " + std::to_string(max_speed) + "]";
+  long long v = 0;
+  if (PyBool_Check(item.ptr())) {
+    throw py::type_error(context + ": " + axis + " is " + Describe(item) + expected);
+  } else if (PyIndex_Check(item.ptr())) {
+    int overflow = 0;
+    const py::int_ number = py::reinterpret_steal<py::int_>(PyNumber_Index(item.ptr()));
+    if (!number) throw py::error_already_set();
+    v = PyLong_AsLongLongAndOverflow(number.ptr(), &overflow);
+    if (overflow != 0) v = std::numeric_limits<long long>::max();
+  } else if (PyFloat_Check(item.ptr()) || (py::hasattr(item, "__float__") && !PyUnicode_Check(item.ptr()))) {
+    const double f = PyFloat_AsDouble(item.ptr());
+    if (f == -1.0 && PyErr_Occurred()) throw py::error_already_set();
+    if (!std::isfinite(f) || f != std::floor(f))
+      throw py::value_error(context + ": " + axis + " is " + Describe(item) + expected);
+    v = std::fabs(f) > 1e18 ? std::numeric_limits<long long>::max() : static_cast<long long>(f);
+  } else {
+    throw py::type_error(context + ": " + axis + " is " + Describe(item) + expected);
+  }
+  if (v < -max_speed || v > max_speed)
+    throw py::value_error(context + ": " + axis + " = " + py::str(item).cast<std::string>() +
+                          " lies outside [-" + std::to_string(max_speed) + ", " +
+                          std::to_string(max_speed) + "] (the robot's max_speed)");
+  return static_cast<int>(v);
+}
+
+}  // namespace
+
+dynav::MoveCommand CommandArg(py::handle value, int max_speed, const std::string& context) {
+  // A str is a sequence too: "11" must not become (1, 1).
+  const bool pair = !PyUnicode_Check(value.ptr()) && !PyBytes_Check(value.ptr()) &&
+                    !PyDict_Check(value.ptr()) && PySequence_Check(value.ptr()) &&
+                    PySequence_Size(value.ptr()) == 2;
+  if (PyErr_Occurred()) PyErr_Clear();  // a sequence without a length
+  if (!pair)
+    throw py::type_error(context + ": expected a move (vx, vy) of two integers, got " + Describe(value));
+  const py::object vx = py::reinterpret_steal<py::object>(PySequence_GetItem(value.ptr(), 0));
+  const py::object vy = py::reinterpret_steal<py::object>(PySequence_GetItem(value.ptr(), 1));
+  if (!vx || !vy) throw py::error_already_set();
+  return {Component(vx, "vx", max_speed, context), Component(vy, "vy", max_speed, context)};
+}
+
+}  // namespace dynav_python

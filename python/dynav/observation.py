@@ -1,0 +1,36 @@
+"""The observation space of one dynav run (Env) and its batch (VectorEnv)."""
+import numpy as np
+
+from .spaces import Box, Dict, MultiDiscrete
+
+OBSTACLE_COLUMNS = ("x", "y", "vx", "vy", "radius", "id")
+
+
+def single_spaces(core):
+    """(observation_space, action_space) of one env of the VectorSim core."""
+    w, h, k, v = core.width, core.height, core.max_obstacles, core.max_speed
+    cell_high = np.array([w - 1, h - 1], dtype=np.int64)
+    # Obstacle rows: positions and velocities unbounded (Box2D may bounce an
+    # obstacle past max_speed for a moment), radius >= 0, id in [-1, k-1]
+    # where -1 marks a padding row (fewer than k obstacles sensed).
+    low = np.full((k, 6), -np.inf)
+    high = np.full((k, 6), np.inf)
+    low[:, 4], low[:, 5], high[:, 5] = 0.0, -1.0, k - 1
+    observation = Dict({
+        "robot": Box(0, cell_high, shape=(2,), dtype=np.int64),
+        "goal": Box(0, cell_high, shape=(2,), dtype=np.int64),
+        "obstacles": Box(low, high, shape=(k, 6), dtype=np.float64),
+        "grid": Box(0, 1, shape=(h, w), dtype=np.uint8),
+    })
+    action = MultiDiscrete([2 * v + 1, 2 * v + 1], dtype=np.int64, start=[-v, -v])
+    return observation, action
+
+
+def batch_spaces(observation, action, n):
+    """The spaces of n stacked envs, as gymnasium.vector.utils.batch_space."""
+    def box(space):
+        return Box(np.broadcast_to(space.low, (n,) + space.shape), np.broadcast_to(space.high, (n,) + space.shape),
+                   shape=(n,) + space.shape, dtype=space.dtype)
+    batched = Dict({key: box(space) for key, space in observation.spaces.items()})
+    actions = MultiDiscrete(np.tile(action.nvec, (n, 1)), dtype=np.int64, start=np.tile(action.start, (n, 1)))
+    return batched, actions

@@ -1,0 +1,147 @@
+#include "py_simulation.h"
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <climits>
+
+#include "bindings.h"
+#include "dynav/spl.h"
+
+namespace dynav_python {
+
+using dynav::Simulation;
+
+namespace {
+
+dynav::PlannerDef Labelled(dynav::PlannerDef def, const std::string& label) {
+  if (!label.empty()) def.name = label;
+  return def;
+}
+
+py::object ReadOnly(py::array array) {
+  array.attr("flags").attr("writeable") = false;
+  return std::move(array);
+}
+
+// Rows x, y, vx, vy, radius, id of the obstacles sensed this tick.
+py::object ObstacleArray(const Simulation& sim) {
+  const auto& sensed = sim.sensed();
+  py::array_t<double> out({static_cast<py::ssize_t>(sensed.size()), py::ssize_t{6}});
+  double* row = out.mutable_data();
+  for (const dynav::SensedObstacle& o : sensed) {
+    for (double v : {o.position.x(), o.position.y(), o.velocity.x(), o.velocity.y(), o.radius,
+                     static_cast<double>(o.id)})
+      *row++ = v;
+  }
+  return ReadOnly(std::move(out));
+}
+
+// [y, x] is the grid's own row-major index y * width + x.
+py::object GridArray(const Simulation& sim) {
+  const dynav::PlanningGrid& g = sim.grid();
+  py::array_t<std::uint8_t> out({static_cast<py::ssize_t>(g.height()), static_cast<py::ssize_t>(g.width())});
+  std::uint8_t* cell = out.mutable_data();
+  const dynav::CellState* state = g.data();
+  const int n = g.size();
+  for (int i = 0; i < n; ++i) cell[i] = state[i] != dynav::CellState::kFree;
+  return ReadOnly(std::move(out));
+}
+
+std::shared_ptr<PySimulation> Replay(WorldPtr world, const std::string& planner, int run,
+                                     const std::string& label, const std::vector<std::pair<int, int>>& moves) {
+  auto s = std::make_shared<PySimulation>(world, PlannerNamed(*world, py::str(planner)), run, label);
+  for (const auto& [vx, vy] : moves) {
+    if (s->sim.done()) throw py::value_error("Simulation state plays past the end of its run");
+    s->Step(CommandArg(py::make_tuple(vx, vy), s->sim.robot().max_speed, "Simulation state"));
+  }
+  return s;
+}
+
+py::tuple State(const PySimulation& s) {
+  std::vector<std::pair<int, int>> moves;
+  moves.reserve(s.moves.size());
+  for (const dynav::MoveCommand& c : s.moves) moves.emplace_back(c.vx, c.vy);
+  return py::make_tuple(std::const_pointer_cast<dynav::WorldDef>(s.world), s.def.name, s.sim.record().run,
+                        s.sim.planner().name, moves);
+}
+
+}  // namespace
+
+PySimulation::PySimulation(WorldPtr w, const dynav::PlannerDef& d, int run, const std::string& label)
+    : world(std::move(w)), def(d), sim(*world, Labelled(d, label), run) {}
+
+const char* PySimulation::Step(dynav::MoveCommand command) {
+  if (sim.done()) throw py::value_error("Simulation.step: the run has ended (" +
+                                        std::string(dynav::OutcomeName(sim.record().outcome)) + ")");
+  moves.push_back(command);
+  sim.Step(command);
+  return sim.done() ? dynav::OutcomeName(sim.record().outcome) : "running";
+}
+
+void BindSimulation(py::module_& m) {
+  py::class_<PySimulation, std::shared_ptr<PySimulation>>(m, "Simulation")
+      .def(py::init([](py::object world, py::object run, py::object planner) {
+             const WorldPtr w = WorldArg(world);
+             const int index = static_cast<int>(IntArg(run, "run", 0, INT_MAX));
+             return std::make_shared<PySimulation>(w, PlannerNamed(*w, planner), index, "");
+           }),
+           py::arg("world"), py::arg("run") = 0, py::arg("planner") = "",
+           "Run `run` of world, in the state run `run` of `dynav run` starts from; planner "
+           "names whose sensing it uses (the world's first by default).")
+      .def_property_readonly("world", [](const PySimulation& s) { return std::const_pointer_cast<dynav::WorldDef>(s.world); })
+      .def_property_readonly("run", [](const PySimulation& s) { return s.sim.record().run; })
+      .def_property_readonly("planner", [](const PySimulation& s) { return s.sim.planner().name; })
+      .def_property_readonly("tick", [](const PySimulation& s) { return s.sim.tick(); })
+      .def_property_readonly("robot_cell", [](const PySimulation& s) {
+        return std::make_pair(s.sim.robot().cell.x, s.sim.robot().cell.y);
+      })
+      .def_property_readonly("goal", [](const PySimulation& s) {
+        return std::make_pair(s.sim.goal().x, s.sim.goal().y);
+      })
+      .def_property_readonly("max_speed", [](const PySimulation& s) { return s.sim.robot().max_speed; })
+      .def_property_readonly("obstacles", [](PySimulation& s) {
+        if (s.obstacles_tick != s.sim.tick()) {
+          s.obstacles = ObstacleArray(s.sim);
+          s.obstacles_tick = s.sim.tick();
+        }
+        return s.obstacles;
+      }, "float64 (N, 6): x, y, vx, vy, radius, id of the obstacles sensed this tick (read-only)")
+      .def_property_readonly("grid", [](PySimulation& s) {
+        if (s.grid_tick != s.sim.tick()) {
+          s.grid = GridArray(s.sim);
+          s.grid_tick = s.sim.tick();
+        }
+        return s.grid;
+      }, "uint8 (height, width), [y, x]: 1 where the planners see a blocked cell (read-only)")
+      .def("step", [](PySimulation& s, py::object velocity) {
+        return s.Step(CommandArg(velocity, s.sim.robot().max_speed, "Simulation.step"));
+      }, py::arg("velocity"), "Plays one tick; returns 'running', 'reached', 'crashed' or 'timeout'.")
+      .def_property_readonly("done", [](const PySimulation& s) { return s.sim.done(); })
+      .def_property_readonly("record", [](const PySimulation& s) -> py::object {
+        if (!s.sim.done()) return py::none();
+        dynav::RunRecord r = s.sim.record();
+        r.spl = dynav::Spl(dynav::FreeShortestDistance(s.sim.world()), r);  // as RunBatch sets it
+        return RecordDict(r);
+      })
+      // Pickled and copied as (world, planner, run, label, moves): the run is
+      // deterministic, so replaying the moves gives the same state.
+      .def(py::pickle(&State, [](py::tuple t) {
+        if (t.size() != 5) throw py::value_error("bad Simulation pickle state");
+        const WorldPtr w = WorldArg(t[0]);
+        return Replay(w, StrArg(t[1], "planner"), static_cast<int>(IntArg(t[2], "run", 0, INT_MAX)),
+                      StrArg(t[3], "label"), t[4].cast<std::vector<std::pair<int, int>>>());
+      }))
+      .def("__copy__", [](const PySimulation& s) {
+        const py::tuple t = State(s);
+        return Replay(s.world, s.def.name, s.sim.record().run, s.sim.planner().name,
+                      t[4].cast<std::vector<std::pair<int, int>>>());
+      })
+      .def("__deepcopy__", [](const PySimulation& s, py::object) {
+        const py::tuple t = State(s);
+        return Replay(s.world, s.def.name, s.sim.record().run, s.sim.planner().name,
+                      t[4].cast<std::vector<std::pair<int, int>>>());
+      }, py::arg("memo"));
+}
+
+}  // namespace dynav_python

@@ -1,0 +1,134 @@
+#include "vector_sim.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstring>
+
+#include "dynav/spl.h"
+
+namespace dynav_python {
+
+using dynav::Outcome;
+
+namespace {
+
+double GoalDistance(const dynav::Simulation& sim) {
+  const dynav::Cell c = sim.robot().cell, g = sim.goal();
+  return std::hypot(static_cast<double>(c.x - g.x), static_cast<double>(c.y - g.y));
+}
+
+EnvStatus StatusOf(const dynav::Simulation& sim) {
+  if (!sim.done()) return EnvStatus::kRunning;
+  switch (sim.record().outcome) {
+    case Outcome::kReached: return EnvStatus::kReached;
+    case Outcome::kCrashed: return EnvStatus::kCrashed;
+    default: return EnvStatus::kTimeout;
+  }
+}
+
+}  // namespace
+
+VectorSim::VectorSim(std::shared_ptr<const dynav::WorldDef> world, dynav::PlannerDef planner,
+                     int num_envs, int threads, RewardDef reward)
+    : world_(std::move(world)),
+      planner_(std::move(planner)),
+      reward_(reward),
+      max_obstacles_(world_->obstacles.has_list ? static_cast<int>(world_->obstacles.list.size())
+                                                : world_->obstacles.count),
+      shortest_(dynav::FreeShortestDistance(*world_)),
+      envs_(num_envs),
+      pool_(std::min(threads, num_envs)) {}
+
+void VectorSim::Observe(int i, const ObservationBuffers& obs) const {
+  const dynav::Simulation& sim = *envs_[i].sim;
+  std::int64_t* robot = obs.robot + 2 * i;
+  robot[0] = sim.robot().cell.x;
+  robot[1] = sim.robot().cell.y;
+  std::int64_t* goal = obs.goal + 2 * i;
+  goal[0] = sim.goal().x;
+  goal[1] = sim.goal().y;
+
+  double* row = obs.obstacles + static_cast<std::size_t>(i) * max_obstacles_ * kObstacleColumns;
+  const auto& sensed = sim.sensed();
+  assert(static_cast<int>(sensed.size()) <= max_obstacles_);
+  for (const dynav::SensedObstacle& o : sensed) {
+    *row++ = o.position.x();
+    *row++ = o.position.y();
+    *row++ = o.velocity.x();
+    *row++ = o.velocity.y();
+    *row++ = o.radius;
+    *row++ = o.id;
+  }
+  for (int k = static_cast<int>(sensed.size()); k < max_obstacles_; ++k) {
+    std::fill(row, row + kObstacleColumns - 1, 0.0);
+    row[kObstacleColumns - 1] = -1.0;
+    row += kObstacleColumns;
+  }
+
+  // [y, x] is the grid's own row-major index y * width + x.
+  const dynav::PlanningGrid& g = sim.grid();
+  const int n = g.size();
+  std::uint8_t* cell = obs.grid + static_cast<std::size_t>(i) * n;
+  const dynav::CellState* state = g.data();
+  for (int k = 0; k < n; ++k) cell[k] = state[k] != dynav::CellState::kFree;
+}
+
+void VectorSim::Reset(const std::vector<int>& runs, const ObservationBuffers& obs, std::int64_t* run_out) {
+  assert(static_cast<int>(runs.size()) == num_envs());
+  started_ = false;
+  pool_.ParallelFor(num_envs(), [&](int i) {
+    envs_[i].sim = std::make_unique<dynav::Simulation>(*world_, planner_, runs[i]);
+    envs_[i].run = runs[i];
+    envs_[i].ended = false;
+    Observe(i, obs);
+  });
+  started_ = true;
+  for (int i = 0; i < num_envs(); ++i) run_out[i] = runs[i];
+  next_run_ = runs.empty() ? next_run_ : *std::max_element(runs.begin(), runs.end()) + 1;
+}
+
+EnvStatus VectorSim::Play(int i, dynav::MoveCommand command, double* reward) {
+  Slot& env = envs_[i];
+  const double before = GoalDistance(*env.sim);
+  env.sim->Step(command);
+  const EnvStatus status = StatusOf(*env.sim);
+  *reward = status == EnvStatus::kReached   ? reward_.reached
+            : status == EnvStatus::kCrashed ? reward_.crashed
+                                            : reward_.tick;
+  if (reward_.progress != 0.0) *reward += reward_.progress * (before - GoalDistance(*env.sim));
+  if (status != EnvStatus::kRunning) {
+    env.ended = true;
+    env.last_record = env.sim->record();
+    env.last_record.spl = dynav::Spl(shortest_, env.last_record);
+  }
+  return status;
+}
+
+void VectorSim::Step(const std::int64_t* actions, const StepBuffers& out) {
+  assert(started_);
+  // Autoreset runs are handed out here, in env order, so that they do not
+  // depend on which thread finishes first.
+  for (Slot& env : envs_)
+    if (env.ended) env.pending_run = next_run_++;
+  pool_.ParallelFor(num_envs(), [&](int i) {
+    Slot& env = envs_[i];
+    EnvStatus status = EnvStatus::kRunning;
+    out.reward[i] = 0.0;
+    if (env.ended) {
+      env.sim = std::make_unique<dynav::Simulation>(*world_, planner_, env.pending_run);
+      env.run = env.pending_run;
+      env.ended = false;
+    } else {
+      status = Play(i, {static_cast<int>(actions[2 * i]), static_cast<int>(actions[2 * i + 1])},
+                    &out.reward[i]);
+    }
+    out.terminated[i] = status == EnvStatus::kReached || status == EnvStatus::kCrashed;
+    out.truncated[i] = status == EnvStatus::kTimeout;
+    out.status[i] = static_cast<std::uint8_t>(status);
+    out.run[i] = env.run;
+    Observe(i, out.obs);
+  });
+}
+
+}  // namespace dynav_python
