@@ -16,7 +16,7 @@ namespace dynav_python {
 
 namespace {
 
-constexpr long long kMaxEnvs = 65536;
+constexpr long long kMaxEnvs = 4096;  // about 100 MB of Table I runs
 constexpr long long kMaxThreads = 256;
 
 // Output arrays: leading dimension num_envs, or none when single.

@@ -28,17 +28,18 @@ WorldPtr FromYaml(py::handle text, py::handle source) {
 WorldPtr FromPath(py::handle path) {
   py::object fs;
   try {
-    fs = py::module_::import("os").attr("fsdecode")(path);  // os.fspath, bytes decoded
+    // os.fspath, then the file system's bytes (a str may hold surrogate escapes).
+    fs = py::module_::import("os").attr("fsencode")(path);
   } catch (const py::error_already_set& e) {
     if (!e.matches(PyExc_TypeError)) throw;
     throw py::type_error("path must be a str or os.PathLike, got " + Describe(path));
   }
-  const std::string text = fs.cast<std::string>();
+  const std::string text = py::reinterpret_borrow<py::bytes>(fs);
   std::error_code error;
   if (text.find('\0') != std::string::npos) throw py::value_error("path contains a NUL character");
   if (!std::filesystem::exists(text, error)) {
     PyErr_SetObject(PyExc_FileNotFoundError,
-                    py::make_tuple(ENOENT, "no such world file", text).ptr());
+                    py::make_tuple(ENOENT, "no such world file", py::module_::import("os").attr("fsdecode")(fs)).ptr());
     throw py::error_already_set();
   }
   return std::make_shared<WorldDef>(dynav::LoadWorld(text));

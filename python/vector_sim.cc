@@ -36,7 +36,6 @@ VectorSim::VectorSim(std::shared_ptr<const dynav::WorldDef> world, dynav::Planne
       reward_(reward),
       max_obstacles_(world_->obstacles.has_list ? static_cast<int>(world_->obstacles.list.size())
                                                 : world_->obstacles.count),
-      shortest_(dynav::FreeShortestDistance(*world_)),
       envs_(num_envs),
       pool_(std::min(threads, num_envs)) {}
 
@@ -88,6 +87,11 @@ void VectorSim::Reset(const std::vector<int>& runs, const ObservationBuffers& ob
   next_run_ = runs.empty() ? next_run_ : *std::max_element(runs.begin(), runs.end()) + 1;
 }
 
+double VectorSim::Shortest() {
+  std::call_once(shortest_once_, [this] { shortest_ = dynav::FreeShortestDistance(*world_); });
+  return shortest_;
+}
+
 EnvStatus VectorSim::Play(int i, dynav::MoveCommand command, double* reward) {
   Slot& env = envs_[i];
   const double before = GoalDistance(*env.sim);
@@ -100,7 +104,7 @@ EnvStatus VectorSim::Play(int i, dynav::MoveCommand command, double* reward) {
   if (status != EnvStatus::kRunning) {
     env.ended = true;
     env.last_record = env.sim->record();
-    env.last_record.spl = dynav::Spl(shortest_, env.last_record);
+    env.last_record.spl = dynav::Spl(Shortest(), env.last_record);
   }
   return status;
 }

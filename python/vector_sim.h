@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "dynav/run_record.h"
@@ -98,7 +99,11 @@ class VectorSim {
   dynav::PlannerDef planner_;
   RewardDef reward_;
   int max_obstacles_ = 0;
-  double shortest_ = 0.0;  // FreeShortestDistance, for SPL
+  // FreeShortestDistance for SPL, computed when the first episode ends: it
+  // costs more than many ticks, and an Env that is made and dropped needs none.
+  double Shortest();
+  std::once_flag shortest_once_;
+  double shortest_ = 0.0;
   int next_run_ = 0;
   bool started_ = false;
   std::vector<Slot> envs_;
