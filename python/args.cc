@@ -16,8 +16,19 @@ std::string Describe(py::handle value) {
   return text + " (" + std::string(Py_TYPE(value.ptr())->tp_name) + ")";
 }
 
+namespace {
+
+// Python's bool and numpy's: truth values, not counts or velocities.
+bool IsBool(py::handle value) {
+  if (PyBool_Check(value.ptr())) return true;
+  const std::string type = Py_TYPE(value.ptr())->tp_name;
+  return type == "numpy.bool_" || type == "numpy.bool";
+}
+
+}  // namespace
+
 long long IntArg(py::handle value, const std::string& name, long long lo, long long hi) {
-  if (PyBool_Check(value.ptr()) || !PyIndex_Check(value.ptr()))
+  if (IsBool(value) || !PyIndex_Check(value.ptr()))
     throw py::type_error(name + " must be an integer, got " + Describe(value));
   const py::int_ number = py::reinterpret_steal<py::int_>(PyNumber_Index(value.ptr()));
   if (!number) throw py::error_already_set();
@@ -30,7 +41,7 @@ long long IntArg(py::handle value, const std::string& name, long long lo, long l
 }
 
 double FloatArg(py::handle value, const std::string& name) {
-  if (PyBool_Check(value.ptr()) || PyUnicode_Check(value.ptr()) || PyBytes_Check(value.ptr()) ||
+  if (IsBool(value) || PyUnicode_Check(value.ptr()) || PyBytes_Check(value.ptr()) ||
       !(PyFloat_Check(value.ptr()) || PyIndex_Check(value.ptr()) ||
         (Py_TYPE(value.ptr())->tp_as_number && Py_TYPE(value.ptr())->tp_as_number->nb_float)))
     throw py::type_error(name + " must be a number, got " + Describe(value));
@@ -60,7 +71,7 @@ int Component(py::handle item, const char* axis, int max_speed, const std::strin
   const std::string expected = std::string(", expected an integer in [-") + std::to_string(max_speed) +
                                ", " + std::to_string(max_speed) + "]";
   long long v = 0;
-  if (PyBool_Check(item.ptr())) {
+  if (IsBool(item)) {
     throw py::type_error(context + ": " + axis + " is " + Describe(item) + expected);
   } else if (PyIndex_Check(item.ptr())) {
     int overflow = 0;
