@@ -147,6 +147,9 @@ if(DYNAV_BUILD_PYTHON)
   if(pybind11_FOUND)
     # The module is a shared object that holds the static core.
     set_target_properties(dynav_base dynav_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    if(TARGET dynav_render)  # Env.render() draws with it
+      set_target_properties(dynav_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    endif()
     add_subdirectory(python)
   endif()
 endif()

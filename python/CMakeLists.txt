@@ -3,12 +3,18 @@
 # PYTHONPATH=build/python imports it from the build tree.
 set(DYNAV_PYTHON_PACKAGE ${PROJECT_BINARY_DIR}/python/dynav)
 pybind11_add_module(dynav_python module.cc args.cc records.cc py_world.cc py_simulation.cc
-                    py_run.cc py_vector_sim.cc vector_sim.cc worker_pool.cc)
+                    py_run.cc py_vector_sim.cc py_bench.cc vector_sim.cc env_frame.cc worker_pool.cc)
 # One file per concept here, and few enough that a unity build gains nothing.
 set_target_properties(dynav_python PROPERTIES OUTPUT_NAME _core UNITY_BUILD OFF
                       LIBRARY_OUTPUT_DIRECTORY ${DYNAV_PYTHON_PACKAGE})
 target_link_libraries(dynav_python PRIVATE dynav::core Threads::Threads)
 target_compile_options(dynav_python PRIVATE -Wall -Wextra)
+# Env.render(): the OSMesa renderer, when it is built.
+if(TARGET dynav_render)
+  target_sources(dynav_python PRIVATE py_render.cc)
+  target_compile_definitions(dynav_python PRIVATE DYNAV_PYTHON_RENDER)
+  target_link_libraries(dynav_python PRIVATE dynav::render)
+endif()
 
 file(GLOB DYNAV_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/dynav/*.py)
 set(copied)

@@ -16,6 +16,8 @@ void BindWorld(py::module_& m);       // py_world.cc: World, load_world
 void BindSimulation(py::module_& m);  // py_simulation.cc: Simulation
 void BindRun(py::module_& m);         // py_run.cc: run
 void BindVectorSim(py::module_& m);   // py_vector_sim.cc: VectorSim
+void BindBench(py::module_& m);       // py_bench.cc: bench_ticks
+void BindRender(py::module_& m);      // py_render.cc: Renderer (when built with the renderer)
 
 // The runs.csv columns of a record, typed (hit: None, "static" or an id).
 py::dict RecordDict(const dynav::RunRecord& record);

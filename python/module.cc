@@ -22,4 +22,8 @@ PYBIND11_MODULE(_core, m) {
   dynav_python::BindSimulation(m);
   dynav_python::BindRun(m);
   dynav_python::BindVectorSim(m);
+  dynav_python::BindBench(m);
+#ifdef DYNAV_PYTHON_RENDER
+  dynav_python::BindRender(m);
+#endif
 }

@@ -116,18 +116,20 @@ py::tuple Step(VectorSim& v, const std::int64_t* actions, bool single) {
 void BindVectorSim(py::module_& m) {
   py::class_<VectorSim>(m, "VectorSim", "N runs stepped together in C++ (python/vector_sim.h).")
       .def(py::init([](py::object world, py::object num_envs, py::object planner, py::object threads,
-                       py::object reached, py::object crashed, py::object tick, py::object progress) {
+                       py::object reached, py::object crashed, py::object tick, py::object progress,
+                       py::object frames) {
              const WorldPtr w = WorldArg(world);
              const int n = static_cast<int>(IntArg(num_envs, "num_envs", 1, kMaxEnvs));
              const int t = threads.is_none() ? DefaultThreads(n)
                                              : static_cast<int>(IntArg(threads, "threads", 1, kMaxThreads));
              const RewardDef reward{FloatArg(reached, "reward reached"), FloatArg(crashed, "reward crashed"),
                                     FloatArg(tick, "reward tick"), FloatArg(progress, "reward progress")};
-             return std::make_unique<VectorSim>(w, PlannerNamed(*w, planner), n, t, reward);
+             if (!PyBool_Check(frames.ptr())) throw py::type_error("frames must be a bool, got " + Describe(frames));
+             return std::make_unique<VectorSim>(w, PlannerNamed(*w, planner), n, t, reward, frames.ptr() == Py_True);
            }),
            py::arg("world"), py::arg("num_envs"), py::arg("planner") = "", py::arg("threads") = py::none(),
            py::arg("reached") = 1.0, py::arg("crashed") = -1.0, py::arg("tick") = -0.001,
-           py::arg("progress") = 0.0)
+           py::arg("progress") = 0.0, py::arg("frames") = false)
       .def_property_readonly("num_envs", &VectorSim::num_envs)
       .def_property_readonly("threads", &VectorSim::threads)
       .def_property_readonly("max_obstacles", &VectorSim::max_obstacles)

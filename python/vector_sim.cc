@@ -30,14 +30,23 @@ EnvStatus StatusOf(const dynav::Simulation& sim) {
 }  // namespace
 
 VectorSim::VectorSim(std::shared_ptr<const dynav::WorldDef> world, dynav::PlannerDef planner,
-                     int num_envs, int threads, RewardDef reward)
+                     int num_envs, int threads, RewardDef reward, bool frames)
     : world_(std::move(world)),
       planner_(std::move(planner)),
       reward_(reward),
       max_obstacles_(world_->obstacles.has_list ? static_cast<int>(world_->obstacles.list.size())
                                                 : world_->obstacles.count),
+      frames_(frames),
       envs_(num_envs),
       pool_(std::min(threads, num_envs)) {}
+
+void VectorSim::Start(int i, int run) {
+  Slot& env = envs_[i];
+  env.sim = std::make_unique<dynav::Simulation>(*world_, planner_, run);
+  env.run = run;
+  env.ended = false;
+  if (frames_) env.frame.Start(*world_, planner_, run);
+}
 
 void VectorSim::Observe(int i, const ObservationBuffers& obs) const {
   const dynav::Simulation& sim = *envs_[i].sim;
@@ -77,9 +86,7 @@ void VectorSim::Reset(const std::vector<int>& runs, const ObservationBuffers& ob
   assert(static_cast<int>(runs.size()) == num_envs());
   started_ = false;
   pool_.ParallelFor(num_envs(), [&](int i) {
-    envs_[i].sim = std::make_unique<dynav::Simulation>(*world_, planner_, runs[i]);
-    envs_[i].run = runs[i];
-    envs_[i].ended = false;
+    Start(i, runs[i]);
     Observe(i, obs);
   });
   started_ = true;
@@ -95,7 +102,14 @@ double VectorSim::Shortest() {
 EnvStatus VectorSim::Play(int i, dynav::MoveCommand command, double* reward) {
   Slot& env = envs_[i];
   const double before = GoalDistance(*env.sim);
-  env.sim->Step(command);
+  if (frames_) {  // Step is Advance then Sense; the frame needs Advance's bodies
+    env.samples.clear();
+    env.sim->Advance(command, &env.samples);
+    env.sim->Sense();
+    env.frame.Update(env.samples, *env.sim);
+  } else {
+    env.sim->Step(command);
+  }
   const EnvStatus status = StatusOf(*env.sim);
   *reward = status == EnvStatus::kReached   ? reward_.reached
             : status == EnvStatus::kCrashed ? reward_.crashed
@@ -120,9 +134,7 @@ void VectorSim::Step(const std::int64_t* actions, const StepBuffers& out) {
     EnvStatus status = EnvStatus::kRunning;
     out.reward[i] = 0.0;
     if (env.ended) {
-      env.sim = std::make_unique<dynav::Simulation>(*world_, planner_, env.pending_run);
-      env.run = env.pending_run;
-      env.ended = false;
+      Start(i, env.pending_run);
     } else {
       status = Play(i, {static_cast<int>(actions[2 * i]), static_cast<int>(actions[2 * i + 1])},
                     &out.reward[i]);

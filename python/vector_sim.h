@@ -8,9 +8,11 @@
 #include <mutex>
 #include <vector>
 
+#include "dynav/frame.h"
 #include "dynav/run_record.h"
 #include "dynav/simulation.h"
 #include "dynav/world_def.h"
+#include "env_frame.h"
 #include "worker_pool.h"
 
 namespace dynav_python {
@@ -51,9 +53,10 @@ class VectorSim {
   // obstacle, the row is padding).
   static constexpr int kObstacleColumns = 6;
 
-  // world must outlive the VectorSim (the binding keeps it alive).
+  // world must outlive the VectorSim (the binding keeps it alive). With
+  // frames, each env keeps the FrameSnapshot of its state for render().
   VectorSim(std::shared_ptr<const dynav::WorldDef> world, dynav::PlannerDef planner, int num_envs,
-            int threads, RewardDef reward);
+            int threads, RewardDef reward, bool frames = false);
 
   int num_envs() const { return static_cast<int>(envs_.size()); }
   int threads() const { return pool_.threads(); }
@@ -80,6 +83,10 @@ class VectorSim {
   // The record of env i's last finished episode (SPL set as RunBatch sets it).
   const dynav::RunRecord& last_record(int i) const { return envs_[i].last_record; }
   const dynav::Simulation& simulation(int i) const { return *envs_[i].sim; }
+  // Env i's current state as a frame; null without frames or before Reset.
+  const dynav::FrameSnapshot* frame(int i) const {
+    return frames_ && envs_[i].sim ? &envs_[i].frame.snapshot() : nullptr;
+  }
   // The run the next autoreset starts; Reset(runs) sets it past max(runs).
   int next_run() const { return next_run_; }
 
@@ -90,7 +97,10 @@ class VectorSim {
     bool ended = false;
     int pending_run = 0;  // the run an autoreset starts
     dynav::RunRecord last_record;
+    EnvFrame frame;                          // with frames only
+    std::vector<dynav::BodySample> samples;  // Advance's, with frames only
   };
+  void Start(int i, int run);
   void Observe(int i, const ObservationBuffers& obs) const;
   // Plays env i's tick; returns its status and sets *reward.
   EnvStatus Play(int i, dynav::MoveCommand command, double* reward);
@@ -106,6 +116,7 @@ class VectorSim {
   double shortest_ = 0.0;
   int next_run_ = 0;
   bool started_ = false;
+  bool frames_ = false;
   std::vector<Slot> envs_;
   WorkerPool pool_;
 };

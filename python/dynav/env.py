@@ -76,6 +76,8 @@ class Env(_Base):
       grid      uint8 (h, w)      [y, x], 1 where the planners see a blocked cell
     action: (vx, vy), integers in [-max_speed, max_speed] (MultiDiscrete with start).
     reward: dynav.Reward (default +1 reaching the goal, -1 crashing, -0.001 a tick).
+    render(): with render_mode="rgb_array", the frame `dynav render` would draw
+    of the current state, an (H, W, 3) uint8 array; None without a render_mode.
     terminated: reached or crashed; truncated: the world's max_ticks ran out.
     info: {"run": the run index, "outcome": "running" or the end, and, once
     the episode ends, "record": the runs.csv columns}.
@@ -87,6 +89,7 @@ class Env(_Base):
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
+    RENDER_SIZE = 400  # pixels, square
 
     def __init__(self, world, planner="", render_mode=None, reward=None):
         reward = Reward() if reward is None else reward
@@ -94,7 +97,9 @@ class Env(_Base):
             raise TypeError("reward must be a dynav.Reward, got %r" % (reward,))
         if render_mode not in (None, "rgb_array"):
             raise ValueError("render_mode must be None or 'rgb_array', got %r" % (render_mode,))
-        self._core = _core.VectorSim(world, 1, planner, threads=1, **reward.as_kwargs())
+        self._core = _core.VectorSim(world, 1, planner, threads=1, frames=render_mode is not None,
+                                     **reward.as_kwargs())
+        self._renderer = None
         self.world = world
         self.planner = planner
         self.reward = reward
@@ -132,9 +137,15 @@ class Env(_Base):
         return obs, float(reward[0]), bool(terminated[0]), bool(truncated[0]), info
 
     def render(self):
+        """With render_mode="rgb_array", the current state drawn as `dynav render`
+        draws a frame (OSMesa, 400 x 400): an (H, W, 3) uint8 array."""
         if self.render_mode is None:
             return None
-        raise NotImplementedError("render_mode='rgb_array' is not built yet")
+        if not hasattr(_core, "Renderer"):
+            raise RuntimeError("dynav was built without its renderer (DYNAV_BUILD_RENDER=OFF)")
+        if self._renderer is None:
+            self._renderer = _core.Renderer(self.RENDER_SIZE)
+        return self._renderer.render(self._core, 0)
 
     def close(self):
         pass

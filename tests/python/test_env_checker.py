@@ -110,7 +110,7 @@ def test_env_passes_the_env_checker(world):
         env.step((1, 1))
     assert data_equivalence(obs_a, kept)
     # check_env's render and close checks.
-    assert env.render() is None  # render_mode None
+    assert env.render() is None  # render_mode None (tests/python/test_render.py: "rgb_array")
     assert "render_modes" in env.metadata
     env.close()
 
