@@ -13,7 +13,10 @@ which a loaded machine inflates less.
 Env.step against a C++ tick: the same 20,000 random moves played through
 Env.step (a new run whenever one ends, via reset) and in C++ alone through
 Simulation::Step (dynav._core.bench_ticks), process CPU time per tick,
-alternated REPEATS times (default 3); medians.
+alternated REPEATS times (default 3); medians. Then the C++ core of
+VectorEnv alone (VectorSim.step, one thread) for 1, 4, 16 and 64 envs,
+alternated with the C++ tick: what stepping a batch and filling its
+observations adds to the tick.
 """
 import os
 import statistics
@@ -59,6 +62,19 @@ def env_step_cost(world, moves):
     return (time.process_time() - start) / len(moves)
 
 
+def core_cost(world, n, moves_total, rng):
+    """CPU per env step of the C++ core alone (VectorSim.step, one thread):
+    what the vector step adds to the tick, without VectorEnv's Python."""
+    core = dynav._core.VectorSim(world, n, threads=1)
+    core.reset(list(range(n)))
+    batches = [rng.integers(-1, 2, size=(n, 2)) for _ in range(64)]
+    steps = moves_total // n
+    start = time.process_time()
+    for k in range(steps):
+        core.step(batches[k % 64])
+    return (time.process_time() - start) / (steps * n)
+
+
 def main():
     seconds = float(sys.argv[1]) if len(sys.argv) > 1 else 5.0
     num_envs = int(sys.argv[2]) if len(sys.argv) > 2 else 64
@@ -76,6 +92,18 @@ def main():
     e, c = statistics.median(env_us), statistics.median(cpp_us)
     print("Env.step %.2f us, C++ tick %.2f us (CPU, medians of %d): Env.step / C++ tick = %.2fx"
           % (e, c, repeats, e / c))
+    rng = np.random.default_rng(0)
+    sizes = (1, 4, 16, 64)
+    core = {n: [] for n in sizes}
+    cpp = []
+    for _ in range(repeats):
+        cpp.append(dynav._core.bench_ticks(world, moves) * 1e6)
+        for n in sizes:
+            core[n].append(core_cost(world, n, len(moves), rng) * 1e6)
+    print("VectorSim.step alone, CPU per env step (medians of %d), against a C++ tick of %.2f us:"
+          % (repeats, statistics.median(cpp)))
+    for n in sizes:
+        print("  %2d envs: %.2f us" % (n, statistics.median(core[n])))
 
 
 if __name__ == "__main__":

@@ -2,6 +2,11 @@
 # Python files of python/dynav/, laid out in build/python/dynav/ so that
 # PYTHONPATH=build/python imports it from the build tree.
 set(DYNAV_PYTHON_PACKAGE ${PROJECT_BINARY_DIR}/python/dynav)
+# The single-file module of earlier builds, which would sit beside the package.
+file(GLOB DYNAV_PYTHON_STALE ${PROJECT_BINARY_DIR}/python/dynav.cpython*.so)
+if(DYNAV_PYTHON_STALE)
+  file(REMOVE ${DYNAV_PYTHON_STALE})
+endif()
 pybind11_add_module(dynav_python module.cc args.cc records.cc py_world.cc py_simulation.cc
                     py_run.cc py_vector_sim.cc py_bench.cc vector_sim.cc env_frame.cc worker_pool.cc)
 # One file per concept here, and few enough that a unity build gains nothing.

@@ -28,7 +28,7 @@ step_done "Release suite"
 # the out-of-tree planner of examples/greedy_planner, which runs a paper world.
 bash scripts/install_test.sh
 # The Python module's contract (tests/python), when the module was built.
-if compgen -G "build/python/dynav*.so" >/dev/null; then
+if compgen -G "build/python/dynav/_core*.so" >/dev/null; then
   PYTHONPATH=build/python /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/python
 fi
 step_done "install, plugin and Python"
