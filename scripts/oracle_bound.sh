@@ -18,4 +18,4 @@ DYNAV_ORACLE_BOUND_RUNS="$runs" DYNAV_ORACLE_BOUND_ARRIVAL_EVERY="$every" \
   DYNAV_ORACLE_BOUND_REPORT="$PWD/$report.tmp" \
   build/tests/dynav_tests --gtest_filter='OracleBoundTest.*'
 mv "$report.tmp" "$report"
-echo "wrote $report ($((SECONDS - start)) s, $(git rev-parse --short HEAD))"
+echo "wrote $report ($((SECONDS - start)) s)"
