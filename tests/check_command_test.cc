@@ -8,8 +8,10 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include "cli_runner.h"
+#include "dynav/movingai.h"
 
 namespace {
 
@@ -119,6 +121,40 @@ TEST(CheckCommand, UnreadableFile) {
   EXPECT_EQ(result.status, 2);
   EXPECT_EQ(result.err,
             "/nonexistent/world.yaml: error: cannot read world file: No such file or directory\n");
+}
+
+// Issue 26: /dev/zero grew to 2 GB before failing and a FIFO blocked for
+// ever. `timeout` turns a hang into a failure here.
+TEST(CheckCommand, AWorldThatIsNoRegularFileIsOneLineAtOnce) {
+  const auto dir = dynav::testing::FreshTempDir("special-world");
+  const std::string fifo = (dir / "fifo.yaml").string();
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0644), 0);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {fifo, "a FIFO"}, {"/dev/zero", "a device"}, {"/dev/urandom", "a device"}, {dir.string(), "a folder"}};
+  for (const auto& [path, kind] : cases) {
+    const CliResult result = RunDynav("check '" + path + "'", "timeout 20");
+    EXPECT_EQ(result.status, 2) << path;
+    EXPECT_EQ(result.err, path + ": error: cannot read world file: it is " + kind + ", not a regular file\n");
+  }
+}
+
+TEST(CheckCommand, AMapThatIsNoRegularFileOrTooLongIsOneLineAtOnce) {
+  const auto dir = dynav::testing::FreshTempDir("special-map");
+  ASSERT_EQ(mkfifo((dir / "fifo.map").c_str(), 0644), 0);
+  {
+    // Sparse: the size alone must refuse it, before any read.
+    std::ofstream big(dir / "big.map");
+    big << "type octile\nheight 4096\nwidth 4096\nmap\n";
+  }
+  std::filesystem::resize_file(dir / "big.map", dynav::kMaxMovingAiFileBytes + 1);
+  for (const char* map : {"fifo.map", "big.map", "/dev/zero"}) {
+    std::ofstream(dir / "w.yaml") << "name: w\narena: {map: " << map << "}\n";
+    const CliResult result = RunDynav("check '" + (dir / "w.yaml").string() + "'", "timeout 20");
+    EXPECT_EQ(result.status, 2) << map;
+    EXPECT_EQ(Lines(result.err).size(), 1u) << result.err;
+    EXPECT_NE(result.err.find(std::string(map) == "big.map" ? "bytes, more than the" : "not a regular file"),
+              std::string::npos) << result.err;
+  }
 }
 
 TEST(CheckCommand, UsageAndHelp) {

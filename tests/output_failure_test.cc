@@ -43,7 +43,10 @@ TEST(OutputFailure, ResumeKeepsEveryFinishedRowThroughAFailureAtEachPhase) {
     const auto r = RunDynav(run + "--runs 6 --resume --out " + Quote(dir / "parts"), phase.env);
     EXPECT_EQ(r.status, phase.status) << phase.env << ": " << r.err;
     if (phase.status == 1) EXPECT_NE(r.err.find("injected failure"), std::string::npos) << r.err;
-    EXPECT_EQ(Snapshot(dir / "parts"), before) << phase.env;
+    // The failed write leaves the finished runs in the journal for --resume (issue 26).
+    auto after = Snapshot(dir / "parts");
+    EXPECT_EQ(after.erase(".table1-sparse.journal"), 1u) << phase.env;
+    EXPECT_EQ(after, before) << phase.env;
   }
   ASSERT_EQ(RunDynav(run + "--runs 6 --resume --out " + Quote(dir / "parts")).status, 0);
   EXPECT_EQ(ReadFile(dir / "parts" / "table1-sparse" / "runs.csv"),

@@ -60,12 +60,29 @@ TEST(OutputSet, NewFolderAppearsWhole) {
   EXPECT_EQ(Entries(dir / "out"), std::vector<std::string>{"world"});  // no staging folder left
 }
 
-TEST(OutputSet, ExistingFolderKeepsTheFilesTheSetDoesNotReplace) {
+// Issue 26: an earlier experiment's files stayed beside the new set, unlisted.
+TEST(OutputSet, ExistingFolderIsReplacedWhole) {
+  for (const char* no_exchange : {"0", "1"}) {
+    ScopedEnv env("DYNAV_TEST_NO_EXCHANGE", no_exchange);
+    const auto dir = FreshTempDir(std::string("set-replace") + no_exchange);
+    const fs::path folder = OldFolder(dir);
+    WriteFilesAtomic(folder.string(), kNewSet);
+    EXPECT_EQ(Snapshot(folder, /*list_folders=*/false),
+              (std::map<std::string, std::string>{{"runs.csv", "new rows\n"}, {"summary.md", "# new\n"},
+                                                  {"figures/A.png", "new png"}}))
+        << "no_exchange=" << no_exchange;
+    EXPECT_EQ(Entries(dir), std::vector<std::string>{"world"});
+  }
+}
+
+TEST(OutputSet, KeepOldFilesKeepsTheFilesTheSetDoesNotReplace) {
   for (const char* no_exchange : {"0", "1"}) {
     ScopedEnv env("DYNAV_TEST_NO_EXCHANGE", no_exchange);
     const auto dir = FreshTempDir(std::string("set-keep") + no_exchange);
     const fs::path folder = OldFolder(dir);
-    WriteFilesAtomic(folder.string(), kNewSet);
+    OutputSet set(folder.string(), OutputSet::OldFiles::kKeep);
+    for (const NamedFile& file : kNewSet) set.Add(file.name, file.content);
+    set.Commit();
     EXPECT_EQ(Snapshot(folder, /*list_folders=*/false), (std::map<std::string, std::string>{{"runs.csv", "new rows\n"},
                                                                      {"summary.md", "# new\n"},
                                                                      {"figures/A.png", "new png"},
@@ -150,6 +167,22 @@ TEST(OutputSet, RefusesAFolderDynavDidNotWrite) {
   fs::create_directories(dir / "rendered");
   WriteFileAtomic((dir / "rendered" / "A-run0.manifest.json").string(), "{}");
   EXPECT_NO_THROW(WriteFilesAtomic((dir / "rendered").string(), kNewSet));
+}
+
+// Issue 26: a kill -9 left its staging folder for good.
+TEST(OutputSet, ANewSetRemovesTheStagingFoldersOfDeadProcesses) {
+  const auto dir = FreshTempDir("set-dead");
+  const pid_t child = fork();
+  if (child == 0) _exit(0);
+  waitpid(child, nullptr, 0);  // a PID that no process has now
+  const fs::path dead = dir / (".w.staging-" + std::to_string(child) + "-abcdef");
+  const fs::path alive = dir / (".w.staging-" + std::to_string(getppid()) + "-abcdef");
+  const fs::path other = dir / (".v.staging-" + std::to_string(child) + "-abcdef");
+  for (const fs::path& p : {dead, alive, other}) fs::create_directories(p / "sub");
+  WriteFilesAtomic((dir / "w").string(), kNewSet);
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(alive));  // its process may still commit it
+  EXPECT_TRUE(fs::exists(other));  // another target's
 }
 
 TEST(OutputSet, UncommittedSetLeavesNothing) {

@@ -137,5 +137,22 @@ TEST(ResumeTest, ResumeWithAnotherSeedIsRefused) {
                        ", 99 in this command (--resume continues the same experiment only)\n");
 }
 
+// Issue 26: adding --trace on resume left a trace of part of the runs, listed
+// in the manifest as whole; dropping it kept the old partial trace.
+TEST(ResumeTest, ResumeThatAddsOrDropsTraceIsRefused) {
+  for (const bool first_traced : {false, true}) {
+    const auto out = FreshTempDir(std::string("resume-trace") + (first_traced ? "1" : "0"));
+    const std::string command = "run worlds/paper/table1-sparse.yaml --runs 3 --quiet --out '" + out.string() + "'";
+    ASSERT_EQ(RunDynav(command + (first_traced ? " --trace" : "")).status, 0);
+    const std::string before = ReadFile(out / "table1-sparse" / "manifest.json");
+    const auto r = RunDynav(command + " --resume" + (first_traced ? "" : " --trace"));
+    EXPECT_EQ(r.status, 2) << r.err;
+    EXPECT_EQ(r.err, (out / "table1-sparse").string() + ": error: was run " + (first_traced ? "with" : "without") +
+                         " --trace; --resume continues the same command only (" + (first_traced ? "add" : "drop") +
+                         " --trace, or run afresh without --resume)\n");
+    EXPECT_EQ(ReadFile(out / "table1-sparse" / "manifest.json"), before);
+  }
+}
+
 }  // namespace
 }  // namespace dynav

@@ -2,7 +2,10 @@
 // recomputation, --jobs and --shard invariance, bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <map>
 #include <sstream>
 #include <tuple>
@@ -138,6 +141,55 @@ TEST(RunCommandTest, ThreeShardsMergedEqualTheUnshardedRun) {
     EXPECT_EQ(ReadFile(dir / "whole" / "table1-sparse" / file),
               ReadFile(dir / "merged" / "table1-sparse" / file)) << file;
   }
+}
+
+// Issue 26: a second run without --trace kept the first run's trace.csv,
+// which its manifest did not list.
+TEST(RunCommandTest, ARunOverAnotherExperimentLeavesOnlyItsOwnFilesAllListed) {
+  const auto dir = FreshTempDir("stale");
+  const std::string run = "run worlds/paper/table1-sparse.yaml --runs 3 --quiet --out '" + dir.string() + "'";
+  ASSERT_EQ(RunDynav(run + " --seed 1 --trace").status, 0);
+  ASSERT_TRUE(std::filesystem::exists(dir / "table1-sparse" / "trace.csv"));
+  ASSERT_EQ(RunDynav(run + " --seed 2").status, 0);
+  EXPECT_FALSE(std::filesystem::exists(dir / "table1-sparse" / "trace.csv"));
+  const std::string manifest = ReadFile(dir / "table1-sparse" / "manifest.json");
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir / "table1-sparse")) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file() && name != "manifest.json")
+      EXPECT_NE(manifest.find("\"file\": \"" + name + "\""), std::string::npos) << name << " is not listed";
+  }
+}
+
+// Issue 26: these failed only at write time, exit 1, every run lost.
+TEST(RunCommandTest, AnUnwritableOutFailsBeforeAnyRunWithExitTwo) {
+  const auto dir = FreshTempDir("unwritable");
+  std::ofstream(dir / "afile") << "x";
+  const std::string run = "run worlds/paper/table1-sparse.yaml --runs 3 --quiet --out ";
+  const auto file = RunDynav(run + "'" + (dir / "afile").string() + "'");
+  EXPECT_EQ(file.status, 2);
+  EXPECT_EQ(file.err, (dir / "afile" / "table1-sparse").string() + ": error: cannot be created: '" +
+                          (dir / "afile").string() + "' is a file, not a folder; choose another --out\n");
+  // /sys refuses new files even to root, like a read-only mount.
+  const auto read_only = RunDynav(run + "/sys/dynav-test-out");
+  EXPECT_EQ(read_only.status, 2);
+  EXPECT_EQ(read_only.err.rfind("/sys/dynav-test-out/table1-sparse: error: cannot be written: creating a file in '/sys'", 0),
+            0u) << read_only.err;
+  const auto full = RunDynav(run + "'" + (dir / "full").string() + "'", "DYNAV_TEST_FREE_BYTES=1000");
+  EXPECT_EQ(full.status, 2);
+  EXPECT_NE(full.err.find("bytes but"), std::string::npos) << full.err;
+  EXPECT_EQ(std::count(full.err.begin(), full.err.end(), '\n'), 1) << full.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "full"));
+  EXPECT_EQ(file.out + read_only.out + full.out, "");  // no summary: nothing ran
+}
+
+// Issue 26: a byte that is not UTF-8 in --out made manifest.json invalid
+// JSON, which --resume and merge then refused.
+TEST(RunCommandTest, AnOutThatIsNotUtf8StillGivesAManifestResumeReads) {
+  const auto dir = FreshTempDir("latin1");
+  const std::string run = "run worlds/paper/table1-sparse.yaml --runs 2 --quiet --out '" + dir.string() + "/caf\xe9'";
+  ASSERT_EQ(RunDynav(run).status, 0);
+  const auto resumed = RunDynav(run + " --resume");
+  EXPECT_EQ(resumed.status, 0) << resumed.err;
 }
 
 TEST(RunCommandTest, ImpossiblePlacementFailsWithExitTwoAndWritesNothing) {

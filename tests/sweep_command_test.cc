@@ -155,6 +155,20 @@ TEST(SweepCommand, ARangeGivesEveryStepWithItsEnd) {
   fs::remove_all(dir);
 }
 
+// Issue 26: a sweep over an older one kept the old cells/ folders (six cells
+// on disk, two in the report).
+TEST(SweepCommand, ASweepOverAnOlderSweepKeepsNoOldCell) {
+  const fs::path dir = FreshTempDir("sweep-over");
+  const std::string sweep = std::string("sweep ") + kTableOne + " --runs 1 --planners A --quiet --no-plots --out " +
+                            Quote(dir / "out") + " --vary obstacles.count=";
+  ASSERT_EQ(RunDynav(sweep + "1,2,3").status, 0);
+  ASSERT_EQ(RunDynav(sweep + "4").status, 0);
+  std::vector<std::string> cells;
+  for (const auto& entry : fs::directory_iterator(dir / "out/cells")) cells.push_back(entry.path().filename().string());
+  EXPECT_EQ(cells, std::vector<std::string>{"obstacles.count=4"});
+  fs::remove_all(dir);
+}
+
 TEST(SweepCommand, ShardsMergeAndResumeGiveTheUnshardedSweep) {
   const fs::path dir = FreshTempDir("sweep-shards");
   const std::string sweep = std::string("sweep ") + kTableOne +
@@ -171,7 +185,7 @@ TEST(SweepCommand, ShardsMergeAndResumeGiveTheUnshardedSweep) {
   // One shard alone is refused: rows are missing.
   const auto half = RunDynav(sweep + " --merge --out " + Quote(dir / "half") + " " + Quote(dir / "s1"));
   EXPECT_EQ(half.status, 2);
-  EXPECT_NE(half.err.find("a shard folder missing?"), std::string::npos) << half.err;
+  EXPECT_NE(half.err.find("shard 2/2 is not among the folders given"), std::string::npos) << half.err;
   // Shards of another sweep (another seed) are refused, naming the field.
   const auto other = RunDynav(sweep + " --seed 9 --merge --out " + Quote(dir / "other") + " " + Quote(dir / "s1") + " " +
                               Quote(dir / "s2"));

@@ -37,6 +37,9 @@ struct BatchOptions {
   const std::atomic<bool>* stop = nullptr;
   // Called after each finished run index (from worker threads, serialised).
   std::function<void(int done, int total)> progress;
+  // Called with each finished run index's records (one per planner), before
+  // progress and serialised like it: a journal keeps them (src/cli/run_journal.h).
+  std::function<void(const std::vector<RunRecord>& run)> finished;
   // Builds each run's planner; empty means CreatePlanner. Called from worker
   // threads, once per run and planner.
   PlannerFactory factory;

@@ -19,6 +19,7 @@ struct Experiment {
   std::string commit;
   int shard_index = 1;  // --shard K/N of the runs
   int shard_count = 1;
+  bool partial = false;  // a merge that lacked runs (merge --partial)
 };
 
 struct SameExperimentRules {

@@ -34,6 +34,9 @@ struct Manifest {
   bool has_world = false;
   ManifestWorld world;
   std::vector<ManifestSource> sources;
+  // merge --partial of shards that lack runs: says so, and which run indices.
+  bool partial = false;
+  std::vector<int> missing_runs;
 };
 
 // The manifest of the files under folder: each regular file (recursively;
@@ -51,6 +54,7 @@ struct ManifestRecord {
   std::string command;
   int shard_index = 1;
   int shard_count = 1;
+  bool partial = false;
   std::map<std::string, std::string> output_sha256;  // file -> digest
 };
 

@@ -13,6 +13,9 @@ namespace dynav {
 // Largest width or height a map may have (a 4096 x 4096 map is 16 MiB of
 // cells; larger sizes are far more likely a corrupt header than a real map).
 constexpr int kMaxMovingAiSide = 4096;
+// A map file of the largest size with CRLF line ends and a generous header
+// fits; anything longer is not a map (e.g. /dev/urandom copied by mistake).
+constexpr std::uintmax_t kMaxMovingAiFileBytes = 4096u * 4098u + 4096u;
 
 // A map read once, then read-only. File coordinates have y down (row 0 is the
 // file's first map row); arena coordinates have y up, and the map's top row is

@@ -2,16 +2,20 @@
 // (docs/ROBUSTNESS.md, "Output sets").
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace dynav {
 
 // Files are staged in a hidden folder beside the target
-// (PARENT/.NAME.staging-XXXXXX) and moved in by Commit(): a new folder by one
-// rename; an existing one by one atomic exchange (renameat2
-// RENAME_EXCHANGE) after the staging folder has received hard links to every
-// old file that the set does not replace, so files of other commands stay.
+// (PARENT/.NAME.staging-PID-XXXXXX) and moved in by Commit(): a new folder by
+// one rename; an existing one by one atomic exchange (renameat2
+// RENAME_EXCHANGE). The set replaces the whole folder, so no file of an
+// earlier experiment stays beside it unlisted; OldFiles::kKeep (render, which
+// adds figures to a run's folder) first hard-links every old file the set
+// does not replace into the staging folder. A new set removes the staging
+// folders of dead processes (a kill -9) beside the target.
 // Until Commit() returns, the target holds its old files untouched; a set
 // destroyed uncommitted removes its staging folder. Errors throw
 // std::runtime_error naming the path and the system's reason.
@@ -26,7 +30,8 @@ namespace dynav {
 // `--out .` can never swap out a folder of the user's own.
 class OutputSet {
  public:
-  explicit OutputSet(const std::string& folder);
+  enum class OldFiles { kRemove, kKeep };
+  explicit OutputSet(const std::string& folder, OldFiles old_files = OldFiles::kRemove);
   ~OutputSet();
   OutputSet(const OutputSet&) = delete;
   OutputSet& operator=(const OutputSet&) = delete;
@@ -48,6 +53,7 @@ class OutputSet {
  private:
   std::string folder_;
   std::string staging_;
+  OldFiles old_files_;
   bool committed_ = false;
 };
 
@@ -55,5 +61,11 @@ class OutputSet {
 // manifest (manifest.json, P-runK.manifest.json). Commands call it before
 // long work; OutputSet calls it again.
 void CheckOutputFolder(const std::string& folder);
+
+// CheckOutputFolder, and then what would otherwise fail only after the runs
+// (InputError): a file where a parent folder must go, a folder that refuses a
+// probe file (permissions, read-only), a mount point as the target, and
+// less free space than bytes_needed.
+void CheckOutputTarget(const std::string& folder, std::uintmax_t bytes_needed);
 
 }  // namespace dynav

@@ -54,7 +54,10 @@ int RunMerge(const Args& args) {
                    "Joins the outputs of `dynav run --shard K/N` (one folder per shard, each "
                    "holding world folders with runs.csv, timings.csv and world.yaml) into "
                    "exactly what one unsharded run writes.");
+  bool partial = false;
   parser.AddString("-o,--out", &out, "DIR", "output folder (required)");
+  parser.AddFlag("--partial", &partial,
+                 "merge even when shards or runs are missing or a shard was interrupted; the manifest says partial");
   std::vector<std::string> shard_dirs;
   parser.AddPositionals("SHARD_DIR", &shard_dirs, "the --out folders of the shards");
   if (!parser.Parse(args)) return kExitOk;
@@ -64,12 +67,15 @@ int RunMerge(const Args& args) {
 
   // Read and check everything before writing anything: bad input leaves no output.
   std::map<std::string, MergedWorld> outputs;
-  for (const auto& [name, folders] : FindWorldFolders(shard_dirs)) outputs[name] = MergeWorld(name, folders);
-  for (const auto& [name, merged] : outputs) CheckOutputFolder((fs::path(out) / name).string());
+  for (const auto& [name, folders] : FindWorldFolders(shard_dirs)) outputs[name] = MergeWorld(name, folders, partial);
+  for (const auto& [name, merged] : outputs)
+    CheckOutputTarget((fs::path(out) / name).string(), EstimatedFolderBytes(static_cast<int>(merged.records.size()), 1));
   for (const auto& [name, merged] : outputs) {
     OutputSet set((fs::path(out) / name).string());
-    StageWorldFolder(&set, "", merged.world, merged.world.arena.map_resolved_path, merged.records, {},
-                     WorldManifest("merge", merged.world, 1, 1, merged.sources));
+    Manifest manifest = WorldManifest("merge", merged.world, 1, 1, merged.sources);
+    manifest.partial = merged.partial;
+    manifest.missing_runs = merged.missing_runs;
+    StageWorldFolder(&set, "", merged.world, merged.world.arena.map_resolved_path, merged.records, {}, manifest);
     set.Commit();
   }
   for (const auto& [name, merged] : outputs)

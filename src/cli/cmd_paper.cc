@@ -103,6 +103,9 @@ int PaperCommand(const Args& args) {
     tables.push_back(std::move(table));
   }
 
+  size_t rows = 0;
+  for (const PaperTableResult& table : tables) rows += static_cast<size_t>(table.world.runs) * table.world.planners.size();
+  CheckOutputTarget(out, EstimatedFolderBytes(static_cast<int>(rows), 1));
   // The whole folder is one output set: an interrupted or failed paper
   // leaves the earlier one as it was.
   OutputSet set(out);

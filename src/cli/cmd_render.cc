@@ -48,9 +48,9 @@ int RenderCommand(const Args& args) {
   try {
     FrameRenderer renderer(options.size_px);
     const std::string folder = (std::filesystem::path(out) / world.name).string();
-    // Staged beside the folder, then moved in with a manifest of their own
-    // (the folder may also hold a run's outputs and manifest.json).
-    OutputSet set(folder);
+    // Staged beside the folder, then moved in with a manifest of their own;
+    // the folder's other files (a run's outputs and manifest.json) stay.
+    OutputSet set(folder, OutputSet::OldFiles::kKeep);
     const RunFigures drawn = DrawRun(world, planners[0], static_cast<int>(run), options, &renderer, set.staging());
     Manifest manifest;
     manifest.command = "render";

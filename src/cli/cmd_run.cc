@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 
@@ -11,6 +12,7 @@
 #include "cli/arg_parser.h"
 #include "cli/earlier_runs.h"
 #include "cli/interrupt.h"
+#include "cli/run_journal.h"
 #include "cli/world_outputs.h"
 #include "dynav/atomic_file.h"
 #include "dynav/batch.h"
@@ -34,6 +36,13 @@ void WriteRunFolder(const std::string& folder, const Experiment& now, const Worl
   StageWorldFolder(&set, "", now.world, world.arena.map_resolved_path, records, extra,
                    WorldManifest("run", now.world, now.shard_index, now.shard_count, sources));
   set.Commit();
+}
+
+// After the folder is written; a write that failed leaves the journal for --resume.
+void RemoveJournal(std::unique_ptr<RunJournal>* journal, const std::filesystem::path& folder) {
+  journal->reset();
+  std::error_code ignored;
+  std::filesystem::remove(JournalPath(folder), ignored);
 }
 
 int RunCommand(const Args& args) {
@@ -79,7 +88,9 @@ int RunCommand(const Args& args) {
       throw InputError(path, "another world given also has the name '" + world.name +
                                  "'; each world needs its own output folder");
     SelectPlanners(world, options.planners);  // unknown planner names fail here
-    CheckOutputFolder((std::filesystem::path(out) / world.name).string());  // before hours of runs
+    // Before hours of runs: the folder is writable and has room for the rows.
+    CheckOutputTarget((std::filesystem::path(out) / world.name).string(),
+                      EstimatedFolderBytes(world.runs, SelectPlanners(world, options.planners).size()));
     worlds.push_back(std::move(world));
   }
 
@@ -92,7 +103,15 @@ int RunCommand(const Args& args) {
     const std::vector<PlannerDef> planners = SelectPlanners(world, options.planners);
     const Experiment now{"this command", WorldAsRunBy(world, planners), DynavVersion(), DynavCommit(),
                          options.shard_index, options.shard_count};
-    const EarlierRuns earlier = resume ? ReadEarlierRuns(now, planners, folder, trace) : EarlierRuns{};
+    // Finished rows go to a journal as they finish, so a kill -9 loses none
+    // (not with --trace: a trace is not journaled, and its runs are redone).
+    const std::string fingerprint = trace ? "" : JournalFingerprint(now.world, now.shard_index, now.shard_count);
+    const EarlierRuns earlier = resume ? ReadEarlierRuns(now, planners, folder, trace, fingerprint) : EarlierRuns{};
+    std::unique_ptr<RunJournal> journal;
+    if (!trace) {
+      journal = std::make_unique<RunJournal>(JournalPath(folder), fingerprint, earlier.records);
+      options.finished = [&journal](const std::vector<RunRecord>& run) { journal->Append(run); };
+    }
     options.runs = world.runs;
     options.skip_runs = earlier.done;
     const BatchResult result = RunBatchWithProgress(world, options, quiet);
@@ -116,13 +135,13 @@ int RunCommand(const Args& args) {
       }
       files.push_back({kResumeNote, note});
       WriteRunFolder(folder.string(), now, world, records, files, sources[w]);
+      RemoveJournal(&journal, folder);
       std::fprintf(stderr, "dynav: interrupted; %zu finished runs of %s saved in %s/; continue with --resume\n",
                    records.size(), world.name.c_str(), folder.string().c_str());
       return result.failures.empty() ? InterruptExitStatus() : kExitInternal;
     }
-    WriteRunFolder(folder.string(), now, world, records, files, sources[w]);
-    std::error_code ignored;
-    std::filesystem::remove(folder / kResumeNote, ignored);
+    WriteRunFolder(folder.string(), now, world, records, files, sources[w]);  // RESUME.txt goes with the old set
+    RemoveJournal(&journal, folder);  // the folder holds every row now
     std::printf("%s", FormatSummaryText(world, Summarize(world, records)).c_str());
     std::printf("  written to %s/\n%s", folder.string().c_str(), w + 1 < worlds.size() ? "\n" : "");
   }

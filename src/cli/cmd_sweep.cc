@@ -146,7 +146,7 @@ std::vector<RunRecord> MergeCell(const CellPlan& plan, const std::vector<std::st
       throw InputError(dir, "holds no cell " + plan.cell.folder + " (not a shard of this sweep?)");
     folders.push_back(folder);
   }
-  MergedWorld merged = MergeWorld(plan.world.name, folders);
+  MergedWorld merged = MergeWorld(plan.world.name, folders, /*partial=*/false);
   const Experiment now{"this command", WorldAsRunBy(plan.world, plan.planners), DynavVersion(), DynavCommit()};
   RequireSameExperiment({folders.front().string(), merged.world, DynavVersion(), DynavCommit()}, now,
                         {false, false, "sweep --merge joins the shards of this sweep only"});
@@ -216,7 +216,9 @@ int SweepCommand(const Args& args) {
   options.planners = SplitList(o.planners);
   options.jobs = static_cast<int>(o.jobs);
   if (!o.shard.empty()) ParseShard(o.shard, &options.shard_index, &options.shard_count);
-  CheckOutputFolder(o.out);
+  size_t rows = 0;
+  for (const CellPlan& plan : plans) rows += static_cast<size_t>(plan.world.runs) * plan.planners.size();
+  CheckOutputTarget(o.out, EstimatedFolderBytes(static_cast<int>(rows), 2));  // cells, then sweep_runs.csv
   const std::vector<ManifestSource> world_sources = WorldSources(plans.front().world);
 
   // Run (or merge) every cell; nothing is written until all are done.
@@ -312,9 +314,7 @@ int SweepCommand(const Args& args) {
             return ReadTextFile((fs::path(staging) / path).string(), "file");
           }));
   StageManifest(&set, "", top);
-  set.Commit();
-  std::error_code ignored;
-  fs::remove(fs::path(o.out) / kResumeNote, ignored);  // an interrupted sweep, now whole
+  set.Commit();  // an interrupted sweep's RESUME.txt goes with the old set
 
   for (size_t i = 0; i < results.size(); ++i) {
     std::printf("%-40s", plans[i].cell.folder.c_str());

@@ -3,26 +3,55 @@
 #include <algorithm>
 #include <map>
 
+#include "cli/run_journal.h"
 #include "dynav/input_error.h"
 #include "dynav/report_files.h"
 #include "base/text_input.h"
 
 namespace dynav::cli {
 
-EarlierRuns ReadEarlierRuns(const Experiment& now, const std::vector<PlannerDef>& planners,
-                            const std::filesystem::path& folder, bool trace) {
-  namespace fs = std::filesystem;
-  EarlierRuns earlier;
+namespace {
+
+namespace fs = std::filesystem;
+
+// runs.csv and timings.csv of the folder, checked against this command.
+std::vector<RunRecord> ReadFolderRuns(const Experiment& now, const fs::path& folder, bool trace,
+                                      std::string* trace_csv) {
   const fs::path runs_csv = folder / "runs.csv";
-  if (!fs::exists(runs_csv)) return earlier;  // nothing to resume: start afresh
-  const WorldDef& world = now.world;
   RequireSameExperiment(ReadFolderExperiment(folder.string()), now,
                         {true, true, "--resume continues the same experiment only"});
-  earlier.records = ParseRunsCsv(ReadTextFile(runs_csv.string(), "file"), runs_csv.string());
-  RequireRunSeeds(world, earlier.records, runs_csv.string());
+  std::vector<RunRecord> records = ParseRunsCsv(ReadTextFile(runs_csv.string(), "file"), runs_csv.string());
   if (fs::exists(folder / "timings.csv"))
     ParseTimingsCsv(ReadTextFile((folder / "timings.csv").string(), "file"), (folder / "timings.csv").string(),
-                    &earlier.records);
+                    &records);
+  // A trace covers the runs of the command that wrote it: adding or dropping
+  // --trace on resume would leave one of part of the runs, listed as whole.
+  const bool traced = fs::exists(folder / "trace.csv");
+  if (trace != traced)
+    throw InputError(folder.string(), std::string("was run ") + (traced ? "with" : "without") +
+                                          " --trace; --resume continues the same command only (" +
+                                          (traced ? "add" : "drop") + " --trace, or run afresh without --resume)");
+  if (trace) *trace_csv = ReadTextFile((folder / "trace.csv").string(), "file");
+  return records;
+}
+
+}  // namespace
+
+EarlierRuns ReadEarlierRuns(const Experiment& now, const std::vector<PlannerDef>& planners, const fs::path& folder,
+                            bool trace, const std::string& journal_fingerprint) {
+  EarlierRuns earlier;
+  const WorldDef& world = now.world;
+  const fs::path runs_csv = folder / "runs.csv";
+  if (fs::exists(runs_csv)) earlier.records = ReadFolderRuns(now, folder, trace, &earlier.trace_csv);
+  if (!journal_fingerprint.empty()) {
+    // Rows finished after the folder was last written (a kill -9); a row
+    // also in runs.csv was journaled before a write that then succeeded.
+    std::map<std::pair<std::string, int>, bool> have;
+    for (const RunRecord& r : earlier.records) have[{r.planner, r.run}] = true;
+    for (RunRecord& r : ReadJournal(JournalPath(folder), journal_fingerprint))
+      if (!have.count({r.planner, r.run})) earlier.records.push_back(std::move(r));
+  }
+  RequireRunSeeds(world, earlier.records, runs_csv.string());
   std::map<int, size_t> planners_done;
   for (const RunRecord& r : earlier.records) {
     const bool selected = std::any_of(planners.begin(), planners.end(),
@@ -39,7 +68,6 @@ EarlierRuns ReadEarlierRuns(const Experiment& now, const std::vector<PlannerDef>
   for (const RunRecord& r : earlier.records)
     if (earlier.done.count(r.run)) whole.push_back(r);
   earlier.records = std::move(whole);
-  if (trace && fs::exists(folder / "trace.csv")) earlier.trace_csv = ReadTextFile((folder / "trace.csv").string(), "file");
   return earlier;
 }
 

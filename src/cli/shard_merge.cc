@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <map>
 
+#include "cli/earlier_runs.h"
 #include "cli/world_outputs.h"
 #include "dynav/build_info.h"
 #include "dynav/experiment_check.h"
@@ -17,30 +18,52 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Complains on stderr when some run indices are missing: a shard left out.
-void WarnAboutGaps(const std::string& world, const std::vector<RunRecord>& records) {
-  std::map<std::string, std::pair<int, int>> count_and_max;
-  for (const RunRecord& r : records) {
-    auto& [count, max_run] = count_and_max[r.planner];
-    ++count;
-    max_run = std::max(max_run, r.run);
+// What makes the shards less than the whole experiment, known before their
+// rows are joined: interrupted or partial folders, mixed shard counts, and a
+// shard given twice or left out.
+std::vector<std::string> FindShardProblems(const std::vector<Experiment>& shards) {
+  std::vector<std::string> problems;
+  std::map<int, std::string> index_owner;
+  for (const Experiment& e : shards) {
+    if (fs::exists(fs::path(e.where) / kResumeNote))
+      problems.push_back(e.where + " was interrupted (" + kResumeNote + "): finish it with --resume first");
+    if (e.partial) problems.push_back(e.where + " is itself a partial merge");
+    if (e.shard_count != shards.front().shard_count)
+      problems.push_back("mixed shard counts: " + shards.front().where + " is shard " +
+                         std::to_string(shards.front().shard_index) + "/" + std::to_string(shards.front().shard_count) +
+                         ", " + e.where + " is " + std::to_string(e.shard_index) + "/" + std::to_string(e.shard_count));
+    else if (!index_owner.emplace(e.shard_index, e.where).second)
+      problems.push_back(index_owner[e.shard_index] + " and " + e.where + " are both shard " +
+                         std::to_string(e.shard_index) + "/" + std::to_string(e.shard_count));
   }
-  for (const auto& [planner, stats] : count_and_max) {
-    if (stats.first != stats.second + 1)
-      std::fprintf(stderr, "dynav merge: warning: %s, planner %s: %d runs, but indices reach %d\n",
-                   world.c_str(), planner.c_str(), stats.first, stats.second);
-  }
+  const int count = shards.front().shard_count;
+  for (int k = 1; k <= count && problems.empty(); ++k)
+    if (!index_owner.count(k))
+      problems.push_back("shard " + std::to_string(k) + "/" + std::to_string(count) + " is not among the folders given");
+  return problems;
+}
+
+// The run indices at which some planner of the world as run has no row.
+std::vector<int> MissingRuns(const WorldDef& world, const std::vector<RunRecord>& records) {
+  std::map<int, size_t> rows_of_run;
+  for (const RunRecord& r : records) ++rows_of_run[r.run];
+  std::vector<int> missing;
+  for (int run = 0; run < world.runs; ++run)
+    if (rows_of_run[run] < world.planners.size()) missing.push_back(run);
+  return missing;
 }
 
 }  // namespace
 
-MergedWorld MergeWorld(const std::string& name, const std::vector<fs::path>& folders) {
+MergedWorld MergeWorld(const std::string& name, const std::vector<fs::path>& folders, bool partial) {
   MergedWorld merged;
+  std::vector<Experiment> experiments;
   std::vector<std::vector<RunRecord>> shards;
   std::vector<std::string> shard_names;
   Experiment first;
   for (const fs::path& folder : folders) {
     const Experiment shard = ReadFolderExperiment(folder.string());
+    experiments.push_back(shard);
     if (shards.empty()) {
       first = shard;
     } else {
@@ -67,8 +90,22 @@ MergedWorld MergeWorld(const std::string& name, const std::vector<fs::path>& fol
     throw InputError(first.where, "dynav version differs: " + first.version + " " + first.commit + " in " +
                                       first.where + ", " + DynavVersion() + " " + DynavCommit() +
                                       " in this dynav (merge with the dynav that ran the shards)");
+  std::vector<std::string> problems = FindShardProblems(experiments);
+  auto refuse_unless_partial = [&] {
+    if (!problems.empty() && !partial)
+      throw InputError(folders.front().string(), problems.front() + "; merge joins whole experiments only (merge "
+                                                                    "--partial joins what there is and marks the "
+                                                                    "manifest partial)");
+  };
+  refuse_unless_partial();  // before the rows: shards given twice would be duplicates
   merged.records = MergeRecords(shards, shard_names);
-  WarnAboutGaps(name, merged.records);
+  merged.missing_runs = MissingRuns(first.world, merged.records);
+  if (!merged.missing_runs.empty())
+    problems.push_back(std::to_string(merged.missing_runs.size()) + " of " + std::to_string(first.world.runs) +
+                       " run indices are missing (first: " + std::to_string(merged.missing_runs.front()) + ")");
+  refuse_unless_partial();
+  for (const std::string& p : problems) std::fprintf(stderr, "dynav merge: warning: %s: %s\n", name.c_str(), p.c_str());
+  merged.partial = !problems.empty();
   if (first.world.name != name)
     throw InputError((fs::path(first.where) / kWorldCopyName).string(),
                      "names world '" + first.world.name + "' but its folder is '" + name + "'");

@@ -34,6 +34,12 @@ BatchResult RunBatchWithProgress(const WorldDef& world, BatchOptions options, bo
   return result;
 }
 
+std::uintmax_t EstimatedFolderBytes(int runs, size_t planners) {
+  constexpr std::uintmax_t kRowBytes = 400;  // a runs.csv row and its timings.csv row, rounded up
+  constexpr std::uintmax_t kFixedBytes = 256 * 1024;  // summaries, world.yaml, manifest, a map copy
+  return static_cast<std::uintmax_t>(runs) * planners * kRowBytes + kFixedBytes;
+}
+
 WorldDef WorldAsRunBy(const WorldDef& world, const std::vector<PlannerDef>& planners) {
   return WorldAsRun(world, planners, world.arena.map_path.empty() ? "" : MapCopyName(world));
 }

@@ -2,6 +2,7 @@
 // progress bar, and the files of a world's output folder.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,11 @@ inline constexpr char kManifestName[] = "manifest.json";
 // RunBatch with a progress bar on stderr (silent when quiet or when stderr
 // is not a terminal). options.progress is replaced.
 BatchResult RunBatchWithProgress(const WorldDef& world, BatchOptions options, bool quiet);
+
+// About how many bytes a folder of runs x planners rows takes (runs.csv,
+// timings.csv and the rest; traces and figures not counted), for the free
+// space check before any run (CheckOutputTarget).
+std::uintmax_t EstimatedFolderBytes(int runs, size_t planners);
 
 // The world as a command runs it (dynav/world_writer.h): the selected
 // planners, and the map named by the copy kept beside the outputs.

@@ -15,11 +15,18 @@ namespace fs = std::filesystem;
 
 Experiment ReadFolderExperiment(const std::string& folder) {
   const ManifestRecord manifest = ReadManifest((fs::path(folder) / "manifest.json").string());
-  for (const char* name : {"world.yaml", "runs.csv"}) {
+  // Every file merge and --resume read back must be the one dynav wrote.
+  for (const char* name : {"world.yaml", "runs.csv", "timings.csv", "trace.csv"}) {
     const std::string path = (fs::path(folder) / name).string();
     const auto listed = manifest.output_sha256.find(name);
+    const bool required = std::string(name) == "world.yaml" || std::string(name) == "runs.csv";
+    if (listed == manifest.output_sha256.end() && !required) {
+      if (fs::exists(path)) throw InputError(path, "is not listed in " + manifest.path + ": it was not written with the rest");
+      continue;
+    }
     if (listed == manifest.output_sha256.end())
       throw InputError(manifest.path, std::string("lists no ") + name + ": not the manifest of a run's folder");
+    if (!fs::exists(path)) throw InputError(path, "is listed in " + manifest.path + " but missing");
     if (Sha256Hex(ReadTextFile(path, "file")) != listed->second)
       throw InputError(path, "differs from the SHA-256 in " + manifest.path +
                                  ": it was changed after dynav wrote it");
@@ -31,6 +38,7 @@ Experiment ReadFolderExperiment(const std::string& folder) {
   e.commit = manifest.commit;
   e.shard_index = manifest.shard_index;
   e.shard_count = manifest.shard_count;
+  e.partial = manifest.partial;
   return e;
 }
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "base/number_format.h"
+#include "base/text_input.h"
 
 namespace dynav::report {
 
@@ -51,7 +52,20 @@ void JsonWriter::Key(const std::string& name) {
 void JsonWriter::String(const std::string& value) {
   BeforeValue();
   out_ += '"';
-  for (unsigned char c : value) {
+  for (size_t i = 0; i < value.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(value[i]);
+    // A byte that is not UTF-8 (a path from a Latin-1 shell) would make the
+    // file unreadable as JSON: it becomes U+FFFD, the replacement character.
+    const size_t length = Utf8Length(value, i);
+    if (length == 0) {
+      out_ += "\\ufffd";
+      continue;
+    }
+    if (length > 1) {
+      out_.append(value, i, length);
+      i += length - 1;
+      continue;
+    }
     switch (c) {
       case '"':
         out_ += "\\\"";
@@ -74,7 +88,7 @@ void JsonWriter::String(const std::string& value) {
           std::snprintf(escaped, sizeof escaped, "\\u%04x", c);
           out_ += escaped;
         } else {
-          out_ += static_cast<char>(c);  // UTF-8 passes through
+          out_ += static_cast<char>(c);
         }
     }
   }

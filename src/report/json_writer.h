@@ -9,7 +9,8 @@
 
 namespace dynav::report {
 
-// Call Key() before every value inside an object. Numbers use %.10g;
+// Call Key() before every value inside an object. Strings are UTF-8: a byte
+// that is not becomes U+FFFD, so the document always parses. Numbers use %.10g;
 // non-finite numbers, which JSON cannot hold, become null.
 class JsonWriter {
  public:

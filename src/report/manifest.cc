@@ -93,6 +93,13 @@ std::string FormatManifestJson(const Manifest& manifest, const std::string& fold
   json.Field("host", HostName());
   json.Field("cores", std::max(1u, std::thread::hardware_concurrency()));
   if (manifest.has_world) WriteWorld(manifest.world, &json);
+  if (manifest.partial) {
+    json.Field("partial", true);
+    json.Key("missing_runs");
+    json.BeginArray();
+    for (int run : manifest.missing_runs) json.Integer(run);
+    json.EndArray();
+  }
   json.Key("sources");
   json.BeginArray();
   for (const ManifestSource& s : manifest.sources) {
@@ -142,6 +149,7 @@ ManifestRecord ReadManifest(const std::string& path) {
       if (std::sscanf(shard.c_str(), "%d/%d", &record.shard_index, &record.shard_count) != 2)
         throw InputError(path, "world.shard is '" + shard + "', expected K/N");
     }
+    record.partial = doc.value("partial", false);
     for (const nlohmann::json& output : doc.at("outputs"))
       record.output_sha256[output.at("file").get<std::string>()] = output.at("sha256").get<std::string>();
   } catch (const nlohmann::json::exception& e) {

@@ -1,7 +1,9 @@
 #include "dynav/output_set.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
+#include <sys/statvfs.h>
 #include <stdio.h>  // renameat2
 #include <unistd.h>
 
@@ -88,6 +90,43 @@ fs::path TargetOf(const std::string& folder) {
   return target;
 }
 
+// ".NAME.staging-PID-": the prefix of this process's staging folders; the
+// PID lets a later set tell a dead process's leftovers from a live one's.
+std::string StagingPrefix(const fs::path& target) { return "." + target.filename().string() + ".staging-"; }
+
+// Removes staging folders beside target whose process is gone (a kill -9).
+void RemoveDeadStaging(const fs::path& target) {
+  const std::string prefix = StagingPrefix(target);
+  std::error_code ec;
+  for (const fs::directory_entry& entry : fs::directory_iterator(ParentOf(target), ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.compare(0, prefix.size(), prefix) != 0) continue;
+    const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
+    if (pid <= 0 || pid == getpid() || kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
+    std::error_code ignored;
+    fs::remove_all(entry.path(), ignored);
+  }
+}
+
+// The nearest folder at or above path that exists: where the set's parent
+// folders will be created. A file on the way is the user's mistake.
+fs::path ExistingAncestor(const fs::path& path, const std::string& folder) {
+  fs::path at = fs::absolute(path).lexically_normal();
+  std::error_code ec;
+  while (!fs::exists(fs::symlink_status(at, ec)) && at != at.root_path()) at = at.parent_path();
+  if (!fs::is_directory(at, ec))
+    throw InputError(folder, "cannot be created: '" + at.string() + "' is a file, not a folder; choose another --out");
+  return at;
+}
+
+// Free bytes where the set goes; DYNAV_TEST_FREE_BYTES stands in for a full disk in tests.
+std::uintmax_t FreeBytes(const fs::path& at) {
+  if (const char* v = std::getenv("DYNAV_TEST_FREE_BYTES")) return std::strtoull(v, nullptr, 10);
+  struct statvfs fs_info;
+  if (statvfs(at.c_str(), &fs_info) != 0) return UINTMAX_MAX;  // unknown: the write will tell
+  return static_cast<std::uintmax_t>(fs_info.f_bavail) * fs_info.f_frsize;
+}
+
 }  // namespace
 
 void CheckOutputFolder(const std::string& folder) {
@@ -106,7 +145,36 @@ void CheckOutputFolder(const std::string& folder) {
                                       "wrote (or empty ones); choose another --out or move the folder away");
 }
 
-OutputSet::OutputSet(const std::string& folder) {
+void CheckOutputTarget(const std::string& folder, std::uintmax_t bytes_needed) {
+  CheckOutputFolder(folder);
+  const fs::path target = TargetOf(folder);
+  std::error_code ec;
+  // The set is swapped in by renaming the folder, which a mount point refuses (EBUSY).
+  struct stat self, parent;
+  if (stat(target.c_str(), &self) == 0 && stat(ParentOf(target).c_str(), &parent) == 0 &&
+      self.st_dev != parent.st_dev)
+    throw InputError(target.string(), "is a mount point, which dynav cannot replace whole; choose a folder inside "
+                                      "it as --out");
+  const fs::path at = ExistingAncestor(ParentOf(target), target.string());
+  // A probe file: permissions, read-only mounts and quotas all show here, not after the runs.
+  std::string probe = (at / ".dynav-probe-XXXXXX").string();
+  const int fd = mkstemp(probe.data());
+  if (fd < 0 || write(fd, "x", 1) != 1) {
+    const int error = errno;
+    if (fd >= 0) close(fd), unlink(probe.c_str());
+    throw InputError(target.string(), "cannot be written: creating a file in '" + at.string() + "' failed: " +
+                                          std::strerror(error) + "; choose another --out");
+  }
+  close(fd);
+  unlink(probe.c_str());
+  const std::uintmax_t free_bytes = FreeBytes(at);
+  if (free_bytes < bytes_needed)
+    throw InputError(target.string(), "needs about " + std::to_string(bytes_needed) + " bytes but '" + at.string() +
+                                          "' has " + std::to_string(free_bytes) + " free; free some space or choose "
+                                          "another --out");
+}
+
+OutputSet::OutputSet(const std::string& folder, OldFiles old_files) : old_files_(old_files) {
   CheckOutputFolder(folder);
   const fs::path target = TargetOf(folder);
   std::error_code ec;
@@ -115,8 +183,10 @@ OutputSet::OutputSet(const std::string& folder) {
   const std::string parent = ParentOf(target);
   fs::create_directories(parent, ec);
   if (ec) throw std::runtime_error("cannot create folder '" + parent + "': " + ec.message());
+  RemoveDeadStaging(target);
   MaybeInjectFailure("stage");
-  std::string pattern = (fs::path(parent) / ("." + target.filename().string() + ".staging-XXXXXX")).string();
+  std::string pattern =
+      (fs::path(parent) / (StagingPrefix(target) + std::to_string(getpid()) + "-XXXXXX")).string();
   if (mkdtemp(pattern.data()) == nullptr) Fail("create a staging folder beside", folder_, errno);
   staging_ = pattern;
   chmod(staging_.c_str(), 0755);  // mkdtemp makes 0700; outputs are shared like any folder
@@ -159,10 +229,12 @@ void OutputSet::Commit() {
   const bool existed = fs::exists(fs::symlink_status(folder_, ec));
   if (existed) {
     if (!fs::is_directory(folder_, ec)) throw std::runtime_error("cannot write into '" + folder_ + "': not a folder");
-    try {
-      LinkMissing(folder_, staging_);
-    } catch (const fs::filesystem_error& e) {
-      throw std::runtime_error("cannot keep the other files of '" + folder_ + "': " + e.what());
+    if (old_files_ == OldFiles::kKeep) {
+      try {
+        LinkMissing(folder_, staging_);
+      } catch (const fs::filesystem_error& e) {
+        throw std::runtime_error("cannot keep the other files of '" + folder_ + "': " + e.what());
+      }
     }
     MaybeInjectFailure("link");
   }

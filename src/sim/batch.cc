@@ -75,6 +75,8 @@ BatchResult RunBatch(const WorldDef& world, const BatchOptions& options) {
       std::lock_guard<std::mutex> lock(report_mutex);
       finished[task] = 1;
       ++done;
+      if (options.finished)
+        options.finished(std::vector<RunRecord>(records.begin() + task * np, records.begin() + (task + 1) * np));
       if (options.progress) options.progress(done, static_cast<int>(run_indices.size()));
     }
   };

@@ -122,7 +122,7 @@ MovingAiMap ParseMovingAiMap(const std::string& text, const std::string& source_
 }
 
 MovingAiMap LoadMovingAiMap(const std::string& path) {
-  return ParseMovingAiMap(ReadTextFile(path, "map file"), path);
+  return ParseMovingAiMap(ReadTextFile(path, "map file", kMaxMovingAiFileBytes), path);
 }
 
 }  // namespace dynav

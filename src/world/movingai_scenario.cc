@@ -105,7 +105,7 @@ std::vector<MovingAiInstance> ParseMovingAiScenario(const std::string& text,
 }
 
 std::vector<MovingAiInstance> LoadMovingAiScenario(const std::string& path, const MovingAiMap& map) {
-  return ParseMovingAiScenario(ReadTextFile(path, "scenario file"), path, map);
+  return ParseMovingAiScenario(ReadTextFile(path, "scenario file", kMaxMovingAiFileBytes), path, map);
 }
 
 }  // namespace dynav

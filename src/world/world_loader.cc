@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "base/text_input.h"
 #include "dynav/input_error.h"
 #include "dynav/movingai.h"
 #include "dynav/planner_registry.h"
@@ -67,12 +68,14 @@ void ReadArena(const Value& value, const std::string& world_folder, ArenaDef* ar
         (given.is_absolute() ? given : std::filesystem::path(world_folder) / given)
             .lexically_normal()
             .string();
+    // stat, not open: opening a FIFO would wait for a writer.
     std::error_code error;
-    const bool is_directory = std::filesystem::is_directory(arena->map_resolved_path, error);
-    std::ifstream file(arena->map_resolved_path, std::ios::binary);
-    if (is_directory || !file)
-      path->Fail("cannot read map file '" + arena->map_resolved_path +
-                 "': " + (is_directory ? "it is a folder" : std::strerror(errno)));
+    const std::filesystem::file_status status = std::filesystem::status(arena->map_resolved_path, error);
+    if (!std::filesystem::is_regular_file(status))
+      path->Fail("cannot read map file '" + arena->map_resolved_path + "': " +
+                 (error                                   ? error.message()
+                  : std::filesystem::is_directory(status) ? std::string("it is a folder")
+                                                          : std::string("it is not a regular file")));
     // Map errors name the map file and its line, not the world file.
     MovingAiMap parsed = LoadMovingAiMap(arena->map_resolved_path);
     arena->width = parsed.width;
@@ -400,18 +403,8 @@ WorldDef ReadDocument(const YAML::Node& document, const std::string& source_name
 }
 
 std::string ReadWorldText(const std::string& path) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error))
-    throw InputError(path, "cannot read world file: it is a folder");
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(path, std::string("cannot read world file: ") + std::strerror(errno));
-  const std::uintmax_t size = std::filesystem::file_size(path, error);
-  if (!error && size > kMaxFileBytes)
-    throw InputError(path, "world file is " + std::to_string(size) + " bytes, more than the " +
-                               std::to_string(kMaxFileBytes) + " allowed");
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
+  // Regular files only, checked before reading: a FIFO or /dev/zero fails at once.
+  return ReadTextFile(path, "world file", kMaxFileBytes);
 }
 
 }  // namespace

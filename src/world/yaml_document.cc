@@ -10,6 +10,7 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/parser.h>
 
+#include "base/text_input.h"
 #include "dynav/input_error.h"
 #include "world/yaml_message.h"
 #include "world/yaml_value.h"
@@ -24,36 +25,6 @@ constexpr long kMaxNodes = 2'000'000;
 // it ("a: &x {b: *x}") makes a cycle; walking that would recurse until the
 // stack overflows. World files nest four levels deep.
 constexpr int kMaxDepth = 64;
-
-// Length of the UTF-8 sequence starting at text[i], or 0 when it is invalid.
-size_t Utf8Length(const std::string& text, size_t i) {
-  const auto byte = [&](size_t k) { return static_cast<unsigned char>(text[k]); };
-  const unsigned char lead = byte(i);
-  size_t length = 0;
-  unsigned min_code = 0;
-  if (lead < 0x80) return 1;
-  if ((lead & 0xE0) == 0xC0) {
-    length = 2;
-    min_code = 0x80;
-  } else if ((lead & 0xF0) == 0xE0) {
-    length = 3;
-    min_code = 0x800;
-  } else if ((lead & 0xF8) == 0xF0) {
-    length = 4;
-    min_code = 0x10000;
-  } else {
-    return 0;
-  }
-  if (i + length > text.size()) return 0;
-  unsigned code = lead & (0x7F >> length);
-  for (size_t k = 1; k < length; ++k) {
-    if ((byte(i + k) & 0xC0) != 0x80) return 0;
-    code = (code << 6) | (byte(i + k) & 0x3F);
-  }
-  // Overlong forms, surrogates and values past U+10FFFF are not text.
-  if (code < min_code || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return 0;
-  return length;
-}
 
 // Rejects control bytes and invalid UTF-8 before yaml-cpp sees them: it
 // would otherwise read binary garbage as one long scalar.
@@ -84,9 +55,11 @@ void CheckText(const std::string& text, const std::string& file) {
 // yaml-cpp keeps every pair of a map, so a repeated key is still visible
 // here (node["key"] would silently return the first one).
 void CheckKeys(const YAML::Node& node, const std::string& file, long* visited, int depth) {
-  if (++*visited > kMaxNodes)
-    throw InputError(file, "the document expands to more than " + std::to_string(kMaxNodes) +
-                               " nodes (aliases?)");
+  if (++*visited > kMaxNodes) {
+    const Where where = WhereOf(node);  // the alias that went past the limit
+    throw InputError(file, where.line, where.column,
+                     "the document expands to more than " + std::to_string(kMaxNodes) + " nodes (aliases?)");
+  }
   if (depth > kMaxDepth) {
     const Where where = WhereOf(node);
     throw InputError(file, where.line, where.column,

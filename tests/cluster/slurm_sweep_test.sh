@@ -4,13 +4,17 @@
 # from Debian's slurm-wlm and munge), submits the 4-task array with
 # `sbatch --wait`, runs the merge step, and checks that every file equals the
 # same sweep run locally (all but manifest.json and timings.csv, which hold
-# times, hosts and command lines). Cleans up after itself; prints SKIPPED and
-# exits 0 only when Slurm cannot start here.
+# times, hosts and command lines). Cleans up after itself. It prints SKIPPED
+# and exits 0 only where scripts/install_deps.sh has not run (Slurm or munge
+# not installed) or as a user who cannot start daemons; once they are
+# installed, a daemon that does not start is a FAIL (exit 1), so CI cannot
+# pass with this test silently off.
 # usage: tests/cluster/slurm_sweep_test.sh [BUILD_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 dynav="$(pwd)/${1:-build}/dynav"
 skip() { echo "slurm_sweep_test: SKIPPED: $*"; exit 0; }
+fail() { echo "slurm_sweep_test: FAIL: $*"; exit 1; }
 
 for tool in slurmctld slurmd sbatch sinfo munged mungekey; do
   command -v "$tool" >/dev/null || skip "$tool not installed (Debian: apt-get install slurm-wlm munge)"
@@ -36,7 +40,7 @@ trap cleanup EXIT
 mungekey -c -k "$tmp/munge.key" >/dev/null
 munged --force -S "$tmp/munge.sock" --key-file="$tmp/munge.key" --log-file="$tmp/munged.log" \
   --pid-file="$tmp/munged.pid" --seed-file="$tmp/munged.seed" ||
-  skip "munged does not start: $(tail -n 2 "$tmp/munged.log" 2>/dev/null)"
+  fail "munged does not start: $(tail -n 2 "$tmp/munged.log" 2>/dev/null)"
 
 # Ports from this process's id, so two tests on one machine do not meet.
 port=$((20000 + ($$ % 2000) * 2))
@@ -71,14 +75,14 @@ NodeName=$host CPUs=2 RealMemory=2000 State=UNKNOWN
 PartitionName=debug Nodes=ALL Default=YES MaxTime=INFINITE State=UP
 CONF
 export SLURM_CONF="$tmp/slurm.conf"
-slurmctld -f "$SLURM_CONF" || skip "slurmctld does not start: $(tail -n 3 "$tmp/slurmctld.log" 2>/dev/null)"
-slurmd -f "$SLURM_CONF" || skip "slurmd does not start: $(tail -n 3 "$tmp/slurmd.log" 2>/dev/null)"
+slurmctld -f "$SLURM_CONF" || fail "slurmctld does not start: $(tail -n 3 "$tmp/slurmctld.log" 2>/dev/null)"
+slurmd -f "$SLURM_CONF" || fail "slurmd does not start: $(tail -n 3 "$tmp/slurmd.log" 2>/dev/null)"
 for _ in $(seq 60); do
   state="$(sinfo -h -o %t 2>/dev/null || true)"
   [ "$state" = idle ] && break
   sleep 0.5
 done
-[ "$state" = idle ] || skip "the node did not come up idle within 30 s (state '$state'): $(tail -n 3 "$tmp/slurmd.log")"
+[ "$state" = idle ] || fail "the node did not come up idle within 30 s (state '$state'): $(tail -n 3 "$tmp/slurmd.log")"
 
 sweep=(worlds/paper/table1-sparse.yaml --vary obstacles.count=1,5 --vary obstacles.max_speed=0.5,1 --runs 8)
 "$dynav" sweep "${sweep[@]}" --slurm 4 --out "$tmp/cluster" >/dev/null

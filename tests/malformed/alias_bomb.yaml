@@ -1,4 +1,4 @@
-# expect: : error: the document expands to more than 2000000 nodes (aliases?)
+# expect: :2:34: error: the document expands to more than 2000000 nodes (aliases?)
 a0: &a0 [x, x, x, x, x, x, x, x, x, x]
 a1: &a1 [*a0, *a0, *a0, *a0, *a0, *a0, *a0, *a0, *a0, *a0]
 a2: &a2 [*a1, *a1, *a1, *a1, *a1, *a1, *a1, *a1, *a1, *a1]

@@ -1,0 +1,53 @@
+// The journal of a world's batch: each finished run index is appended as it
+// finishes, so a kill -9 loses no finished run (docs/ROBUSTNESS.md,
+// "Checkpoints"), and --resume continues from it.
+#pragma once
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "dynav/run_record.h"
+#include "dynav/world_def.h"
+
+namespace dynav::cli {
+
+// PARENT/.NAME.journal beside the world folder PARENT/NAME: hidden, like a
+// staging folder, so merge and the folder's manifest never see it.
+std::filesystem::path JournalPath(const std::filesystem::path& folder);
+
+// What a journal belongs to: the world as run (its YAML's SHA-256), the
+// shard and dynav's commit; a journal of anything else is refused on resume.
+std::string JournalFingerprint(const WorldDef& as_run, int shard_index, int shard_count);
+
+// Writes a new journal (the fingerprint, then the rows already done, which
+// --resume read back) when there are such rows or at the first Append, so a
+// batch that fails before any run leaves nothing; then appends to it. Each line is a runs.csv row
+// followed by its two timings.csv figures; lines are written at once and
+// fdatasync'd at most every kSyncSeconds, so a kill loses nothing written and
+// a power cut at most that interval.
+class RunJournal {
+ public:
+  static constexpr double kSyncSeconds = 2.0;
+  RunJournal(const std::filesystem::path& path, const std::string& fingerprint, const std::vector<RunRecord>& done);
+  ~RunJournal();
+  RunJournal(const RunJournal&) = delete;
+  RunJournal& operator=(const RunJournal&) = delete;
+
+  void Append(const std::vector<RunRecord>& records);
+
+ private:
+  void Open();
+  void Write(const std::string& text);
+  std::string path_;
+  std::string start_;  // what Open() writes
+  int fd_ = -1;
+  std::chrono::steady_clock::time_point last_sync_;
+};
+
+// The records of the journal's whole lines (a line cut by a kill is dropped);
+// none when it is missing. One of another fingerprint is an InputError.
+std::vector<RunRecord> ReadJournal(const std::filesystem::path& path, const std::string& fingerprint);
+
+}  // namespace dynav::cli
