@@ -52,6 +52,19 @@ inline std::map<std::string, std::string> Snapshot(const std::filesystem::path& 
   return entries;
 }
 
+// Every output file of a folder but the manifests and timings (times, hosts,
+// command lines), relative path -> bytes: what two runs of one experiment
+// must share byte for byte.
+inline std::map<std::string, std::string> Outputs(const std::filesystem::path& folder) {
+  std::map<std::string, std::string> files;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(folder)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.is_regular_file() && name != "manifest.json" && name != "timings.csv")
+      files[std::filesystem::relative(entry.path(), folder).string()] = ReadFile(entry.path());
+  }
+  return files;
+}
+
 // Runs `dynav ARGS` (ARGS already shell-quoted as needed) from the source
 // tree, with env (e.g. "NAME=value") set for it.
 inline CliResult RunDynav(const std::string& args, const std::string& env = "") {

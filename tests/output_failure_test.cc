@@ -83,8 +83,37 @@ TEST(OutputFailure, PaperKeepsTheEarlierReportThroughAFailureAtEachPhase) {
   const auto before = Snapshot(dir);
   for (const Phase& phase : kPhases) {
     EXPECT_EQ(RunDynav(paper + "3", phase.env).status, phase.status) << phase.env;
-    EXPECT_EQ(Snapshot(dir), before) << phase.env;  // nothing changes beside the folder either
+    // Nothing changes beside the folder either, but for the journals that
+    // keep the finished runs for --resume (issue 26).
+    auto after = Snapshot(dir);
+    size_t journal_entries = 0;
+    for (auto at = after.begin(); at != after.end();)
+      at = at->first.rfind(".p.journals", 0) == 0 ? (++journal_entries, after.erase(at)) : std::next(at);
+    // The folder and one journal per table, but for a failure to stage,
+    // which comes before any run.
+    EXPECT_EQ(journal_entries, phase.env == "DYNAV_TEST_FAIL_OUTPUT=stage" ? 0u : 5u) << phase.env;
+    EXPECT_EQ(after, before) << phase.env;
   }
+}
+
+// Issue 26: a paper that failed to write its folder lost every computed run.
+// Its journals keep them: --resume simulates none again (run 0, which would
+// now fail the energy guard, is not rerun) and writes the uninterrupted
+// paper's files.
+TEST(OutputFailure, APaperThatFailsToWriteKeepsItsRunsForResume) {
+  const auto dir = FreshTempDir("fail-paper-resume");
+  const std::string paper = "paper --no-figures --quiet --runs 2 --out ";
+  ASSERT_EQ(RunDynav(paper + Quote(dir / "whole")).status, 0);
+  EXPECT_EQ(RunDynav(paper + Quote(dir / "p"), "DYNAV_TEST_FAIL_OUTPUT=rename").status, 1);
+  EXPECT_FALSE(fs::exists(dir / "p"));
+  EXPECT_TRUE(fs::is_directory(dir / ".p.journals"));
+  const auto resumed = RunDynav(paper + Quote(dir / "p") + " --resume", "DYNAV_TEST_FAIL_ENERGY_RUN=0");
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(testing::Outputs(dir / "p"), testing::Outputs(dir / "whole"));
+  EXPECT_FALSE(fs::exists(dir / ".p.journals"));  // removed once the folder holds the rows
+  // Without the journals, that run is simulated and fails (the hook works).
+  EXPECT_EQ(RunDynav(paper + Quote(dir / "q"), "DYNAV_TEST_FAIL_ENERGY_RUN=0").status, 1);
+  fs::remove_all(dir);
 }
 
 }  // namespace

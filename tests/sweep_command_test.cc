@@ -5,6 +5,8 @@
 // array and its merge step. Few runs and --no-plots keep it cheap; the
 // plots and the page are checked by tests/report/report_browser_test.sh and
 // tests/cluster/slurm_sweep_test.sh.
+#include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -21,6 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::FreshTempDir;
+using testing::Outputs;
 using testing::Quote;
 using testing::ReadFile;
 using testing::RunDynav;
@@ -45,18 +48,6 @@ size_t Column(const std::vector<std::string>& header, const std::string& name) {
     if (header[i] == name) return i;
   ADD_FAILURE() << "no column " << name;
   return 0;
-}
-
-// Every file of a folder but the manifests and timings (times, hosts,
-// command lines), relative path -> bytes.
-std::map<std::string, std::string> Outputs(const fs::path& folder) {
-  std::map<std::string, std::string> files;
-  for (const auto& entry : fs::recursive_directory_iterator(folder)) {
-    const std::string name = entry.path().filename().string();
-    if (entry.is_regular_file() && name != "manifest.json" && name != "timings.csv")
-      files[fs::relative(entry.path(), folder).string()] = ReadFile(entry.path());
-  }
-  return files;
 }
 
 void ExpectSameOutputs(const fs::path& a, const fs::path& b) {
@@ -197,6 +188,74 @@ TEST(SweepCommand, ShardsMergeAndResumeGiveTheUnshardedSweep) {
   ASSERT_EQ(RunDynav(more + " --resume --out " + Quote(dir / "whole")).status, 0);
   ASSERT_EQ(RunDynav(more + " --out " + Quote(dir / "fresh")).status, 0);
   ExpectSameOutputs(dir / "whole", dir / "fresh");
+  fs::remove_all(dir);
+}
+
+// Where a sweep or paper into folder keeps its journals (src/cli/run_journal.h).
+fs::path JournalsOf(const fs::path& folder) {
+  return folder.parent_path() / ("." + folder.filename().string() + ".journals");
+}
+
+// The finished rows in those journals.
+size_t JournalRows(const fs::path& folder) {
+  size_t rows = 0;
+  std::error_code missing;
+  for (const auto& entry : fs::directory_iterator(JournalsOf(folder), missing)) {
+    std::istringstream in(ReadFile(entry.path()));
+    for (std::string line; std::getline(in, line);) rows += !line.empty() && line[0] != '#';
+  }
+  return rows;
+}
+
+// Issue 26: kill -9 during a sweep lost every run since it began (rows
+// reached disk only with the whole folder). Each cell's journal now keeps
+// them as they finish, and --resume continues from the journals to the
+// files of an uninterrupted sweep, leaving nothing beside the folder.
+TEST(SweepCommand, AKilledSweepResumesFromItsJournalsToTheUninterruptedFiles) {
+  const fs::path dir = FreshTempDir("sweep-kill");
+  const std::string sweep = std::string("sweep ") + kTableOne +
+                            " --vary obstacles.count=1,5,10 --runs 20 --jobs 2 --quiet --no-plots --out ";
+  const auto start = std::chrono::steady_clock::now();
+  ASSERT_EQ(RunDynav(sweep + Quote(dir / "whole")).status, 0);
+  const double whole = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // SIGKILL part-way (timeout's status 137); on a machine so loaded that no
+  // run has finished by then, or so idle that the sweep has, try again.
+  size_t kept = 0;
+  for (double part : {0.5, 0.3, 0.7, 0.85}) {
+    fs::remove_all(dir / "parts");
+    fs::remove_all(JournalsOf(dir / "parts"));
+    const auto killed = RunDynav(sweep + Quote(dir / "parts"), "timeout -s KILL " + std::to_string(part * whole));
+    kept = JournalRows(dir / "parts");
+    if (killed.status == 137 && kept > 0) break;
+  }
+  ASSERT_GT(kept, 0u) << "no kill came between the first finished run and the end";
+  EXPECT_FALSE(fs::exists(dir / "parts" / "sweep.csv"));
+  const auto resumed = RunDynav(sweep + Quote(dir / "parts") + " --resume");
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  ExpectSameOutputs(dir / "whole", dir / "parts");
+  std::vector<std::string> beside;
+  for (const auto& entry : fs::directory_iterator(dir)) beside.push_back(entry.path().filename().string());
+  std::sort(beside.begin(), beside.end());
+  EXPECT_EQ(beside, (std::vector<std::string>{"parts", "whole"}));  // no journal or staging folder left
+  fs::remove_all(dir);
+}
+
+// Issue 26: a sweep that failed to write its folder (here an injected
+// failure at the final rename) lost every computed run. Its journals keep
+// them: --resume simulates none again (run 0, which would now fail the
+// energy guard, is not rerun) and writes the sweep's files.
+TEST(SweepCommand, ASweepThatFailsToWriteKeepsItsRunsForResume) {
+  const fs::path dir = FreshTempDir("sweep-fail");
+  const std::string sweep = std::string("sweep ") + kTableOne + " --vary obstacles.count=1,5 --runs 3 --quiet --no-plots --out ";
+  ASSERT_EQ(RunDynav(sweep + Quote(dir / "whole")).status, 0);
+  const auto failed = RunDynav(sweep + Quote(dir / "parts"), "DYNAV_TEST_FAIL_OUTPUT=rename");
+  EXPECT_EQ(failed.status, 1) << failed.err;
+  EXPECT_FALSE(fs::exists(dir / "parts"));
+  EXPECT_EQ(JournalRows(dir / "parts"), 2u * 3u * 4u);  // cells x runs x planners
+  const auto resumed = RunDynav(sweep + Quote(dir / "parts") + " --resume", "DYNAV_TEST_FAIL_ENERGY_RUN=0");
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  ExpectSameOutputs(dir / "whole", dir / "parts");
+  EXPECT_EQ(JournalRows(dir / "parts"), 0u);
   fs::remove_all(dir);
 }
 

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -10,10 +11,14 @@
 #include "base/number_format.h"
 #include "base/text_input.h"
 #include "cli/arg_parser.h"
+#include "cli/earlier_runs.h"
+#include "cli/run_journal.h"
 #include "cli/run_figures.h"
 #include "cli/world_outputs.h"
 #include "dynav/atomic_file.h"
 #include "dynav/batch.h"
+#include "dynav/build_info.h"
+#include "dynav/experiment_check.h"
 #include "dynav/html_report.h"
 #include "dynav/input_error.h"
 #include "dynav/output_set.h"
@@ -60,6 +65,17 @@ void DrawTableFigures(const fs::path& out, int size, FrameRenderer* renderer, Pa
   table->figure_path = fs::relative(pair, out).string();
 }
 
+// The records as runs.csv stores them (floats at 10 digits) and timings.csv
+// their planning times, whether computed now or read back from a journal.
+std::vector<RunRecord> AsStored(const std::vector<RunRecord>& records) {
+  std::vector<RunRecord> stored = ParseRunsCsv(FormatRunsCsv(records), "runs.csv");
+  for (size_t i = 0; i < stored.size(); ++i) {
+    stored[i].plan_us_mean = records[i].plan_us_mean;
+    stored[i].plan_us_max = records[i].plan_us_max;
+  }
+  return stored;
+}
+
 // The paper's per-run rows, when the worlds folder has them.
 std::vector<PaperRun> ReadPaperRows(const std::string& worlds_folder) {
   const fs::path path = fs::path(worlds_folder) / "paper_runs.csv";
@@ -79,7 +95,7 @@ int PaperCommand(const Args& args) {
                    "Figs. 4-7: A beside B for one run of each table, with a GIF of each.");
   long long runs = 500, seed = -1, jobs = std::max(1u, std::thread::hardware_concurrency()), size = 800;
   std::string out = "out/paper", worlds_folder = "worlds/paper";
-  bool quiet = false, no_figures = false;
+  bool quiet = false, no_figures = false, resume = false;
   parser.AddInt("-n,--runs", &runs, "N", "paired runs per table", 1, 1000000);
   parser.AddInt("-s,--seed", &seed, "S", "world seed for all four tables (default: each world's own)", 0,
                 std::numeric_limits<long long>::max());
@@ -88,6 +104,7 @@ int PaperCommand(const Args& args) {
   parser.AddString("--worlds", &worlds_folder, "DIR", "folder of the paper worlds");
   parser.AddInt("--size", &size, "PX", "figure size in pixels", 64, 4096);
   parser.AddFlag("--no-figures", &no_figures, "skip the figures and GIFs");
+  parser.AddFlag("--resume", &resume, "continue a paper that was killed or failed to write DIR, from its journals");
   parser.AddFlag("-q,--quiet", &quiet, "no progress bar");
   if (!parser.Parse(args)) return kExitOk;
 
@@ -112,12 +129,28 @@ int PaperCommand(const Args& args) {
   BatchOptions options;
   options.jobs = static_cast<int>(jobs);
   std::vector<std::string> table_pages;
+  if (!resume) RemoveJournalFolder(out);  // a kill's journals, now stale
   for (PaperTableResult& table : tables) {
+    // Each table's finished rows go to its journal as they finish, so a kill
+    // or a failed write loses none; --resume reads them back.
+    const WorldDef as_run = WorldAsRunBy(table.world, table.world.planners);
+    const Experiment now{"this command", as_run, DynavVersion(), DynavCommit()};
+    const fs::path journal_path = JournalFolder(out) / (table.world.name + ".journal");
+    const std::string fingerprint = JournalFingerprint(as_run, 1, 1);
+    const EarlierRuns earlier =
+        resume ? ReadEarlierRuns(now, table.world.planners, fs::path(out) / table.world.name, false, journal_path,
+                                 fingerprint)
+               : EarlierRuns{};
     options.runs = table.world.runs;
+    options.skip_runs = earlier.done;
+    std::unique_ptr<RunJournal> journal = StartJournal(journal_path, fingerprint, earlier.records, &options);
     BatchResult result = RunBatchWithProgress(table.world, options, quiet);
+    options.finished = nullptr;
     // A table short of a run would be a different experiment: fail (exit 1).
     if (!result.failures.empty()) throw std::runtime_error(result.failures.front());
-    table.records = std::move(result.records);
+    // As runs.csv stores them (like the tables' summary.md), so a resumed
+    // paper gives the bytes of an uninterrupted one.
+    table.records = AsStored(MergeRecords({earlier.records, result.records}));
     table.summary = Summarize(table.world, table.records);
     table.metrics = ComparePaperMetrics(table.summary.reference_table, paper_rows, table.records);
     table_pages.push_back(FormatPaperTablePage(table));
@@ -154,6 +187,7 @@ int PaperCommand(const Args& args) {
   set.Add("summary.json", FormatPaperSummaryJson(tables));
   StageManifest(&set, "", top);
   set.Commit();
+  RemoveJournalFolder(out);  // the folder holds every finished row now
   if (!render_error.empty()) {
     std::fprintf(stderr, "dynav: render error: %s (the tables are written; rerun with --no-figures)\n",
                  render_error.c_str());

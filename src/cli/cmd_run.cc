@@ -39,7 +39,8 @@ void WriteRunFolder(const std::string& folder, const Experiment& now, const Worl
 }
 
 // After the folder is written; a write that failed leaves the journal for --resume.
-void RemoveJournal(std::unique_ptr<RunJournal>* journal, const std::filesystem::path& folder) {
+void RemoveJournal(std::unique_ptr<RunJournal>* journal, const std::filesystem::path& folder, BatchOptions* options) {
+  options->finished = nullptr;
   journal->reset();
   std::error_code ignored;
   std::filesystem::remove(JournalPath(folder), ignored);
@@ -106,12 +107,9 @@ int RunCommand(const Args& args) {
     // Finished rows go to a journal as they finish, so a kill -9 loses none
     // (not with --trace: a trace is not journaled, and its runs are redone).
     const std::string fingerprint = trace ? "" : JournalFingerprint(now.world, now.shard_index, now.shard_count);
-    const EarlierRuns earlier = resume ? ReadEarlierRuns(now, planners, folder, trace, fingerprint) : EarlierRuns{};
+    const EarlierRuns earlier = resume ? ReadEarlierRuns(now, planners, folder, trace, JournalPath(folder), fingerprint) : EarlierRuns{};
     std::unique_ptr<RunJournal> journal;
-    if (!trace) {
-      journal = std::make_unique<RunJournal>(JournalPath(folder), fingerprint, earlier.records);
-      options.finished = [&journal](const std::vector<RunRecord>& run) { journal->Append(run); };
-    }
+    if (!trace) journal = StartJournal(JournalPath(folder), fingerprint, earlier.records, &options);
     options.runs = world.runs;
     options.skip_runs = earlier.done;
     const BatchResult result = RunBatchWithProgress(world, options, quiet);
@@ -135,13 +133,13 @@ int RunCommand(const Args& args) {
       }
       files.push_back({kResumeNote, note});
       WriteRunFolder(folder.string(), now, world, records, files, sources[w]);
-      RemoveJournal(&journal, folder);
+      RemoveJournal(&journal, folder, &options);
       std::fprintf(stderr, "dynav: interrupted; %zu finished runs of %s saved in %s/; continue with --resume\n",
                    records.size(), world.name.c_str(), folder.string().c_str());
       return result.failures.empty() ? InterruptExitStatus() : kExitInternal;
     }
     WriteRunFolder(folder.string(), now, world, records, files, sources[w]);  // RESUME.txt goes with the old set
-    RemoveJournal(&journal, folder);  // the folder holds every row now
+    RemoveJournal(&journal, folder, &options);  // the folder holds every row now
     std::printf("%s", FormatSummaryText(world, Summarize(world, records)).c_str());
     std::printf("  written to %s/\n%s", folder.string().c_str(), w + 1 < worlds.size() ? "\n" : "");
   }

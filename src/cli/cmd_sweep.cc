@@ -5,12 +5,14 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
 #include "cli/arg_parser.h"
 #include "cli/earlier_runs.h"
 #include "cli/interrupt.h"
+#include "cli/run_journal.h"
 #include "cli/shard_merge.h"
 #include "cli/sweep_grid.h"
 #include "cli/sweep_plots.h"
@@ -221,7 +223,9 @@ int SweepCommand(const Args& args) {
   CheckOutputTarget(o.out, EstimatedFolderBytes(static_cast<int>(rows), 2));  // cells, then sweep_runs.csv
   const std::vector<ManifestSource> world_sources = WorldSources(plans.front().world);
 
-  // Run (or merge) every cell; nothing is written until all are done.
+  // Run (or merge) every cell; nothing is written until all are done, but
+  // the cells' journals keep every finished row meanwhile.
+  if (!o.resume) RemoveJournalFolder(o.out);  // a kill's journals, now stale
   options.stop = InstallInterruptHandlers();
   std::vector<SweepCellResult> results;
   std::vector<std::vector<ManifestSource>> cell_sources;
@@ -237,12 +241,19 @@ int SweepCommand(const Args& args) {
     } else {
       const Experiment now{"this command", WorldAsRunBy(plan.world, plan.planners), DynavVersion(), DynavCommit(),
                            options.shard_index, options.shard_count};
+      // Each cell's finished rows go to its journal as they finish, so a
+      // kill -9 or a failed write of the folder loses none of them.
+      const fs::path journal_path = JournalFolder(o.out) / (plan.cell.folder + ".journal");
+      const std::string fingerprint = JournalFingerprint(now.world, now.shard_index, now.shard_count);
       const EarlierRuns earlier =
-          o.resume ? ReadEarlierRuns(now, plan.planners, fs::path(o.out) / "cells" / plan.cell.folder, false)
+          o.resume ? ReadEarlierRuns(now, plan.planners, fs::path(o.out) / "cells" / plan.cell.folder, false,
+                                     journal_path, fingerprint)
                    : EarlierRuns{};
       options.runs = plan.world.runs;
       options.skip_runs = earlier.done;
+      std::unique_ptr<RunJournal> journal = StartJournal(journal_path, fingerprint, earlier.records, &options);
       const BatchResult batch = RunBatchWithProgress(plan.world, options, o.quiet);
+      options.finished = nullptr;
       result.records = MergeRecords({earlier.records, batch.records});
       for (const std::string& f : batch.failures) {
         stop_note += "failed: " + plan.cell.folder + ": " + f + "\n";
@@ -276,12 +287,14 @@ int SweepCommand(const Args& args) {
                              "Continue with the same command and --resume.\n");
     StageManifest(&set, "", top);
     set.Commit();
+    RemoveJournalFolder(o.out);  // the folder holds every finished row now
     std::fprintf(stderr, "dynav: sweep stopped; finished runs saved in %s/; continue with --resume\n", o.out.c_str());
     return stop_note.find("failed: ") != std::string::npos ? kExitInternal : InterruptExitStatus();
   }
   if (options.shard_count > 1) {
     StageManifest(&set, "", top);
     set.Commit();
+    RemoveJournalFolder(o.out);
     std::printf("shard %d/%d of %zu cells written to %s/; join the shards with dynav sweep ... --merge\n",
                 options.shard_index, options.shard_count, plans.size(), o.out.c_str());
     return kExitOk;
@@ -315,6 +328,7 @@ int SweepCommand(const Args& args) {
           }));
   StageManifest(&set, "", top);
   set.Commit();  // an interrupted sweep's RESUME.txt goes with the old set
+  RemoveJournalFolder(o.out);
 
   for (size_t i = 0; i < results.size(); ++i) {
     std::printf("%-40s", plans[i].cell.folder.c_str());

@@ -38,7 +38,7 @@ std::vector<RunRecord> ReadFolderRuns(const Experiment& now, const fs::path& fol
 }  // namespace
 
 EarlierRuns ReadEarlierRuns(const Experiment& now, const std::vector<PlannerDef>& planners, const fs::path& folder,
-                            bool trace, const std::string& journal_fingerprint) {
+                            bool trace, const fs::path& journal, const std::string& journal_fingerprint) {
   EarlierRuns earlier;
   const WorldDef& world = now.world;
   const fs::path runs_csv = folder / "runs.csv";
@@ -48,7 +48,7 @@ EarlierRuns ReadEarlierRuns(const Experiment& now, const std::vector<PlannerDef>
     // also in runs.csv was journaled before a write that then succeeded.
     std::map<std::pair<std::string, int>, bool> have;
     for (const RunRecord& r : earlier.records) have[{r.planner, r.run}] = true;
-    for (RunRecord& r : ReadJournal(JournalPath(folder), journal_fingerprint))
+    for (RunRecord& r : ReadJournal(journal, journal_fingerprint))
       if (!have.count({r.planner, r.run})) earlier.records.push_back(std::move(r));
   }
   RequireRunSeeds(world, earlier.records, runs_csv.string());

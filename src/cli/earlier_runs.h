@@ -27,9 +27,9 @@ struct EarlierRuns {
 // checks it was made by the same dynav, world as run, seed, planners, shard
 // and --trace (InputError otherwise). A folder without runs.csv gives
 // nothing. With a journal_fingerprint (JournalFingerprint), the rows of the
-// folder's journal (run_journal.h) are added.
+// journal at journal (run_journal.h) are added.
 EarlierRuns ReadEarlierRuns(const Experiment& now, const std::vector<PlannerDef>& planners,
                             const std::filesystem::path& folder, bool trace,
-                            const std::string& journal_fingerprint = "");
+                            const std::filesystem::path& journal = {}, const std::string& journal_fingerprint = "");
 
 }  // namespace dynav::cli

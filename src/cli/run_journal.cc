@@ -51,6 +51,21 @@ fs::path JournalPath(const fs::path& folder) {
   return target.parent_path() / ("." + target.filename().string() + ".journal");
 }
 
+fs::path JournalFolder(const fs::path& folder) { return JournalPath(folder).string() + "s"; }
+
+void RemoveJournalFolder(const fs::path& folder) {
+  std::error_code ignored;
+  fs::remove_all(JournalFolder(folder), ignored);
+}
+
+std::unique_ptr<RunJournal> StartJournal(const fs::path& path, const std::string& fingerprint,
+                                         const std::vector<RunRecord>& done, BatchOptions* options) {
+  auto journal = std::make_unique<RunJournal>(path, fingerprint, done);
+  RunJournal* to = journal.get();
+  options->finished = [to](const std::vector<RunRecord>& run) { to->Append(run); };
+  return journal;
+}
+
 RunJournal::RunJournal(const fs::path& path, const std::string& fingerprint, const std::vector<RunRecord>& done)
     : path_(path.string()), last_sync_(std::chrono::steady_clock::now()) {
   start_ = fingerprint + "\n" + JournalLines(done);

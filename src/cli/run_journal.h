@@ -5,9 +5,11 @@
 
 #include <chrono>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "dynav/batch.h"
 #include "dynav/run_record.h"
 #include "dynav/world_def.h"
 
@@ -16,6 +18,16 @@ namespace dynav::cli {
 // PARENT/.NAME.journal beside the world folder PARENT/NAME: hidden, like a
 // staging folder, so merge and the folder's manifest never see it.
 std::filesystem::path JournalPath(const std::filesystem::path& folder);
+
+// PARENT/.NAME.journals/ beside an output folder PARENT/NAME that holds
+// several worlds' batches (a sweep's cells, a paper's tables): one journal
+// per world in it, MEMBER.journal, in the format of RunJournal. Outside the
+// folder, so swapping the folder in (output_set.h) never takes it along.
+std::filesystem::path JournalFolder(const std::filesystem::path& folder);
+
+// Removes JournalFolder(folder) (best effort): once the folder holds every
+// finished row, or when a command without --resume starts afresh.
+void RemoveJournalFolder(const std::filesystem::path& folder);
 
 // What a journal belongs to: the world as run (its YAML's SHA-256), the
 // shard and dynav's commit; a journal of anything else is refused on resume.
@@ -45,6 +57,12 @@ class RunJournal {
   int fd_ = -1;
   std::chrono::steady_clock::time_point last_sync_;
 };
+
+// A RunJournal at path started from done, and options->finished set to
+// append each finished run index to it: the batch's rows reach the journal
+// as they finish. Reset options->finished before the journal is destroyed.
+std::unique_ptr<RunJournal> StartJournal(const std::filesystem::path& path, const std::string& fingerprint,
+                                         const std::vector<RunRecord>& done, BatchOptions* options);
 
 // The records of the journal's whole lines (a line cut by a kill is dropped);
 // none when it is missing. One of another fingerprint is an InputError.
