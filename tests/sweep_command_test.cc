@@ -210,7 +210,9 @@ size_t JournalRows(const fs::path& folder) {
 // Issue 26: kill -9 during a sweep lost every run since it began (rows
 // reached disk only with the whole folder). Each cell's journal now keeps
 // them as they finish, and --resume continues from the journals to the
-// files of an uninterrupted sweep, leaving nothing beside the folder.
+// files of an uninterrupted sweep, leaving nothing beside the folder. The
+// sweep is killed over an older sweep of another seed, which the kill left
+// in place and --resume must not take for its own.
 TEST(SweepCommand, AKilledSweepResumesFromItsJournalsToTheUninterruptedFiles) {
   const fs::path dir = FreshTempDir("sweep-kill");
   const std::string sweep = std::string("sweep ") + kTableOne +
@@ -224,12 +226,16 @@ TEST(SweepCommand, AKilledSweepResumesFromItsJournalsToTheUninterruptedFiles) {
   for (double part : {0.5, 0.3, 0.7, 0.85}) {
     fs::remove_all(dir / "parts");
     fs::remove_all(JournalsOf(dir / "parts"));
+    ASSERT_EQ(RunDynav(std::string("sweep ") + kTableOne + " --vary obstacles.count=1,5,10 --runs 1 --seed 9 --quiet " +
+                       "--no-plots --out " + Quote(dir / "parts"))
+                  .status,
+              0);
     const auto killed = RunDynav(sweep + Quote(dir / "parts"), "timeout -s KILL " + std::to_string(part * whole));
     kept = JournalRows(dir / "parts");
     if (killed.status == 137 && kept > 0) break;
   }
   ASSERT_GT(kept, 0u) << "no kill came between the first finished run and the end";
-  EXPECT_FALSE(fs::exists(dir / "parts" / "sweep.csv"));
+  EXPECT_NE(Outputs(dir / "parts").at("sweep.csv"), Outputs(dir / "whole").at("sweep.csv"));  // still seed 9's
   const auto resumed = RunDynav(sweep + Quote(dir / "parts") + " --resume");
   ASSERT_EQ(resumed.status, 0) << resumed.err;
   ExpectSameOutputs(dir / "whole", dir / "parts");

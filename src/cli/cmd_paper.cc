@@ -130,6 +130,7 @@ int PaperCommand(const Args& args) {
   options.jobs = static_cast<int>(jobs);
   std::vector<std::string> table_pages;
   if (!resume) RemoveJournalFolder(out);  // a kill's journals, now stale
+  const bool killed_here = resume && HasJournals(out);
   for (PaperTableResult& table : tables) {
     // Each table's finished rows go to its journal as they finish, so a kill
     // or a failed write loses none; --resume reads them back.
@@ -139,7 +140,7 @@ int PaperCommand(const Args& args) {
     const std::string fingerprint = JournalFingerprint(as_run, 1, 1);
     const EarlierRuns earlier =
         resume ? ReadEarlierRuns(now, table.world.planners, fs::path(out) / table.world.name, false, journal_path,
-                                 fingerprint)
+                                 fingerprint, killed_here)
                : EarlierRuns{};
     options.runs = table.world.runs;
     options.skip_runs = earlier.done;

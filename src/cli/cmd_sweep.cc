@@ -226,6 +226,7 @@ int SweepCommand(const Args& args) {
   // Run (or merge) every cell; nothing is written until all are done, but
   // the cells' journals keep every finished row meanwhile.
   if (!o.resume) RemoveJournalFolder(o.out);  // a kill's journals, now stale
+  const bool killed_here = o.resume && HasJournals(o.out);
   options.stop = InstallInterruptHandlers();
   std::vector<SweepCellResult> results;
   std::vector<std::vector<ManifestSource>> cell_sources;
@@ -247,7 +248,7 @@ int SweepCommand(const Args& args) {
       const std::string fingerprint = JournalFingerprint(now.world, now.shard_index, now.shard_count);
       const EarlierRuns earlier =
           o.resume ? ReadEarlierRuns(now, plan.planners, fs::path(o.out) / "cells" / plan.cell.folder, false,
-                                     journal_path, fingerprint)
+                                     journal_path, fingerprint, killed_here)
                    : EarlierRuns{};
       options.runs = plan.world.runs;
       options.skip_runs = earlier.done;

@@ -38,19 +38,28 @@ std::vector<RunRecord> ReadFolderRuns(const Experiment& now, const fs::path& fol
 }  // namespace
 
 EarlierRuns ReadEarlierRuns(const Experiment& now, const std::vector<PlannerDef>& planners, const fs::path& folder,
-                            bool trace, const fs::path& journal, const std::string& journal_fingerprint) {
+                            bool trace, const fs::path& journal, const std::string& journal_fingerprint,
+                            bool killed_here) {
   EarlierRuns earlier;
   const WorldDef& world = now.world;
   const fs::path runs_csv = folder / "runs.csv";
-  if (fs::exists(runs_csv)) earlier.records = ReadFolderRuns(now, folder, trace, &earlier.trace_csv);
-  if (!journal_fingerprint.empty()) {
-    // Rows finished after the folder was last written (a kill -9); a row
-    // also in runs.csv was journaled before a write that then succeeded.
-    std::map<std::pair<std::string, int>, bool> have;
-    for (const RunRecord& r : earlier.records) have[{r.planner, r.run}] = true;
-    for (RunRecord& r : ReadJournal(journal, journal_fingerprint))
-      if (!have.count({r.planner, r.run})) earlier.records.push_back(std::move(r));
+  std::vector<RunRecord> journaled;
+  if (!journal_fingerprint.empty()) journaled = ReadJournal(journal, journal_fingerprint);
+  if (fs::exists(runs_csv)) {
+    try {
+      earlier.records = ReadFolderRuns(now, folder, trace, &earlier.trace_csv);
+    } catch (const InputError&) {
+      // This command killed (kill -9) while the folder still held an earlier
+      // experiment: its journal holds every row to continue from.
+      if (journaled.empty() && !killed_here) throw;
+    }
   }
+  // Rows finished after the folder was last written (a kill -9); a row also
+  // in runs.csv was journaled before a write that then succeeded.
+  std::map<std::pair<std::string, int>, bool> have;
+  for (const RunRecord& r : earlier.records) have[{r.planner, r.run}] = true;
+  for (RunRecord& r : journaled)
+    if (!have.count({r.planner, r.run})) earlier.records.push_back(std::move(r));
   RequireRunSeeds(world, earlier.records, runs_csv.string());
   std::map<int, size_t> planners_done;
   for (const RunRecord& r : earlier.records) {

@@ -27,9 +27,13 @@ struct EarlierRuns {
 // checks it was made by the same dynav, world as run, seed, planners, shard
 // and --trace (InputError otherwise). A folder without runs.csv gives
 // nothing. With a journal_fingerprint (JournalFingerprint), the rows of the
-// journal at journal (run_journal.h) are added.
+// journal at journal (run_journal.h) are added; and when that journal has
+// rows, or killed_here says a journal of this command's set is beside it, a
+// folder of another experiment is passed over instead of refused: it is
+// what this command, killed, had not yet replaced.
 EarlierRuns ReadEarlierRuns(const Experiment& now, const std::vector<PlannerDef>& planners,
                             const std::filesystem::path& folder, bool trace,
-                            const std::filesystem::path& journal = {}, const std::string& journal_fingerprint = "");
+                            const std::filesystem::path& journal = {}, const std::string& journal_fingerprint = "",
+                            bool killed_here = false);
 
 }  // namespace dynav::cli

@@ -53,6 +53,11 @@ fs::path JournalPath(const fs::path& folder) {
 
 fs::path JournalFolder(const fs::path& folder) { return JournalPath(folder).string() + "s"; }
 
+bool HasJournals(const fs::path& folder) {
+  std::error_code missing;
+  return !fs::is_empty(JournalFolder(folder), missing) && !missing;
+}
+
 void RemoveJournalFolder(const fs::path& folder) {
   std::error_code ignored;
   fs::remove_all(JournalFolder(folder), ignored);

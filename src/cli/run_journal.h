@@ -25,6 +25,10 @@ std::filesystem::path JournalPath(const std::filesystem::path& folder);
 // folder, so swapping the folder in (output_set.h) never takes it along.
 std::filesystem::path JournalFolder(const std::filesystem::path& folder);
 
+// Whether JournalFolder(folder) holds a journal: a sweep or paper into
+// folder was killed or failed since the folder was last written whole.
+bool HasJournals(const std::filesystem::path& folder);
+
 // Removes JournalFolder(folder) (best effort): once the folder holds every
 // finished row, or when a command without --resume starts afresh.
 void RemoveJournalFolder(const std::filesystem::path& folder);
