@@ -1,54 +1,93 @@
 #!/usr/bin/env bash
-# Fault injection (issue 26): kill -9 `dynav run` at random moments, resume,
-# and check that the final folder's runs.csv equals an uninterrupted run's,
-# byte for byte, and that the journal kept every run finished before the
-# kill (docs/ROBUSTNESS.md, "Checkpoints").
-# usage: scripts/kill_resume_trials.sh DYNAV [TRIALS [RUNS]]
-#   default 50 trials of `run worlds/paper/table1-sparse.yaml --runs 500 --jobs 2`
+# Fault injection (issue 26): kill -9 `dynav run` or `dynav sweep` at random
+# moments, resume, and check that the final folder equals an uninterrupted
+# one's, byte for byte, and that the journals kept every run finished before
+# the kill (docs/ROBUSTNESS.md, "Checkpoints").
+# usage: scripts/kill_resume_trials.sh DYNAV [TRIALS [RUNS [MODE]]]
+#   MODE run (the default): `run worlds/paper/table1-sparse.yaml --runs RUNS --jobs 2`,
+#     compared by runs.csv;
+#   MODE sweep: `sweep worlds/paper/table1-sparse.yaml --vary obstacles.count=1,5,10
+#     --runs RUNS --jobs 2 --no-plots` (3 cells of RUNS runs), compared by every
+#     file but manifest.json and timings.csv (times, hosts, command lines).
+#   Defaults: 50 trials of 500 runs.
 # Prints one line per trial and a summary; exits 1 at the first mismatch.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dynav="$(realpath "$1")"
 trials="${2:-50}"
 runs="${3:-500}"
+mode="${4:-run}"
 world=worlds/paper/table1-sparse.yaml
-name=table1-sparse
 tmp="$(mktemp -d /tmp/dynav-kill.XXXXXX)"
 trap 'rm -rf "$tmp"' EXIT
 
-start=$(date +%s.%N)
-"$dynav" run "$world" --runs "$runs" --jobs 2 --quiet --out "$tmp/ref" >/dev/null
-whole=$(awk "BEGIN{print $(date +%s.%N) - $start}")
-echo "uninterrupted: $whole s for $runs runs"
+# set_cmd FOLDER: the command into FOLDER (the output folder of the set) as
+# the array cmd, run directly so that $! is dynav's own process; where its
+# journals go; how two folders are compared; how many rows a folder holds.
+case "$mode" in
+  run)
+    name=table1-sparse
+    cells=1
+    set_cmd() { cmd=("$dynav" run "$world" --runs "$runs" --jobs 2 --quiet --out "$(dirname "$1")"); }
+    journals() { ls "$(dirname "$1")/.$name.journal" 2>/dev/null || true; }
+    same() { cmp -s "$1/runs.csv" "$2/runs.csv"; }
+    rows_done() { [ -f "$1/runs.csv" ] && echo $(($(wc -l <"$1/runs.csv") - 1)) || echo 0; }
+    ;;
+  sweep)
+    name=sweep
+    cells=3
+    set_cmd() {
+      cmd=("$dynav" sweep "$world" --vary obstacles.count=1,5,10 --runs "$runs" --jobs 2 --quiet --no-plots --out "$1")
+    }
+    journals() { ls "$(dirname "$1")/.$name.journals/"*.journal 2>/dev/null || true; }
+    same() { diff -r -q -x manifest.json -x timings.csv "$1" "$2" >/dev/null; }
+    rows_done() { cat "$1"/cells/*/runs.csv 2>/dev/null | grep -c -v '^world,' || true; }
+    ;;
+  *)
+    echo "usage: $0 DYNAV [TRIALS [RUNS [run|sweep]]]" >&2
+    exit 2
+    ;;
+esac
+total=$((runs * cells))
 
-rows_per_run=$(($(wc -l <"$tmp/ref/$name/runs.csv") - 1))
-rows_per_run=$((rows_per_run / runs))
+start=$(date +%s.%N)
+set_cmd "$tmp/ref/$name"
+"${cmd[@]}" >/dev/null
+whole=$(awk "BEGIN{print $(date +%s.%N) - $start}")
+echo "$mode, uninterrupted: $whole s for $total runs"
+
+rows_per_run=$(($(rows_done "$tmp/ref/$name") / total))  # one row per planner
 kept_total=0 redone_total=0 max_gap=0
 for trial in $(seq 1 "$trials"); do
   out="$tmp/t$trial"
-  # Up to one earlier kill and resume first, so some trials kill a resume.
+  folder="$out/$name"
   delay=$(awk -v s="$RANDOM" -v w="$whole" 'BEGIN{srand(s); printf "%.3f", 0.05 + rand() * w}')
-  "$dynav" run "$world" --runs "$runs" --jobs 2 --quiet --out "$out" >/dev/null 2>&1 &
+  set_cmd "$folder"
+  "${cmd[@]}" >/dev/null 2>&1 &
   pid=$!
   sleep "$delay"
   kill -9 "$pid" 2>/dev/null || true
   killed_at=$(date +%s.%N)
   wait "$pid" 2>/dev/null || true
-  journal="$out/.$name.journal"
-  # How long before the kill the journal was last appended to: the runs a
-  # kill can lose are those finished in that gap (none, when each finished
-  # run is appended at once).
-  if [ -f "$journal" ]; then
-    gap=$(awk -v k="$killed_at" -v m="$(stat -c %.9Y "$journal")" 'BEGIN{printf "%.3f", k - m}')
+  # How long before the kill a journal was last appended to: the runs a kill
+  # can lose are those finished in that gap (none, when each finished run is
+  # appended at once).
+  newest=$(journals "$folder" | xargs -r stat -c %.9Y | sort -n | tail -1)
+  gap=-
+  if [ -n "$newest" ]; then
+    gap=$(awk -v k="$killed_at" -v m="$newest" 'BEGIN{printf "%.3f", k - m}')
     max_gap=$(awk -v a="$max_gap" -v b="$gap" 'BEGIN{print (b > a ? b : a)}')
   fi
-  kept=0
-  [ -f "$journal" ] && kept=$(($(grep -c -v '^#' "$journal" || true) / rows_per_run))
-  [ -f "$out/$name/runs.csv" ] && kept=$((kept > 0 ? kept : ($(wc -l <"$out/$name/runs.csv") - 1) / rows_per_run))
+  journal_rows=0
+  for j in $(journals "$folder"); do journal_rows=$((journal_rows + $(grep -c -v '^#' "$j" || true))); done
+  kept=$((journal_rows / rows_per_run))
+  # A kill after the folder was written: its rows count instead.
+  folder_rows=$(rows_done "$folder")
+  [ "$kept" -eq 0 ] && kept=$((folder_rows / rows_per_run))
   # Every staging folder of the killed process is removed by the resume.
-  "$dynav" run "$world" --runs "$runs" --jobs 2 --quiet --resume --out "$out" >/dev/null
-  if ! cmp -s "$tmp/ref/$name/runs.csv" "$out/$name/runs.csv"; then
-    echo "trial $trial: FAIL: runs.csv differs from the uninterrupted run (kill after $delay s)"
+  "${cmd[@]}" --resume >/dev/null
+  if ! same "$tmp/ref/$name" "$folder"; then
+    echo "trial $trial: FAIL: the folder differs from the uninterrupted $mode's (kill after $delay s)"
     exit 1
   fi
   leftovers=$(find "$out" -maxdepth 1 -name ".*" | wc -l)
@@ -56,11 +95,11 @@ for trial in $(seq 1 "$trials"); do
     echo "trial $trial: FAIL: left behind: $(find "$out" -maxdepth 1 -name '.*')"
     exit 1
   fi
-  redone=$((runs - kept))
+  redone=$((total - kept))
   kept_total=$((kept_total + kept))
   redone_total=$((redone_total + redone))
-  echo "trial $trial: killed after $delay s, $kept runs kept, $redone redone, runs.csv identical"
+  echo "trial $trial: killed after $delay s, $kept runs kept, $redone redone, last append $gap s before the kill, folder identical"
   rm -rf "$out"
 done
-echo "all $trials trials: runs.csv identical; $kept_total runs kept, $redone_total redone;" \
-  "longest time from the journal's last append to the kill: $max_gap s"
+echo "all $trials $mode trials: folder identical; $kept_total runs kept, $redone_total redone;" \
+  "longest time from the journals' last append to the kill: $max_gap s"

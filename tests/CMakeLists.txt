@@ -32,8 +32,10 @@ endif()
 add_test(NAME RunsDigests.PaperWorldsAt50Runs
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/runs_digests.sh check $<TARGET_FILE:dynav>)
 
-# kill -9 at random moments of a run, then --resume: runs.csv byte-identical
-# (issue 26). The full 50-trial probe is scripts/kill_resume_trials.sh's
-# default; CI runs a sample.
+# kill -9 at random moments of a run or a sweep, then --resume: the folder
+# byte-identical (issue 26). The full 50-trial probe is
+# scripts/kill_resume_trials.sh's default; CI runs a sample.
 add_test(NAME KillResume.ThreeTrials
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/kill_resume_trials.sh $<TARGET_FILE:dynav> 3 40)
+add_test(NAME KillResume.SweepThreeTrials
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/kill_resume_trials.sh $<TARGET_FILE:dynav> 3 10 sweep)

@@ -91,5 +91,28 @@ TEST(PaperCommandTest, WritesTablesComparisonAndFigures) {
   }
 }
 
+// Issue 26: `paper --seed 7` over an earlier paper folder kept 18 of seed
+// 1's figures beside its own. The folder is now replaced whole: it holds
+// exactly the files of a seed 7 paper written afresh, figures included.
+TEST(PaperCommandTest, APaperOfAnotherSeedOverAnEarlierOneKeepsNoneOfItsFigures) {
+  const auto dir = FreshTempDir("paper-seed");
+  const std::string paper = "paper --runs 2 --size 64 --quiet --out ";
+  ASSERT_EQ(RunDynav(paper + testing::Quote(dir / "p")).status, 0);
+  const auto seed_one = testing::Outputs(dir / "p");
+  ASSERT_EQ(RunDynav(paper + testing::Quote(dir / "p") + " --seed 7").status, 0);
+  ASSERT_EQ(RunDynav(paper + testing::Quote(dir / "fresh") + " --seed 7").status, 0);
+  const auto over = testing::Outputs(dir / "p"), fresh = testing::Outputs(dir / "fresh");
+  EXPECT_NE(seed_one, fresh);
+  size_t figures = 0;
+  for (const auto& [name, bytes] : over) figures += name.find("/figures/") != std::string::npos;
+  EXPECT_GT(figures, 0u);
+  EXPECT_EQ(over.size(), fresh.size());
+  for (const auto& [name, bytes] : over) {
+    ASSERT_TRUE(fresh.count(name)) << name << " is not a file of a seed 7 paper";
+    EXPECT_TRUE(bytes == fresh.at(name)) << name;
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace dynav
