@@ -45,3 +45,11 @@ if(DYNAV_NO_MATPLOTLIB EQUAL 0)
   add_test(NAME SweepPlots.EqualLinesStayApart
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/sweep_plots_test.py)
 endif()
+
+# kill -9 at random moments of a run or a sweep, then --resume: the folder
+# byte-identical (issue 26). The full 50-trial probe is
+# scripts/kill_resume_trials.sh's default; CI runs a sample.
+add_test(NAME KillResume.ThreeTrials
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/kill_resume_trials.sh $<TARGET_FILE:dynav> 3 40)
+add_test(NAME KillResume.SweepThreeTrials
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/kill_resume_trials.sh $<TARGET_FILE:dynav> 3 10 sweep)

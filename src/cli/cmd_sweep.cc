@@ -5,12 +5,14 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
 #include "cli/arg_parser.h"
 #include "cli/earlier_runs.h"
 #include "cli/interrupt.h"
+#include "cli/run_journal.h"
 #include "cli/shard_merge.h"
 #include "cli/sweep_grid.h"
 #include "cli/sweep_plots.h"
@@ -146,7 +148,7 @@ std::vector<RunRecord> MergeCell(const CellPlan& plan, const std::vector<std::st
       throw InputError(dir, "holds no cell " + plan.cell.folder + " (not a shard of this sweep?)");
     folders.push_back(folder);
   }
-  MergedWorld merged = MergeWorld(plan.world.name, folders);
+  MergedWorld merged = MergeWorld(plan.world.name, folders, /*partial=*/false);
   const Experiment now{"this command", WorldAsRunBy(plan.world, plan.planners), DynavVersion(), DynavCommit()};
   RequireSameExperiment({folders.front().string(), merged.world, DynavVersion(), DynavCommit()}, now,
                         {false, false, "sweep --merge joins the shards of this sweep only"});
@@ -216,10 +218,15 @@ int SweepCommand(const Args& args) {
   options.planners = SplitList(o.planners);
   options.jobs = static_cast<int>(o.jobs);
   if (!o.shard.empty()) ParseShard(o.shard, &options.shard_index, &options.shard_count);
-  CheckOutputFolder(o.out);
+  size_t rows = 0;
+  for (const CellPlan& plan : plans) rows += static_cast<size_t>(plan.world.runs) * plan.planners.size();
+  CheckOutputTarget(o.out, EstimatedFolderBytes(static_cast<int>(rows), 2));  // cells, then sweep_runs.csv
   const std::vector<ManifestSource> world_sources = WorldSources(plans.front().world);
 
-  // Run (or merge) every cell; nothing is written until all are done.
+  // Run (or merge) every cell; nothing is written until all are done, but
+  // the cells' journals keep every finished row meanwhile.
+  if (!o.resume) RemoveJournalFolder(o.out);  // a kill's journals, now stale
+  const bool killed_here = o.resume && HasJournals(o.out);
   options.stop = InstallInterruptHandlers();
   std::vector<SweepCellResult> results;
   std::vector<std::vector<ManifestSource>> cell_sources;
@@ -235,12 +242,19 @@ int SweepCommand(const Args& args) {
     } else {
       const Experiment now{"this command", WorldAsRunBy(plan.world, plan.planners), DynavVersion(), DynavCommit(),
                            options.shard_index, options.shard_count};
+      // Each cell's finished rows go to its journal as they finish, so a
+      // kill -9 or a failed write of the folder loses none of them.
+      const fs::path journal_path = JournalFolder(o.out) / (plan.cell.folder + ".journal");
+      const std::string fingerprint = JournalFingerprint(now.world, now.shard_index, now.shard_count);
       const EarlierRuns earlier =
-          o.resume ? ReadEarlierRuns(now, plan.planners, fs::path(o.out) / "cells" / plan.cell.folder, false)
+          o.resume ? ReadEarlierRuns(now, plan.planners, fs::path(o.out) / "cells" / plan.cell.folder, false,
+                                     journal_path, fingerprint, killed_here)
                    : EarlierRuns{};
       options.runs = plan.world.runs;
       options.skip_runs = earlier.done;
+      std::unique_ptr<RunJournal> journal = StartJournal(journal_path, fingerprint, earlier.records, &options);
       const BatchResult batch = RunBatchWithProgress(plan.world, options, o.quiet);
+      options.finished = nullptr;
       result.records = MergeRecords({earlier.records, batch.records});
       for (const std::string& f : batch.failures) {
         stop_note += "failed: " + plan.cell.folder + ": " + f + "\n";
@@ -274,12 +288,14 @@ int SweepCommand(const Args& args) {
                              "Continue with the same command and --resume.\n");
     StageManifest(&set, "", top);
     set.Commit();
+    RemoveJournalFolder(o.out);  // the folder holds every finished row now
     std::fprintf(stderr, "dynav: sweep stopped; finished runs saved in %s/; continue with --resume\n", o.out.c_str());
     return stop_note.find("failed: ") != std::string::npos ? kExitInternal : InterruptExitStatus();
   }
   if (options.shard_count > 1) {
     StageManifest(&set, "", top);
     set.Commit();
+    RemoveJournalFolder(o.out);
     std::printf("shard %d/%d of %zu cells written to %s/; join the shards with dynav sweep ... --merge\n",
                 options.shard_index, options.shard_count, plans.size(), o.out.c_str());
     return kExitOk;
@@ -312,9 +328,8 @@ int SweepCommand(const Args& args) {
             return ReadTextFile((fs::path(staging) / path).string(), "file");
           }));
   StageManifest(&set, "", top);
-  set.Commit();
-  std::error_code ignored;
-  fs::remove(fs::path(o.out) / kResumeNote, ignored);  // an interrupted sweep, now whole
+  set.Commit();  // an interrupted sweep's RESUME.txt goes with the old set
+  RemoveJournalFolder(o.out);
 
   for (size_t i = 0; i < results.size(); ++i) {
     std::printf("%-40s", plans[i].cell.folder.c_str());
