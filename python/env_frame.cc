@@ -1,22 +1,11 @@
 #include "env_frame.h"
 
+#include "dynav/frame_recorder.h"
+
 namespace dynav_python {
 
 void EnvFrame::Start(const dynav::WorldDef& world, const dynav::PlannerDef& planner, int run) {
-  frame_ = dynav::FrameSnapshot{};
-  frame_.width = world.arena.width;
-  frame_.height = world.arena.height;
-  frame_.static_cells = world.arena.blocked;
-  frame_.robot_radius = world.robot.radius;
-  frame_.start = world.robot.start;
-  frame_.goal = world.robot.goal;
-  frame_.scope_radius = world.robot.max_speed;
-  frame_.world_name = world.name;
-  frame_.planner_name = planner.name;
-  frame_.run = run;
-  frame_.outcome = "running";
-  frame_.robot_position = dynav::CellCentre(world.robot.start);
-  frame_.robot_path = {frame_.robot_position};
+  frame_ = dynav::StartingFrame(world, planner, run);
   for (const dynav::ObstacleSpec& o : dynav::PlaceObstacles(world, run)) {
     dynav::FrameObstacle f;
     f.position = o.position;

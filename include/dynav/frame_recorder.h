@@ -10,6 +10,11 @@
 
 namespace dynav {
 
+// The frame before run `run`'s first tick: the arena, start, goal, names,
+// the legend the planner's type calls for and the robot at its start; no
+// obstacles (the caller adds what it has seen).
+FrameSnapshot StartingFrame(const WorldDef& world, const PlannerDef& planner, int run);
+
 // Watches a run and hands out a FrameSnapshot for every `every`-th tick (the
 // state at the start of that tick, with the plan made in it) and one final
 // snapshot when the run ends (the state after its last tick, with the outcome).

@@ -4,25 +4,32 @@
 
 namespace dynav {
 
+FrameSnapshot StartingFrame(const WorldDef& world, const PlannerDef& planner, int run) {
+  FrameSnapshot frame;
+  frame.width = world.arena.width;
+  frame.height = world.arena.height;
+  frame.static_cells = world.arena.blocked;
+  frame.robot_radius = world.robot.radius;
+  frame.start = world.robot.start;
+  frame.goal = world.robot.goal;
+  frame.scope_radius = world.robot.max_speed;
+  frame.world_name = world.name;
+  frame.planner_name = planner.name;
+  frame.legend_repulsion = planner.type == PlannerType::kAstarApf && planner.type_name.empty();
+  frame.legend_predicted = planner.TypeName() == "predictive";
+  frame.run = run;
+  frame.outcome = "running";
+  frame.robot_position = CellCentre(world.robot.start);
+  frame.robot_path = {frame.robot_position};
+  return frame;
+}
+
 FrameRecorder::FrameRecorder(const WorldDef& world, const PlannerDef& planner, int run, int every,
                              FrameSink sink)
-    : every_(every), sink_(std::move(sink)), substeps_(world.physics.substeps) {
-  frame_.width = world.arena.width;
-  frame_.height = world.arena.height;
-  frame_.static_cells = world.arena.blocked;
-  frame_.robot_radius = world.robot.radius;
-  frame_.start = world.robot.start;
-  frame_.goal = world.robot.goal;
-  frame_.scope_radius = world.robot.max_speed;
-  frame_.world_name = world.name;
-  frame_.planner_name = planner.name;
-  frame_.legend_repulsion = planner.type == PlannerType::kAstarApf && planner.type_name.empty();
-  frame_.legend_predicted = planner.TypeName() == "predictive";
-  frame_.run = run;
-  frame_.outcome = "running";
-  frame_.robot_position = CellCentre(world.robot.start);
-  frame_.robot_path = {frame_.robot_position};
-}
+    : frame_(StartingFrame(world, planner, run)),
+      every_(every),
+      sink_(std::move(sink)),
+      substeps_(world.physics.substeps) {}
 
 namespace {
 
