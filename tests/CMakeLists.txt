@@ -32,10 +32,6 @@ endif()
 add_test(NAME RunsDigests.PaperWorldsAt50Runs
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/runs_digests.sh check $<TARGET_FILE:dynav>)
 
-# The installed dynav from an empty folder: `dynav paper --runs 2` finds the
-# installed paper worlds (tests/install_paper_test.sh).
-add_test(NAME Install.PaperRunsFromThePrefixInAnEmptyFolder
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_paper_test.sh ${PROJECT_BINARY_DIR})
 
 # The sweep's crash-rate plot keeps equal lines apart (scripts/sweep_plots.py),
 # where Debian's python3 has matplotlib (python3-matplotlib).
@@ -46,10 +42,20 @@ if(DYNAV_NO_MATPLOTLIB EQUAL 0)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/report/sweep_plots_test.py)
 endif()
 
-# kill -9 at random moments of a run or a sweep, then --resume: the folder
-# byte-identical (issue 26). The full 50-trial probe is
-# scripts/kill_resume_trials.sh's default; CI runs a sample.
-add_test(NAME KillResume.ThreeTrials
-         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/kill_resume_trials.sh $<TARGET_FILE:dynav> 3 40)
-add_test(NAME KillResume.SweepThreeTrials
-         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/kill_resume_trials.sh $<TARGET_FILE:dynav> 3 10 sweep)
+# Whole-process tests of the installed tree and of kill -9: the Release
+# suite runs them; under the sanitizers they would repeat it at several
+# times the cost (scripts/test.sh's budget), since they test files and
+# processes, not memory.
+if(NOT DYNAV_SANITIZE)
+  # The installed dynav from an empty folder: `dynav paper --runs 2` finds
+  # the installed paper worlds (tests/install_paper_test.sh).
+  add_test(NAME Install.PaperRunsFromThePrefixInAnEmptyFolder
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_paper_test.sh ${PROJECT_BINARY_DIR})
+  # kill -9 at random moments of a run or a sweep, then --resume: the folder
+  # byte-identical (issue 26). The full 50-trial probe is
+  # scripts/kill_resume_trials.sh's default; CI runs a sample.
+  add_test(NAME KillResume.ThreeTrials
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/kill_resume_trials.sh $<TARGET_FILE:dynav> 3 40)
+  add_test(NAME KillResume.SweepThreeTrials
+           COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/kill_resume_trials.sh $<TARGET_FILE:dynav> 3 10 sweep)
+endif()

@@ -240,8 +240,9 @@ TEST(OracleBoundTest, OracleLosesNoRunAndEveryFailureIsUnavoidable) {
     for (double speed : {2.0, 3.0, 4.0}) cells.push_back(GridCell{count, speed, count <= 40 ? 5.5 : 3.0});
   const int runs_per_cell = EnvInt("DYNAV_ORACLE_BOUND_RUNS", 1);
 #if defined(__SANITIZE_ADDRESS__)
-  // About five times slower: the fastest cells only.
-  cells.erase(std::remove_if(cells.begin(), cells.end(), [](const GridCell& c) { return c.speed < 4.0; }),
+  // About five times slower: the densest and fastest cells only.
+  cells.erase(std::remove_if(cells.begin(), cells.end(),
+                             [](const GridCell& c) { return c.speed < 4.0 || c.count < 50; }),
               cells.end());
 #endif
   // Arrivals checked too, on one run in check_every (the search costs far
