@@ -53,18 +53,14 @@ TEST(ResumeTest, InterruptedThenResumedEqualsUninterrupted) {
   const auto whole = dir / "whole", parts = dir / "parts";
   ASSERT_EQ(RunDynav(command + "'" + whole.string() + "'").status, 0);
 
-  // SIGINT after a moment: the exit status is 128 + 2. The batch takes about
-  // 2 s here. A signal before dynav has installed its handler (a loaded
-  // machine, say ctest's other job, can delay the start by a second) ends it
-  // at once with the same status and nothing written: then try a later one.
+  // SIGINT once the batch has finished its first run (its journal exists,
+  // so the interrupt handler is in place): the exit status is 128 + 2. A
+  // fixed delay was not enough on a loaded machine, where dynav's start
+  // could outlast it.
   const auto folder = parts / "table3-fast-robot";
-  testing::CliResult interrupted;
-  for (const char* delay : {"1", "1.5", "2"}) {
-    std::filesystem::remove_all(parts);
-    interrupted =
-        RunDynav(command + "'" + parts.string() + "'", std::string("timeout --preserve-status -s INT ") + delay);
-    if (interrupted.status != 130 || std::filesystem::exists(folder / "RESUME.txt")) break;
-  }
+  const testing::CliResult interrupted =
+      RunDynav(command + "'" + parts.string() + "'",
+               "bash tests/interrupt_when_file_exists.sh '" + (parts / ".table3-fast-robot.journal").string() + "'");
   ASSERT_EQ(interrupted.status, 130) << "the batch finished before the signal; " << interrupted.err;
   EXPECT_NE(interrupted.err.find("continue with --resume"), std::string::npos) << interrupted.err;
   EXPECT_TRUE(std::filesystem::exists(folder / "RESUME.txt"));
