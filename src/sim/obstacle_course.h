@@ -30,8 +30,6 @@ class ObstacleCourse : public ObstacleTruth {
   void StatesAt(int boundary, std::vector<ObstacleState>* out);
   // Boundaries before b will not be asked for again.
   void ForgetBefore(int boundary);
-  // The kinetic energy the guard compares with (density 1).
-  double initial_energy() const { return initial_energy_; }
 
   // ObstacleTruth: centres from the last ForgetBefore on.
   const ObstacleFuture& Cover(int ticks) override;
@@ -42,7 +40,7 @@ class ObstacleCourse : public ObstacleTruth {
   std::unique_ptr<PhysicsWorld> physics_;
   std::string where_;  // "world W, run R", for the energy guard
   int substeps_;
-  double initial_energy_ = 0.0;
+  double initial_energy_ = 0.0;  // what the energy guard compares with
   int last_boundary_ = 0;  // the last boundary simulated
   // Centres (in future_) and velocities of every boundary kept, from
   // future_.first_boundary to the last simulated.
