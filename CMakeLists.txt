@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.20)
+cmake_minimum_required(VERSION 3.24)
 project(dynav VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -79,17 +79,23 @@ target_compile_options(dynav_base PRIVATE -Wall -Wextra)
 file(GLOB_RECURSE DYNAV_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
 list(FILTER DYNAV_CORE_SOURCES EXCLUDE REGEX "/src/(cli|base)/")
-add_library(dynav_core STATIC ${DYNAV_CORE_SOURCES} ${DYNAV_BUILD_INFO})
-add_dependencies(dynav_core dynav_build_info)
-add_library(dynav::core ALIAS dynav_core)
-target_include_directories(dynav_core
+add_library(dynav_core_objects STATIC ${DYNAV_CORE_SOURCES} ${DYNAV_BUILD_INFO})
+add_dependencies(dynav_core_objects dynav_build_info)
+target_include_directories(dynav_core_objects
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-set_target_properties(dynav_core PROPERTIES EXPORT_NAME core)
-target_link_libraries(dynav_core
+set_target_properties(dynav_core_objects PROPERTIES EXPORT_NAME core_objects)
+target_link_libraries(dynav_core_objects
   PUBLIC dynav::base Eigen3::Eigen Threads::Threads
   PRIVATE box2d::box2d yaml-cpp OpenSSL::Crypto nlohmann_json::nlohmann_json)
-target_compile_options(dynav_core PRIVATE -Wall -Wextra)
+target_compile_options(dynav_core_objects PRIVATE -Wall -Wextra)
+# Planner types register from static objects nothing else refers to
+# (PlannerRegistrar in src/plan/*_planner.cc), so every program links the
+# whole archive: a plain static link would drop them.
+add_library(dynav_core INTERFACE)
+add_library(dynav::core ALIAS dynav_core)
+set_target_properties(dynav_core PROPERTIES EXPORT_NAME core)
+target_link_libraries(dynav_core INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,dynav_core_objects>")
 
 if(DYNAV_BUILD_RENDER)
   add_subdirectory(render)
@@ -113,7 +119,7 @@ target_compile_definitions(dynav PRIVATE
 # (docs/EMBEDDING.md).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS dynav_base dynav_core EXPORT dynavTargets
+install(TARGETS dynav_base dynav_core_objects dynav_core EXPORT dynavTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/dynav DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -149,7 +155,7 @@ if(DYNAV_BUILD_PYTHON)
   find_package(pybind11 CONFIG)
   if(pybind11_FOUND)
     # The module is a shared object that holds the static core.
-    set_target_properties(dynav_base dynav_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    set_target_properties(dynav_base dynav_core_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
     if(TARGET dynav_render)  # Env.render() draws with it
       set_target_properties(dynav_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
     endif()

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "dynav/astar.h"
+#include "plan/apf_planner.h"
 #include "dynav/cost_layer.h"
 #include "dynav/planning_grid.h"
 #include "dynav/simulation.h"
@@ -109,7 +110,7 @@ void BM_LayerSearch(benchmark::State& state) {
   const std::vector<LayerQuery>& queries = LayerQueries(which);
   const Cell goal = world.robot.goal;
   SearchOptions options;
-  options.heuristic = PlannerB(world).heuristic;
+  options.heuristic = PlannerB(world).Params<ApfParams>().heuristic;
   options.partial_when_unreachable = true;  // as the planners search
   AstarSearch search;
   double expanded = 0.0;

@@ -30,7 +30,7 @@ const WorldDef& TableFourWorld() {
 
 const PlannerDef& PlannerOfType(const WorldDef& world, const std::string& type) {
   for (const PlannerDef& p : world.planners)
-    if (p.TypeName() == type) return p;
+    if (p.type == type) return p;
   throw std::runtime_error("table4-dense.yaml lists no planner of type " + type);
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "sim_fixtures.h"
+#include "plan/apf_planner.h"
 
 namespace dynav {
 namespace {
@@ -51,12 +52,12 @@ TEST(FrameRecorderTest, LegendFlagsFollowThePlannersType) {
     FrameRecorder recorder(world, planner, 0, 0, [&](const FrameSnapshot& f) { frames.push_back(f); });
     SimulateRun(world, planner, 0, &recorder);
     ASSERT_EQ(frames.size(), 1u);
-    EXPECT_EQ(frames[0].legend_repulsion, planner.type == PlannerType::kAstarApf);
+    EXPECT_EQ(frames[0].legend_repulsion, planner.type == "astar-apf");
     EXPECT_FALSE(frames[0].legend_predicted);
   }
   PlannerDef c;
   c.name = "C";
-  c.type_name = "predictive";
+  c.type = "predictive";
   std::vector<FrameSnapshot> frames;
   FrameRecorder recorded(world, c, 0, 0, [&](const FrameSnapshot& f) { frames.push_back(f); });
   SimulateRun(world, c, 0, &recorded);

@@ -186,7 +186,7 @@ struct CellResult {
 void PlayRun(const WorldDef& world, int run, bool check_arrival, CellResult* r, std::string* failure) {
   const PlannerDef* oracle = nullptr;
   for (const PlannerDef& p : world.planners)
-    if (p.TypeName() == "oracle") oracle = &p;
+    if (p.type == "oracle") oracle = &p;
   if (oracle == nullptr) {
     *failure = "the world has no oracle";
     return;

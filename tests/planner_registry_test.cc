@@ -7,16 +7,30 @@
 
 #include "dynav/input_error.h"
 #include "dynav/simulation.h"
+#include "dynav/validate_world.h"
 #include "dynav/world_loader.h"
 #include "dynav/world_writer.h"
+#include "plan/apf_planner.h"
 
 namespace dynav {
 namespace {
 
+// A type of the test's own: its keys described once.
+enum class Mood { kCalm, kEager };
+struct PatientParams final : PlannerParamsOf<PatientParams> {
+  double patience = 0;
+  Mood mood = Mood::kCalm;
+  void Visit(ParamVisitor& v) override {
+    v.Number("patience", &patience, 0, 100);
+    v.Choice("mood", &mood, {"calm", "eager"});
+  }
+};
+
 // Waits `patience` ticks, then heads for the goal one cell at a time (x first).
 class PatientPlanner : public Planner {
  public:
-  explicit PatientPlanner(const PlannerDef& def) : patience_(static_cast<int>(def.params.at("patience"))) {}
+  explicit PatientPlanner(const PlannerDef& def)
+      : patience_(static_cast<int>(def.Params<PatientParams>().patience)) {}
   PlanOutput Plan(const PlanningGrid&, const RobotState& robot, const std::vector<SensedObstacle>&,
                   Cell goal, CostLayer*) override {
     PlanOutput out;
@@ -30,15 +44,7 @@ class PatientPlanner : public Planner {
   int patience_;
 };
 
-const PlannerRegistrar kPatient({"test-patient",
-                                 {"patience", "mood"},
-                                 [](const PlannerParams& params, PlannerDef* def) {
-                                   def->params["patience"] =
-                                       params.Has("patience") ? params.Number("patience", 0, 100) : 0;
-                                   if (params.Has("mood"))
-                                     def->words["mood"] = params.Choice("mood", {"calm", "eager"}) ? "eager" : "calm";
-                                 },
-                                 [](const PlannerDef& def) { return std::make_unique<PatientPlanner>(def); }});
+const PlannerRegistrar kPatient(RegistrationOf<PatientParams, PatientPlanner>("test-patient"));
 
 const char* kPatientWorld =
     "name: patient\n"
@@ -49,24 +55,25 @@ const char* kPatientWorld =
     "  P: {type: test-patient, patience: 4, mood: eager}\n"
     "  A: {type: astar}\n";
 
-TEST(PlannerRegistryTest, BuiltInTypesComeFirst) {
-  const auto types = PlannerTypes();
-  ASSERT_GE(types.size(), 3u);
-  EXPECT_EQ(types[0]->type, "astar");
-  EXPECT_EQ(types[1]->type, "astar-apf");
+TEST(PlannerRegistryTest, TypesAreListedByName) {
+  std::vector<std::string> names;
+  for (const PlannerRegistration* type : PlannerTypes()) names.push_back(type->type);
+  EXPECT_EQ(names, (std::vector<std::string>{"astar", "astar-apf", "oracle", "predictive", "test-patient"}));
   EXPECT_NE(FindPlannerType("test-patient"), nullptr);
   EXPECT_EQ(FindPlannerType("nope"), nullptr);
-  EXPECT_THROW(RegisterPlanner({"astar", {}, nullptr, nullptr}), std::logic_error);
+  EXPECT_THROW(RegisterPlanner(RegistrationOf<NoParams, PatientPlanner>("astar")), std::logic_error);
+  EXPECT_THROW(RegisterPlanner(PlannerRegistration{"incomplete", nullptr, nullptr}), std::logic_error);
+  EXPECT_EQ(ParamKeys(*FindPlannerType("test-patient")), (std::vector<std::string>{"patience", "mood"}));
 }
 
 TEST(PlannerRegistryTest, AWorldFileFindsARegisteredTypeAndItsKeys) {
   const WorldDef world = LoadWorldFromString(kPatientWorld, "patient.yaml");
   ASSERT_EQ(world.planners.size(), 2u);
   const PlannerDef& p = world.planners[0];
-  EXPECT_EQ(p.TypeName(), "test-patient");
-  EXPECT_EQ(p.params.at("patience"), 4.0);
-  EXPECT_EQ(p.words.at("mood"), "eager");
-  EXPECT_EQ(world.planners[1].TypeName(), "astar");
+  EXPECT_EQ(p.type, "test-patient");
+  EXPECT_EQ(p.Params<PatientParams>().patience, 4.0);
+  EXPECT_EQ(p.Params<PatientParams>().mood, Mood::kEager);
+  EXPECT_EQ(world.planners[1].type, "astar");
   // 4 waits, then 5 + 2 moves: reached after 11 moves.
   const RunRecord r = SimulateRun(world, p, 0);
   EXPECT_EQ(r.outcome, Outcome::kReached);
@@ -74,9 +81,9 @@ TEST(PlannerRegistryTest, AWorldFileFindsARegisteredTypeAndItsKeys) {
   EXPECT_DOUBLE_EQ(r.distance, 7.0);
   // The world as run reads back with the same type and numbers.
   const WorldDef again = LoadWorldFromString(FormatWorldYaml(world), "again.yaml");
-  EXPECT_EQ(again.planners[0].TypeName(), "test-patient");
-  EXPECT_EQ(again.planners[0].params, p.params);
-  EXPECT_EQ(again.planners[0].words, p.words);
+  EXPECT_EQ(again.planners[0].type, "test-patient");
+  EXPECT_EQ(again.planners[0].Params<PatientParams>().patience, 4.0);
+  EXPECT_EQ(again.planners[0].Params<PatientParams>().mood, Mood::kEager);
 }
 
 void ExpectError(const std::string& yaml, const std::string& message) {
@@ -103,8 +110,30 @@ TEST(PlannerRegistryTest, ARegisteredTypesKeysAreCheckedAtTheKey) {
 TEST(PlannerRegistryTest, AnUnregisteredTypeIsNotBuilt) {
   PlannerDef def;
   def.name = "X";
-  def.type_name = "nobody";
+  def.type = "nobody";
   EXPECT_THROW(CreatePlanner(def), std::invalid_argument);
+}
+
+// A code-built world is held to the bounds a world file is: the same
+// description checks both.
+TEST(PlannerRegistryTest, ValidateWorldChecksEveryTypesParameters) {
+  WorldDef world = LoadWorldFromString(kPatientWorld, "patient.yaml");
+  world.planners[0].MutableParams<PatientParams>().patience = 101;
+  try {
+    ValidateWorld(world);
+    FAIL() << "patience 101 passed";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("planners.P.patience: must be in [0, 100], got 101"), std::string::npos)
+        << e.what();
+  }
+  world = LoadWorldFromString(kPatientWorld, "patient.yaml");
+  world.planners[1].params = AnyPlannerParams(std::make_unique<PatientParams>());  // A, astar
+  EXPECT_THROW(ValidateWorld(world), InputError);
+  // With no parameters a planner has its type's defaults.
+  world = LoadWorldFromString(kPatientWorld, "patient.yaml");
+  world.planners[0].params = AnyPlannerParams();
+  EXPECT_NO_THROW(ValidateWorld(world));
+  EXPECT_EQ(world.planners[0].Params<PatientParams>().patience, 0.0);
 }
 
 }  // namespace

@@ -10,9 +10,9 @@
 namespace dynav {
 namespace {
 
-PlannerDef Def(PlannerType type) {
+PlannerDef Def(const std::string& type) {
   PlannerDef def;
-  def.name = type == PlannerType::kAstar ? "A" : "B";
+  def.name = type == "astar" ? "A" : "B";
   def.type = type;
   return def;
 }
@@ -90,8 +90,8 @@ TEST(FarthestReachableMoveTest, RandomPathsGiveLegalMoves) {
 TEST(PlannerTest, WithoutThreatsBPlansLikeA) {
   PlanningGrid grid(40, 40);
   CostLayer cost(grid.size());
-  auto a = CreatePlanner(Def(PlannerType::kAstar));
-  auto b = CreatePlanner(Def(PlannerType::kAstarApf));
+  auto a = CreatePlanner(Def("astar"));
+  auto b = CreatePlanner(Def("astar-apf"));
   const RobotState robot{{5, 5}, 1, 0.5};
   // An obstacle moving away from the robot is no threat.
   const std::vector<SensedObstacle> away = {{0, Vec2(10.5, 10.5), Vec2(1, 1), 1.5}};
@@ -123,7 +123,7 @@ TEST(PlannerTest, CollisionCourseIsTheDotProductTestWithinTheInfluenceRadius) {
 TEST(PlannerTest, BShadesItsLocalScopeAndLeavesTheAwayConeCheapest) {
   PlanningGrid grid(40, 40);
   CostLayer cost(grid.size());
-  auto b = CreatePlanner(Def(PlannerType::kAstarApf));
+  auto b = CreatePlanner(Def("astar-apf"));
   const RobotState robot{{20, 20}, 1, 0.5};
   // A threat coming from the east, straight at the robot.
   const std::vector<SensedObstacle> threat = {{3, Vec2(25.5, 20.5), Vec2(-1, 0), 1.5}};
@@ -152,17 +152,18 @@ TEST(PlannerTest, BShadesItsLocalScopeAndLeavesTheAwayConeCheapest) {
 TEST(PlannerTest, BTakesASideStepWhenTheDetourCostsLessThanTheShading) {
   // The paper worlds' B (docs/CALIBRATION.md) and a threat coming down the
   // diagonal the robot wants to take to its goal.
-  PlannerDef def = Def(PlannerType::kAstarApf);
-  def.influence_radius = 16.0;
-  def.repulsion_gain = 1.0;
-  def.repulsion_radius = 8.0;
-  def.opposite_discount = 0.35;
-  def.search = ApfSearch::kGrid;  // the whole path on the shaded layer
+  PlannerDef def = Def("astar-apf");
+  ApfParams& b_params = def.MutableParams<ApfParams>();
+  b_params.influence_radius = 16.0;
+  b_params.repulsion_gain = 1.0;
+  b_params.repulsion_radius = 8.0;
+  b_params.opposite_discount = 0.35;
+  b_params.search = ApfSearch::kGrid;  // the whole path on the shaded layer
   PlanningGrid grid(40, 40);
   CostLayer cost(grid.size());
   const RobotState robot{{20, 20}, 1, 0.5};
   const std::vector<SensedObstacle> threat = {{0, Vec2(26.5, 26.5), Vec2(-1, -1), 1.5}};
-  auto a = CreatePlanner(Def(PlannerType::kAstar));
+  auto a = CreatePlanner(Def("astar"));
   const PlanOutput along = a->Plan(grid, robot, threat, Cell{38, 38}, &cost);
   EXPECT_EQ(along.command.vx, 1);
   EXPECT_EQ(along.command.vy, 1);
@@ -176,7 +177,7 @@ TEST(PlannerTest, BTakesASideStepWhenTheDetourCostsLessThanTheShading) {
   // The paper worlds' reading, eq. (4) over the reachable cells: the cheapest
   // f = g + h is a step into the away cone (south or west on its edge: g 1,
   // h about 26.2; south-west: g 1.41, h 26.9), not aside (g 2.86 and more).
-  def.search = ApfSearch::kLocal;
+  b_params.search = ApfSearch::kLocal;
   const PlanOutput back = CreatePlanner(def)->Plan(grid, robot, threat, Cell{38, 38}, &cost);
   EXPECT_EQ(back.command.vx + back.command.vy, -1) << back.command.vx << "," << back.command.vy;
   EXPECT_LE(back.command.vx, 0);
@@ -186,7 +187,7 @@ TEST(PlannerTest, BTakesASideStepWhenTheDetourCostsLessThanTheShading) {
 TEST(PlannerTest, BsLocalScopeGrowsWithItsSpeed) {
   PlanningGrid grid(40, 40);
   CostLayer cost(grid.size());
-  auto b = CreatePlanner(Def(PlannerType::kAstarApf));
+  auto b = CreatePlanner(Def("astar-apf"));
   const RobotState fast{{20, 20}, 2, 0.5};
   const std::vector<SensedObstacle> threat = {{0, Vec2(25.5, 20.5), Vec2(-1, 0), 1.5}};
   b->Plan(grid, fast, threat, Cell{38, 20}, &cost);
@@ -206,12 +207,13 @@ TEST(PlannerTest, BsReadingsOfTheOppositeCells) {
   CostLayer cost(grid.size());
   const RobotState robot{{20, 20}, 1, 0.5};
   const std::vector<SensedObstacle> threat = {{0, Vec2(30.5, 20.5), Vec2(-1, 0), 1.5}};
-  PlannerDef def = Def(PlannerType::kAstarApf);
-  def.repulsion_gain = 0.0;
-  def.opposite_discount = 0.5;
-  def.influence_radius = 16.0;
+  PlannerDef def = Def("astar-apf");
+  ApfParams& b_params = def.MutableParams<ApfParams>();
+  b_params.repulsion_gain = 0.0;
+  b_params.opposite_discount = 0.5;
+  b_params.influence_radius = 16.0;
   // lower: the away cells (west) cost 0.5, the rest stays at 1.
-  def.opposite_cost = ApfOppositeCost::kLower;
+  b_params.opposite_cost = ApfOppositeCost::kLower;
   CreatePlanner(def)->Plan(grid, robot, threat, Cell{38, 20}, &cost);
   EXPECT_FLOAT_EQ(cost.Factor(grid.Index(Cell{19, 20})), 0.5f);
   EXPECT_FLOAT_EQ(cost.Factor(grid.Index(Cell{21, 20})), 1.0f);
@@ -220,14 +222,14 @@ TEST(PlannerTest, BsReadingsOfTheOppositeCells) {
   // cheap cells are those against the path (west), not those away from the
   // threat (south).
   const std::vector<SensedObstacle> from_north = {{0, Vec2(20.5, 28.5), Vec2(0, -1), 1.5}};
-  def.opposite_of = ApfOppositeOf::kPath;
+  b_params.opposite_of = ApfOppositeOf::kPath;
   CreatePlanner(def)->Plan(grid, robot, from_north, Cell{38, 20}, &cost);
   EXPECT_FLOAT_EQ(cost.Factor(grid.Index(Cell{19, 20})), 0.5f);
   EXPECT_FLOAT_EQ(cost.Factor(grid.Index(Cell{20, 19})), 1.0f);
   // shade: disk reaches beyond the local scope, to influence_radius.
-  def.opposite_of = ApfOppositeOf::kThreat;
-  def.opposite_cost = ApfOppositeCost::kRaise;
-  def.shade = ApfShade::kDisk;
+  b_params.opposite_of = ApfOppositeOf::kThreat;
+  b_params.opposite_cost = ApfOppositeCost::kRaise;
+  b_params.shade = ApfShade::kDisk;
   CreatePlanner(def)->Plan(grid, robot, threat, Cell{38, 20}, &cost);
   EXPECT_FLOAT_EQ(cost.Factor(grid.Index(Cell{30, 20})), 2.0f);  // 10 cells east, outside the away cone
   EXPECT_FLOAT_EQ(cost.Factor(grid.Index(Cell{10, 20})), 1.0f);  // 10 cells west, inside it
@@ -240,12 +242,13 @@ TEST(PlannerTest, BsLocalSearchAndForceReadingsStepAwayFromTheThreat) {
   const RobotState robot{{20, 20}, 1, 0.5};
   // Straight at the robot from the east, and the goal beyond the threat.
   const std::vector<SensedObstacle> threat = {{0, Vec2(24.5, 20.5), Vec2(-1, 0), 1.5}};
-  PlannerDef def = Def(PlannerType::kAstarApf);
-  def.influence_radius = 16.0;
-  def.repulsion_radius = 8.0;
+  PlannerDef def = Def("astar-apf");
+  ApfParams& b_params = def.MutableParams<ApfParams>();
+  b_params.influence_radius = 16.0;
+  b_params.repulsion_radius = 8.0;
   // Force: the push (gain 4, rho = 2.5: 4 (1/2.5 - 1/8) = 1.1) beats the
   // goal's unit pull, so the robot steps west.
-  def.repulsion = ApfRepulsion::kForce;
+  b_params.repulsion = ApfRepulsion::kForce;
   const PlanOutput fled = CreatePlanner(def)->Plan(grid, robot, threat, Cell{38, 20}, &cost);
   EXPECT_TRUE(fled.diagnostics.repulsion.has_value());
   EXPECT_EQ(fled.command.vx, -1);
@@ -257,16 +260,16 @@ TEST(PlannerTest, BsLocalSearchAndForceReadingsStepAwayFromTheThreat) {
   // Local search (eq. 4) on the cost layer: every cell but the away cone's
   // costs 1 / 0.2 = 5 per unit, so the cheapest f = g + h is a step west
   // (g 1, h + 1) rather than east (g 5, h - 1).
-  def.repulsion = ApfRepulsion::kCost;
-  def.search = ApfSearch::kLocal;
-  def.repulsion_gain = 0.0;
-  def.opposite_discount = 0.2;
+  b_params.repulsion = ApfRepulsion::kCost;
+  b_params.search = ApfSearch::kLocal;
+  b_params.repulsion_gain = 0.0;
+  b_params.opposite_discount = 0.2;
   const PlanOutput local = CreatePlanner(def)->Plan(grid, robot, threat, Cell{38, 20}, &cost);
   EXPECT_EQ(local.command.vx, -1);
   EXPECT_EQ(local.command.vy, 0);
   // With no shading cost at all it heads for the goal, the farthest cell of
   // the straight line at speed 2.
-  def.opposite_discount = 1.0;
+  b_params.opposite_discount = 1.0;
   const RobotState fast{{20, 20}, 2, 0.5};
   const PlanOutput straight = CreatePlanner(def)->Plan(grid, fast, threat, Cell{38, 20}, &cost);
   EXPECT_EQ(straight.command.vx, 2);
@@ -274,12 +277,12 @@ TEST(PlannerTest, BsLocalSearchAndForceReadingsStepAwayFromTheThreat) {
   // Fleeing at speed 2: with local_moves: eight (sec. III.B's 8-node motion
   // at full speed) the step west is 2 cells; with all, a 1-cell step is
   // cheaper (f = g + h grows by about 2 per cell moved away).
-  def.opposite_discount = 0.2;
-  def.local_moves = ApfMoves::kEight;
+  b_params.opposite_discount = 0.2;
+  b_params.local_moves = ApfMoves::kEight;
   const PlanOutput full = CreatePlanner(def)->Plan(grid, fast, threat, Cell{38, 20}, &cost);
   EXPECT_EQ(full.command.vx, -2);
   EXPECT_EQ(full.command.vy, 0);
-  def.local_moves = ApfMoves::kAll;
+  b_params.local_moves = ApfMoves::kAll;
   const PlanOutput shortest = CreatePlanner(def)->Plan(grid, fast, threat, Cell{38, 20}, &cost);
   EXPECT_EQ(std::max(std::abs(shortest.command.vx), std::abs(shortest.command.vy)), 1)
       << shortest.command.vx << "," << shortest.command.vy;

@@ -7,6 +7,7 @@
 
 #include "dynav/run_record.h"
 #include "dynav/world_def.h"
+#include "plan/apf_planner.h"
 
 namespace dynav::testing {
 
@@ -74,7 +75,7 @@ inline WorldDef TableOneWorld() {
   world.planners.resize(2);
   world.planners[0].name = "A";
   world.planners[1].name = "B";
-  world.planners[1].type = PlannerType::kAstarApf;
+  world.planners[1].type = "astar-apf";
   world.reference.table = "I";
   world.reference.rows = {{"A", 81.6, 106.6925, 0.5, 20}, {"B", 131.35, 174.6321, 0.05, 20}};
   return world;

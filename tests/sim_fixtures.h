@@ -3,6 +3,7 @@
 #pragma once
 
 #include "dynav/world_def.h"
+#include "plan/apf_planner.h"
 
 namespace dynav::testing {
 
@@ -16,10 +17,10 @@ inline WorldDef OpenArena(int robot_speed = 1) {
   world.obstacles.count = 0;
   PlannerDef a;
   a.name = "A";
-  a.type = PlannerType::kAstar;
+  a.type = "astar";
   PlannerDef b = a;
   b.name = "B";
-  b.type = PlannerType::kAstarApf;
+  b.type = "astar-apf";
   world.planners = {a, b};
   return world;
 }

@@ -8,6 +8,7 @@
 #include "dynav/batch.h"
 #include "dynav/simulation.h"
 #include "sim_fixtures.h"
+#include "plan/apf_planner.h"
 
 namespace dynav {
 namespace {

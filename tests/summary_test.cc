@@ -154,7 +154,7 @@ TEST(SummarizeTest, RegretAndUnavoidableCrashesAgainstTheOracle) {
   PlannerDef p, o;
   p.name = "P";
   o.name = "O";
-  o.type_name = "oracle";
+  o.type = "oracle";
   world.planners = {p, o};
   const std::vector<RunRecord> records = {
       Outcome3("P", 0, Outcome::kCrashed), Outcome3("P", 1, Outcome::kCrashed), Outcome3("P", 2, Outcome::kCrashed),
@@ -171,7 +171,7 @@ TEST(SummarizeTest, RegretAndUnavoidableCrashesAgainstTheOracle) {
   EXPECT_DOUBLE_EQ(ps.ticks_to_goal.mean, 103.0);
   EXPECT_DOUBLE_EQ(s.planners[1].regret, 0.0);
   // Without an oracle in the world there is no regret.
-  world.planners[1].type_name.clear();
+  world.planners[1].type = "astar";
   EXPECT_FALSE(Summarize(world, records).planners[0].has_oracle);
 }
 

@@ -9,6 +9,7 @@
 #include "dynav/input_error.h"
 #include "dynav/world_loader.h"
 #include "sim_fixtures.h"
+#include "plan/apf_planner.h"
 
 namespace dynav {
 namespace {
@@ -51,12 +52,12 @@ TEST(ValidateWorldTest, EachBoundNamesItsField) {
                 "robot.start: the robot's disk on [1, 1] reaches out of the arena");
   ExpectInvalid([](WorldDef* w) { w->arena.blocked.assign(7, 0); },
                 "arena.blocked: holds 7 cells, the arena 10000");
-  ExpectInvalid([](WorldDef* w) { w->planners[1].opposite_discount = 0; },
+  ExpectInvalid([](WorldDef* w) { w->planners[1].MutableParams<ApfParams>().opposite_discount = 0; },
                 "planners.B.opposite_discount: must be in (0, 1], got 0");
   ExpectInvalid([](WorldDef* w) { w->planners[0].sensing.sensing_radius = -1; },
                 "planners.A.sensing_radius: must be > 0, got -1");
   ExpectInvalid([](WorldDef* w) { w->planners[1].name = "A"; }, "planners.A: is named twice");
-  ExpectInvalid([](WorldDef* w) { w->planners[0].type_name = "nobody"; },
+  ExpectInvalid([](WorldDef* w) { w->planners[0].type = "nobody"; },
                 "planners.A.type: 'nobody' is not a registered planner type");
   ExpectInvalid([](WorldDef* w) { w->obstacles.count = 100, w->obstacles.max_speed = 1; },
                 "obstacles.max_speed: the obstacles can reach 10 units per tick, more than Box2D keeps at "

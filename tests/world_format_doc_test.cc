@@ -101,7 +101,7 @@ std::vector<std::string> PlannerKeys() {
   for (const std::string& type : kBuiltInTypes) {
     const PlannerRegistration* registration = FindPlannerType(type);
     if (registration == nullptr) continue;
-    for (const std::string& key : registration->keys)
+    for (const std::string& key : ParamKeys(*registration))
       if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
   }
   return keys;

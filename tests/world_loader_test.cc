@@ -11,6 +11,8 @@
 
 #include "cli_runner.h"
 #include "dynav/input_error.h"
+#include "dynav/world_writer.h"
+#include "plan/apf_planner.h"
 
 namespace dynav {
 namespace {
@@ -69,10 +71,10 @@ TEST(WorldLoader, DefaultsForAnAlmostEmptyWorld) {
   EXPECT_EQ(world.physics.substeps, 4);
   ASSERT_EQ(world.planners.size(), 2u);
   EXPECT_EQ(world.planners[0].name, "A");
-  EXPECT_EQ(world.planners[0].type, PlannerType::kAstar);
+  EXPECT_EQ(world.planners[0].type, "astar");
   EXPECT_EQ(world.planners[1].name, "B");
-  EXPECT_EQ(world.planners[1].type, PlannerType::kAstarApf);
-  EXPECT_DOUBLE_EQ(world.planners[1].influence_radius, PlannerDef().influence_radius);
+  EXPECT_EQ(world.planners[1].type, "astar-apf");
+  EXPECT_DOUBLE_EQ(world.planners[1].Params<ApfParams>().influence_radius, PlannerDef().Params<ApfParams>().influence_radius);
   EXPECT_TRUE(world.reference.table.empty());
   EXPECT_TRUE(world.reference.rows.empty());
 }
@@ -102,22 +104,22 @@ TEST(WorldLoader, EveryKeyIsRead) {
   ASSERT_EQ(world.planners.size(), 2u);
   const PlannerDef& z = world.planners[0];  // file order, not sorted
   EXPECT_EQ(z.name, "Z");
-  EXPECT_EQ(z.type, PlannerType::kAstarApf);
-  EXPECT_EQ(z.heuristic, Heuristic::kOctile);
+  EXPECT_EQ(z.type, "astar-apf");
+  EXPECT_EQ(z.Params<ApfParams>().heuristic, Heuristic::kOctile);
   EXPECT_DOUBLE_EQ(z.sensing.safety_margin, 0.0);
   EXPECT_DOUBLE_EQ(z.sensing.sensing_radius, 12.5);
-  EXPECT_DOUBLE_EQ(z.influence_radius, 6.0);
-  EXPECT_DOUBLE_EQ(z.repulsion_gain, 2.5);
-  EXPECT_DOUBLE_EQ(z.repulsion_radius, 5.0);
-  EXPECT_DOUBLE_EQ(z.opposite_discount, 1.0);
-  EXPECT_EQ(z.search, ApfSearch::kLocal);
-  EXPECT_EQ(z.opposite_cost, ApfOppositeCost::kLower);
-  EXPECT_EQ(z.opposite_of, ApfOppositeOf::kPath);
-  EXPECT_EQ(z.repulsion, ApfRepulsion::kForce);
-  EXPECT_EQ(z.shade, ApfShade::kDisk);
-  EXPECT_EQ(z.local_moves, ApfMoves::kAll);
+  EXPECT_DOUBLE_EQ(z.Params<ApfParams>().influence_radius, 6.0);
+  EXPECT_DOUBLE_EQ(z.Params<ApfParams>().repulsion_gain, 2.5);
+  EXPECT_DOUBLE_EQ(z.Params<ApfParams>().repulsion_radius, 5.0);
+  EXPECT_DOUBLE_EQ(z.Params<ApfParams>().opposite_discount, 1.0);
+  EXPECT_EQ(z.Params<ApfParams>().search, ApfSearch::kLocal);
+  EXPECT_EQ(z.Params<ApfParams>().opposite_cost, ApfOppositeCost::kLower);
+  EXPECT_EQ(z.Params<ApfParams>().opposite_of, ApfOppositeOf::kPath);
+  EXPECT_EQ(z.Params<ApfParams>().repulsion, ApfRepulsion::kForce);
+  EXPECT_EQ(z.Params<ApfParams>().shade, ApfShade::kDisk);
+  EXPECT_EQ(z.Params<ApfParams>().local_moves, ApfMoves::kAll);
   EXPECT_EQ(world.planners[1].name, "A");
-  EXPECT_EQ(world.planners[1].heuristic, Heuristic::kEuclidean);
+  EXPECT_EQ(world.planners[1].Params<AstarParams>().heuristic, Heuristic::kEuclidean);
   EXPECT_EQ(world.reference.table, "II");
   ASSERT_EQ(world.reference.rows.size(), 1u);
   EXPECT_EQ(world.reference.rows[0].planner, "Z");
@@ -167,11 +169,12 @@ std::string Describe(const WorldDef& w) {
       << ' ' << w.obstacles.radius << ' ' << w.obstacles.max_speed << ' '
       << static_cast<int>(w.obstacles.speed) << ' ' << w.obstacles.spawn_clearance << ' '
       << w.obstacles.has_list << " substeps " << w.physics.substeps;
-  for (const PlannerDef& p : w.planners)
-    out << " planner " << p.name << ' ' << static_cast<int>(p.type) << ' '
-        << static_cast<int>(p.heuristic) << ' ' << p.sensing.safety_margin << ' ' << p.sensing.sensing_radius
-        << ' ' << p.influence_radius << ' ' << p.repulsion_gain << ' ' << p.repulsion_radius
-        << ' ' << p.opposite_discount;
+  // The planners with every parameter of their types, as world.yaml spells them.
+  for (const WorldField& field : WorldFields(w))
+    if (field.path.front() == "planners") {
+      for (const std::string& part : field.path) out << (&part == &field.path.front() ? " " : ".") << part;
+      out << '=' << field.value;
+    }
   return out.str();
 }
 
@@ -211,10 +214,10 @@ TEST(WorldLoader, PaperWorldsDifferOnlyInWhatTheTablesState) {
   EXPECT_DOUBLE_EQ(sparse.obstacles.radius, 5.5);
   EXPECT_DOUBLE_EQ(sparse.obstacles.spawn_clearance, 3.0);
   ASSERT_EQ(sparse.planners.size(), 4u);  // A and B, then C and O beyond the paper
-  EXPECT_EQ(sparse.planners[1].type, PlannerType::kAstarApf);
-  EXPECT_EQ(sparse.planners[2].TypeName(), "predictive");
-  EXPECT_EQ(sparse.planners[3].TypeName(), "oracle");
-  EXPECT_DOUBLE_EQ(sparse.planners[1].influence_radius, 16.0);
+  EXPECT_EQ(sparse.planners[1].type, "astar-apf");
+  EXPECT_EQ(sparse.planners[2].type, "predictive");
+  EXPECT_EQ(sparse.planners[3].type, "oracle");
+  EXPECT_DOUBLE_EQ(sparse.planners[1].Params<ApfParams>().influence_radius, 16.0);
 
   // Distinct seeds, names and tables.
   EXPECT_NE(sparse.seed, fast_obstacles.seed);

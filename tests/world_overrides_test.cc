@@ -10,6 +10,7 @@
 #include "dynav/input_error.h"
 #include "dynav/world_loader.h"
 #include "dynav/world_writer.h"
+#include "plan/apf_planner.h"
 
 namespace dynav {
 namespace {
@@ -39,7 +40,7 @@ TEST(WorldOverridesTest, SetsOnlyTheGivenKey) {
   EXPECT_TRUE(FirstDifference(file, LoadWorld(kTableOnePath, {{"obstacles.count", "5", "--vary"}})).name.empty());
   const WorldDef b = LoadWorld(kTableOnePath, {{"planners.B.influence_radius", "4.5", "--vary"},
                                            {"obstacles.speed", "uniform", "--vary"}});
-  EXPECT_EQ(b.planners[1].influence_radius, 4.5);
+  EXPECT_EQ(b.planners[1].Params<ApfParams>().influence_radius, 4.5);
   EXPECT_EQ(b.obstacles.speed, SpeedMode::kUniform);
 }
 

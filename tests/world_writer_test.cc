@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "dynav/world_loader.h"
+#include "plan/apf_planner.h"
 
 namespace dynav {
 namespace {
@@ -51,10 +52,10 @@ TEST(WorldWriter, WritesOverridesAndEveryDefault) {
 TEST(WorldWriter, DoublesKeepEveryBit) {
   WorldDef world = LoadWorldFromString("name: w\n", "inline.yaml");
   world.obstacles.radius = 0.1 + 0.2;  // 0.30000000000000004
-  world.planners[1].opposite_discount = 1.0 / 3.0;
+  world.planners[1].MutableParams<ApfParams>().opposite_discount = 1.0 / 3.0;
   const WorldDef again = LoadWorldFromString(FormatWorldYaml(world), "inline.yaml");
   EXPECT_EQ(again.obstacles.radius, 0.1 + 0.2);
-  EXPECT_EQ(again.planners[1].opposite_discount, 1.0 / 3.0);
+  EXPECT_EQ(again.planners[1].Params<ApfParams>().opposite_discount, 1.0 / 3.0);
 }
 
 TEST(WorldWriter, StringsWithQuotesAndLineBreaksRoundTrip) {
@@ -86,7 +87,7 @@ TEST(WorldWriter, FirstDifferenceNamesTheKey) {
   EXPECT_EQ(seed.a, "1");
   EXPECT_EQ(seed.b, "6");
   b = a;
-  b.planners[1].influence_radius = 9;
+  b.planners[1].MutableParams<ApfParams>().influence_radius = 9;
   EXPECT_EQ(FirstDifference(a, b).name, "planners.B.influence_radius");
   b = a;
   b.planners.pop_back();

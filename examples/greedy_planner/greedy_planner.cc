@@ -15,10 +15,17 @@
 
 namespace {
 
+// Its keys, described once: the loader reads them, ValidateWorld checks them
+// and world.yaml writes them from this.
+struct GreedyParams final : dynav::PlannerParamsOf<GreedyParams> {
+  double patience = 0;  // ticks
+  void Visit(dynav::ParamVisitor& v) override { v.Number("patience", &patience, 0, 1000); }
+};
+
 class GreedyPlanner : public dynav::Planner {
  public:
   explicit GreedyPlanner(const dynav::PlannerDef& def)
-      : wait_(def.params.count("patience") ? static_cast<int>(def.params.at("patience")) : 0) {}
+      : wait_(static_cast<int>(def.Params<GreedyParams>().patience)) {}
 
   dynav::PlanOutput Plan(const dynav::PlanningGrid& grid, const dynav::RobotState& robot,
                          const std::vector<dynav::SensedObstacle>&, dynav::Cell goal,
@@ -40,15 +47,7 @@ class GreedyPlanner : public dynav::Planner {
   int wait_;
 };
 
-const dynav::PlannerRegistrar kGreedy({"greedy",
-                                       {"patience"},
-                                       [](const dynav::PlannerParams& params, dynav::PlannerDef* def) {
-                                         if (params.Has("patience"))
-                                           def->params["patience"] = params.Number("patience", 0, 1000);
-                                       },
-                                       [](const dynav::PlannerDef& def) {
-                                         return std::make_unique<GreedyPlanner>(def);
-                                       }});
+const dynav::PlannerRegistrar kGreedy(dynav::RegistrationOf<GreedyParams, GreedyPlanner>("greedy"));
 
 }  // namespace
 
@@ -61,7 +60,7 @@ int main(int argc, char** argv) {
     dynav::WorldDef world = dynav::LoadWorld(argv[1]);
     dynav::PlannerDef greedy;
     greedy.name = "greedy";
-    greedy.type_name = "greedy";
+    greedy.type = "greedy";
     world.planners.push_back(greedy);
     dynav::BatchOptions options;
     options.runs = argc > 2 ? std::atoi(argv[2]) : 20;

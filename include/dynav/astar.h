@@ -14,11 +14,14 @@
 #include "dynav/geometry.h"
 #include "dynav/planning_grid.h"
 #include "dynav/search_status.h"
-#include "dynav/world_def.h"
 
 namespace dynav {
 
 class CostLayer;
+
+// The A* estimate of the distance to go: the straight line, or the octile
+// distance (the exact 8-connected length on an open grid).
+enum class Heuristic { kEuclidean, kOctile };
 
 struct SearchOptions {
   Heuristic heuristic = Heuristic::kEuclidean;

@@ -15,6 +15,7 @@
 #include "dynav/robot_state.h"
 #include "dynav/search_status.h"
 #include "dynav/sensed_obstacle.h"
+#include "dynav/planner_registry.h"
 #include "dynav/world_def.h"
 
 namespace dynav {
@@ -90,10 +91,7 @@ class Planner {
                           CostLayer* cost) = 0;
 };
 
-// Builds the planner of a PlannerDef (CreatePlanner, or a caller's own).
-using PlannerFactory = std::function<std::unique_ptr<Planner>(const PlannerDef&)>;
-
-// The planner of def.TypeName() from its registration (planner_registry.h):
+// The planner of def.type from its registration (planner_registry.h):
 // "astar" is the paper's algorithm A, "astar-apf" its algorithm B. Throws
 // std::invalid_argument for a type nobody registered.
 std::unique_ptr<Planner> CreatePlanner(const PlannerDef& def);

@@ -6,11 +6,11 @@
 #pragma once
 
 #include <cstdint>
-#include <map>
 #include <string>
 #include <vector>
 
 #include "dynav/geometry.h"
+#include "dynav/planner_params.h"
 
 namespace dynav {
 
@@ -79,49 +79,20 @@ struct SensingDef {
   double sensing_radius = 15.0;  // obstacles farther than this are not seen
 };
 
-enum class PlannerType { kAstar, kAstarApf };
-
-// Algorithm B's readings of the paper where its text is open
-// (docs/MODEL.md, "Algorithm B: the readings"). Each names the sentence it
-// follows there.
-enum class ApfSearch { kGrid, kLocal };            // full-grid A* / eq. (4) over the reachable cells
-enum class ApfOppositeCost { kRaise, kLower };     // dearer non-opposite cells / cheaper opposite cells
-enum class ApfOppositeOf { kThreat, kPath };       // away from the threat / against the original path
-enum class ApfRepulsion { kCost, kForce };         // a cost layer / a force the robot follows
-enum class ApfShade { kScope, kDisk };             // the local scope / the influence disk
-enum class ApfMoves { kAll, kEight };              // every reachable cell / the 8 moves at v_max
-enum class Heuristic { kEuclidean, kOctile };
-
+// One planner of the world: its name, its registered type
+// (planner_registry.h), what it senses, and its type's own parameters
+// (planner_params.h; each type's struct sits in its planner's file).
 struct PlannerDef {
-  std::string name;  // key in the world file, e.g. "A"
-  PlannerType type = PlannerType::kAstar;
-  // The registered type (planner_registry.h) when it is not a built-in one;
-  // empty means type's name.
-  std::string type_name;
-  // A registered type's own numbers and words by key (built-in types use
-  // the fields below); the world writer writes them back.
-  std::map<std::string, double> params;
-  std::map<std::string, std::string> words;
-  Heuristic heuristic = Heuristic::kEuclidean;
-  SensingDef sensing;  // the Sense step's parameters; the rest are the planner's
-  // Algorithm B only.
-  double influence_radius = 8.0;  // collision-course test radius
-  double repulsion_gain = 4.0;    // eta in eta (1/rho - 1/rho0)^2
-  double repulsion_radius = 6.0;  // rho0: repulsion reaches this far from the obstacle
-  // Cost of the away cells relative to the rest of the robot's surroundings, (0, 1].
-  double opposite_discount = 0.5;
-  ApfSearch search = ApfSearch::kLocal;
-  ApfOppositeCost opposite_cost = ApfOppositeCost::kRaise;
-  ApfOppositeOf opposite_of = ApfOppositeOf::kThreat;
-  ApfRepulsion repulsion = ApfRepulsion::kCost;
-  ApfShade shade = ApfShade::kScope;
-  ApfMoves local_moves = ApfMoves::kEight;  // the cells search: local chooses from
+  std::string name;              // key in the world file, e.g. "A"
+  std::string type = "astar";    // the world file's `type:` word
+  SensingDef sensing;            // the Sense step's parameters
+  AnyPlannerParams params;       // the type's keys; empty means its defaults
 
-  // The world file's `type:` word.
-  std::string TypeName() const {
-    if (!type_name.empty()) return type_name;
-    return type == PlannerType::kAstarApf ? "astar-apf" : "astar";
-  }
+  // The parameters as the type's struct T (T's defaults while empty).
+  template <typename T>
+  const T& Params() const { return params.As<T>(); }
+  template <typename T>
+  T& MutableParams() { return params.Mutable<T>(); }
 };
 
 // The paper's published numbers for one planner in one table.

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "dynav/astar.h"
 #include "dynav/geometry.h"
 #include "dynav/movingai.h"
 #include "dynav/planning_grid.h"

@@ -15,7 +15,7 @@ constexpr double kMinRho = 0.05;
 // cos(45 degrees): half-angle of the cone of "opposite" cells.
 constexpr double kOppositeConeCos = 0.70710678118654752;
 
-double GoalEstimate(const PlannerDef& def, Cell from, Cell goal) {
+double GoalEstimate(const ApfParams& def, Cell from, Cell goal) {
   return def.heuristic == Heuristic::kEuclidean ? BaseHeuristic<Heuristic::kEuclidean>(goal.x - from.x, goal.y - from.y)
                                                 : BaseHeuristic<Heuristic::kOctile>(goal.x - from.x, goal.y - from.y);
 }
@@ -24,7 +24,7 @@ double GoalEstimate(const PlannerDef& def, Cell from, Cell goal) {
 // (the cells reachable this tick) or, with shade: disk, every cell within
 // influence_radius of the robot and within rho0 of a threat's surface.
 template <typename Visit>
-void ForShadedCells(const PlannerDef& def, const PlanningGrid& grid, const RobotState& robot,
+void ForShadedCells(const ApfParams& def, const PlanningGrid& grid, const RobotState& robot,
                     const std::vector<const SensedObstacle*>& on_course, Visit visit) {
   const auto box = [&](int x0, int x1, int y0, int y1, auto inside) {
     x0 = std::max(0, x0), x1 = std::min(grid.width() - 1, x1);
@@ -76,7 +76,7 @@ std::vector<Vec2> AwayFromThreats(const Vec2& robot_centre, const std::vector<co
   return away;
 }
 
-void ShapeRepulsion(const PlannerDef& def, const PlanningGrid& grid, const RobotState& robot,
+void ShapeRepulsion(const ApfParams& def, const PlanningGrid& grid, const RobotState& robot,
                     const std::vector<const SensedObstacle*>& on_course, const std::vector<Vec2>& away,
                     CostLayer* cost) {
   const Vec2 robot_centre = CellCentre(robot.cell);
@@ -107,7 +107,7 @@ void ShapeRepulsion(const PlannerDef& def, const PlanningGrid& grid, const Robot
   });
 }
 
-Vec2 RepulsionForce(const PlannerDef& def, const Vec2& robot_centre, Cell goal,
+Vec2 RepulsionForce(const ApfParams& def, const Vec2& robot_centre, Cell goal,
                     const std::vector<const SensedObstacle*>& on_course) {
   Vec2 force = (CellCentre(goal) - robot_centre);
   if (force.norm() > 0.0) force.normalize();
@@ -152,21 +152,21 @@ PlanOutput ApfPlanner::Plan(const PlanningGrid& grid, const RobotState& robot,
   const Vec2 robot_centre = CellCentre(robot.cell);
   std::vector<const SensedObstacle*> on_course;
   for (const SensedObstacle& o : obstacles)
-    if (OnCollisionCourse(o, robot_centre, def_.influence_radius)) on_course.push_back(&o);
+    if (OnCollisionCourse(o, robot_centre, params_.influence_radius)) on_course.push_back(&o);
   if (on_course.empty()) return SearchAndMove(grid, robot, goal, cost);
 
   PlanOutput out;
-  if (def_.repulsion == ApfRepulsion::kForce) {
+  if (params_.repulsion == ApfRepulsion::kForce) {
     // Sec. II.A: the robot follows the field's gradient, the goal's pull plus
     // every threat's push, to the reachable cell that goes farthest along it.
-    const Vec2 force = RepulsionForce(def_, robot_centre, goal, on_course);
+    const Vec2 force = RepulsionForce(params_, robot_centre, goal, on_course);
     // The direction nearest the force; of two cells on it the farther.
     out.command = BestReachableMove(grid, robot,
                                     [&](Cell c) { return -(CellCentre(c) - robot_centre).normalized().dot(force); });
     out.path = {robot.cell, Cell{robot.cell.x + out.command.vx, robot.cell.y + out.command.vy}};
   } else {
     std::vector<Vec2> away;
-    if (def_.opposite_of == ApfOppositeOf::kPath) {
+    if (params_.opposite_of == ApfOppositeOf::kPath) {
       // "Opposite to the original path": against the first move of the path
       // A would take now, without the threats' costs.
       const PlanOutput original = SearchAndMove(grid, robot, goal, nullptr);
@@ -174,14 +174,14 @@ PlanOutput ApfPlanner::Plan(const PlanningGrid& grid, const RobotState& robot,
       if (step.norm() > 0.0) away.push_back(-step.normalized());
     }
     if (away.empty()) away = AwayFromThreats(robot_centre, on_course);
-    ShapeRepulsion(def_, grid, robot, on_course, away, cost);
-    if (def_.search == ApfSearch::kLocal) {
+    ShapeRepulsion(params_, grid, robot, on_course, away, cost);
+    if (params_.search == ApfSearch::kLocal) {
       // Eq. (4) over the local map: the reachable cell of least f = g + h,
       // g the straight step's length times the entered cell's factor.
       out.command = BestReachableMove(grid, robot, [&](Cell c) {
         const double g = (CellCentre(c) - robot_centre).norm() * cost->Factor(grid.Index(c));
-        return g + GoalEstimate(def_, c, goal);
-      }, def_.local_moves == ApfMoves::kEight);
+        return g + GoalEstimate(params_, c, goal);
+      }, params_.local_moves == ApfMoves::kEight);
       out.path = {robot.cell, Cell{robot.cell.x + out.command.vx, robot.cell.y + out.command.vy}};
     } else {
       out = SearchAndMove(grid, robot, goal, cost);
@@ -192,39 +192,23 @@ PlanOutput ApfPlanner::Plan(const PlanningGrid& grid, const RobotState& robot,
   return out;
 }
 
-namespace {
-
-// The index of the word at key among the enum's words, in enum order.
-template <typename E>
-void ReadChoice(const PlannerParams& params, const char* key, std::vector<std::string> words, E* out) {
-  if (params.Has(key)) *out = static_cast<E>(params.Choice(key, words));
-}
-
-void ReadApfKeys(const PlannerParams& params, PlannerDef* def) {
-  def->type = PlannerType::kAstarApf;
+void ApfParams::Visit(ParamVisitor& v) {
   constexpr double kNoMax = std::numeric_limits<double>::infinity();
-  if (params.Has("influence_radius")) def->influence_radius = params.Number("influence_radius", 0, kNoMax, true);
-  if (params.Has("repulsion_gain")) def->repulsion_gain = params.Number("repulsion_gain", 0);
-  if (params.Has("repulsion_radius")) def->repulsion_radius = params.Number("repulsion_radius", 0, kNoMax, true);
-  if (params.Has("opposite_discount")) def->opposite_discount = params.Number("opposite_discount", 0, 1, true);
-  ReadChoice(params, "search", {"grid", "local"}, &def->search);
-  ReadChoice(params, "opposite_cost", {"raise", "lower"}, &def->opposite_cost);
-  ReadChoice(params, "opposite_of", {"threat", "path"}, &def->opposite_of);
-  ReadChoice(params, "repulsion", {"cost", "force"}, &def->repulsion);
-  ReadChoice(params, "shade", {"scope", "disk"}, &def->shade);
-  ReadChoice(params, "local_moves", {"all", "eight"}, &def->local_moves);
+  VisitHeuristic(v, &heuristic);
+  v.Number("influence_radius", &influence_radius, 0, kNoMax, true);
+  v.Number("repulsion_gain", &repulsion_gain, 0);
+  v.Number("repulsion_radius", &repulsion_radius, 0, kNoMax, true);
+  v.Number("opposite_discount", &opposite_discount, 0, 1, true);
+  v.Choice("search", &search, {"grid", "local"});
+  v.Choice("opposite_cost", &opposite_cost, {"raise", "lower"});
+  v.Choice("opposite_of", &opposite_of, {"threat", "path"});
+  v.Choice("repulsion", &repulsion, {"cost", "force"});
+  v.Choice("shade", &shade, {"scope", "disk"});
+  v.Choice("local_moves", &local_moves, {"all", "eight"});
 }
 
+namespace {
+const PlannerRegistrar kApfRegistrar(RegistrationOf<ApfParams, ApfPlanner>("astar-apf"));
 }  // namespace
-
-PlannerRegistration ApfRegistration() {
-  PlannerRegistration r;
-  r.type = "astar-apf";
-  r.keys = {"influence_radius", "repulsion_gain", "repulsion_radius", "opposite_discount", "search",
-            "opposite_cost",    "opposite_of",    "repulsion",        "shade",             "local_moves"};
-  r.read = ReadApfKeys;
-  r.create = [](const PlannerDef& def) { return std::make_unique<ApfPlanner>(def); };
-  return r;
-}
 
 }  // namespace dynav

@@ -2,7 +2,12 @@
 
 namespace dynav {
 
-AstarPlanner::AstarPlanner(const PlannerDef& def) : def_(def) {}
+// The words of the heuristic key, for A and B alike.
+void VisitHeuristic(ParamVisitor& v, Heuristic* heuristic) {
+  v.Choice("heuristic", heuristic, {"euclidean", "octile"});
+}
+
+void AstarParams::Visit(ParamVisitor& v) { VisitHeuristic(v, &heuristic); }
 
 PlanOutput AstarPlanner::Plan(const PlanningGrid& grid, const RobotState& robot,
                               const std::vector<SensedObstacle>& /*obstacles*/, Cell goal,
@@ -14,7 +19,7 @@ PlanOutput AstarPlanner::Plan(const PlanningGrid& grid, const RobotState& robot,
 PlanOutput AstarPlanner::SearchAndMove(const PlanningGrid& grid, const RobotState& robot,
                                        Cell goal, const CostLayer* cost) {
   SearchOptions options;
-  options.heuristic = def_.heuristic;
+  options.heuristic = heuristic_;
   options.partial_when_unreachable = true;
   PathResult found = search_.Find(grid, robot.cell, goal, options,
                                   cost != nullptr && !cost->empty() ? cost : nullptr);
@@ -25,12 +30,8 @@ PlanOutput AstarPlanner::SearchAndMove(const PlanningGrid& grid, const RobotStat
   return out;
 }
 
-PlannerRegistration AstarRegistration() {
-  PlannerRegistration r;
-  r.type = "astar";
-  r.read = [](const PlannerParams&, PlannerDef* def) { def->type = PlannerType::kAstar; };
-  r.create = [](const PlannerDef& def) { return std::make_unique<AstarPlanner>(def); };
-  return r;
-}
+namespace {
+const PlannerRegistrar kAstarRegistrar(RegistrationOf<AstarParams, AstarPlanner>("astar"));
+}  // namespace
 
 }  // namespace dynav

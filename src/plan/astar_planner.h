@@ -8,12 +8,19 @@
 
 namespace dynav {
 
-// type: astar, which reads no keys of its own.
-PlannerRegistration AstarRegistration();
+// type: astar's keys.
+struct AstarParams final : PlannerParamsOf<AstarParams> {
+  Heuristic heuristic = Heuristic::kEuclidean;
+  void Visit(ParamVisitor& v) override;
+};
+
+// Reads or writes the heuristic key (A's and B's).
+void VisitHeuristic(ParamVisitor& v, Heuristic* heuristic);
 
 class AstarPlanner : public Planner {
  public:
-  explicit AstarPlanner(const PlannerDef& def);
+  explicit AstarPlanner(const PlannerDef& def) : AstarPlanner(def.Params<AstarParams>().heuristic) {}
+  explicit AstarPlanner(Heuristic heuristic) : heuristic_(heuristic) {}
   PlanOutput Plan(const PlanningGrid& grid, const RobotState& robot,
                   const std::vector<SensedObstacle>& obstacles, Cell goal,
                   CostLayer* cost) override;
@@ -25,9 +32,10 @@ class AstarPlanner : public Planner {
   PlanOutput SearchAndMove(const PlanningGrid& grid, const RobotState& robot, Cell goal,
                            const CostLayer* cost);
 
-  const PlannerDef def_;
+  Heuristic heuristic() const { return heuristic_; }
 
  private:
+  Heuristic heuristic_;
   AstarSearch search_;
 };
 

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "dynav/geometry.h"
+#include "dynav/astar.h"
 #include "dynav/world_def.h"
 #include "plan/blocked_bits.h"
 #include "plan/search_state.h"

@@ -43,11 +43,9 @@ PlanOutput OraclePlanner::Plan(const PlanningGrid&, const RobotState& robot, con
   return out;
 }
 
-PlannerRegistration OracleRegistration() {
-  PlannerRegistration r;
-  r.type = "oracle";
-  r.create = [](const PlannerDef& def) { return std::make_unique<OraclePlanner>(def); };
-  return r;
-}
+namespace {
+// type: oracle, which has no keys of its own.
+const PlannerRegistrar kOracleRegistrar(RegistrationOf<NoParams, OraclePlanner>("oracle"));
+}  // namespace
 
 }  // namespace dynav

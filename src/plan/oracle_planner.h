@@ -33,7 +33,4 @@ class OraclePlanner : public Planner {
   int tick_ = 0;
 };
 
-// type: oracle, which reads no keys of its own.
-PlannerRegistration OracleRegistration();
-
 }  // namespace dynav

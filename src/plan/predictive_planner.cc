@@ -7,8 +7,12 @@
 namespace dynav {
 
 PredictivePlanner::PredictivePlanner(const PlannerDef& def)
-    : horizon_(def.params.count("horizon") ? static_cast<int>(def.params.at("horizon")) : kDefaultHorizon),
-      margin_(def.params.count("margin") ? def.params.at("margin") : kDefaultMargin) {}
+    : horizon_(def.Params<PredictiveParams>().horizon), margin_(def.Params<PredictiveParams>().margin) {}
+
+void PredictiveParams::Visit(ParamVisitor& v) {
+  v.Integer("horizon", &horizon, 1, 1000);
+  v.Number("margin", &margin, 0, 100);
+}
 
 void PredictivePlanner::StartRun(const RunContext& context) {
   // Only the world's geometry, never the run index: C knows what it senses.
@@ -64,23 +68,7 @@ PlanOutput PredictivePlanner::Plan(const PlanningGrid& grid, const RobotState& r
 }
 
 namespace {
-
-void ReadPredictiveKeys(const PlannerParams& params, PlannerDef* def) {
-  if (params.Has("horizon")) {
-    def->params["horizon"] = params.Integer("horizon", 1, 1000);
-  }
-  if (params.Has("margin")) def->params["margin"] = params.Number("margin", 0, 100);
-}
-
+const PlannerRegistrar kPredictiveRegistrar(RegistrationOf<PredictiveParams, PredictivePlanner>("predictive"));
 }  // namespace
-
-PlannerRegistration PredictiveRegistration() {
-  PlannerRegistration r;
-  r.type = "predictive";
-  r.keys = {"horizon", "margin"};
-  r.read = ReadPredictiveKeys;
-  r.create = [](const PlannerDef& def) { return std::make_unique<PredictivePlanner>(def); };
-  return r;
-}
 
 }  // namespace dynav

@@ -11,8 +11,12 @@
 
 namespace dynav {
 
-inline constexpr int kDefaultHorizon = 20;       // ticks
-inline constexpr double kDefaultMargin = 0.5;   // added to r_o + r_r
+// type: predictive's keys.
+struct PredictiveParams final : PlannerParamsOf<PredictiveParams> {
+  int horizon = 20;     // ticks searched ahead
+  double margin = 0.5;  // added to r_o + r_r around each predicted obstacle
+  void Visit(ParamVisitor& v) override;
+};
 
 class PredictivePlanner : public Planner {
  public:
@@ -28,8 +32,5 @@ class PredictivePlanner : public Planner {
   WorldDef world_;  // the geometry C may know: arena, robot, substeps
   std::unique_ptr<SpaceTimeSearch> search_;
 };
-
-// type: predictive, keys horizon (ticks) and margin (units).
-PlannerRegistration PredictiveRegistration();
 
 }  // namespace dynav

@@ -91,7 +91,7 @@ std::string FormatMetricSection(const std::vector<PaperTableResult>& tables) {
 
 const PlannerDef* FindOracle(const WorldDef& world) {
   for (const PlannerDef& p : world.planners)
-    if (p.TypeName() == "oracle") return &p;
+    if (p.type == "oracle") return &p;
   return nullptr;
 }
 

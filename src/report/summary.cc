@@ -93,7 +93,7 @@ using CrashByRun = std::map<int, bool>;
 // The world's oracle: the first planner of type oracle.
 const PlannerDef* FindOracle(const WorldDef& world) {
   for (const PlannerDef& p : world.planners)
-    if (p.TypeName() == "oracle") return &p;
+    if (p.type == "oracle") return &p;
   return nullptr;
 }
 

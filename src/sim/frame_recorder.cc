@@ -15,8 +15,8 @@ FrameSnapshot StartingFrame(const WorldDef& world, const PlannerDef& planner, in
   frame.scope_radius = world.robot.max_speed;
   frame.world_name = world.name;
   frame.planner_name = planner.name;
-  frame.legend_repulsion = planner.type == PlannerType::kAstarApf && planner.type_name.empty();
-  frame.legend_predicted = planner.TypeName() == "predictive";
+  frame.legend_repulsion = planner.type == "astar-apf";
+  frame.legend_predicted = planner.type == "predictive";
   frame.run = run;
   frame.outcome = "running";
   frame.robot_position = CellCentre(world.robot.start);

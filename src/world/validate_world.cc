@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <typeinfo>
 
 #include "dynav/input_error.h"
 #include "dynav/planner_registry.h"
@@ -118,17 +119,38 @@ void CheckObstacles(const Checker& check, const WorldDef& world) {
                    std::to_string(world.physics.substeps) + " (docs/MODEL.md, \"Speed\")");
 }
 
+// Checks every parameter against the bounds its type names: the rule set
+// the loader applies at each key, here for worlds however they were made.
+class ParamChecker : public ParamVisitor {
+ public:
+  ParamChecker(const Checker& check, std::string at) : check_(check), at_(std::move(at)) {}
+  void Number(const char* key, double* value, double min, double max, bool min_open) override {
+    check_.Real(at_ + "." + key, *value, min, min_open, max);
+  }
+  void Integer(const char* key, int* value, int min, int max) override {
+    check_.Int(at_ + "." + key, *value, min, max);
+  }
+  void Word(const char* key, int* index, const std::vector<std::string>& words) override {
+    check_.Int(at_ + "." + key, *index, 0, static_cast<int>(words.size()) - 1);
+  }
+
+ private:
+  const Checker& check_;
+  std::string at_;
+};
+
 void CheckPlanner(const Checker& check, const PlannerDef& p) {
   const std::string at = "planners." + p.name;
-  if (FindPlannerType(p.TypeName()) == nullptr)
-    check.Fail(at + ".type", "'" + p.TypeName() + "' is not a registered planner type");
+  const PlannerRegistration* type = FindPlannerType(p.type);
+  if (type == nullptr) check.Fail(at + ".type", "'" + p.type + "' is not a registered planner type");
   check.Real(at + ".safety_margin", p.sensing.safety_margin, 0, false);
   check.Real(at + ".sensing_radius", p.sensing.sensing_radius, 0, true);
-  if (!p.type_name.empty() || p.type != PlannerType::kAstarApf) return;
-  check.Real(at + ".influence_radius", p.influence_radius, 0, true);
-  check.Real(at + ".repulsion_gain", p.repulsion_gain, 0, false);
-  check.Real(at + ".repulsion_radius", p.repulsion_radius, 0, true);
-  check.Real(at + ".opposite_discount", p.opposite_discount, 0, true, 1);
+  const std::unique_ptr<PlannerParams> params = p.params.empty() ? type->make_params() : p.params.get()->Clone();
+  const std::unique_ptr<PlannerParams> defaults = type->make_params();
+  if (typeid(*params) != typeid(*defaults))
+    check.Fail(at, "holds the parameters of another type than its type " + p.type);
+  ParamChecker checker(check, at);
+  params->Visit(checker);
 }
 
 }  // namespace

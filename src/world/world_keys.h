@@ -21,8 +21,7 @@ inline const std::vector<std::string> kRandomObstacleKeys = {"max_speed", "speed
 inline const std::vector<std::string> kListedObstacleKeys = {"position", "velocity", "radius"};
 inline const std::vector<std::string> kPhysicsKeys = {"substeps"};
 // The keys every planner has; the rest belong to its type's registration.
-inline const std::vector<std::string> kCommonPlannerKeys = {"type", "heuristic", "safety_margin",
-                                                            "sensing_radius"};
+inline const std::vector<std::string> kCommonPlannerKeys = {"type", "safety_margin", "sensing_radius"};
 // reference: `table`, then one row per planner name.
 inline const std::vector<std::string> kReferenceKeys = {"table"};
 inline const std::vector<std::string> kReferenceRowKeys = {"iterations", "distance", "failure_rate", "runs"};

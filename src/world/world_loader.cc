@@ -250,63 +250,63 @@ void ReadObstacles(const Value& value, WorldDef* world) {
   CheckSpeedsForPhysics(*list, obstacles, world->physics);
 }
 
-// A planner's entry for its registration: checked reads at the keys.
-class YamlPlannerParams : public PlannerParams {
+// Reads the keys a planner's entry gives into its type's parameters, each
+// checked at its key with the bounds the type names.
+class YamlParamReader : public ParamVisitor {
  public:
-  explicit YamlPlannerParams(const Mapping& map) : map_(map) {}
-  bool Has(const std::string& key) const override { return map_.Has(key); }
-  double Number(const std::string& key, double min, double max, bool min_open) const override {
-    return map_.Require(key).AsDouble(Range{min, max, !min_open, true});
+  explicit YamlParamReader(const Mapping& map) : map_(map) {}
+  void Number(const char* key, double* value, double min, double max, bool min_open) override {
+    if (const auto v = map_.Get(key)) *value = v->AsDouble(Range{min, max, !min_open, true});
   }
-  int Integer(const std::string& key, int min, int max) const override {
-    return map_.Require(key).AsInt(min, max);
+  void Integer(const char* key, int* value, int min, int max) override {
+    if (const auto v = map_.Get(key)) *value = v->AsInt(min, max);
   }
-  int Choice(const std::string& key, const std::vector<std::string>& words) const override {
-    return map_.Require(key).AsWordIndex(words);
-  }
-  [[noreturn]] void Fail(const std::string& key, const std::string& message) const override {
-    map_.FailKey(key, message);
+  void Word(const char* key, int* index, const std::vector<std::string>& words) override {
+    if (const auto v = map_.Get(key)) *index = v->AsWordIndex(words);
   }
 
  private:
   const Mapping& map_;
 };
 
+bool ListsKey(const std::vector<std::string>& keys, const std::string& key) {
+  return std::find(keys.begin(), keys.end(), key) != keys.end();
+}
+
 PlannerDef ReadPlanner(const std::string& name, const Value& value) {
   const Mapping map = value.AsMapping();
   const std::vector<const PlannerRegistration*> types = PlannerTypes();
+  std::vector<std::vector<std::string>> type_keys;
   std::vector<std::string> keys = kCommonPlannerKeys;
-  for (const PlannerRegistration* type : types)
-    for (const std::string& key : type->keys)
-      if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
+  for (const PlannerRegistration* type : types) {
+    type_keys.push_back(ParamKeys(*type));
+    for (const std::string& key : type_keys.back())
+      if (!ListsKey(keys, key)) keys.push_back(key);
+  }
   map.AllowOnly(keys);
   PlannerDef planner;
   planner.name = name;
   const Value type_value = map.Require("type");
   std::vector<std::string> type_names;
   for (const PlannerRegistration* type : types) type_names.push_back(type->type);
-  const PlannerRegistration& type = *types[static_cast<size_t>(type_value.AsWordIndex(type_names))];
-  // A key of another type: name the type it belongs to.
+  const size_t chosen = static_cast<size_t>(type_value.AsWordIndex(type_names));
+  const PlannerRegistration& type = *types[chosen];
+  // A key of another type: name the types it belongs to.
   for (const std::string& key : keys) {
-    const bool own = std::find(kCommonPlannerKeys.begin(), kCommonPlannerKeys.end(), key) !=
-                         kCommonPlannerKeys.end() ||
-                     std::find(type.keys.begin(), type.keys.end(), key) != type.keys.end();
-    if (own || !map.Has(key)) continue;
+    if (ListsKey(kCommonPlannerKeys, key) || ListsKey(type_keys[chosen], key) || !map.Has(key)) continue;
     std::string owners;
-    for (const PlannerRegistration* other : types)
-      if (std::find(other->keys.begin(), other->keys.end(), key) != other->keys.end())
-        owners += (owners.empty() ? "" : ", ") + other->type;
+    for (size_t t = 0; t < types.size(); ++t)
+      if (ListsKey(type_keys[t], key)) owners += (owners.empty() ? "" : ", ") + types[t]->type;
     map.FailKey(key, "planners." + name + "." + key + " applies to type " + owners +
                          " only, and planner " + name + " has type " + type.type);
   }
-  if (const auto v = map.Get("heuristic"))
-    planner.heuristic = v->AsChoice<Heuristic>({{"euclidean", Heuristic::kEuclidean},
-                                                {"octile", Heuristic::kOctile}});
+  planner.type = type.type;
   if (const auto v = map.Get("safety_margin")) planner.sensing.safety_margin = v->AsDouble(Range::AtLeast(0));
   if (const auto v = map.Get("sensing_radius")) planner.sensing.sensing_radius = v->AsDouble(Range::Positive());
-  if (type.read) type.read(YamlPlannerParams(map), &planner);
-  // Built-in types are named by planner.type (their read sets it).
-  if (type.type != planner.TypeName()) planner.type_name = type.type;
+  std::unique_ptr<PlannerParams> params = type.make_params();
+  YamlParamReader reader(map);
+  params->Visit(reader);
+  planner.params = AnyPlannerParams(std::move(params));
   return planner;
 }
 
@@ -315,7 +315,7 @@ std::vector<PlannerDef> DefaultPlanners() {
   a.name = "A";
   PlannerDef b;
   b.name = "B";
-  b.type = PlannerType::kAstarApf;
+  b.type = "astar-apf";
   return {a, b};
 }
 

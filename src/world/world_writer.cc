@@ -7,6 +7,7 @@
 #include <map>
 
 #include "base/number_format.h"
+#include "dynav/planner_registry.h"
 
 namespace dynav {
 namespace {
@@ -51,24 +52,41 @@ class FieldList {
   std::vector<WorldField> fields_;
 };
 
+// Writes every parameter of a planner, defaults included: world.yaml says
+// what ran.
+class ParamWriter : public ParamVisitor {
+ public:
+  ParamWriter(std::vector<std::string> at, FieldList* fields) : at_(std::move(at)), fields_(fields) {}
+  void Number(const char* key, double* value, double, double, bool) override { Add(key, FormatShortest(*value)); }
+  void Integer(const char* key, int* value, int, int) override { Add(key, std::to_string(*value)); }
+  void Word(const char* key, int* index, const std::vector<std::string>& words) override {
+    Add(key, words.at(static_cast<size_t>(*index)));
+  }
+
+ private:
+  void Add(const char* key, std::string value) {
+    std::vector<std::string> path = at_;
+    path.push_back(key);
+    fields_->Add(std::move(path), std::move(value));
+  }
+  std::vector<std::string> at_;
+  FieldList* fields_;
+};
+
 void AddPlanner(const PlannerDef& p, FieldList* f) {
   const std::vector<std::string> at = {"planners", p.name};
-  auto key = [&](const char* name) {
-    std::vector<std::string> path = at;
-    path.push_back(name);
-    return path;
-  };
-  f->Add(key("type"), p.TypeName());
-  f->Add(key("heuristic"), p.heuristic == Heuristic::kOctile ? "octile" : "euclidean");
-  f->Add(key("safety_margin"), Number(p.sensing.safety_margin));
-  f->Add(key("sensing_radius"), Number(p.sensing.sensing_radius));
-  for (const auto& [name, value] : p.params) f->Add(key(name.c_str()), Number(value));
-  for (const auto& [name, word] : p.words) f->Add(key(name.c_str()), Quoted(word));
-  if (!p.type_name.empty() || p.type != PlannerType::kAstarApf) return;  // B's keys are B's only
-  f->Add(key("influence_radius"), Number(p.influence_radius));
-  f->Add(key("repulsion_gain"), Number(p.repulsion_gain));
-  f->Add(key("repulsion_radius"), Number(p.repulsion_radius));
-  f->Add(key("opposite_discount"), Number(p.opposite_discount));
+  f->Add({"planners", p.name, "type"}, p.type);
+  f->Add({"planners", p.name, "safety_margin"}, Number(p.sensing.safety_margin));
+  f->Add({"planners", p.name, "sensing_radius"}, Number(p.sensing.sensing_radius));
+  std::unique_ptr<PlannerParams> params;
+  if (!p.params.empty()) {
+    params = p.params.get()->Clone();
+  } else if (const PlannerRegistration* type = FindPlannerType(p.type)) {
+    params = type->make_params();
+  }
+  if (!params) return;  // an unregistered type: ValidateWorld reports it
+  ParamWriter writer(at, f);
+  params->Visit(writer);
 }
 
 }  // namespace

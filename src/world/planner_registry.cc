@@ -1,0 +1,59 @@
+// The registry of planner types. Planners register into it from their own
+// files (PlannerRegistrar) or from plugins; the world loader looks types up.
+#include "dynav/planner_registry.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace dynav {
+namespace {
+
+// A function's static, so registrars in any file may run first.
+std::vector<PlannerRegistration>& Registry() {
+  static std::vector<PlannerRegistration> registry;
+  return registry;
+}
+
+// Collects the keys a parameter struct names.
+class KeyList : public ParamVisitor {
+ public:
+  void Number(const char* key, double*, double, double, bool) override { keys.push_back(key); }
+  void Integer(const char* key, int*, int, int) override { keys.push_back(key); }
+  void Word(const char* key, int*, const std::vector<std::string>&) override { keys.push_back(key); }
+  std::vector<std::string> keys;
+};
+
+}  // namespace
+
+void RegisterPlanner(PlannerRegistration registration) {
+  if (registration.type.empty()) throw std::logic_error("a planner type needs a name");
+  if (!registration.make_params || !registration.create)
+    throw std::logic_error("planner type '" + registration.type + "' lacks make_params or create");
+  if (const PlannerRegistration* taken = FindPlannerType(registration.type))
+    throw std::logic_error("planner type '" + registration.type + "' (" + registration.origin +
+                           ") is registered already (" + taken->origin + ")");
+  Registry().push_back(std::move(registration));
+}
+
+const PlannerRegistration* FindPlannerType(const std::string& type) {
+  for (const PlannerRegistration& r : Registry())
+    if (r.type == type) return &r;
+  return nullptr;
+}
+
+std::vector<const PlannerRegistration*> PlannerTypes() {
+  std::vector<const PlannerRegistration*> types;
+  for (const PlannerRegistration& r : Registry()) types.push_back(&r);
+  // By name: static registrars run in link order, which no one should see.
+  std::sort(types.begin(), types.end(),
+            [](const PlannerRegistration* a, const PlannerRegistration* b) { return a->type < b->type; });
+  return types;
+}
+
+std::vector<std::string> ParamKeys(const PlannerRegistration& registration) {
+  KeyList list;
+  registration.make_params()->Visit(list);
+  return list.keys;
+}
+
+}  // namespace dynav
