@@ -86,7 +86,7 @@ target_include_directories(dynav_core_objects
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set_target_properties(dynav_core_objects PROPERTIES EXPORT_NAME core_objects)
 target_link_libraries(dynav_core_objects
-  PUBLIC dynav::base Eigen3::Eigen Threads::Threads
+  PUBLIC dynav::base Eigen3::Eigen Threads::Threads ${CMAKE_DL_LIBS}
   PRIVATE box2d::box2d yaml-cpp OpenSSL::Crypto nlohmann_json::nlohmann_json)
 target_compile_options(dynav_core_objects PRIVATE -Wall -Wextra)
 # Planner types register from static objects nothing else refers to
@@ -96,6 +96,14 @@ add_library(dynav_core INTERFACE)
 add_library(dynav::core ALIAS dynav_core)
 set_target_properties(dynav_core PROPERTIES EXPORT_NAME core)
 target_link_libraries(dynav_core INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,dynav_core_objects>")
+# What a planner plugin compiles against (dynav/plugin.h): the headers only,
+# since the program that loads it supplies dynav's code.
+add_library(dynav_plugin INTERFACE)
+add_library(dynav::plugin ALIAS dynav_plugin)
+set_target_properties(dynav_plugin PROPERTIES EXPORT_NAME plugin)
+target_include_directories(dynav_plugin INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(dynav_plugin INTERFACE Eigen3::Eigen)
 
 if(DYNAV_BUILD_RENDER)
   add_subdirectory(render)
@@ -110,6 +118,8 @@ if(TARGET dynav::render)
   target_compile_definitions(dynav PRIVATE DYNAV_HAVE_RENDER=1)
 endif()
 target_compile_options(dynav PRIVATE -Wall -Wextra)
+# Plugins resolve dynav's functions against the program (dynav/plugin.h).
+set_target_properties(dynav PROPERTIES ENABLE_EXPORTS ON)
 # dynav sweep's plotting script: the source tree's, else the installed copy.
 target_compile_definitions(dynav PRIVATE
   DYNAV_SOURCE_PLOT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/scripts/sweep_plots.py")
@@ -119,7 +129,7 @@ target_compile_definitions(dynav PRIVATE
 # (docs/EMBEDDING.md).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS dynav_base dynav_core_objects dynav_core EXPORT dynavTargets
+install(TARGETS dynav_base dynav_core_objects dynav_core dynav_plugin EXPORT dynavTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/dynav DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "bindings.h"
+#include "dynav/plugin.h"
 #include "dynav/world_loader.h"
 #include "dynav/world_writer.h"
 
@@ -25,7 +26,9 @@ WorldPtr FromYaml(py::handle text, py::handle source) {
 }
 
 // A path: str, bytes or os.PathLike; a missing file is FileNotFoundError.
-WorldPtr FromPath(py::handle path) {
+// The file system's name of path (str or os.PathLike); FileNotFoundError
+// naming what when nothing is there.
+std::string ExistingPath(py::handle path, const std::string& what) {
   py::object fs;
   try {
     // os.fspath, then the file system's bytes (a str may hold surrogate escapes).
@@ -39,10 +42,14 @@ WorldPtr FromPath(py::handle path) {
   if (text.find('\0') != std::string::npos) throw py::value_error("path contains a NUL character");
   if (!std::filesystem::exists(text, error)) {
     PyErr_SetObject(PyExc_FileNotFoundError,
-                    py::make_tuple(ENOENT, "no such world file", py::module_::import("os").attr("fsdecode")(fs)).ptr());
+                    py::make_tuple(ENOENT, "no such " + what, py::module_::import("os").attr("fsdecode")(fs)).ptr());
     throw py::error_already_set();
   }
-  return std::make_shared<WorldDef>(dynav::LoadWorld(text));
+  return text;
+}
+
+WorldPtr FromPath(py::handle path) {
+  return std::make_shared<WorldDef>(dynav::LoadWorld(ExistingPath(path, "world file")));
 }
 
 py::array_t<double> ObstacleList(const WorldDef& w) {
@@ -157,6 +164,11 @@ void BindWorld(py::module_& m) {
             return std::make_shared<WorldDef>(std::move(w));
           }));
 
+  m.def("load_plugin", [](py::object path) { return dynav::LoadPlugin(ExistingPath(path, "plugin file")); },
+        py::arg("path"),
+        "Loads a planner plugin (a shared library built with DYNAV_PLUGIN, dynav/plugin.h) and returns "
+        "the planner types it registered; worlds read after it may name them. A plugin loads once per "
+        "path. A bad one raises dynav.InputError naming it.");
   m.def("load_world", [](py::object path) { return FromPath(path); }, py::arg("path"),
         "Reads a world file (str or os.PathLike). A missing file raises FileNotFoundError; bad "
         "input raises dynav.InputError (a ValueError) with the command line's FILE:LINE:COL message.");

@@ -1,22 +1,25 @@
 #!/usr/bin/env bash
 # Installs the Release build into build/install-test, builds the out-of-tree
 # planner plugin of examples/greedy_planner against that prefix with
-# find_package(dynav CONFIG), and runs it on a paper world.
+# find_package(dynav CONFIG) (dynav::plugin), and runs it through the
+# installed dynav (--plugin) and the installed Python module (load_plugin).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 prefix=build/install-test
-rm -rf "$prefix" build/example-greedy
+rm -rf "$prefix" build/example-greedy build/example-greedy-out
 cmake --install build --prefix "$prefix" >/dev/null
 cmake -S examples/greedy_planner -B build/example-greedy -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_PREFIX_PATH="$PWD/$prefix" >/dev/null
 cmake --build build/example-greedy -j"$(nproc)" >/dev/null
-out=$(build/example-greedy/greedy_planner worlds/paper/table1-sparse.yaml 5)
-echo "$out"
+plugin=build/example-greedy/greedy.so
+"$prefix/bin/dynav" run --plugin "$plugin" examples/greedy_planner/greedy.yaml --runs 5 -q \
+  --out build/example-greedy-out
 # Every planner, the plugin's included, played all 5 runs.
-for name in A B greedy; do
-  grep -Eq "^$name: 5 runs, [0-5] reached, [0-5] crashed$" <<<"$out" ||
-    { echo "install test: no 5 runs of planner $name" >&2; exit 1; }
+for name in A B G; do
+  n=$(grep -c "^greedy-table1,$name," build/example-greedy-out/greedy-table1/runs.csv || true)
+  [ "$n" = 5 ] || { echo "install test: $n runs of planner $name, not 5" >&2; exit 1; }
 done
+echo "plugin: A, B and G played 5 runs each through the installed dynav --plugin"
 # The Python package, when built: installed where the target Python looks
 # under the prefix (sysconfig's platlib, e.g. lib/python3.11/dist-packages,
 # which Debian's python3 searches under /usr/local), and importable there.
@@ -31,5 +34,8 @@ assert dynav.__file__.startswith(sys.argv[1]), dynav.__file__
 env = dynav.Env(dynav.load_world('worlds/paper/table1-sparse.yaml'))
 obs, info = env.reset(seed=0)
 assert env.observation_space.contains(obs)
-print('python: dynav imported from', dynav.__file__)" "$PWD/$prefix/$site"
+assert dynav.load_plugin(sys.argv[2]) == ['greedy']
+records = dynav.run(dynav.load_world('examples/greedy_planner/greedy.yaml'), 'G', runs=2)
+assert len(records) == 2, records
+print('python: dynav imported from', dynav.__file__, 'and ran the greedy plugin')" "$PWD/$prefix/$site" "$plugin"
 fi

@@ -17,11 +17,26 @@ function(dynav_test_executable name sources)
     DYNAV_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
     DYNAV_EXE="$<TARGET_FILE:dynav>")
   add_dependencies(${name} dynav)
+  set_target_properties(${name} PROPERTIES ENABLE_EXPORTS ON)  # plugin_test loads plugins
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 file(GLOB DYNAV_CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
 dynav_test_executable(dynav_tests "${DYNAV_CORE_TESTS}")
+
+# Plugins for plugin_test.cc and the Python tests: the example planner, and
+# libraries that must be refused (tests/plugins/).
+function(dynav_test_plugin name source)
+  add_library(${name} MODULE ${source})
+  set_target_properties(${name} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/plugins)
+  target_link_libraries(${name} PRIVATE dynav::plugin)
+  add_dependencies(dynav_tests ${name})
+endfunction()
+dynav_test_plugin(greedy ${PROJECT_SOURCE_DIR}/examples/greedy_planner/greedy_planner.cc)
+dynav_test_plugin(not_a_plugin ${CMAKE_CURRENT_SOURCE_DIR}/plugins/not_a_plugin.cc)
+dynav_test_plugin(other_abi_plugin ${CMAKE_CURRENT_SOURCE_DIR}/plugins/other_abi_plugin.cc)
+dynav_test_plugin(empty_plugin ${CMAKE_CURRENT_SOURCE_DIR}/plugins/empty_plugin.cc)
+target_compile_definitions(dynav_tests PRIVATE DYNAV_PLUGIN_DIR="${PROJECT_BINARY_DIR}/plugins")
 
 if(TARGET dynav::render)
   file(GLOB DYNAV_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*_test.cc)

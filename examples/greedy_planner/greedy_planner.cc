@@ -1,17 +1,11 @@
-// A planner of one's own, registered as `type: greedy`: each tick it takes
-// the free move that ends nearest the goal, or waits. It reads one key,
+// A planner of one's own as a plugin, `type: greedy`: each tick it takes the
+// free move that ends nearest the goal, or waits. It reads one key,
 // `patience`, the ticks it waits at the start.
 //
-//   greedy_planner WORLD.yaml [RUNS]
-// runs the world's planners and greedy side by side and prints one line each.
-#include <cstdio>
-#include <cstdlib>
-#include <limits>
-
-#include "dynav/batch.h"
-#include "dynav/input_error.h"
-#include "dynav/planner_registry.h"
-#include "dynav/world_loader.h"
+//   dynav run --plugin build-greedy/greedy.so examples/greedy_planner/greedy.yaml
+// runs it beside the paper's A and B (docs/EMBEDDING.md, "Plugins").
+#include "dynav/planner.h"
+#include "dynav/plugin.h"
 
 namespace {
 
@@ -47,37 +41,10 @@ class GreedyPlanner : public dynav::Planner {
   int wait_;
 };
 
-const dynav::PlannerRegistrar kGreedy(dynav::RegistrationOf<GreedyParams, GreedyPlanner>("greedy"));
+void RegisterTypes(dynav::PluginTypes* types) {
+  types->push_back(dynav::RegistrationOf<GreedyParams, GreedyPlanner>("greedy"));
+}
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: greedy_planner WORLD.yaml [RUNS]\n");
-    return 2;
-  }
-  try {
-    dynav::WorldDef world = dynav::LoadWorld(argv[1]);
-    dynav::PlannerDef greedy;
-    greedy.name = "greedy";
-    greedy.type = "greedy";
-    world.planners.push_back(greedy);
-    dynav::BatchOptions options;
-    options.runs = argc > 2 ? std::atoi(argv[2]) : 20;
-    const dynav::BatchResult result = dynav::RunBatch(world, options);
-    for (const dynav::PlannerDef& p : world.planners) {
-      int reached = 0, crashed = 0, n = 0;
-      for (const dynav::RunRecord& r : result.records) {
-        if (r.planner != p.name) continue;
-        ++n;
-        reached += r.outcome == dynav::Outcome::kReached;
-        crashed += r.crashed;
-      }
-      std::printf("%s: %d runs, %d reached, %d crashed\n", p.name.c_str(), n, reached, crashed);
-    }
-  } catch (const dynav::InputError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
-  }
-  return 0;
-}
+DYNAV_PLUGIN(RegisterTypes)

@@ -119,6 +119,9 @@ struct WorldDef {
   RobotDef robot;
   ObstaclesDef obstacles;
   PhysicsDef physics;
+  // Plugins the world loads before its planners (dynav/plugin.h), resolved
+  // against the world file's folder.
+  std::vector<std::string> plugins;
   std::vector<PlannerDef> planners;  // in file order
   ReferenceDef reference;
 };

@@ -105,6 +105,7 @@ void ArgParser::AddRepeatedString(const std::string& names, std::vector<std::str
       ->type_name(metavar)
       ->option_text(metavar)
       ->expected(1)
+      ->allow_extra_args(false)  // one value per occurrence: a positional after it stays one
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 

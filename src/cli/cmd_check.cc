@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "cli/arg_parser.h"
+#include "cli/plugin_option.h"
 #include "cli/command.h"
 #include "dynav/input_error.h"
 #include "dynav/placement_check.h"
@@ -33,9 +34,11 @@ int RunCheck(const Args& args) {
                    "Reads and validates each world file without running it: prints\n"
                    "`OK FILE (summary)` for a valid file and FILE:LINE:COL: error: ... for\n"
                    "a bad one. Exits 2 when any file is bad.");
-  std::vector<std::string> files;
+  std::vector<std::string> files, plugins;
+  AddPluginOption(&parser, &plugins);
   parser.AddPositionals("WORLD.yaml", &files, "world files to check");
   if (!parser.Parse(args)) return kExitOk;
+  LoadPlugins(plugins);
   if (files.empty()) throw InputError("dynav", "check needs at least one WORLD.yaml (see dynav check --help)");
   bool all_valid = true;
   for (const std::string& file : files) {

@@ -4,6 +4,7 @@
 
 #include "base/number_format.h"
 #include "cli/arg_parser.h"
+#include "cli/plugin_option.h"
 #include "cli/run_figures.h"
 #include "cli/world_outputs.h"
 #include "dynav/batch.h"
@@ -33,8 +34,11 @@ int RenderCommand(const Args& args) {
   parser.AddInt("--every", &every, "N", "draw every N-th tick in frames and GIF; needs --frames or --gif", 1,
                 1000000);
   std::string path;
+  std::vector<std::string> plugins;
+  AddPluginOption(&parser, &plugins);
   parser.AddPositional("WORLD.yaml", &path, "the world file");
   if (!parser.Parse(args)) return kExitOk;
+  LoadPlugins(plugins);
   if (path.empty()) throw InputError("dynav", "render needs a WORLD.yaml (see dynav render --help)");
   if (parser.Given("--every") && !frames && !gif)
     throw InputError("dynav", "--every N chooses the ticks of --frames and --gif; give one of them "

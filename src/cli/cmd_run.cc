@@ -10,6 +10,7 @@
 
 #include "base/text_input.h"
 #include "cli/arg_parser.h"
+#include "cli/plugin_option.h"
 #include "cli/earlier_runs.h"
 #include "cli/interrupt.h"
 #include "cli/run_journal.h"
@@ -64,9 +65,11 @@ int RunCommand(const Args& args) {
   parser.AddFlag("--trace", &trace, "also write trace.csv: every body at every substep");
   parser.AddFlag("--resume", &resume, "continue an interrupted run of the same command in DIR");
   parser.AddFlag("-q,--quiet", &quiet, "no progress bar");
-  std::vector<std::string> paths;
+  std::vector<std::string> paths, plugins;
+  AddPluginOption(&parser, &plugins);
   parser.AddPositionals("WORLD.yaml", &paths, "world files to run");
   if (!parser.Parse(args)) return kExitOk;
+  LoadPlugins(plugins);
   if (paths.empty()) throw InputError("dynav", "run needs at least one WORLD.yaml (see dynav run --help)");
 
   BatchOptions options;

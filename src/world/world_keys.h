@@ -11,7 +11,7 @@ namespace dynav {
 
 inline const std::vector<std::string> kTopLevelKeys = {"name",  "seed",    "runs",      "max_ticks",
                                                        "arena", "robot",   "obstacles", "physics",
-                                                       "planners", "reference"};
+                                                       "planners", "reference", "plugins"};
 inline const std::vector<std::string> kArenaKeys = {"width", "height", "map"};
 inline const std::vector<std::string> kRobotKeys = {"start", "goal", "max_speed", "radius", "goal_tolerance"};
 inline const std::vector<std::string> kObstaclesKeys = {"count",           "radius", "max_speed", "speed",

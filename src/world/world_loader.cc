@@ -15,6 +15,7 @@
 #include "dynav/input_error.h"
 #include "dynav/movingai.h"
 #include "dynav/planner_registry.h"
+#include "dynav/plugin.h"
 #include "dynav/validate_world.h"
 #include "world/world_keys.h"
 #include "world/world_limits.h"
@@ -283,13 +284,15 @@ PlannerDef ReadPlanner(const std::string& name, const Value& value) {
     for (const std::string& key : type_keys.back())
       if (!ListsKey(keys, key)) keys.push_back(key);
   }
-  map.AllowOnly(keys);
-  PlannerDef planner;
-  planner.name = name;
+  // The type first: a plugin's type that was not loaded is named as such,
+  // not as its keys.
   const Value type_value = map.Require("type");
   std::vector<std::string> type_names;
   for (const PlannerRegistration* type : types) type_names.push_back(type->type);
   const size_t chosen = static_cast<size_t>(type_value.AsWordIndex(type_names));
+  map.AllowOnly(keys);
+  PlannerDef planner;
+  planner.name = name;
   const PlannerRegistration& type = *types[chosen];
   // A key of another type: name the types it belongs to.
   for (const std::string& key : keys) {
@@ -308,6 +311,25 @@ PlannerDef ReadPlanner(const std::string& name, const Value& value) {
   params->Visit(reader);
   planner.params = AnyPlannerParams(std::move(params));
   return planner;
+}
+
+// Loads each plugin of the list, so that the planners after it may name
+// its types; a plugin's error is reported at its entry.
+std::vector<std::string> ReadPlugins(const Value& value, const std::string& world_folder) {
+  std::vector<std::string> resolved;
+  for (const Value& item : value.AsSequence()) {
+    const std::filesystem::path given(item.AsString());
+    if (given.empty()) item.Fail("expected a plugin file path, got an empty string");
+    const std::string path =
+        (given.is_absolute() ? given : std::filesystem::path(world_folder) / given).lexically_normal().string();
+    try {
+      LoadPlugin(path);
+    } catch (const InputError& e) {
+      item.Fail(e.file() + ": " + e.message());
+    }
+    resolved.push_back(std::filesystem::absolute(path).lexically_normal().string());
+  }
+  return resolved;
 }
 
 std::vector<PlannerDef> DefaultPlanners() {
@@ -385,6 +407,8 @@ WorldDef ReadWorld(const Mapping& root, const std::string& source) {
       root.Fail(std::string("robot.") + key + " is not given and its default " +
                 BlockedCellText(cell, arena) + "; give robot." + key);
   if (const auto v = root.Get("obstacles")) ReadObstacles(*v, &world);
+  if (const auto v = root.Get("plugins"))
+    world.plugins = ReadPlugins(*v, std::filesystem::path(source).parent_path().string());
   world.planners = root.Has("planners") ? ReadPlanners(*root.Get("planners")) : DefaultPlanners();
   if (const auto v = root.Get("reference")) world.reference = ReadReference(*v, world.planners);
   ValidateWorld(world);  // a net: every bound was checked at its key above

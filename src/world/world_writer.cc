@@ -104,6 +104,7 @@ std::vector<WorldField> WorldFields(const WorldDef& w) {
     f.Add({"arena", "map"}, Quoted(w.arena.map_path));
   }
   f.Add({"physics", "substeps"}, std::to_string(w.physics.substeps));
+  for (size_t i = 0; i < w.plugins.size(); ++i) f.AddItem({"plugins", std::to_string(i)}, Quoted(w.plugins[i]));
   f.Add({"robot", "start"}, CellPair(w.robot.start));
   f.Add({"robot", "goal"}, CellPair(w.robot.goal));
   f.Add({"robot", "max_speed"}, std::to_string(w.robot.max_speed));
