@@ -60,8 +60,10 @@ TEST(ValidateWorldTest, EachBoundNamesItsField) {
   ExpectInvalid([](WorldDef* w) { w->planners[0].type = "nobody"; },
                 "planners.A.type: 'nobody' is not a registered planner type");
   ExpectInvalid([](WorldDef* w) { w->obstacles.count = 100, w->obstacles.max_speed = 1; },
-                "obstacles.max_speed: the obstacles can reach 10 units per tick, more than Box2D keeps at "
-                "physics.substeps 4 (docs/MODEL.md, \"Speed\")");
+                "obstacles.max_speed: 100 obstacles at speed 1 can reach 10 units per tick between them (the "
+                "kinetic-energy bound sqrt(sum m v^2 / m_min)); Box2D clamps a body to 2 units per step for "
+                "good, and with physics.substeps 4 the bound plus 5 % must stay within 7.619047619: raise "
+                "physics.substeps to 6 or more, or lower the speeds or the count (docs/MODEL.md, \"Speed\")");
   ExpectInvalid(
       [](WorldDef* w) {
         w->obstacles.has_list = true;

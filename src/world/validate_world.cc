@@ -39,6 +39,23 @@ double ObstacleSpeedBound(const ObstaclesDef& obstacles) {
   return r_min > 0.0 ? std::sqrt(sum) / r_min : 0.0;
 }
 
+std::string SpeedProblem(const ObstaclesDef& obstacles, const PhysicsDef& physics) {
+  const double bound = ObstacleSpeedBound(obstacles);
+  const double clamp = kMaxUnitsPerStep * physics.substeps;
+  if (kSpeedHeadroom * bound <= clamp) return "";
+  const int needed = static_cast<int>(std::ceil(kSpeedHeadroom * bound / kMaxUnitsPerStep));
+  const std::string how =
+      obstacles.has_list ? "the listed obstacles"
+                         : std::to_string(obstacles.count) + " obstacles at speed " +
+                               yaml::FormatNumber(obstacles.max_speed);
+  return how + " can reach " + yaml::FormatNumber(bound) +
+         " units per tick between them (the kinetic-energy bound sqrt(sum m v^2 / m_min)); Box2D "
+         "clamps a body to 2 units per step for good, and with physics.substeps " +
+         std::to_string(physics.substeps) + " the bound plus 5 % must stay within " +
+         yaml::FormatNumber(clamp / kSpeedHeadroom) + ": raise physics.substeps to " + std::to_string(needed) +
+         " or more, or lower the speeds or the count (docs/MODEL.md, \"Speed\")";
+}
+
 namespace {
 
 class Checker {
@@ -111,12 +128,8 @@ void CheckObstacles(const Checker& check, const WorldDef& world) {
         check.Fail(field, "overlaps obstacles.list[" + std::to_string(j) + "]");
     if (arena.DiskOverlapsBlocked(s.position, r)) check.Fail(field, "overlaps a blocked cell");
   }
-  const double bound = ObstacleSpeedBound(o);
-  if (kSpeedHeadroom * bound > kMaxUnitsPerStep * world.physics.substeps)
-    check.Fail(o.has_list ? "obstacles.list" : "obstacles.max_speed",
-               "the obstacles can reach " + yaml::FormatNumber(bound) +
-                   " units per tick, more than Box2D keeps at physics.substeps " +
-                   std::to_string(world.physics.substeps) + " (docs/MODEL.md, \"Speed\")");
+  if (const std::string problem = SpeedProblem(o, world.physics); !problem.empty())
+    check.Fail(o.has_list ? "obstacles.list" : "obstacles.max_speed", problem);
 }
 
 // Checks every parameter against the bounds its type names: the rule set

@@ -33,8 +33,12 @@ constexpr size_t kMaxNameLength = 255;
 // or "" when it is a safe name.
 std::string NameProblem(const std::string& name);
 
-// The fastest any obstacle can ever move, units per tick (world_loader.cc's
-// CheckSpeedsForPhysics explains the bound).
+// The fastest any obstacle can ever move, units per tick: the kinetic-energy
+// bound (validate_world.cc explains it).
 double ObstacleSpeedBound(const ObstaclesDef& obstacles);
+// Why obstacles this fast would reach Box2D's clamp at physics.substeps
+// (the bound with kSpeedHeadroom against kMaxUnitsPerStep), or "" when they
+// do not: the one rule the loader and ValidateWorld share.
+std::string SpeedProblem(const ObstaclesDef& obstacles, const PhysicsDef& physics);
 
 }  // namespace dynav

@@ -143,23 +143,10 @@ void ReadRobot(const Value& value, const ArenaDef& arena, RobotDef* robot) {
   if (const auto v = map.Get("goal_tolerance")) robot->goal_tolerance = v->AsDouble(Range::AtLeast(0));
 }
 
-// No obstacle may ever reach Box2D's clamp: the bound, with headroom, must
-// fit 2 units per step. Refused at the key that set the speeds.
+// No obstacle may ever reach Box2D's clamp; refused at the key that set the
+// speeds, with ValidateWorld's rule (SpeedProblem).
 void CheckSpeedsForPhysics(const Value& at, const ObstaclesDef& obstacles, const PhysicsDef& physics) {
-  const double bound = ObstacleSpeedBound(obstacles);
-  const double clamp = kMaxUnitsPerStep * physics.substeps;
-  if (kSpeedHeadroom * bound <= clamp) return;
-  const int needed = static_cast<int>(std::ceil(kSpeedHeadroom * bound / kMaxUnitsPerStep));
-  const std::string how =
-      obstacles.has_list ? "the listed obstacles"
-                         : std::to_string(obstacles.count) + " obstacles at speed " +
-                               yaml::FormatNumber(obstacles.max_speed);
-  at.Fail(how + " can reach " + yaml::FormatNumber(bound) +
-          " units per tick between them (the kinetic-energy bound sqrt(sum m v^2 / m_min)); Box2D "
-          "clamps a body to 2 units per step for good, and with physics.substeps " +
-          std::to_string(physics.substeps) + " the bound plus 5 % must stay within " +
-          yaml::FormatNumber(clamp / kSpeedHeadroom) + ": raise physics.substeps to " +
-          std::to_string(needed) + " or more, or lower the speeds or the count (docs/MODEL.md, \"Speed\")");
+  if (const std::string problem = SpeedProblem(obstacles, physics); !problem.empty()) at.Fail(problem);
 }
 
 ObstacleSpec ReadListedObstacle(const Value& value, double default_radius) {
