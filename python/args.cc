@@ -66,8 +66,10 @@ WorldPtr WorldArg(py::handle value, const std::string& name) {
 
 namespace {
 
-// One velocity component: an integer, or a float that is one (1.0, not 1.7).
-int Component(py::handle item, const char* axis, int max_speed, const std::string& context) {
+// One velocity component: an integer, or a float that is one (1.0, not 1.7),
+// within [-bound, bound]; bound_name says what the bound is.
+int Component(py::handle item, const char* axis, int max_speed, int bound, const char* bound_name,
+              const std::string& context) {
   const std::string expected = std::string(", expected an integer in [-") + std::to_string(max_speed) +
                                ", " + std::to_string(max_speed) + "]";
   long long v = 0;
@@ -88,16 +90,15 @@ int Component(py::handle item, const char* axis, int max_speed, const std::strin
   } else {
     throw py::type_error(context + ": " + axis + " is " + Describe(item) + expected);
   }
-  if (v < -max_speed || v > max_speed)
+  if (v < -bound || v > bound)
     throw py::value_error(context + ": " + axis + " = " + py::str(item).cast<std::string>() +
-                          " lies outside [-" + std::to_string(max_speed) + ", " +
-                          std::to_string(max_speed) + "] (the robot's max_speed)");
+                          " lies outside [-" + std::to_string(bound) + ", " + std::to_string(bound) + "] (" +
+                          bound_name + ")");
   return static_cast<int>(v);
 }
 
-}  // namespace
-
-dynav::MoveCommand CommandArg(py::handle value, int max_speed, const std::string& context) {
+dynav::MoveCommand Move(py::handle value, int max_speed, int bound, const char* bound_name,
+                        const std::string& context) {
   // A str is a sequence too: "11" must not become (1, 1).
   const bool pair = !PyUnicode_Check(value.ptr()) && !PyBytes_Check(value.ptr()) &&
                     !PyDict_Check(value.ptr()) && PySequence_Check(value.ptr()) &&
@@ -108,7 +109,18 @@ dynav::MoveCommand CommandArg(py::handle value, int max_speed, const std::string
   const py::object vx = py::reinterpret_steal<py::object>(PySequence_GetItem(value.ptr(), 0));
   const py::object vy = py::reinterpret_steal<py::object>(PySequence_GetItem(value.ptr(), 1));
   if (!vx || !vy) throw py::error_already_set();
-  return {Component(vx, "vx", max_speed, context), Component(vy, "vy", max_speed, context)};
+  return {Component(vx, "vx", max_speed, bound, bound_name, context),
+          Component(vy, "vy", max_speed, bound, bound_name, context)};
+}
+
+}  // namespace
+
+dynav::MoveCommand CommandArg(py::handle value, int max_speed, const std::string& context) {
+  return Move(value, max_speed, max_speed, "the robot's max_speed", context);
+}
+
+dynav::MoveCommand MoveArg(py::handle value, int max_speed, const std::string& context) {
+  return Move(value, max_speed, std::numeric_limits<int>::max(), "a move dynav can hold", context);
 }
 
 }  // namespace dynav_python

@@ -29,5 +29,9 @@ WorldPtr WorldArg(py::handle value, const std::string& name = "world");
 // integral float) each within [-max_speed, max_speed]. context starts the
 // message, e.g. "Simulation.step" or "planner 'greedy' at run 3, tick 12".
 dynav::MoveCommand CommandArg(py::handle value, int max_speed, const std::string& context);
+// The same, but a component outside [-max_speed, max_speed] (within an int)
+// is taken as given: the simulator then ends the run invalid (a planner's
+// over-limit command is a recorded outcome, not an exception).
+dynav::MoveCommand MoveArg(py::handle value, int max_speed, const std::string& context);
 
 }  // namespace dynav_python

@@ -89,7 +89,8 @@ py::list RunCallable(const WorldPtr& world, py::handle policy, int runs) {
         const py::object move = policy(handle);
         const std::string context = "planner '" + label + "' at run " + std::to_string(run) + ", tick " +
                                     std::to_string(holder->sim.tick());
-        holder->Step(CommandArg(move, holder->sim.robot().max_speed, context));
+        // Over the robot's limits is the run's outcome (invalid), not an error.
+        holder->Step(MoveArg(move, holder->sim.robot().max_speed, context));
       }
     } catch (const py::error_already_set& e) {
       if (e.matches(PyExc_KeyboardInterrupt)) RaiseInterrupted(rows, runs);
@@ -121,7 +122,9 @@ void BindRun(py::module_& m) {
   }, py::arg("world"), py::arg("planner"), py::arg("runs") = py::none(), py::arg("jobs") = 1,
   "Runs 0..runs-1 (the world's runs by default) with a planner of the world (by name, on `jobs` "
   "threads) or a callable that takes the Simulation at the start of each tick and returns (vx, vy); "
-  "a list of dicts with the runs.csv columns. Ctrl-C raises dynav.Interrupted with the rows finished.");
+  "a list of dicts with the runs.csv columns and 'message' (why a run ended invalid: a move outside the "
+  "robot's max_speed ends it, unlike Simulation.step, which raises ValueError). Ctrl-C raises "
+  "dynav.Interrupted with the rows finished.");
 }
 
 }  // namespace dynav_python

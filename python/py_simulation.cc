@@ -53,7 +53,8 @@ std::shared_ptr<PySimulation> Replay(WorldPtr world, const std::string& planner,
   auto s = std::make_shared<PySimulation>(world, PlannerNamed(*world, py::str(planner)), run, label);
   for (const auto& [vx, vy] : moves) {
     if (s->sim.done()) throw py::value_error("Simulation state plays past the end of its run");
-    s->Step(CommandArg(py::make_tuple(vx, vy), s->sim.robot().max_speed, "Simulation state"));
+    // A move dynav.run played past max_speed replays as the invalid end it was.
+    s->Step(MoveArg(py::make_tuple(vx, vy), s->sim.robot().max_speed, "Simulation state"));
   }
   return s;
 }
@@ -116,7 +117,8 @@ void BindSimulation(py::module_& m) {
       }, "uint8 (height, width), [y, x]: 1 where the planners see a blocked cell (read-only)")
       .def("step", [](PySimulation& s, py::object velocity) {
         return s.Step(CommandArg(velocity, s.sim.robot().max_speed, "Simulation.step"));
-      }, py::arg("velocity"), "Plays one tick; returns 'running', 'reached', 'crashed' or 'timeout'.")
+      }, py::arg("velocity"), "Plays one tick; returns 'running', 'reached', 'crashed' or 'timeout'. A move outside max_speed "
+      "raises ValueError and plays nothing (dynav.run ends such a run 'invalid' instead).")
       .def_property_readonly("done", [](const PySimulation& s) { return s.sim.done(); })
       .def_property_readonly("record", [](const PySimulation& s) -> py::object {
         if (!s.sim.done()) return py::none();

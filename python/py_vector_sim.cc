@@ -162,7 +162,7 @@ void BindVectorSim(py::module_& m) {
         return Step(v, checked.data(), false);
       }, py::arg("actions"),
       "Plays a tick in every env (next-step autoreset); returns (observations, reward, terminated, "
-      "truncated, run, status), status 0 running, 1 reached, 2 crashed, 3 timeout.")
+      "truncated, run, status), status 0 running, 1 reached, 2 crashed, 3 timeout, 4 invalid (not from step, which refuses an action outside max_speed).")
       .def("step_one", [](VectorSim& v, py::object action) {
         if (v.num_envs() != 1) throw py::value_error("step_one needs num_envs == 1");
         const dynav::MoveCommand c = CommandArg(action, v.max_speed(), "Env.step");

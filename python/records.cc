@@ -31,6 +31,7 @@ py::dict RecordDict(const RunRecord& r) {
     d["hit"] = r.hit;
   d["spl"] = r.spl;
   d["ticks_to_goal"] = r.outcome == dynav::Outcome::kReached ? r.ticks : -1;
+  d["message"] = r.message;  // why the run ended invalid; "" otherwise
   return d;
 }
 

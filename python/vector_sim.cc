@@ -23,8 +23,15 @@ EnvStatus StatusOf(const dynav::Simulation& sim) {
   switch (sim.record().outcome) {
     case Outcome::kReached: return EnvStatus::kReached;
     case Outcome::kCrashed: return EnvStatus::kCrashed;
-    default: return EnvStatus::kTimeout;
+    case Outcome::kTimeout: return EnvStatus::kTimeout;
+    case Outcome::kInvalid: return EnvStatus::kInvalid;
   }
+  return EnvStatus::kTimeout;  // unreachable; keeps -Wreturn-type quiet
+}
+
+// Whether an episode that ended with status is terminated (not truncated).
+bool Terminated(EnvStatus status) {
+  return status == EnvStatus::kReached || status == EnvStatus::kCrashed || status == EnvStatus::kInvalid;
 }
 
 }  // namespace
@@ -111,9 +118,10 @@ EnvStatus VectorSim::Play(int i, dynav::MoveCommand command, double* reward) {
     env.sim->Step(command);
   }
   const EnvStatus status = StatusOf(*env.sim);
-  *reward = status == EnvStatus::kReached   ? reward_.reached
-            : status == EnvStatus::kCrashed ? reward_.crashed
-                                            : reward_.tick;
+  // A crash and an invalid command both earn `crashed`: failures.
+  *reward = status == EnvStatus::kReached ? reward_.reached
+            : Terminated(status)          ? reward_.crashed
+                                          : reward_.tick;
   if (reward_.progress != 0.0) *reward += reward_.progress * (before - GoalDistance(*env.sim));
   if (status != EnvStatus::kRunning) {
     env.ended = true;
@@ -139,7 +147,7 @@ void VectorSim::Step(const std::int64_t* actions, const StepBuffers& out) {
       status = Play(i, {static_cast<int>(actions[2 * i]), static_cast<int>(actions[2 * i + 1])},
                     &out.reward[i]);
     }
-    out.terminated[i] = status == EnvStatus::kReached || status == EnvStatus::kCrashed;
+    out.terminated[i] = Terminated(status);
     out.truncated[i] = status == EnvStatus::kTimeout;
     out.status[i] = static_cast<std::uint8_t>(status);
     out.run[i] = env.run;

@@ -20,14 +20,16 @@ namespace dynav_python {
 // The reward of one played tick (docs/EMBEDDING.md, "Reward").
 struct RewardDef {
   double reached = 1.0;   // the tick that reaches the goal
-  double crashed = -1.0;  // the tick that crashes
+  double crashed = -1.0;  // the tick that crashes, or that is invalid
   double tick = -0.001;   // any other tick, the one that times out included
   // Added on every tick: progress * (distance to goal before - after), cells.
   double progress = 0.0;
 };
 
-// What one env's episode is doing after a step.
-enum class EnvStatus : std::uint8_t { kRunning = 0, kReached, kCrashed, kTimeout };
+// What one env's episode is doing after a step. kInvalid (a command outside
+// the robot's limits) cannot come from step(), which refuses such actions
+// first, but is the record's outcome should the simulator end a run so.
+enum class EnvStatus : std::uint8_t { kRunning = 0, kReached, kCrashed, kTimeout, kInvalid };
 
 // One observation per env, each a slice of these buffers (row-major):
 // robot and goal (2) int64, obstacles (K, 6) float64, grid (H, W) uint8.

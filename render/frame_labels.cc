@@ -112,7 +112,7 @@ int DrawSwatch(Swatch swatch, Rgba colour, int x, int top, int side, Image* imag
 
 Rgba OutcomeColour(const std::string& outcome) {
   if (outcome == "reached") return kReachedColour;
-  if (outcome == "crashed") return kCrashedColour;
+  if (outcome == "crashed" || outcome == "invalid") return kCrashedColour;  // both failures
   if (outcome == "timeout") return kTimeoutColour;
   return kTextColour;
 }

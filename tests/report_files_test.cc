@@ -105,6 +105,26 @@ TEST(RunsCsvTest, RoundTrip) {
   }
 }
 
+TEST(RunsCsvTest, InvalidRunsRoundTrip) {
+  std::vector<RunRecord> records = TableOneRecords();
+  records[1] = testing::AsInvalid(records[1], 12);
+  const std::string text = FormatRunsCsv(records);
+  const std::vector<std::string> lines = Lines(text);
+  EXPECT_EQ(lines[2], "table1,A,1,2000006,invalid,0,13,12,13,12,0.26,-1,0,,0,-1");
+  const std::vector<RunRecord> parsed = ParseRunsCsv(text, "runs.csv");
+  EXPECT_EQ(parsed[1].outcome, Outcome::kInvalid);
+  EXPECT_EQ(parsed[1].crashed, 0);
+  EXPECT_EQ(FormatRunsCsv(parsed), text);
+  Outcome outcome = Outcome::kReached;
+  ASSERT_TRUE(ParseOutcome("invalid", &outcome));
+  EXPECT_EQ(outcome, Outcome::kInvalid);
+  EXPECT_STREQ(OutcomeName(outcome), "invalid");
+  // crashed and hit stay the crash's alone.
+  const std::string error =
+      ParseError(std::string(kHeader) + "\nw,A,0,1,invalid,1,13,12,13,12,inf,-1,0,,0,-1\n").what();
+  EXPECT_NE(error.find("crashed must be 1 exactly when outcome is crashed"), std::string::npos) << error;
+}
+
 TEST(RunsCsvTest, MalformedRowsNameFileLineAndColumn) {
   const std::string good = "w,A,0,1,reached,0,99,97,97,137.1787,inf,-1,0,,0,97\n";
   struct Case {
@@ -179,7 +199,7 @@ TEST(SummaryMarkdownTest, PaperStyleTableWithMeanRow) {
   // The paper's own MEAN/AVERAGE row of Table I.
   EXPECT_TRUE(has("| MEAN/AVERAGE | 81.6 | 106.6925 | 0.5 | 131.35 | 174.6321 | 0.05 |"));
   EXPECT_TRUE(
-      has("| A | 20 | 10 | 10 | 0 | 0.5000 [0.2993, 0.7007] | 81.60 ± 40.46 | "
+      has("| A | 20 | 10 | 10 | 0 | 0 | 0.5000 [0.2993, 0.7007] | 81.60 ± 40.46 | "
           "106.6925 ± 45.9078 | 113.20 ± 28.33 | 145.7040 ± 16.6474 | 0.1730 ± 0.1820 | "
           "0.00 |"));
   EXPECT_TRUE(has("- A vs B: 20 paired runs; only A crashed in 9, only B in 0; p = 0.003906"));
@@ -248,6 +268,28 @@ TEST(SummaryJsonTest, EscapesNamesAndNullsWhatJsonCannotHold) {
                 "print(repr(d[\"world\"]), d[\"reference_table\"], "
                 "a[\"distance_reached\"][\"mean\"], a[\"min_clearance\"][\"n\"], d[\"pairs\"])");
   EXPECT_EQ(out, "'a \"quoted\"\\\\ name\\n\\t\\x01' None None 0 []\n");
+}
+
+TEST(SummaryFilesTest, InvalidRunsStandOnTheirOwn) {
+  const WorldDef world = TableOneWorld();
+  std::vector<RunRecord> records = TableOneRecords();
+  records[1] = testing::AsInvalid(records[1], 12);
+  const WorldSummary summary = Summarize(world, records);
+  const std::vector<std::string> text = Lines(FormatSummaryText(world, summary));
+  EXPECT_EQ(text[1].substr(0, 55), "  A: 10/20 crashed, 1 invalid, failure 0.550 [0.342, 0.");
+  const std::string md = FormatSummaryMarkdown(world, summary, records);
+  EXPECT_NE(md.find("| crashed | timeouts | invalid | failure rate"), std::string::npos);
+  EXPECT_NE(md.find("| A | 20 | 9 | 10 | 0 | 1 | 0.5500 "), std::string::npos);
+  EXPECT_NE(md.find("| 2 | 13 | 12.0000 | 1 (invalid) |"), std::string::npos);
+  const std::string out = RunPython(FormatSummaryJson(world, summary),
+                                    "import json,sys; a=json.load(sys.stdin)[\"planners\"][0]; "
+                                    "print(a[\"crashed\"], a[\"invalid\"], a[\"failure_rate\"])");
+  EXPECT_EQ(out, "10 1 0.55\n");
+  EXPECT_EQ(FormatInvalidRunsWarning(world, TableOneRecords()), "");
+  records[7] = testing::AsInvalid(records[7], 3);
+  EXPECT_EQ(FormatInvalidRunsWarning(world, records),
+            "table1: 2 runs ended invalid (a command outside the robot's limits); the first: planner 'A' at "
+            "run 1, tick 12 commanded (5, 0), outside the robot's max_speed 1; the run ends invalid");
 }
 
 TEST(SummaryTextTest, AFewLinesPerWorld) {

@@ -59,6 +59,23 @@ inline RunRecord MakeRecord(const std::string& planner, int run, const PaperCell
   return r;
 }
 
+// r as a run that ended invalid after `moves` moves (docs/MODEL.md): the
+// invalid tick counts in ticks and iterations, not in moves or distance.
+inline RunRecord AsInvalid(RunRecord r, int moves) {
+  r.outcome = Outcome::kInvalid;
+  r.crashed = 0;
+  r.moves = moves;
+  r.ticks = moves + 1;
+  r.iterations = moves + 1;
+  r.distance = moves;
+  r.crash_time = -1.0;
+  r.hit = RunRecord::kHitNone;
+  r.spl = 0.0;
+  r.message = "planner '" + r.planner + "' at run " + std::to_string(r.run) + ", tick " + std::to_string(moves) +
+              " commanded (5, 0), outside the robot's max_speed 1; the run ends invalid";
+  return r;
+}
+
 // Both planners' 20 runs, A's first.
 inline std::vector<RunRecord> TableOneRecords() {
   std::vector<RunRecord> records;

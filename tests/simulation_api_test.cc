@@ -7,6 +7,7 @@
 
 #include "dynav/batch.h"
 #include "dynav/simulation.h"
+#include "dynav/summary.h"
 #include "sim_fixtures.h"
 
 namespace dynav {
@@ -94,6 +95,15 @@ class Waiter : public Planner {
   }
 };
 
+// Runs 0..2 of world's planners, each built by factory, on two threads.
+BatchResult RunThreeOnTwoThreads(const WorldDef& world, const PlannerFactory& factory) {
+  BatchOptions options;
+  options.runs = 3;
+  options.jobs = 2;
+  options.factory = factory;
+  return RunBatch(world, options);
+}
+
 TEST(SimulationApiTest, AnyPlannerRunsThroughSimulateRunAndRunBatch) {
   WorldDef world = testing::OpenArena();
   world.max_ticks = 37;
@@ -109,11 +119,7 @@ TEST(SimulationApiTest, AnyPlannerRunsThroughSimulateRunAndRunBatch) {
   EXPECT_EQ(r.distance, 0.0);
   EXPECT_EQ(built.load(), 1);
 
-  BatchOptions options;
-  options.runs = 3;
-  options.jobs = 2;
-  options.factory = factory;
-  const BatchResult batch = RunBatch(world, options);
+  const BatchResult batch = RunThreeOnTwoThreads(world, factory);
   ASSERT_EQ(batch.records.size(), 6u);
   for (const RunRecord& record : batch.records) EXPECT_EQ(record.ticks, 37);
   EXPECT_EQ(built.load(), 7);
@@ -158,6 +164,90 @@ TEST(SimulationApiTest, BatchObserversComeBackInTheOrderOfTheRecords) {
   }
   options.observer = nullptr;
   EXPECT_TRUE(RunBatch(world, options).observers.empty());
+}
+
+// Drives (1, 0) for `honest` ticks, then commands (5, 0), over max_speed 1.
+class OverLimit : public Planner {
+ public:
+  explicit OverLimit(int honest) : honest_(honest) {}
+  PlanOutput Plan(const PlanningGrid&, const RobotState&, const std::vector<SensedObstacle>&, Cell,
+                  CostLayer*) override {
+    PlanOutput out;
+    out.command = ticks_++ < honest_ ? MoveCommand{1, 0} : MoveCommand{5, 0};
+    return out;
+  }
+
+ private:
+  int honest_;
+  int ticks_ = 0;
+};
+
+// Keeps the last tick's samples.
+class LastTick : public RunObserver {
+ public:
+  void OnTick(const TickView& view) override { samples = *view.samples; }
+  std::vector<BodySample> samples;
+};
+
+// Release drops asserts: the simulator itself refuses the command.
+TEST(SimulationApiTest, ACommandOverMaxSpeedEndsTheRunInvalid) {
+  WorldDef world = testing::TableOneLike();  // max_speed 1
+  ASSERT_EQ(world.robot.max_speed, 1);
+  const PlannerFactory factory = [](const PlannerDef&) { return std::make_unique<OverLimit>(4); };
+  LastTick last;
+  const RunRecord r = SimulateRun(world, world.planners[0], 0, &last, factory);
+  EXPECT_EQ(r.outcome, Outcome::kInvalid);
+  EXPECT_EQ(r.crashed, 0);
+  EXPECT_EQ(r.moves, 4);  // the invalid tick moves nothing, as a crashing one
+  EXPECT_EQ(r.distance, 4.0);
+  EXPECT_EQ(r.ticks, 5);
+  EXPECT_EQ(r.iterations, 5);
+  EXPECT_EQ(r.crash_time, -1.0);
+  EXPECT_EQ(r.hit, RunRecord::kHitNone);
+  EXPECT_EQ(r.spl, 0.0);
+  EXPECT_EQ(r.message,
+            "planner 'A' at run 0, tick 4 commanded (5, 0), outside the robot's max_speed 1; the run ends invalid");
+  // The invalid tick's samples: its start, the robot standing where it was.
+  ASSERT_FALSE(last.samples.empty());
+  EXPECT_TRUE(last.samples[0].is_robot);
+  EXPECT_EQ(last.samples[0].position, CellCentre(Cell{world.robot.start.x + 4, world.robot.start.y}));
+  EXPECT_EQ(last.samples[0].velocity, Vec2::Zero());
+  for (const BodySample& b : last.samples) EXPECT_EQ(b.substep, 0);
+
+  // By hand: the robot stays, and Step reports the end.
+  Simulation sim(world, world.planners[1], 2);
+  ASSERT_FALSE(sim.Step(MoveCommand{1, 0}));
+  const Cell cell = sim.robot().cell;
+  EXPECT_TRUE(sim.Step(MoveCommand{0, -2}));
+  EXPECT_EQ(sim.robot().cell, cell);
+  EXPECT_EQ(sim.tick(), 2);
+  EXPECT_EQ(sim.record().outcome, Outcome::kInvalid);
+  EXPECT_EQ(sim.record().moves, 1);
+  EXPECT_EQ(sim.record().message,
+            "planner 'B' at run 2, tick 1 commanded (0, -2), outside the robot's max_speed 1; the run ends invalid");
+
+  // A batch: every run invalid, counted as failures and not as crashes.
+  const BatchResult batch = RunThreeOnTwoThreads(world, factory);
+  ASSERT_EQ(batch.records.size(), 6u);
+  for (const RunRecord& record : batch.records) EXPECT_EQ(record.outcome, Outcome::kInvalid);
+  for (const PlannerSummary& p : Summarize(world, batch.records).planners) {
+    EXPECT_EQ(p.invalid, 3);
+    EXPECT_EQ(p.crashed, 0);
+    EXPECT_EQ(p.failure_rate, 1.0);
+  }
+}
+
+// Within the limits is not invalid: max_speed 2 takes (2, -2).
+TEST(SimulationApiTest, ACommandAtMaxSpeedIsPlayed) {
+  WorldDef world = testing::OpenArena(2);
+  world.robot.start = Cell{10, 10};
+  Simulation sim(world, world.planners[0], 0);
+  sim.Step(MoveCommand{2, -2});
+  EXPECT_EQ(sim.robot().cell, (Cell{12, 8}));
+  EXPECT_EQ(sim.record().message, "");
+  EXPECT_FALSE(sim.Step(MoveCommand{-2, 2}));
+  EXPECT_TRUE(sim.Step(MoveCommand{-3, 0}));
+  EXPECT_EQ(sim.record().outcome, Outcome::kInvalid);
 }
 
 }  // namespace

@@ -97,6 +97,24 @@ TEST(SummarizeTest, TimeoutsAreCountedApartAndNotFailures) {
   EXPECT_EQ(a.min_clearance.n, 19);
 }
 
+TEST(SummarizeTest, InvalidRunsAreCountedApartAndAreFailures) {
+  std::vector<RunRecord> records = TableOneRecords();
+  records[1] = testing::AsInvalid(records[1], 12);  // A, run 1: was reached (B reached it too)
+  const WorldSummary summary = Summarize(TableOneWorld(), records);
+  const PlannerSummary& a = summary.planners[0];
+  EXPECT_EQ(a.invalid, 1);
+  EXPECT_EQ(a.crashed, 10);  // crashed means crash
+  EXPECT_EQ(a.reached, 9);
+  EXPECT_EQ(a.timeouts, 0);
+  EXPECT_DOUBLE_EQ(a.failure_rate, 11.0 / 20.0);
+  EXPECT_EQ(a.failure_interval.lo, WilsonInterval(11, 20).lo);
+  EXPECT_EQ(a.iterations_all.n, 20);
+  EXPECT_EQ(a.iterations_reached.n, 9);
+  EXPECT_EQ(summary.planners[1].invalid, 0);
+  // A failed alone in one more paired run than before (9).
+  EXPECT_EQ(summary.pairs[0].first_only_crashed, 10);
+}
+
 TEST(SummarizeTest, PlannerOrderAndAllPairs) {
   WorldDef world = TableOneWorld();
   world.planners[0].name = "B";  // the world file lists B first

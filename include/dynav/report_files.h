@@ -56,6 +56,11 @@ std::string FormatSummaryJson(const WorldDef& world, const WorldSummary& summary
 // A few lines per world for the console.
 std::string FormatSummaryText(const WorldDef& world, const WorldSummary& summary);
 
+// The one warning line for a batch's invalid runs (docs/MODEL.md, "Invalid
+// commands"): how many, and the message of the first by run, then planner.
+// Empty when no run ended invalid.
+std::string FormatInvalidRunsWarning(const WorldDef& world, const std::vector<RunRecord>& records);
+
 // Everything `dynav run` and `dynav merge` write for one world: runs.csv,
 // timings.csv, summary.md, summary.json. The summaries are computed from the
 // records as runs.csv stores them, so a merge of shards reproduces an

@@ -7,12 +7,17 @@
 
 namespace dynav {
 
-enum class Outcome { kReached, kCrashed, kTimeout };
+// kInvalid: the planner commanded a move outside the robot's limits
+// (|vx| or |vy| > max_speed); the simulator ends the run there, in every
+// build (docs/MODEL.md, "Invalid commands").
+enum class Outcome { kReached, kCrashed, kTimeout, kInvalid };
 
-// "reached", "crashed", "timeout".
+// "reached", "crashed", "timeout", "invalid".
 const char* OutcomeName(Outcome outcome);
 // Inverse of OutcomeName; returns false for an unknown name.
 bool ParseOutcome(const std::string& name, Outcome* outcome);
+// Whether a run with this outcome counts as a failure: crashed or invalid.
+bool IsFailure(Outcome outcome);
 
 struct RunRecord {
   std::string world;    // WorldDef::name
@@ -23,7 +28,7 @@ struct RunRecord {
   int crashed = 0;      // 1 when outcome is kCrashed
   int iterations = 0;   // the paper's count: moves + 2 when reached, moves + 1 otherwise
   int moves = 0;        // ticks whose motion completed, waits included
-  int ticks = 0;        // ticks simulated, a crashing one included
+  int ticks = 0;        // ticks simulated, a crashing or invalid one included
   double distance = 0.0;  // sum of completed move lengths
   // Smallest robot-to-obstacle surface distance over continuous time;
   // infinity when the run had no obstacles.
@@ -40,6 +45,12 @@ struct RunRecord {
   int hit = kHitNone;
   static constexpr int kHitNone = -1;
   static constexpr int kHitStatic = -2;
+  // Why the run ended invalid: planner, run, tick and command, e.g.
+  // "planner 'A' at run 3, tick 7 commanded (5, 0), outside the robot's
+  // max_speed 1; the run ends invalid"; empty for every other outcome. Not
+  // in runs.csv (the outcome is): dynav run, sweep and paper print it as a
+  // warning (FormatInvalidRunsWarning).
+  std::string message;
   // Wall-clock planning cost. Not deterministic, so kept out of runs.csv.
   double plan_us_mean = 0.0;
   double plan_us_max = 0.0;

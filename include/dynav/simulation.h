@@ -73,7 +73,7 @@ class Simulation {
 
   const WorldDef& world() const;
   const PlannerDef& planner() const;
-  // Whether the run has ended (reached, crashed or timed out).
+  // Whether the run has ended (reached, crashed, timed out or invalid).
   bool done() const;
   int tick() const;  // the tick about to be played; ticks played so far
   const RobotState& robot() const;
@@ -88,8 +88,10 @@ class Simulation {
   // the run and the run's obstacle course (the oracle's truth).
   RunContext run_context();
 
-  // Plays one tick with command (|vx|, |vy| <= max_speed) and senses the
-  // next. Returns done(). Must not be called once done.
+  // Plays one tick with command and senses the next. Returns done(). Must
+  // not be called once done. A command outside the robot's limits (|vx| or
+  // |vy| > max_speed) ends the run as Outcome::kInvalid without moving the
+  // robot; record().message then names planner, run, tick and command.
   bool Step(MoveCommand command);
   // Step's first half: the move, the obstacles' motion and the collision
   // test. When samples is not null it receives the robot and the obstacles
@@ -106,7 +108,7 @@ class Simulation {
 };
 
 // Simulates run run_index of world with planner until the robot reaches the
-// goal, crashes or times out. Every planner meets the same initial world for
+// goal, crashes, times out or is commanded outside its limits. Every planner meets the same initial world for
 // the same run index. factory builds the planner (CreatePlanner when empty).
 RunRecord SimulateRun(const WorldDef& world, const PlannerDef& planner, int run_index,
                       RunObserver* observer = nullptr, const PlannerFactory& factory = {});

@@ -27,7 +27,8 @@ struct PlannerSummary {
   std::int64_t reached = 0;
   std::int64_t crashed = 0;
   std::int64_t timeouts = 0;  // neither reached nor crashed; not failures
-  double failure_rate = 0.0;  // crashed / runs
+  std::int64_t invalid = 0;   // ended by a command outside the robot's limits; failures
+  double failure_rate = 0.0;  // (crashed + invalid) / runs
   Interval failure_interval;  // Wilson 95%
   MeanSd iterations_all;      // over all runs, as the paper averages
   MeanSd distance_all;
@@ -40,7 +41,8 @@ struct PlannerSummary {
   MeanSd spl;            // over all runs (0 for a run that did not reach)
   MeanSd ticks_to_goal;  // over reached runs
   // Against the world's oracle (the first planner of type oracle), over the
-  // run indices both have: regret is this crash rate minus the oracle's, and
+  // run indices both have: regret is this failure rate (crashed or
+  // invalid) minus the oracle's, and
   // unavoidable_crashes counts this planner's crashes in runs the oracle did
   // not finish (no move sequence reaches the goal there without contact).
   bool has_oracle = false;
@@ -50,13 +52,14 @@ struct PlannerSummary {
   PaperComparison paper;
 };
 
-// Paired crash outcomes of two planners over the run indices both have.
+// Paired failures (crashed or invalid) of two planners over the run indices
+// both have.
 struct PairSummary {
   std::string first;
   std::string second;
   std::int64_t paired_runs = 0;
-  std::int64_t first_only_crashed = 0;   // discordant: first crashed, second did not
-  std::int64_t second_only_crashed = 0;  // discordant: second crashed, first did not
+  std::int64_t first_only_crashed = 0;   // discordant: first failed, second did not
+  std::int64_t second_only_crashed = 0;  // discordant: second failed, first did not
   double mcnemar_p = 1.0;                // exact two-sided
 };
 

@@ -23,8 +23,8 @@ struct SweepCellResult {
   ReferenceDef paper;  // its reference rows (the paper's published numbers)
 };
 
-// sweep.csv: header KEY...,planner,runs,reached,crashed,timeouts,crash_rate,
-// crash_lo,crash_hi,iterations_mean,distance_mean,iterations_reached_mean,
+// sweep.csv: header KEY...,planner,runs,reached,crashed,timeouts,invalid,
+// crash_rate (the failure rate: crashed and invalid),crash_lo,crash_hi,iterations_mean,distance_mean,iterations_reached_mean,
 // distance_reached_mean,spl_mean,paper_world,paper_table,paper_runs,paper_crash_rate,
 // paper_crash_lo,paper_crash_hi; one row per cell (in grid order) and
 // planner (in the world's order). The interval is Wilson's 95 %; the paper

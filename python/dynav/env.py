@@ -57,7 +57,9 @@ except ImportError:
             return False
 
 
-OUTCOMES = ("running", "reached", "crashed", "timeout")
+# Indexed by the core's status codes; "invalid" (a command outside the
+# robot's limits) never comes from step(), which raises ValueError first.
+OUTCOMES = ("running", "reached", "crashed", "timeout", "invalid")
 
 
 class ResetNeeded(ValueError):

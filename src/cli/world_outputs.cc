@@ -1,5 +1,6 @@
 #include "cli/world_outputs.h"
 
+#include <cstdio>
 #include <filesystem>
 
 #include "base/text_input.h"
@@ -31,6 +32,8 @@ BatchResult RunBatchWithProgress(const WorldDef& world, BatchOptions options, bo
   options.progress = [&bar](int done, int total) { bar.Update(done, total); };
   BatchResult result = RunBatch(world, options);
   bar.Finish();
+  const std::string warning = FormatInvalidRunsWarning(world, result.records);
+  if (!warning.empty()) std::fprintf(stderr, "dynav: warning: %s\n", warning.c_str());
   return result;
 }
 

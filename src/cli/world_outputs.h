@@ -21,7 +21,9 @@ inline constexpr char kWorldCopyName[] = "world.yaml";
 inline constexpr char kManifestName[] = "manifest.json";
 
 // RunBatch with a progress bar on stderr (silent when quiet or when stderr
-// is not a terminal). options.progress is replaced.
+// is not a terminal). options.progress is replaced. When runs ended invalid,
+// one warning on stderr (even when quiet) counts them and gives the first
+// one's message.
 BatchResult RunBatchWithProgress(const WorldDef& world, BatchOptions options, bool quiet);
 
 // About how many bytes a folder of runs x planners rows takes (runs.csv,

@@ -182,7 +182,7 @@ std::vector<PaperMetric> ComparePaperMetrics(const std::string& table, const std
   for (const PaperRun& r : paper)
     if (r.table == table) paper_rows[r.planner][r.run] = Row{r.iterations, r.distance, r.crashed, !r.crashed};
   for (const RunRecord& r : ours)
-    our_rows[r.planner][r.run] = Row{r.iterations, r.distance, r.outcome == Outcome::kCrashed,
+    our_rows[r.planner][r.run] = Row{r.iterations, r.distance, IsFailure(r.outcome),
                                      r.outcome == Outcome::kReached};
   std::vector<std::string> planners;
   for (const auto& [name, rows] : paper_rows)

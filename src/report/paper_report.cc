@@ -206,13 +206,13 @@ std::string FormatPaperIndex(const std::vector<PaperTableResult>& tables) {
   std::string md = "# dynav: the paper's Tables I-IV reproduced\n\n";
   if (!tables.empty()) {
     md += std::to_string(tables.front().summary.planners.empty() ? 0 : tables.front().summary.planners.front().runs) +
-          " paired runs per table (the paper ran 20). A failure is a crash; the paper's interval is the 95% "
+          " paired runs per table (the paper ran 20). A failure is a crash or an invalid run (a command outside the robot's limits); the paper's interval is the 95% "
           "Wilson interval of its 20-run rate, and \"inside\" says whether our rate lies in it.\n\n";
   }
   md += "## Failure rates\n\n"
         "| table | world | planner | dynav [95% Wilson] | paper | paper's interval | inside | "
-        "iterations dynav / paper | distance dynav / paper | timeouts |\n"
-        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
+        "iterations dynav / paper | distance dynav / paper | timeouts | invalid |\n"
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
   for (const PaperTableResult& t : tables) {
     for (const PlannerSummary& p : t.summary.planners) {
       md += "| " + t.summary.reference_table + " | " + t.world.name + " | " + p.planner + " | " +
@@ -225,7 +225,7 @@ std::string FormatPaperIndex(const std::vector<PaperTableResult>& tables) {
       } else {
         md += "- | - | - | " + Fixed(p.iterations_all.mean, 2) + " | " + Fixed(p.distance_all.mean, 2);
       }
-      md += " | " + std::to_string(p.timeouts) + " |\n";
+      md += " | " + std::to_string(p.timeouts) + " | " + std::to_string(p.invalid) + " |\n";
     }
   }
   md += FormatBeyondSection(tables);
@@ -282,6 +282,7 @@ std::string FormatPaperSummaryJson(const std::vector<PaperTableResult>& tables) 
     for (const PlannerSummary& p : t.summary.planners) {
       json.BeginObject();
       json.Field("planner", p.planner);
+      json.Field("invalid", p.invalid);
       json.Field("crash_rate", p.failure_rate);
       json.Key("crash_rate_wilson95");
       json.BeginArray();

@@ -10,12 +10,14 @@ const char* OutcomeName(Outcome outcome) {
       return "crashed";
     case Outcome::kTimeout:
       return "timeout";
+    case Outcome::kInvalid:
+      return "invalid";
   }
   return "timeout";  // unreachable; keeps -Wreturn-type quiet
 }
 
 bool ParseOutcome(const std::string& name, Outcome* outcome) {
-  for (Outcome candidate : {Outcome::kReached, Outcome::kCrashed, Outcome::kTimeout}) {
+  for (Outcome candidate : {Outcome::kReached, Outcome::kCrashed, Outcome::kTimeout, Outcome::kInvalid}) {
     if (name == OutcomeName(candidate)) {
       *outcome = candidate;
       return true;
@@ -23,5 +25,7 @@ bool ParseOutcome(const std::string& name, Outcome* outcome) {
   }
   return false;
 }
+
+bool IsFailure(Outcome outcome) { return outcome == Outcome::kCrashed || outcome == Outcome::kInvalid; }
 
 }  // namespace dynav

@@ -54,7 +54,7 @@ RunRecord ParseRunRow(const CsvRow& row) {
   if (r.planner.empty()) row.Fail(1, "expected a planner name");
   r.run = static_cast<int>(row.Int(2, 0, kIntMax));
   r.seed = row.UInt64(3);
-  if (!ParseOutcome(row.Text(4), &r.outcome)) row.Fail(4, "expected reached, crashed or timeout");
+  if (!ParseOutcome(row.Text(4), &r.outcome)) row.Fail(4, "expected reached, crashed, timeout or invalid");
   r.crashed = static_cast<int>(row.Int(5, 0, 1));
   if ((r.crashed == 1) != (r.outcome == Outcome::kCrashed))
     row.Fail(5, "crashed must be 1 exactly when outcome is crashed");

@@ -64,6 +64,9 @@ PlannerSummary SummarizePlanner(const WorldDef& world, const std::string& planne
       case Outcome::kTimeout:
         ++s.timeouts;
         break;
+      case Outcome::kInvalid:
+        ++s.invalid;
+        break;
     }
     iterations_all.push_back(r->iterations);
     distance_all.push_back(r->distance);
@@ -71,8 +74,9 @@ PlannerSummary SummarizePlanner(const WorldDef& world, const std::string& planne
     repulsion_sum += r->repulsion_ticks;
     spl.push_back(r->spl);
   }
-  s.failure_rate = s.runs > 0 ? static_cast<double>(s.crashed) / s.runs : 0.0;
-  s.failure_interval = WilsonInterval(s.crashed, s.runs);
+  const std::int64_t failures = s.crashed + s.invalid;
+  s.failure_rate = s.runs > 0 ? static_cast<double>(failures) / s.runs : 0.0;
+  s.failure_interval = WilsonInterval(failures, s.runs);
   s.iterations_all = DescribeSample(iterations_all);
   s.distance_all = DescribeSample(distance_all);
   s.iterations_reached = DescribeSample(iterations_reached);
@@ -105,8 +109,8 @@ void CompareWithOracle(const std::vector<const RunRecord*>& runs, const std::map
     const auto o = oracle.find(r->run);
     if (o == oracle.end()) continue;
     ++paired;
-    crashed += r->outcome == Outcome::kCrashed;
-    oracle_crashed += o->second == Outcome::kCrashed;
+    crashed += IsFailure(r->outcome);
+    oracle_crashed += IsFailure(o->second);
     if (r->outcome == Outcome::kCrashed && o->second != Outcome::kReached) ++s->unavoidable_crashes;
   }
   if (paired == 0) return;
@@ -145,7 +149,7 @@ WorldSummary Summarize(const WorldDef& world, const std::vector<RunRecord>& reco
   for (auto& [planner, runs] : by_planner) {
     std::stable_sort(runs.begin(), runs.end(),
                      [](const RunRecord* a, const RunRecord* b) { return a->run < b->run; });
-    for (const RunRecord* r : runs) crashes[planner][r->run] = r->outcome == Outcome::kCrashed;
+    for (const RunRecord* r : runs) crashes[planner][r->run] = IsFailure(r->outcome);
   }
 
   const PlannerDef* oracle = FindOracle(world);

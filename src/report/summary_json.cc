@@ -44,6 +44,7 @@ void WritePlanner(JsonWriter* json, const PlannerSummary& p) {
   json->Field("reached", p.reached);
   json->Field("crashed", p.crashed);
   json->Field("timeouts", p.timeouts);
+  json->Field("invalid", p.invalid);
   json->Field("failure_rate", p.failure_rate);
   WriteInterval(json, "failure_rate_wilson95", p.failure_interval);
   WriteSample(json, "iterations_all", p.iterations_all);

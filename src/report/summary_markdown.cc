@@ -32,12 +32,12 @@ std::string Rate(double rate, const Interval& interval) {
 
 std::string StatisticsSection(const WorldSummary& summary) {
   std::string md = "## Statistics\n\n";
-  md += TableHead({"planner", "runs", "reached", "crashed", "timeouts", "failure rate [95% Wilson]",
+  md += TableHead({"planner", "runs", "reached", "crashed", "timeouts", "invalid", "failure rate [95% Wilson]",
                    "iterations, all", "distance, all", "iterations, reached", "distance, reached",
                    "min clearance", "repulsion ticks"});
   for (const PlannerSummary& p : summary.planners) {
     md += Row({p.planner, std::to_string(p.runs), std::to_string(p.reached),
-               std::to_string(p.crashed), std::to_string(p.timeouts),
+               std::to_string(p.crashed), std::to_string(p.timeouts), std::to_string(p.invalid),
                Rate(p.failure_rate, p.failure_interval), MeanPlusSd(p.iterations_all, 2),
                MeanPlusSd(p.distance_all, kDistanceDecimals), MeanPlusSd(p.iterations_reached, 2),
                MeanPlusSd(p.distance_reached, kDistanceDecimals), MeanPlusSd(p.min_clearance, 4),
@@ -45,7 +45,8 @@ std::string StatisticsSection(const WorldSummary& summary) {
   }
   md +=
       "\nMeans ± sample standard deviations; \"all\" averages every run as the paper does, "
-      "\"reached\" only the runs that reached the goal. Timeouts are not failures.\n\n";
+      "\"reached\" only the runs that reached the goal. Timeouts are not failures; invalid runs (the "
+      "planner commanded a move outside the robot's limits) are, wherever crashes are counted.\n\n";
   return md;
 }
 
@@ -139,7 +140,7 @@ std::string FormatPaperStyleTable(const WorldSummary& summary, const std::vector
       const RunRecord& r = *found->second;
       row.insert(row.end(),
                  {std::to_string(r.iterations), FormatFixed(r.distance, kDistanceDecimals),
-                  std::to_string(r.outcome == Outcome::kCrashed ? 1 : 0)});
+                  r.outcome == Outcome::kInvalid ? "1 (invalid)" : IsFailure(r.outcome) ? "1" : "0"});
     }
     md += Row(row);
   }

@@ -43,7 +43,7 @@ std::string PaperColumns(const SweepCellResult& cell, const std::string& planner
 
 std::string FormatSweepCsv(const std::vector<std::string>& keys, const std::vector<SweepCellResult>& cells) {
   std::string csv = KeyColumns(keys) +
-                    "planner,runs,reached,crashed,timeouts,crash_rate,crash_lo,crash_hi,iterations_mean,"
+                    "planner,runs,reached,crashed,timeouts,invalid,crash_rate,crash_lo,crash_hi,iterations_mean,"
                     "distance_mean,iterations_reached_mean,distance_reached_mean,spl_mean,paper_world,paper_table,"
                     "paper_runs,paper_crash_rate,paper_crash_lo,paper_crash_hi\n";
   for (const SweepCellResult& cell : cells)
@@ -52,7 +52,7 @@ std::string FormatSweepCsv(const std::vector<std::string>& keys, const std::vect
       const auto mean = [](const MeanSd& m) { return m.n > 0 ? FormatG10(m.mean) : std::string(); };
       csv += ValueColumns(cell) + CsvField(p.planner) + "," + std::to_string(p.runs) + "," +
              std::to_string(p.reached) + "," + std::to_string(p.crashed) + "," + std::to_string(p.timeouts) + "," +
-             FormatG10(p.failure_rate) + "," + FormatG10(p.failure_interval.lo) + "," +
+             std::to_string(p.invalid) + "," + FormatG10(p.failure_rate) + "," + FormatG10(p.failure_interval.lo) + "," +
              FormatG10(p.failure_interval.hi) + "," + mean(p.iterations_all) + "," + mean(p.distance_all) + "," +
              mean(p.iterations_reached) + "," + mean(p.distance_reached) + "," + mean(p.spl) + "," + PaperColumns(cell, p.planner) +
              "\n";

@@ -96,12 +96,14 @@ void FrameRecorder::OnRunEnd(const RunRecord& record) {
   frame_.planned_path.clear();
   for (FrameObstacle& o : frame_.obstacles) o.predicted.clear();
   if (!last_samples_.empty()) {
-    // The last tick ends at its end, or for a crash at the first contact.
-    const double fraction =
-        record.outcome == Outcome::kCrashed ? record.crash_time - (record.ticks - 1) : 1.0;
+    // The last tick ends at its end, for a crash at the first contact, and
+    // for an invalid command at its start (nothing moved).
+    const double fraction = record.outcome == Outcome::kCrashed   ? record.crash_time - (record.ticks - 1)
+                            : record.outcome == Outcome::kInvalid ? 0.0
+                                                                  : 1.0;
     MoveObstacles(last_samples_, fraction);
     frame_.robot_position = PositionAt(last_samples_, true, 0, substeps_, fraction);
-    if (record.outcome == Outcome::kCrashed) frame_.robot_path.back() = frame_.robot_position;
+    if (IsFailure(record.outcome)) frame_.robot_path.back() = frame_.robot_position;
   }
   sink_(frame_);
 }

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "collision/swept_box.h"
 #include "collision/swept_circle.h"
@@ -42,6 +43,19 @@ void AppendSamples(int substep, const Vec2& robot_position, const Vec2& robot_ve
     const ObstacleState& o = obstacles[i];
     samples->push_back(BodySample{substep, false, static_cast<int>(i), o.position, o.velocity, o.radius});
   }
+}
+
+// Whether command lies within the robot's limits (SPEC section 2).
+bool WithinLimits(MoveCommand command, int max_speed) {
+  return command.vx >= -max_speed && command.vx <= max_speed && command.vy >= -max_speed &&
+         command.vy <= max_speed;
+}
+
+// What RunRecord::message says of an invalid run.
+std::string InvalidCommandMessage(const RunRecord& record, int tick, MoveCommand command, int max_speed) {
+  return "planner '" + record.planner + "' at run " + std::to_string(record.run) + ", tick " +
+         std::to_string(tick) + " commanded (" + std::to_string(command.vx) + ", " + std::to_string(command.vy) +
+         "), outside the robot's max_speed " + std::to_string(max_speed) + "; the run ends invalid";
 }
 
 // Running mean and maximum of the planning time.
@@ -147,7 +161,22 @@ void Simulation::Advance(MoveCommand command, std::vector<BodySample>* samples) 
   const auto is_static = [&arena](int x, int y) { return arena.IsBlocked(Cell{x, y}); };
   const Vec2 p = CellCentre(robot.cell);
   const Vec2 v(command.vx, command.vy);
-  assert(std::abs(command.vx) <= robot.max_speed && std::abs(command.vy) <= robot.max_speed);
+
+  // Enforce: a command outside the robot's limits ends the run before
+  // anything moves, in every build. The tick counts in ticks, as a crashing
+  // one does, and in neither moves nor distance; its samples are the start
+  // of the tick, the robot standing.
+  if (!WithinLimits(command, robot.max_speed)) {
+    if (samples != nullptr) {
+      samples->clear();
+      AppendSamples(0, p, Vec2::Zero(), robot.radius, st.before, samples);
+    }
+    record.message = InvalidCommandMessage(record, tick, command, robot.max_speed);
+    record.ticks = tick + 1;
+    st.tick = tick + 1;
+    st.Finish(Outcome::kInvalid);
+    return;
+  }
 
   // Act and collide: the robot moves from p to p + v while the obstacles
   // follow their course; each substep is swept exactly against every

@@ -1,5 +1,6 @@
 """The Python module's contract (docs/EMBEDDING.md), against the dynav command."""
 import csv
+import glob
 import os
 import subprocess
 
@@ -37,7 +38,9 @@ def test_run_by_name_equals_the_command_line(tmp_path):
     expected = cli_rows(tmp_path, TABLE1, 20, "A")
     assert len(rows) == len(expected) == 20
     for got, want in zip(rows, expected):
-        assert set(got) == set(want)
+        # The runs.csv columns, and the message of an invalid run (none here).
+        assert set(got) == set(want) | {"message"}
+        assert got["message"] == ""
         for key in want:
             assert csv_text(got[key]) == want[key], (key, got, want)
 
@@ -80,6 +83,42 @@ def test_a_python_planner_through_run_equals_stepping_by_hand():
     assert [r.pop("planner") for r in by_hand] == ["A"] * 4
     assert through_run == by_hand
     assert [r["run"] for r in by_hand] == [0, 1, 2, 3]
+
+
+TABLE1_WORLDS = sorted(glob.glob(os.path.join(ROOT, "worlds", "**", "table1*.yaml"), recursive=True))
+
+
+@pytest.mark.parametrize("path", TABLE1_WORLDS, ids=os.path.basename)
+def test_an_over_limit_move_through_run_ends_every_run_invalid(path):
+    world = dynav.load_world(path)
+    assert world.robot["max_speed"] == 1
+    rows = dynav.run(world, lambda s: (3, 3), runs=3)
+    assert len(rows) == 3
+    for run, row in enumerate(rows):
+        # Nothing moved: the invalid tick counts in ticks and iterations only.
+        assert (row["outcome"], row["crashed"], row["moves"], row["distance"], row["ticks"],
+                row["iterations"], row["hit"], row["spl"], row["ticks_to_goal"]) == \
+            ("invalid", 0, 0, 0.0, 1, 1, None, 0.0, -1), row
+        assert row["message"] == ("planner '<lambda>' at run %d, tick 0 commanded (3, 3), outside the "
+                                  "robot's max_speed 1; the run ends invalid" % run)
+
+
+def test_an_over_limit_move_after_honest_ones_keeps_their_moves():
+    world = dynav.load_world(TABLE1)
+
+    def late_cheat(sim):
+        return (1, 1) if sim.tick < 5 else (-2, 0)
+
+    row = dynav.run(world, late_cheat, runs=1)[0]
+    assert (row["outcome"], row["moves"], row["ticks"], row["iterations"]) == ("invalid", 5, 6, 6)
+    assert row["distance"] == pytest.approx(5 * 2 ** 0.5)
+    assert "planner 'late_cheat' at run 0, tick 5 commanded (-2, 0)" in row["message"]
+    # Simulation.step keeps refusing the move itself, and plays nothing.
+    sim = dynav.Simulation(world, run=0)
+    with pytest.raises(ValueError, match="max_speed"):
+        sim.step((3, 3))
+    assert sim.tick == 0 and sim.record is None
+    assert dynav.env.OUTCOMES[4] == "invalid"
 
 
 def test_the_initial_state_is_the_worlds():
