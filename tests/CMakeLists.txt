@@ -36,6 +36,7 @@ dynav_test_plugin(greedy ${PROJECT_SOURCE_DIR}/examples/greedy_planner/greedy_pl
 dynav_test_plugin(not_a_plugin ${CMAKE_CURRENT_SOURCE_DIR}/plugins/not_a_plugin.cc)
 dynav_test_plugin(other_abi_plugin ${CMAKE_CURRENT_SOURCE_DIR}/plugins/other_abi_plugin.cc)
 dynav_test_plugin(empty_plugin ${CMAKE_CURRENT_SOURCE_DIR}/plugins/empty_plugin.cc)
+dynav_test_plugin(cheating_plugin ${CMAKE_CURRENT_SOURCE_DIR}/plugins/cheating_plugin.cc)
 target_compile_definitions(dynav_tests PRIVATE DYNAV_PLUGIN_DIR="${PROJECT_BINARY_DIR}/plugins")
 
 if(TARGET dynav::render)

@@ -113,5 +113,26 @@ TEST(PluginTest, DynavRunLoadsAPluginFromTheCommandLine) {
   EXPECT_EQ(bad.err, kPluginDir + "/empty_plugin.so: error: registers no planner type\n");
 }
 
+// A plugin cannot cheat: five cells a tick at max_speed 1 ends every run
+// invalid, in runs.csv and in a warning, and the robot never moved.
+TEST(PluginTest, AnOverLimitCommandFromAPluginEndsTheRunInvalid) {
+  const auto folder = testing::FreshTempDir("plugin-cheat");
+  std::ofstream(folder / "cheat.yaml") << "name: cheat\nruns: 3\narena: {width: 30, height: 30}\n"
+                                          "robot: {start: [1, 1], goal: [20, 1], max_speed: 1}\n"
+                                          "obstacles: {count: 0}\n"
+                                          "planners:\n  X: {type: five-cells}\n";
+  const testing::CliResult run =
+      testing::RunDynav("run -q --plugin " + testing::Quote(kPluginDir + "/cheating_plugin.so") + " " +
+                        testing::Quote(folder / "cheat.yaml") + " --out " + testing::Quote(folder / "out"));
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_NE(run.err.find("planner 'X' at run 0, tick 0 commanded (5, 0), outside the robot's max_speed 1"),
+            std::string::npos)
+      << run.err;
+  const std::string runs = testing::ReadFile(folder / "out" / "cheat" / "runs.csv");
+  size_t invalid = 0;
+  for (size_t at = runs.find(",invalid,"); at != std::string::npos; at = runs.find(",invalid,", at + 1)) ++invalid;
+  EXPECT_EQ(invalid, 3u) << runs;
+}
+
 }  // namespace
 }  // namespace dynav
