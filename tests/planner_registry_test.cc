@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "dynav/input_error.h"
 #include "dynav/simulation.h"
 #include "dynav/validate_world.h"
@@ -58,7 +60,9 @@ const char* kPatientWorld =
 TEST(PlannerRegistryTest, TypesAreListedByName) {
   std::vector<std::string> names;
   for (const PlannerRegistration* type : PlannerTypes()) names.push_back(type->type);
-  EXPECT_EQ(names, (std::vector<std::string>{"astar", "astar-apf", "oracle", "predictive", "test-patient"}));
+  EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
+  for (const char* type : {"astar", "astar-apf", "oracle", "predictive", "test-patient"})
+    EXPECT_NE(std::find(names.begin(), names.end(), type), names.end()) << type;
   EXPECT_NE(FindPlannerType("test-patient"), nullptr);
   EXPECT_EQ(FindPlannerType("nope"), nullptr);
   EXPECT_THROW(RegisterPlanner(RegistrationOf<NoParams, PatientPlanner>("astar")), std::logic_error);

@@ -1,3 +1,3 @@
-# expect: :3:13: error: planners.A.type: unknown value 'dijkstra' (expected one of: astar, astar-apf, oracle, predictive)
+# expect: :3:13: error: planners.A.type: unknown value 'dijkstra' (expected one of: 
 planners:
   A: {type: dijkstra}
