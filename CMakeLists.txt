@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.20)
+cmake_minimum_required(VERSION 3.24)  # $<LINK_LIBRARY:WHOLE_ARCHIVE>
 project(dynav VERSION 0.1.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -63,41 +63,110 @@ add_custom_target(dynav_build_info
   COMMENT "Recording dynav's source commit"
   VERBATIM)
 
-# The base layer every module stands on (src/base/: InputError, AtomicFile,
-# text input, number formatting); the renderer links it alone.
-file(GLOB DYNAV_BASE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/base/*.cc)
-add_library(dynav_base STATIC ${DYNAV_BASE_SOURCES})
-add_library(dynav::base ALIAS dynav_base)
-target_include_directories(dynav_base
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-set_target_properties(dynav_base PROPERTIES EXPORT_NAME base)
-target_compile_options(dynav_base PRIVATE -Wall -Wextra)
+# The layers of src/, one static library each (docs/ARCHITECTURE.md,
+# "Layers"): a layer links only the layers below it and includes only the
+# private headers (src/LAYER/*.h) of itself and of those layers. Each library
+# compiles against an include root of its own, build/layers/LAYER/, which
+# holds a link to src/X for every folder X it may include and nothing else:
+# #include "sim/random.h" from src/report/ is found, from src/grid/ it is
+# "No such file" (tests/CMakeLists.txt builds such a file and expects the
+# failure). Public headers (include/dynav/) are open to every layer.
+set(DYNAV_LAYER_ROOTS ${CMAKE_CURRENT_BINARY_DIR}/layers)
+function(dynav_layer_root name)  # NAME FOLDERS...: build/layers/NAME/FOLDER -> src/FOLDER
+  set(root ${DYNAV_LAYER_ROOTS}/${name})
+  file(REMOVE_RECURSE ${root})
+  file(MAKE_DIRECTORY ${root})
+  foreach(folder ${ARGN})
+    file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/src/${folder} ${root}/${folder} SYMBOLIC)
+  endforeach()
+endfunction()
 
-# The simulation core: world files, physics, planning, metrics, reports.
-# Each folder under src/ is one stage of the data flow (see docs/ARCHITECTURE.md).
-file(GLOB_RECURSE DYNAV_CORE_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cc)
-list(FILTER DYNAV_CORE_SOURCES EXCLUDE REGEX "/src/(cli|base)/")
-add_library(dynav_core STATIC ${DYNAV_CORE_SOURCES} ${DYNAV_BUILD_INFO})
-add_dependencies(dynav_core dynav_build_info)
+# The plan layer is linked whole (every object file, --whole-archive) by
+# everything that links it, so that an object file holding only a static
+# PlannerRegistrar is kept. A static library keeps only the objects a program
+# refers to; CMake refuses a library linked both whole and plain into one
+# program, so every link of dynav_plan goes through this.
+set(DYNAV_PLAN_LINK "$<LINK_LIBRARY:WHOLE_ARCHIVE,dynav_plan>")
+
+# dynav_layer(LAYER [BELOW LAYERS...] [PRIVATE_DEPS TARGETS...] [SOURCES FILES...]):
+# the static library dynav_LAYER (dynav::LAYER) of src/LAYER/*.cc, linking
+# the layers BELOW it (and, through them, theirs).
+function(dynav_layer layer)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "BELOW;PRIVATE_DEPS;SOURCES")
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer}/*.cc)
+  add_library(dynav_${layer} STATIC ${sources} ${arg_SOURCES})
+  add_library(dynav::${layer} ALIAS dynav_${layer})
+  set(visible ${layer})
+  foreach(below ${arg_BELOW})
+    get_target_property(below_visible dynav_${below} DYNAV_VISIBLE_LAYERS)
+    list(APPEND visible ${below_visible})
+    if(below STREQUAL plan)
+      target_link_libraries(dynav_${layer} PUBLIC ${DYNAV_PLAN_LINK})
+    else()
+      target_link_libraries(dynav_${layer} PUBLIC dynav_${below})
+    endif()
+  endforeach()
+  list(REMOVE_DUPLICATES visible)
+  dynav_layer_root(${layer} ${visible})
+  set_target_properties(dynav_${layer} PROPERTIES EXPORT_NAME ${layer}
+                        DYNAV_VISIBLE_LAYERS "${visible}")
+  target_include_directories(dynav_${layer}
+    PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+    PRIVATE ${DYNAV_LAYER_ROOTS}/${layer})
+  if(arg_PRIVATE_DEPS)
+    target_link_libraries(dynav_${layer} PRIVATE ${arg_PRIVATE_DEPS})
+  endif()
+  target_compile_options(dynav_${layer} PRIVATE -Wall -Wextra)
+endfunction()
+
+# Bottom to top; the picture in docs/ARCHITECTURE.md.
+# base: InputError, AtomicFile, text input, number formatting, seeded
+# randomness; the renderer links it alone.
+dynav_layer(base)
+target_link_libraries(dynav_base PUBLIC Eigen3::Eigen)
+# world: world files (yaml-cpp) into a WorldDef, and back. Its loader calls
+# the planner registry of src/plan/ (FindPlannerType, PlannerTypes), the one
+# upward call left: dynav_world does not link dynav_plan, and every program
+# links dynav_plan whole beside it (through dynav::sim or dynav::core).
+dynav_layer(world BELOW base PRIVATE_DEPS yaml-cpp)
+dynav_layer(physics BELOW world PRIVATE_DEPS box2d::box2d)
+dynav_layer(collision BELOW world)
+dynav_layer(grid BELOW world)
+dynav_layer(plan BELOW collision grid world)
+dynav_layer(sim BELOW plan physics grid collision world PRIVATE_DEPS Threads::Threads)
+target_link_libraries(dynav_sim PUBLIC Threads::Threads)
+# report: runs.csv, summaries, manifests (with dynav's version and source
+# commit), sweeps' tables, report.html.
+dynav_layer(report BELOW sim SOURCES ${DYNAV_BUILD_INFO}
+            PRIVATE_DEPS OpenSSL::Crypto nlohmann_json::nlohmann_json)
+add_dependencies(dynav_report dynav_build_info)
+
+# dynav::core, for embedders (docs/EMBEDDING.md): every layer of src/ but the
+# command line, with dynav_plan linked whole.
+add_library(dynav_core INTERFACE)
 add_library(dynav::core ALIAS dynav_core)
-target_include_directories(dynav_core
-  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 set_target_properties(dynav_core PROPERTIES EXPORT_NAME core)
-target_link_libraries(dynav_core
-  PUBLIC dynav::base Eigen3::Eigen Threads::Threads
-  PRIVATE box2d::box2d yaml-cpp OpenSSL::Crypto nlohmann_json::nlohmann_json)
-target_compile_options(dynav_core PRIVATE -Wall -Wextra)
+target_link_libraries(dynav_core INTERFACE dynav_report dynav_sim ${DYNAV_PLAN_LINK}
+                      dynav_physics dynav_grid dynav_collision dynav_world dynav_base)
+set(DYNAV_LAYERS base world physics collision grid plan sim report)
 
 if(DYNAV_BUILD_RENDER)
   add_subdirectory(render)
 endif()
+# Synthetic FrameSnapshots (scenes/example_frames.h) shared by the render
+# tests and the render benchmark, neither of which includes the other's files.
+add_library(dynav_example_frames INTERFACE)
+target_include_directories(dynav_example_frames INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
 
 file(GLOB DYNAV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cc)
+if(NOT TARGET dynav::render)
+  # Without the renderer: `dynav render` says so (cmd_render.cc), `dynav
+  # paper` draws no figures.
+  list(FILTER DYNAV_CLI_SOURCES EXCLUDE REGEX "/src/cli/run_figures.cc$")
+endif()
 add_executable(dynav ${DYNAV_CLI_SOURCES})
-target_include_directories(dynav PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+dynav_layer_root(cli cli ${DYNAV_LAYERS})
+target_include_directories(dynav PRIVATE ${DYNAV_LAYER_ROOTS}/cli)
 target_link_libraries(dynav PRIVATE dynav::core CLI11::CLI11)
 if(TARGET dynav::render)
   target_link_libraries(dynav PRIVATE dynav::render)
@@ -113,10 +182,23 @@ target_compile_definitions(dynav PRIVATE
 # (docs/EMBEDDING.md).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS dynav_base dynav_core EXPORT dynavTargets
+set(DYNAV_INSTALLED_LIBRARIES)
+foreach(layer ${DYNAV_LAYERS})
+  list(APPEND DYNAV_INSTALLED_LIBRARIES dynav_${layer})
+endforeach()
+if(TARGET dynav_render)
+  list(APPEND DYNAV_INSTALLED_LIBRARIES dynav_render)
+  set(DYNAV_PACKAGE_HAS_RENDER ON)   # read by cmake/dynavConfig.cmake.in
+  set(DYNAV_RENDER_HEADER_EXCLUDE)
+else()
+  set(DYNAV_PACKAGE_HAS_RENDER OFF)
+  set(DYNAV_RENDER_HEADER_EXCLUDE PATTERN render.h EXCLUDE)
+endif()
+install(TARGETS ${DYNAV_INSTALLED_LIBRARIES} dynav_core EXPORT dynavTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY include/dynav DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/dynav DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        ${DYNAV_RENDER_HEADER_EXCLUDE})
 install(TARGETS dynav RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(PROGRAMS scripts/sweep_plots.py DESTINATION ${CMAKE_INSTALL_DATADIR}/dynav)
 # The worlds, so that an installed `dynav paper` finds its four worlds (and
@@ -149,7 +231,9 @@ if(DYNAV_BUILD_PYTHON)
   find_package(pybind11 CONFIG)
   if(pybind11_FOUND)
     # The module is a shared object that holds the static core.
-    set_target_properties(dynav_base dynav_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    foreach(layer ${DYNAV_LAYERS})
+      set_target_properties(dynav_${layer} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    endforeach()
     if(TARGET dynav_render)  # Env.render() draws with it
       set_target_properties(dynav_render PROPERTIES POSITION_INDEPENDENT_CODE ON)
     endif()

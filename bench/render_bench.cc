@@ -8,7 +8,7 @@
 #include <string>
 
 #include "dynav/render.h"
-#include "render/example_frames.h"
+#include "example_frames.h"
 
 namespace dynav {
 namespace {

@@ -10,8 +10,9 @@ find_package(Freetype REQUIRED)
 file(GLOB DYNAV_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(dynav_render STATIC ${DYNAV_RENDER_SOURCES})
 add_library(dynav::render ALIAS dynav_render)
+set_target_properties(dynav_render PROPERTIES EXPORT_NAME render)  # installed as dynav::render
 target_include_directories(dynav_render
-  PUBLIC ${PROJECT_SOURCE_DIR}/include
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # libOSMesa (which exports the gl* entry points itself) is loaded at run time
 # by gl_library.cc, so only its headers are needed here.

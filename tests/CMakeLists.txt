@@ -14,7 +14,6 @@ function(dynav_test_executable name sources)
                         nlohmann_json::nlohmann_json ${ARGN})
   target_compile_definitions(${name} PRIVATE
     DYNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    DYNAV_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
     DYNAV_EXE="$<TARGET_FILE:dynav>")
   add_dependencies(${name} dynav)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
@@ -25,8 +24,21 @@ dynav_test_executable(dynav_tests "${DYNAV_CORE_TESTS}")
 
 if(TARGET dynav::render)
   file(GLOB DYNAV_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*_test.cc)
-  dynav_test_executable(dynav_render_tests "${DYNAV_RENDER_TESTS}" dynav::render)
+  dynav_test_executable(dynav_render_tests "${DYNAV_RENDER_TESTS}" dynav::render dynav_example_frames)
 endif()
+
+# The layers' include roots (CMakeLists.txt, dynav_layer): a lower layer
+# cannot include a higher one's private headers. The same file compiles
+# against sim's root and fails, header not found, against grid's.
+foreach(layer_check IN ITEMS "UpwardIncludeIsNotFound;grid" "IncludeFromTheLayerItselfIsFound;sim")
+  list(GET layer_check 0 check_name)
+  list(GET layer_check 1 check_layer)
+  add_test(NAME Layers.${check_name}
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -I${DYNAV_LAYER_ROOTS}/${check_layer}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/layers/upward_include.cc)
+endforeach()
+set_tests_properties(Layers.UpwardIncludeIsNotFound PROPERTIES
+                     PASS_REGULAR_EXPRESSION "sim/energy_guard.h.*(No such file|not found)")
 
 # The pinned SHA-256 of runs.csv for two paper worlds (docs/REPRODUCIBILITY.md).
 add_test(NAME RunsDigests.PaperWorldsAt50Runs

@@ -39,6 +39,9 @@ TEST(NumberFormatTest, MatchesPrintfOnRandomAndEdgeValues) {
       if (fixed == "-0.0000") fixed = "0.0000";
       EXPECT_EQ(FormatFixed(x, 4), fixed) << x;
     }
+    // RoundG10 is FormatG10's text read back.
+    const double read_back = std::strtod(FormatG10(x).c_str(), nullptr);
+    EXPECT_TRUE(RoundG10(x) == read_back && std::signbit(RoundG10(x)) == std::signbit(read_back)) << x;
     // The shortest text reads back to the same double.
     EXPECT_EQ(std::strtod(FormatShortest(x).c_str(), nullptr), x) << FormatShortest(x);
   }

@@ -1,6 +1,6 @@
 // SplitMix64 and the run seeds: known answers from outside this code. A
 // change here moves every run of every world, so it must be deliberate.
-#include "sim/random.h"
+#include "base/random.h"
 
 #include <cstdint>
 #include <limits>

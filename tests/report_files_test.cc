@@ -5,11 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <random>
 #include <sstream>
+#include <tuple>
 
 #include "dynav/input_error.h"
 #include "report_test_data.h"
@@ -103,6 +105,81 @@ TEST(RunsCsvTest, RoundTrip) {
     EXPECT_EQ(parsed[i].repulsion_ticks, sorted[i].repulsion_ticks);
     EXPECT_EQ(parsed[i].hit, sorted[i].hit);
   }
+}
+
+// Bit for bit, so that -0 and 0 differ and inf equals inf.
+bool SameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// AsStoredInRunsCsv is the text round trip it replaces: for many records
+// with floats of every magnitude (the paper's 4 decimals, 10 digits and
+// beyond, halfway cases, -0, inf), ParseRunsCsv(FormatRunsCsv) gives the
+// same records, float for float.
+TEST(RunsCsvTest, AsStoredInRunsCsvIsTheTextRoundTrip) {
+  std::mt19937_64 rng(22);
+  std::uniform_real_distribution<double> mantissa(0.0, 1.0);
+  std::uniform_int_distribution<int> exponent(-12, 12);
+  std::uniform_int_distribution<int> kind(0, 5);
+  auto number = [&]() {
+    switch (kind(rng)) {
+      case 0:  // the 4 decimals of a distance
+        return std::round(mantissa(rng) * 2e6) / 1e4;
+      case 1:  // exactly 10 significant digits and a half: a rounding tie in decimal
+        return (std::floor(mantissa(rng) * 1e10) + 0.5) / 1e6;
+      case 2:
+        return mantissa(rng) * std::pow(10.0, exponent(rng));
+      case 3:
+        return -mantissa(rng) * std::pow(10.0, exponent(rng));
+      case 4:
+        return std::uniform_int_distribution<int>(0, 2)(rng) == 0 ? -0.0 : 1.0 / 3.0;
+      default:
+        return std::numeric_limits<double>::infinity();
+    }
+  };
+  std::vector<RunRecord> records;
+  for (int i = 0; i < 5000; ++i) {
+    RunRecord r;
+    r.world = i % 7 == 0 ? "odd, \"quoted\" name" : "w" + std::to_string(i % 3);
+    r.planner = i % 2 == 0 ? "A" : "B";
+    r.run = i;
+    r.seed = rng();
+    r.outcome = static_cast<Outcome>(i % 3);
+    r.crashed = r.outcome == Outcome::kCrashed ? 1 : 0;
+    r.hit = r.outcome == Outcome::kCrashed ? (i % 2 == 0 ? RunRecord::kHitStatic : i % 11) : RunRecord::kHitNone;
+    r.iterations = i % 500;
+    r.moves = i % 400;
+    r.ticks = i % 450;
+    r.distance = number();
+    r.min_clearance = number();
+    r.crash_time = number();
+    r.repulsion_ticks = i % 13;
+    r.spl = std::min(1.0, std::abs(number()));
+    if (std::isinf(r.spl)) r.spl = 1.0;
+    r.plan_us_mean = 1.5 * i;
+    r.plan_us_max = 3.25 * i;
+    records.push_back(r);
+  }
+  std::shuffle(records.begin(), records.end(), rng);
+  const std::vector<RunRecord> parsed = ParseRunsCsv(FormatRunsCsv(records), "runs.csv");
+  const std::vector<RunRecord> stored = AsStoredInRunsCsv(records);
+  ASSERT_EQ(stored.size(), parsed.size());
+  for (size_t i = 0; i < parsed.size(); ++i) {
+    const RunRecord& a = stored[i];
+    const RunRecord& b = parsed[i];
+    EXPECT_EQ(std::tie(a.world, a.planner, a.run, a.seed, a.outcome, a.crashed, a.iterations, a.moves,
+                       a.ticks, a.repulsion_ticks, a.hit),
+              std::tie(b.world, b.planner, b.run, b.seed, b.outcome, b.crashed, b.iterations, b.moves,
+                       b.ticks, b.repulsion_ticks, b.hit)) << i;
+    for (auto field : {&RunRecord::distance, &RunRecord::min_clearance, &RunRecord::crash_time, &RunRecord::spl})
+      EXPECT_TRUE(SameBits(a.*field, b.*field)) << i << ": " << a.*field << " vs " << b.*field;
+    // runs.csv has no timings: the function keeps them (the reader leaves 0).
+    EXPECT_EQ(a.plan_us_mean, 1.5 * a.run);
+    EXPECT_EQ(a.plan_us_max, 3.25 * a.run);
+  }
+  // The floats were rounded at all (10 digits of 1/3, not 17).
+  EXPECT_EQ(AsStoredInRunsCsv(RunRecord{}).min_clearance, std::numeric_limits<double>::infinity());
+  RunRecord third;
+  third.distance = 1.0 / 3.0;
+  EXPECT_EQ(AsStoredInRunsCsv(third).distance, 0.3333333333);
 }
 
 TEST(RunsCsvTest, MalformedRowsNameFileLineAndColumn) {

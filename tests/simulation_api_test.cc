@@ -49,9 +49,11 @@ TEST(SimulationApiTest, SteppingByHandIsSimulateRun) {
         ++steps;
         EXPECT_EQ(done, sim.done());
       }
-      sim.mutable_record().repulsion_ticks = repulsion;
+      // The planner's own column, which SimulateRun counts from its plans.
+      RunRecord record = sim.record();
+      record.repulsion_ticks = repulsion;
       EXPECT_EQ(sim.tick(), expected.ticks);
-      ExpectSameRun(sim.record(), expected);
+      ExpectSameRun(record, expected);
     }
   }
 }

@@ -29,6 +29,16 @@ std::string FormatRunsCsv(const std::vector<RunRecord>& records);
 // InputError at file:line:column. Timings are left at 0.
 std::vector<RunRecord> ParseRunsCsv(const std::string& text, const std::string& file_name);
 
+// A record as runs.csv stores it: what ParseRunsCsv reads back from
+// FormatRunsCsv for it, without the text. Its floats are rounded to
+// runs.csv's 10 significant digits (RoundG10); planning times, which
+// runs.csv does not hold, are kept. Summaries are computed from records in
+// this form, so that a merge or a resume, which only has the files, writes
+// the same bytes as the run itself.
+RunRecord AsStoredInRunsCsv(const RunRecord& record);
+// Every record AsStoredInRunsCsv, sorted like runs.csv.
+std::vector<RunRecord> AsStoredInRunsCsv(const std::vector<RunRecord>& records);
+
 // timings.csv: planner,run,plan_us_mean,plan_us_max, sorted like runs.csv.
 // Wall-clock figures differ between runs, so they stay out of runs.csv.
 std::string FormatTimingsCsv(const std::vector<RunRecord>& records);

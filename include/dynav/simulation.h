@@ -83,7 +83,6 @@ class Simulation {
   const PlanningGrid& grid() const;
   // The record so far; complete (outcome, iterations) once done().
   const RunRecord& record() const;
-  RunRecord& mutable_record();  // for the planner's own columns
   // What the planner of this run is told before its first Plan: the world,
   // the run and the run's obstacle course (the oracle's truth).
   RunContext run_context();

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 #include <optional>
 
 namespace dynav {
@@ -36,6 +37,13 @@ std::string FormatSignificant(double x, int digits) {
 }
 
 std::string FormatG10(double x) { return FormatSignificant(x, 10); }
+
+double RoundG10(double x) {
+  if (!std::isfinite(x)) return x;
+  char buffer[kBufferSize];
+  *Write(buffer, buffer + sizeof buffer - 1, x, std::chars_format::general, 10) = '\0';
+  return std::strtod(buffer, nullptr);
+}
 
 void AppendG10(double x, std::string* out) {
   char buffer[kBufferSize];

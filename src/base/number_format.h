@@ -12,6 +12,9 @@ namespace dynav {
 std::string FormatSignificant(double x, int digits);
 // FormatSignificant(x, 10): the digits of runs.csv, trace.csv and the reports.
 std::string FormatG10(double x);
+// The double that FormatG10(x) reads back as (strtod, as runs.csv's reader
+// does): x rounded to 10 significant digits, non-finite values unchanged.
+double RoundG10(double x);
 // Appends FormatG10(x) to *out (trace.csv's rows, without a temporary).
 void AppendG10(double x, std::string* out);
 // Fixed decimals, as %.{decimals}f, e.g. distances with 4 like the paper; a

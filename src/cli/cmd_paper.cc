@@ -14,7 +14,9 @@
 #include "cli/earlier_runs.h"
 #include "cli/installed_data.h"
 #include "cli/run_journal.h"
+#ifdef DYNAV_HAVE_RENDER
 #include "cli/run_figures.h"
+#endif
 #include "cli/world_outputs.h"
 #include "dynav/atomic_file.h"
 #include "dynav/batch.h"
@@ -56,6 +58,7 @@ std::vector<std::string> PaperWorldFiles(const std::string& folder) {
   return files;
 }
 
+#ifdef DYNAV_HAVE_RENDER
 // Draws the chosen run of a table with A and B, side by side, and a GIF of
 // each; paths in *table are relative to out.
 void DrawTableFigures(const fs::path& out, int size, FrameRenderer* renderer, PaperTableResult* table) {
@@ -78,17 +81,7 @@ void DrawTableFigures(const fs::path& out, int size, FrameRenderer* renderer, Pa
   WritePng(figure, pair.string());
   table->figure_path = fs::relative(pair, out).string();
 }
-
-// The records as runs.csv stores them (floats at 10 digits) and timings.csv
-// their planning times, whether computed now or read back from a journal.
-std::vector<RunRecord> AsStored(const std::vector<RunRecord>& records) {
-  std::vector<RunRecord> stored = ParseRunsCsv(FormatRunsCsv(records), "runs.csv");
-  for (size_t i = 0; i < stored.size(); ++i) {
-    stored[i].plan_us_mean = records[i].plan_us_mean;
-    stored[i].plan_us_max = records[i].plan_us_max;
-  }
-  return stored;
-}
+#endif
 
 // The paper's per-run rows, when the worlds folder has them.
 std::vector<PaperRun> ReadPaperRows(const std::string& worlds_folder) {
@@ -170,7 +163,7 @@ int PaperCommand(const Args& args) {
     if (!result.failures.empty()) throw std::runtime_error(result.failures.front());
     // As runs.csv stores them (like the tables' summary.md), so a resumed
     // paper gives the bytes of an uninterrupted one.
-    table.records = AsStored(MergeRecords({earlier.records, result.records}));
+    table.records = AsStoredInRunsCsv(MergeRecords({earlier.records, result.records}));
     table.summary = Summarize(table.world, table.records);
     table.metrics = ComparePaperMetrics(table.summary.reference_table, paper_rows, table.records);
     table_pages.push_back(FormatPaperTablePage(table));
@@ -178,7 +171,13 @@ int PaperCommand(const Args& args) {
   }
 
   std::string render_error;
+#ifndef DYNAV_HAVE_RENDER
+  // Built with -DDYNAV_BUILD_RENDER=OFF: the tables without figures, as
+  // with --no-figures.
+  no_figures = true;
+#endif
   if (!no_figures) {
+#ifdef DYNAV_HAVE_RENDER
     try {
       FrameRenderer renderer(static_cast<int>(size));
       for (PaperTableResult& table : tables)
@@ -186,6 +185,7 @@ int PaperCommand(const Args& args) {
     } catch (const RenderError& e) {
       render_error = e.what();
     }
+#endif
   }
   Manifest top;
   top.command = "paper";

@@ -4,10 +4,13 @@
 
 #include "base/number_format.h"
 #include "cli/arg_parser.h"
+#ifdef DYNAV_HAVE_RENDER
 #include "cli/run_figures.h"
+#endif
 #include "cli/world_outputs.h"
 #include "dynav/batch.h"
 #include "dynav/input_error.h"
+#include "dynav/render.h"  // kDefaultFrameSize, for --help in every build
 #include "dynav/world_loader.h"
 
 namespace dynav::cli {
@@ -40,6 +43,12 @@ int RenderCommand(const Args& args) {
     throw InputError("dynav", "--every N chooses the ticks of --frames and --gif; give one of them "
                               "(see dynav render --help)");
 
+#ifndef DYNAV_HAVE_RENDER
+  // Built with -DDYNAV_BUILD_RENDER=OFF: the command and its options stay, so
+  // that --help reads the same and the message is one line.
+  throw InputError("dynav", "this dynav was built without its renderer (DYNAV_BUILD_RENDER=OFF): "
+                            "render draws nothing");
+#else
   const WorldDef world = LoadWorld(path);
   const std::vector<PlannerDef> planners =
       SelectPlanners(world, planner_name.empty() ? std::vector<std::string>{} : std::vector<std::string>{planner_name});
@@ -77,6 +86,7 @@ int RenderCommand(const Args& args) {
     return kExitInternal;
   }
   return kExitOk;
+#endif
 }
 
 const CommandRegistration kRenderRegistration(

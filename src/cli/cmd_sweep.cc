@@ -264,7 +264,7 @@ int SweepCommand(const Args& args) {
     }
     // Summarised as runs.csv stores the runs, like the cells' summaries, so a
     // merge or a resume gives the same sweep.csv as one sweep.
-    result.summary = Summarize(plan.world, ParseRunsCsv(FormatRunsCsv(result.records), "runs.csv"));
+    result.summary = Summarize(plan.world, AsStoredInRunsCsv(result.records));
     results.push_back(std::move(result));
     cell_sources.push_back(std::move(sources));
     if (!stop_note.empty()) break;

@@ -7,7 +7,7 @@
 #include "dynav/sha256.h"
 #include "dynav/world_loader.h"
 #include "dynav/world_writer.h"
-#include "sim/random.h"
+#include "base/random.h"
 
 namespace dynav {
 

@@ -8,7 +8,7 @@
 
 #include "dynav/input_error.h"
 #include "report/csv.h"
-#include "sim/random.h"
+#include "base/random.h"
 
 namespace dynav {
 namespace {

@@ -5,6 +5,7 @@
 
 #include "base/number_format.h"
 #include "dynav/report_files.h"
+#include "report/find_oracle.h"
 #include "report/json_writer.h"
 
 namespace dynav {
@@ -89,12 +90,6 @@ std::string FormatMetricSection(const std::vector<PaperTableResult>& tables) {
   return md;
 }
 
-const PlannerDef* FindOracle(const WorldDef& world) {
-  for (const PlannerDef& p : world.planners)
-    if (p.TypeName() == "oracle") return &p;
-  return nullptr;
-}
-
 std::string MeanOrDash(const MeanSd& sample, int decimals) {
   return sample.n == 0 ? "-" : Fixed(sample.mean, decimals);
 }
@@ -142,7 +137,7 @@ std::string FormatBeyondSection(const std::vector<PaperTableResult>& tables) {
 OracleBoundCheck CheckOracleBound(const std::vector<PaperTableResult>& tables) {
   OracleBoundCheck check;
   for (const PaperTableResult& t : tables) {
-    const PlannerDef* oracle = FindOracle(t.world);
+    const PlannerDef* oracle = report::FindOracle(t.world);
     if (oracle == nullptr) continue;
     check.has_oracle = true;
     std::map<int, const RunRecord*> oracle_runs;

@@ -104,6 +104,19 @@ std::string FormatRunsCsv(const std::vector<RunRecord>& records) {
   return out;
 }
 
+RunRecord AsStoredInRunsCsv(const RunRecord& record) {
+  RunRecord stored = record;
+  for (double* x : {&stored.distance, &stored.min_clearance, &stored.crash_time, &stored.spl})
+    *x = RoundG10(*x);
+  return stored;
+}
+
+std::vector<RunRecord> AsStoredInRunsCsv(const std::vector<RunRecord>& records) {
+  std::vector<RunRecord> stored = Sorted(records);
+  for (RunRecord& r : stored) r = AsStoredInRunsCsv(r);
+  return stored;
+}
+
 std::vector<RunRecord> ParseRunsCsv(const std::string& text, const std::string& file_name) {
   const std::vector<std::string> header = SplitHeader(kRunsHeader);
   const std::vector<std::string> lines = report::CsvDataLines(text, file_name, kRunsHeader);

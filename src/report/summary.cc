@@ -5,6 +5,8 @@
 #include <map>
 #include <set>
 
+#include "report/find_oracle.h"
+
 namespace dynav {
 namespace {
 
@@ -90,13 +92,6 @@ PlannerSummary SummarizePlanner(const WorldDef& world, const std::string& planne
 
 using CrashByRun = std::map<int, bool>;
 
-// The world's oracle: the first planner of type oracle.
-const PlannerDef* FindOracle(const WorldDef& world) {
-  for (const PlannerDef& p : world.planners)
-    if (p.TypeName() == "oracle") return &p;
-  return nullptr;
-}
-
 // Regret and unavoidable crashes of s against the oracle's runs.
 void CompareWithOracle(const std::vector<const RunRecord*>& runs, const std::map<int, Outcome>& oracle,
                        PlannerSummary* s) {
@@ -148,7 +143,7 @@ WorldSummary Summarize(const WorldDef& world, const std::vector<RunRecord>& reco
     for (const RunRecord* r : runs) crashes[planner][r->run] = r->outcome == Outcome::kCrashed;
   }
 
-  const PlannerDef* oracle = FindOracle(world);
+  const PlannerDef* oracle = report::FindOracle(world);
   std::map<int, Outcome> oracle_outcomes;
   if (oracle != nullptr)
     for (const RunRecord* r : by_planner[oracle->name]) oracle_outcomes[r->run] = r->outcome;

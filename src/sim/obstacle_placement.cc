@@ -5,7 +5,7 @@
 #include "base/number_format.h"
 #include "dynav/input_error.h"
 #include "dynav/simulation.h"
-#include "sim/random.h"
+#include "base/random.h"
 
 namespace dynav {
 namespace {

@@ -12,7 +12,7 @@
 #include "grid/inflation.h"
 #include "grid/rasterizer.h"
 #include "sim/obstacle_course.h"
-#include "sim/random.h"
+#include "base/random.h"
 
 namespace dynav {
 namespace {
@@ -112,7 +112,6 @@ Cell Simulation::goal() const { return state_->world.robot.goal; }
 const std::vector<SensedObstacle>& Simulation::sensed() const { return state_->sensed; }
 const PlanningGrid& Simulation::grid() const { return state_->grid; }
 const RunRecord& Simulation::record() const { return state_->record; }
-RunRecord& Simulation::mutable_record() { return state_->record; }
 RunContext Simulation::run_context() {
   return RunContext{&state_->world, state_->record.run, &state_->course};
 }

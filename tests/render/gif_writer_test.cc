@@ -11,7 +11,7 @@
 #include <string>
 
 #include "dynav/render.h"
-#include "render/example_frames.h"
+#include "example_frames.h"
 #include "render/temp_folder.h"
 
 namespace dynav {

@@ -1,3 +1,5 @@
+// Outcome names (include/dynav/run_record.h): in sim, which produces the
+// records, so that frames and reports above it can name outcomes.
 #include "dynav/run_record.h"
 
 namespace dynav {
