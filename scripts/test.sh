@@ -2,7 +2,8 @@
 # Builds dynav and runs the whole test suite (what .ci/run calls):
 #   1. Release build and suite (./build, gcc), including the pinned runs.csv
 #      digests (scripts/runs_digests.sh); the installed package with the
-#      example plugin, the Python module's pytest; report.html in headless
+#      example plugin, the Python module's pytest; the dynav program built
+#      without the renderer (./build-norender); report.html in headless
 #      Chromium, and a sweep run by GNU parallel and by a one-node Slurm
 #      cluster;
 #   2. a clang Release build of the dynav program alone (./build-clang), whose
@@ -34,6 +35,16 @@ if compgen -G "build/python/dynav/_core*.so" >/dev/null; then
 fi
 step_done "install, plugin and Python"
 # --- end install and plugin
+# --- without the renderer (issue 22): -DDYNAV_BUILD_RENDER=OFF configures,
+# and the dynav program builds, refuses `render` in one line, writes a paper
+# without figures and keeps the pinned digests. Only the program is built
+# (the layers do not depend on the option, the command line does); the
+# whole suite without the renderer passed when the option was made to work.
+bash scripts/configure.sh build-norender -DCMAKE_BUILD_TYPE=Release -DDYNAV_BUILD_RENDER=OFF \
+  -DDYNAV_BUILD_BENCH=OFF -DDYNAV_BUILD_PYTHON=OFF
+cmake --build build-norender -j"$(nproc)" --target dynav
+ctest --test-dir build-norender --output-on-failure -j"$(nproc)" -R '^(NoRender|RunsDigests|Layers)\.'
+step_done "without the renderer"
 # --- sweeps (issue 16): report.html in headless Chromium, and a real
 # single-node Slurm cluster running `dynav sweep --slurm` (docs/SWEEPS.md).
 bash tests/report/report_browser_test.sh build

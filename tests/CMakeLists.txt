@@ -15,6 +15,9 @@ function(dynav_test_executable name sources)
   target_compile_definitions(${name} PRIVATE
     DYNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     DYNAV_EXE="$<TARGET_FILE:dynav>")
+  if(TARGET dynav::render)  # tests of figures skip without the renderer
+    target_compile_definitions(${name} PRIVATE DYNAV_HAVE_RENDER=1)
+  endif()
   add_dependencies(${name} dynav)
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -40,6 +43,13 @@ endforeach()
 set_tests_properties(Layers.UpwardIncludeIsNotFound PROPERTIES
                      PASS_REGULAR_EXPRESSION "sim/energy_guard.h.*(No such file|not found)")
 
+# Built without the renderer (-DDYNAV_BUILD_RENDER=OFF): what dynav render
+# and dynav paper do then.
+if(NOT TARGET dynav::render)
+  add_test(NAME NoRender.RenderRefusesAndPaperWritesNoFigures
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_render_test.sh $<TARGET_FILE:dynav>)
+endif()
+
 # The pinned SHA-256 of runs.csv for two paper worlds (docs/REPRODUCIBILITY.md).
 add_test(NAME RunsDigests.PaperWorldsAt50Runs
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/runs_digests.sh check $<TARGET_FILE:dynav>)
@@ -62,7 +72,8 @@ if(NOT DYNAV_SANITIZE)
   # The installed dynav from an empty folder: `dynav paper --runs 2` finds
   # the installed paper worlds (tests/install_paper_test.sh).
   add_test(NAME Install.PaperRunsFromThePrefixInAnEmptyFolder
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_paper_test.sh ${PROJECT_BINARY_DIR})
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_paper_test.sh ${PROJECT_BINARY_DIR}
+                   $<IF:$<TARGET_EXISTS:dynav_render>,figures,no-figures>)
   # kill -9 at random moments of a run or a sweep, then --resume: the folder
   # byte-identical (issue 26). The full 50-trial probe is
   # scripts/kill_resume_trials.sh's default; CI runs a sample.

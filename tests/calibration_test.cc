@@ -15,9 +15,9 @@
 #include <vector>
 
 #include "cli_runner.h"
-#include "dynav/paper_metrics.h"
-#include "dynav/report_files.h"
-#include "dynav/statistics.h"
+#include "report/paper_metrics.h"
+#include "report/report_files.h"
+#include "report/statistics.h"
 
 namespace dynav::testing {
 namespace {

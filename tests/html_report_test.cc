@@ -1,6 +1,6 @@
 // report.html: the markdown subset dynav writes, rendered to one page with
 // its images inside.
-#include "dynav/html_report.h"
+#include "report/html_report.h"
 
 #include <string>
 

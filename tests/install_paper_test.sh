@@ -4,9 +4,12 @@
 # empty folder must find the installed paper worlds
 # (PREFIX/share/dynav/worlds/paper, with paper_runs.csv) and write the whole
 # report; a dynav that finds no paper worlds must say to give --worlds.
-#   bash tests/install_paper_test.sh BUILD_DIR
+#   bash tests/install_paper_test.sh BUILD_DIR [figures|no-figures]
+# (no-figures: a build without the renderer, whose paper draws none and
+# whose package has no render.h.)
 set -euo pipefail
 build=$(cd "$1" && pwd)
+figures="${2:-figures}"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "install test: $*" >&2; exit 1; }
@@ -26,7 +29,15 @@ done
 grep -q "$work/prefix/share/dynav/worlds/paper/table1-sparse.yaml" out/paper/manifest.json ||
   fail "the manifest names no installed world"
 grep -q "The paper's published metrics:" stdout.txt || fail "paper_runs.csv was not read"
-ls out/paper/table1-sparse/figures/*.png >/dev/null 2>&1 || fail "no figures were drawn"
+if [ "$figures" = figures ]; then
+  ls out/paper/table1-sparse/figures/*.png >/dev/null 2>&1 || fail "no figures were drawn"
+  [ -f "$work/prefix/include/dynav/render.h" ] || fail "render.h is not installed"
+  grep -q "dynav::render" "$work/prefix/lib/cmake/dynav/dynavTargets.cmake" || fail "dynav::render is not exported"
+else
+  [ ! -e "$work/prefix/include/dynav/render.h" ] || fail "render.h is installed without the renderer"
+fi
+# Headers only the command line uses stay in src/.
+[ ! -e "$work/prefix/include/dynav/report_files.h" ] || fail "report_files.h is installed"
 
 # The program alone, without its share/ folder: one clear error naming --worlds.
 mkdir -p "$work/alone/bin" "$work/empty2"

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "dynav/input_error.h"
-#include "dynav/report_files.h"
+#include "report/report_files.h"
 #include "report_test_data.h"
 
 namespace dynav {

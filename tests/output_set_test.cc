@@ -1,7 +1,7 @@
 // Output sets: a folder's files appear together or not at all, and a failure
 // at any phase leaves the old files as they were (the rename phase included,
 // with and without RENAME_EXCHANGE).
-#include "dynav/output_set.h"
+#include "report/output_set.h"
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>

@@ -1,7 +1,7 @@
 // The paper's 80 rows as transcribed (worlds/paper/paper_runs.csv) against
 // the MEAN/AVERAGE rows and rates the paper prints, and the tests that
 // compare them with our runs.
-#include "dynav/paper_metrics.h"
+#include "report/paper_metrics.h"
 
 #include <gtest/gtest.h>
 

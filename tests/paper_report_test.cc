@@ -1,4 +1,4 @@
-#include "dynav/paper_report.h"
+#include "report/paper_report.h"
 
 #include <gtest/gtest.h>
 

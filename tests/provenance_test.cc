@@ -9,7 +9,7 @@
 #include <set>
 
 #include "cli_runner.h"
-#include "dynav/experiment_check.h"
+#include "report/experiment_check.h"
 #include "dynav/input_error.h"
 #include "dynav/world_loader.h"
 
@@ -105,6 +105,9 @@ TEST(Provenance, MapWorldFolderCarriesItsMapAndRepeats) {
 }
 
 TEST(Provenance, MergedPaperAndRenderedFoldersHaveManifestsThatHold) {
+#ifndef DYNAV_HAVE_RENDER
+  GTEST_SKIP() << "dynav is built without its renderer (DYNAV_BUILD_RENDER=OFF)";
+#endif
   const auto dir = FreshTempDir("prov-all");
   const std::string world = kWorld + " --runs 4 --quiet";
   ASSERT_EQ(RunDynav("run " + world + " --shard 1/2 --out " + Quote(dir / "s1")).status, 0);

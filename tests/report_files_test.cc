@@ -1,4 +1,4 @@
-#include "dynav/report_files.h"
+#include "report/report_files.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // SHA-256 against the known answers of FIPS 180-2 (appendix B) and the
 // system's sha256sum.
-#include "dynav/sha256.h"
+#include "report/sha256.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Goldens computed outside the code (python3 with mpmath / exact fractions).
-#include "dynav/statistics.h"
+#include "report/statistics.h"
 
 #include <gtest/gtest.h>
 

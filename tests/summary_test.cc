@@ -1,5 +1,5 @@
 // Goldens are the paper's Table I means and python3 statistics on its rows.
-#include "dynav/summary.h"
+#include "report/summary.h"
 
 #include <gtest/gtest.h>
 

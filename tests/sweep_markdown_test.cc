@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "dynav/sweep_report.h"
+#include "report/sweep_report.h"
 
 namespace dynav {
 namespace {

@@ -47,7 +47,7 @@ struct NamedFile {
 };
 
 // Writes every file into folder (created when missing) as one OutputSet
-// (dynav/output_set.h): either all of them appear or none, and a failure
+// (src/report/output_set.h): either all of them appear or none, and a failure
 // leaves every old file of the folder as it was. Throws std::runtime_error
 // like WriteFileAtomic.
 void WriteFilesAtomic(const std::string& folder, const std::vector<NamedFile>& files);

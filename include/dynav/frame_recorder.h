@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "dynav/frame.h"
@@ -25,6 +26,9 @@ class FrameRecorder : public RunObserver {
   // every = 0 hands out only the final snapshot.
   FrameRecorder(const WorldDef& world, const PlannerDef& planner, int run, int every,
                 FrameSink sink);
+  ~FrameRecorder() override;
+  FrameRecorder(const FrameRecorder&) = delete;
+  FrameRecorder& operator=(const FrameRecorder&) = delete;
 
   void OnTick(const TickView& view) override;
   void OnRunEnd(const RunRecord& record) override;
@@ -33,15 +37,8 @@ class FrameRecorder : public RunObserver {
   static constexpr int kTrailLength = 40;
 
  private:
-  // Moves the obstacles to where they are at `fraction` of the tick whose
-  // samples are given (linear within a substep), extending their trails.
-  void MoveObstacles(const std::vector<BodySample>& samples, double fraction);
-
-  FrameSnapshot frame_;
-  int every_;
-  FrameSink sink_;
-  std::vector<BodySample> last_samples_;
-  int substeps_;
+  struct State;  // the frame so far and the last tick's samples (frame_recorder.cc)
+  std::unique_ptr<State> state_;
 };
 
 }  // namespace dynav

@@ -6,7 +6,7 @@
 #include "cli/arg_parser.h"
 #include "cli/command.h"
 #include "dynav/input_error.h"
-#include "dynav/placement_check.h"
+#include "sim/placement_check.h"
 #include "dynav/world_loader.h"
 
 namespace dynav::cli {

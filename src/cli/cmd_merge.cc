@@ -14,11 +14,11 @@
 #include "cli/shard_merge.h"
 #include "cli/world_outputs.h"
 #include "dynav/atomic_file.h"
-#include "dynav/build_info.h"
-#include "dynav/experiment_check.h"
+#include "report/build_info.h"
+#include "report/experiment_check.h"
 #include "dynav/input_error.h"
-#include "dynav/report_files.h"
-#include "dynav/sha256.h"
+#include "report/report_files.h"
+#include "report/sha256.h"
 #include "dynav/world_loader.h"
 
 namespace dynav::cli {

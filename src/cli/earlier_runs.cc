@@ -5,7 +5,7 @@
 
 #include "cli/run_journal.h"
 #include "dynav/input_error.h"
-#include "dynav/report_files.h"
+#include "report/report_files.h"
 #include "base/text_input.h"
 
 namespace dynav::cli {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "dynav/experiment_check.h"
+#include "report/experiment_check.h"
 #include "dynav/run_record.h"
 #include "dynav/world_def.h"
 

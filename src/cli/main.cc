@@ -5,9 +5,9 @@
 #include <string>
 
 #include "cli/command.h"
-#include "dynav/build_info.h"
+#include "report/build_info.h"
 #include "dynav/input_error.h"
-#include "dynav/manifest.h"
+#include "report/manifest.h"
 
 namespace dynav::cli {
 namespace {

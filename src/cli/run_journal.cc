@@ -9,10 +9,10 @@
 
 #include "base/text_input.h"
 #include "dynav/atomic_file.h"
-#include "dynav/build_info.h"
+#include "report/build_info.h"
 #include "dynav/input_error.h"
-#include "dynav/report_files.h"
-#include "dynav/sha256.h"
+#include "report/report_files.h"
+#include "report/sha256.h"
 #include "dynav/world_writer.h"
 
 namespace dynav::cli {

@@ -4,8 +4,8 @@
 
 #include "base/text_input.h"
 #include "cli/progress_bar.h"
-#include "dynav/report_files.h"
-#include "dynav/sha256.h"
+#include "report/report_files.h"
+#include "report/sha256.h"
 #include "dynav/world_writer.h"
 
 namespace dynav::cli {

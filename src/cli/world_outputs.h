@@ -8,8 +8,8 @@
 
 #include "dynav/atomic_file.h"
 #include "dynav/batch.h"
-#include "dynav/manifest.h"
-#include "dynav/output_set.h"
+#include "report/manifest.h"
+#include "report/output_set.h"
 #include "dynav/run_record.h"
 #include "dynav/world_def.h"
 

@@ -1,4 +1,4 @@
-#include "dynav/html_report.h"
+#include "report/html_report.h"
 
 namespace dynav {
 

@@ -1,10 +1,10 @@
-#include "dynav/experiment_check.h"
+#include "report/experiment_check.h"
 
 #include <filesystem>
 
 #include "base/text_input.h"
 #include "dynav/input_error.h"
-#include "dynav/sha256.h"
+#include "report/sha256.h"
 #include "dynav/world_loader.h"
 #include "dynav/world_writer.h"
 #include "base/random.h"

@@ -1,4 +1,4 @@
-#include "dynav/manifest.h"
+#include "report/manifest.h"
 
 #include <unistd.h>
 
@@ -10,9 +10,9 @@
 #include <thread>
 
 #include "base/text_input.h"
-#include "dynav/build_info.h"
+#include "report/build_info.h"
 #include "dynav/input_error.h"
-#include "dynav/sha256.h"
+#include "report/sha256.h"
 #include "report/json_writer.h"
 
 namespace dynav {

@@ -2,7 +2,7 @@
 #include <tuple>
 
 #include "dynav/input_error.h"
-#include "dynav/report_files.h"
+#include "report/report_files.h"
 
 namespace dynav {
 

@@ -1,4 +1,4 @@
-#include "dynav/output_set.h"
+#include "report/output_set.h"
 
 #include <fcntl.h>
 #include <signal.h>

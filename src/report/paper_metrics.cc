@@ -1,4 +1,4 @@
-#include "dynav/paper_metrics.h"
+#include "report/paper_metrics.h"
 
 #include <algorithm>
 #include <cmath>

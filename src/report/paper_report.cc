@@ -1,10 +1,10 @@
-#include "dynav/paper_report.h"
+#include "report/paper_report.h"
 
 #include <algorithm>
 #include <map>
 
 #include "base/number_format.h"
-#include "dynav/report_files.h"
+#include "report/report_files.h"
 #include "report/find_oracle.h"
 #include "report/json_writer.h"
 

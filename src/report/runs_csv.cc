@@ -7,7 +7,7 @@
 
 #include "base/number_format.h"
 #include "dynav/input_error.h"
-#include "dynav/report_files.h"
+#include "report/report_files.h"
 #include "report/csv.h"
 
 namespace dynav {

@@ -1,5 +1,5 @@
 // OpenSSL stays in this file: the rest of dynav sees hex strings only.
-#include "dynav/sha256.h"
+#include "report/sha256.h"
 
 #include <openssl/evp.h>
 

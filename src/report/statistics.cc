@@ -1,4 +1,4 @@
-#include "dynav/statistics.h"
+#include "report/statistics.h"
 
 #include <algorithm>
 #include <cassert>

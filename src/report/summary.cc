@@ -1,4 +1,4 @@
-#include "dynav/summary.h"
+#include "report/summary.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // summary.json
-#include "dynav/report_files.h"
+#include "report/report_files.h"
 #include "report/json_writer.h"
 
 namespace dynav {

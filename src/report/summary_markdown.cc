@@ -3,7 +3,7 @@
 #include <set>
 
 #include "base/number_format.h"
-#include "dynav/report_files.h"
+#include "report/report_files.h"
 
 namespace dynav {
 namespace {

@@ -1,6 +1,6 @@
 // The console summary `dynav run` prints.
 #include "base/number_format.h"
-#include "dynav/report_files.h"
+#include "report/report_files.h"
 
 namespace dynav {
 

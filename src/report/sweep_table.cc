@@ -1,7 +1,7 @@
-#include "dynav/sweep_report.h"
+#include "report/sweep_report.h"
 
-#include "dynav/report_files.h"
-#include "dynav/statistics.h"
+#include "report/report_files.h"
+#include "report/statistics.h"
 #include "dynav/world_writer.h"
 #include "report/csv.h"
 #include "base/number_format.h"

@@ -24,13 +24,6 @@ FrameSnapshot StartingFrame(const WorldDef& world, const PlannerDef& planner, in
   return frame;
 }
 
-FrameRecorder::FrameRecorder(const WorldDef& world, const PlannerDef& planner, int run, int every,
-                             FrameSink sink)
-    : frame_(StartingFrame(world, planner, run)),
-      every_(every),
-      sink_(std::move(sink)),
-      substeps_(world.physics.substeps) {}
-
 namespace {
 
 // Where a body is at `fraction` of the tick, interpolating between the
@@ -50,60 +43,81 @@ Vec2 PositionAt(const std::vector<BodySample>& samples, bool is_robot, int id, i
 
 }  // namespace
 
-void FrameRecorder::MoveObstacles(const std::vector<BodySample>& samples, double fraction) {
+struct FrameRecorder::State {
+  FrameSnapshot frame;
+  int every;
+  FrameSink sink;
+  std::vector<BodySample> last_samples;
+  int substeps;
+
+  // Moves the obstacles to where they are at `fraction` of the tick whose
+  // samples are given (linear within a substep), extending their trails.
+  void MoveObstacles(const std::vector<BodySample>& samples, double fraction);
+};
+
+FrameRecorder::FrameRecorder(const WorldDef& world, const PlannerDef& planner, int run, int every,
+                             FrameSink sink)
+    : state_(new State{StartingFrame(world, planner, run), every, std::move(sink), {},
+                       world.physics.substeps}) {}
+
+FrameRecorder::~FrameRecorder() = default;
+
+void FrameRecorder::State::MoveObstacles(const std::vector<BodySample>& samples, double fraction) {
   int count = 0;
   for (const BodySample& b : samples) count += !b.is_robot && b.substep == 0;
-  const bool first = frame_.obstacles.size() != static_cast<size_t>(count);
-  frame_.obstacles.resize(static_cast<size_t>(count));
+  const bool first = frame.obstacles.size() != static_cast<size_t>(count);
+  frame.obstacles.resize(static_cast<size_t>(count));
   for (const BodySample& b : samples) {
     if (b.is_robot || b.substep != 0) continue;
-    FrameObstacle& o = frame_.obstacles[static_cast<size_t>(b.id)];
+    FrameObstacle& o = frame.obstacles[static_cast<size_t>(b.id)];
     if (!first) o.trail.push_back(o.position);
-    if (o.trail.size() > static_cast<size_t>(kTrailLength)) o.trail.erase(o.trail.begin());
-    o.position = PositionAt(samples, false, b.id, substeps_, fraction);
+    if (o.trail.size() > static_cast<size_t>(FrameRecorder::kTrailLength)) o.trail.erase(o.trail.begin());
+    o.position = PositionAt(samples, false, b.id, substeps, fraction);
     o.radius = b.radius;
     o.on_collision_course = false;
   }
 }
 
 void FrameRecorder::OnTick(const TickView& view) {
-  MoveObstacles(*view.samples, 0.0);
-  frame_.tick = view.tick;
-  frame_.robot_position = CellCentre(view.robot_cell);
-  frame_.planned_path = view.plan->path;
+  State& s = *state_;
+  s.MoveObstacles(*view.samples, 0.0);
+  s.frame.tick = view.tick;
+  s.frame.robot_position = CellCentre(view.robot_cell);
+  s.frame.planned_path = view.plan->path;
   if (const auto& repulsion = view.plan->diagnostics.repulsion)
-    for (int id : repulsion->collision_course_ids) frame_.obstacles[static_cast<size_t>(id)].on_collision_course = true;
-  for (FrameObstacle& o : frame_.obstacles) o.predicted.clear();
+    for (int id : repulsion->collision_course_ids) s.frame.obstacles[static_cast<size_t>(id)].on_collision_course = true;
+  for (FrameObstacle& o : s.frame.obstacles) o.predicted.clear();
   if (const auto& prediction = view.plan->diagnostics.prediction)
     for (const PredictedObstacle& p : prediction->obstacles)
-      frame_.obstacles[static_cast<size_t>(p.id)].predicted = p.centres;
-  frame_.repulsion_cells.clear();
+      s.frame.obstacles[static_cast<size_t>(p.id)].predicted = p.centres;
+  s.frame.repulsion_cells.clear();
   for (int index : view.cost->touched()) {
-    if (view.cost->Factor(index) != 1.0f) frame_.repulsion_cells.push_back(view.grid->CellOf(index));
+    if (view.cost->Factor(index) != 1.0f) s.frame.repulsion_cells.push_back(view.grid->CellOf(index));
   }
-  if (every_ > 0 && view.tick % every_ == 0) sink_(frame_);
+  if (s.every > 0 && view.tick % s.every == 0) s.sink(s.frame);
 
   // Remember the end of this tick for the next tick or the final frame.
-  last_samples_ = *view.samples;
+  s.last_samples = *view.samples;
   const MoveCommand c = view.plan->command;
   const Vec2 next = CellCentre(Cell{view.robot_cell.x + c.vx, view.robot_cell.y + c.vy});
-  if (frame_.robot_path.empty() || frame_.robot_path.back() != next) frame_.robot_path.push_back(next);
+  if (s.frame.robot_path.empty() || s.frame.robot_path.back() != next) s.frame.robot_path.push_back(next);
 }
 
 void FrameRecorder::OnRunEnd(const RunRecord& record) {
-  frame_.outcome = OutcomeName(record.outcome);
-  frame_.tick = record.iterations;  // the count the tables print
-  frame_.planned_path.clear();
-  for (FrameObstacle& o : frame_.obstacles) o.predicted.clear();
-  if (!last_samples_.empty()) {
+  State& s = *state_;
+  s.frame.outcome = OutcomeName(record.outcome);
+  s.frame.tick = record.iterations;  // the count the tables print
+  s.frame.planned_path.clear();
+  for (FrameObstacle& o : s.frame.obstacles) o.predicted.clear();
+  if (!s.last_samples.empty()) {
     // The last tick ends at its end, or for a crash at the first contact.
     const double fraction =
         record.outcome == Outcome::kCrashed ? record.crash_time - (record.ticks - 1) : 1.0;
-    MoveObstacles(last_samples_, fraction);
-    frame_.robot_position = PositionAt(last_samples_, true, 0, substeps_, fraction);
-    if (record.outcome == Outcome::kCrashed) frame_.robot_path.back() = frame_.robot_position;
+    s.MoveObstacles(s.last_samples, fraction);
+    s.frame.robot_position = PositionAt(s.last_samples, true, 0, s.substeps, fraction);
+    if (record.outcome == Outcome::kCrashed) s.frame.robot_path.back() = s.frame.robot_position;
   }
-  sink_(frame_);
+  s.sink(s.frame);
 }
 
 }  // namespace dynav

@@ -1,4 +1,4 @@
-#include "dynav/placement_check.h"
+#include "sim/placement_check.h"
 
 #include "dynav/simulation.h"
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "dynav/run_record.h"
-#include "dynav/summary.h"
+#include "report/summary.h"
 #include "dynav/world_def.h"
 
 namespace dynav {

@@ -7,7 +7,7 @@
 
 #include "dynav/atomic_file.h"
 #include "dynav/run_record.h"
-#include "dynav/summary.h"
+#include "report/summary.h"
 #include "dynav/world_def.h"
 
 namespace dynav {

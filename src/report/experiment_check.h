@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "dynav/manifest.h"
+#include "report/manifest.h"
 #include "dynav/run_record.h"
 #include "dynav/world_def.h"
 

@@ -7,9 +7,9 @@
 #include <utility>
 #include <vector>
 
-#include "dynav/paper_metrics.h"
+#include "report/paper_metrics.h"
 #include "dynav/run_record.h"
-#include "dynav/summary.h"
+#include "report/summary.h"
 #include "dynav/world_def.h"
 
 namespace dynav {

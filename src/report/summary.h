@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "dynav/run_record.h"
-#include "dynav/statistics.h"
+#include "report/statistics.h"
 #include "dynav/world_def.h"
 
 namespace dynav {
