@@ -86,7 +86,9 @@ endfunction()
 # PlannerRegistrar is kept. A static library keeps only the objects a program
 # refers to; CMake refuses a library linked both whole and plain into one
 # program, so every link of dynav_plan goes through this.
-set(DYNAV_PLAN_LINK "$<LINK_LIBRARY:WHOLE_ARCHIVE,dynav_plan>")
+# By its namespaced name, which is the alias here and the imported target of
+# the installed package (an export keeps the name inside the expression).
+set(DYNAV_PLAN_LINK "$<LINK_LIBRARY:WHOLE_ARCHIVE,dynav::plan>")
 
 # dynav_layer(LAYER [BELOW LAYERS...] [PRIVATE_DEPS TARGETS...] [SOURCES FILES...]):
 # the static library dynav_LAYER (dynav::LAYER) of src/LAYER/*.cc, linking
