@@ -14,8 +14,10 @@ function(dynav_test_executable name sources)
                         nlohmann_json::nlohmann_json ${ARGN})
   target_compile_definitions(${name} PRIVATE
     DYNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    DYNAV_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
     DYNAV_EXE="$<TARGET_FILE:dynav>")
+  if(TARGET dynav::render)  # tests of figures skip without the renderer
+    target_compile_definitions(${name} PRIVATE DYNAV_HAVE_RENDER=1)
+  endif()
   add_dependencies(${name} dynav)
   set_target_properties(${name} PROPERTIES ENABLE_EXPORTS ON)  # plugin_test loads plugins
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
@@ -41,7 +43,27 @@ target_compile_definitions(dynav_tests PRIVATE DYNAV_PLUGIN_DIR="${PROJECT_BINAR
 
 if(TARGET dynav::render)
   file(GLOB DYNAV_RENDER_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/render/*_test.cc)
-  dynav_test_executable(dynav_render_tests "${DYNAV_RENDER_TESTS}" dynav::render)
+  dynav_test_executable(dynav_render_tests "${DYNAV_RENDER_TESTS}" dynav::render dynav_example_frames)
+endif()
+
+# The layers' include roots (CMakeLists.txt, dynav_layer): a lower layer
+# cannot include a higher one's private headers. The same file compiles
+# against sim's root and fails, header not found, against grid's.
+foreach(layer_check IN ITEMS "UpwardIncludeIsNotFound;grid" "IncludeFromTheLayerItselfIsFound;sim")
+  list(GET layer_check 0 check_name)
+  list(GET layer_check 1 check_layer)
+  add_test(NAME Layers.${check_name}
+           COMMAND ${CMAKE_CXX_COMPILER} -std=c++17 -fsyntax-only -I${DYNAV_LAYER_ROOTS}/${check_layer}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/layers/upward_include.cc)
+endforeach()
+set_tests_properties(Layers.UpwardIncludeIsNotFound PROPERTIES
+                     PASS_REGULAR_EXPRESSION "sim/energy_guard.h.*(No such file|not found)")
+
+# Built without the renderer (-DDYNAV_BUILD_RENDER=OFF): what dynav render
+# and dynav paper do then.
+if(NOT TARGET dynav::render)
+  add_test(NAME NoRender.RenderRefusesAndPaperWritesNoFigures
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_render_test.sh $<TARGET_FILE:dynav>)
 endif()
 
 # The pinned SHA-256 of runs.csv for two paper worlds (docs/REPRODUCIBILITY.md).
@@ -66,7 +88,8 @@ if(NOT DYNAV_SANITIZE)
   # The installed dynav from an empty folder: `dynav paper --runs 2` finds
   # the installed paper worlds (tests/install_paper_test.sh).
   add_test(NAME Install.PaperRunsFromThePrefixInAnEmptyFolder
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_paper_test.sh ${PROJECT_BINARY_DIR})
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_paper_test.sh ${PROJECT_BINARY_DIR}
+                   $<IF:$<TARGET_EXISTS:dynav_render>,figures,no-figures>)
   # kill -9 at random moments of a run or a sweep, then --resume: the folder
   # byte-identical (issue 26). The full 50-trial probe is
   # scripts/kill_resume_trials.sh's default; CI runs a sample.

@@ -19,13 +19,13 @@
 #include "cli/sweep_slurm.h"
 #include "cli/world_outputs.h"
 #include "dynav/batch.h"
-#include "dynav/build_info.h"
-#include "dynav/experiment_check.h"
-#include "dynav/html_report.h"
+#include "report/build_info.h"
+#include "report/experiment_check.h"
+#include "report/html_report.h"
 #include "dynav/input_error.h"
-#include "dynav/output_set.h"
-#include "dynav/report_files.h"
-#include "dynav/sweep_report.h"
+#include "report/output_set.h"
+#include "report/report_files.h"
+#include "report/sweep_report.h"
 #include "dynav/world_loader.h"
 #include "base/number_format.h"
 #include "base/text_input.h"
@@ -264,7 +264,7 @@ int SweepCommand(const Args& args) {
     }
     // Summarised as runs.csv stores the runs, like the cells' summaries, so a
     // merge or a resume gives the same sweep.csv as one sweep.
-    result.summary = Summarize(plan.world, ParseRunsCsv(FormatRunsCsv(result.records), "runs.csv"));
+    result.summary = Summarize(plan.world, AsStoredInRunsCsv(result.records));
     results.push_back(std::move(result));
     cell_sources.push_back(std::move(sources));
     if (!stop_note.empty()) break;

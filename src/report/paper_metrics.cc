@@ -1,4 +1,4 @@
-#include "dynav/paper_metrics.h"
+#include "report/paper_metrics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "dynav/input_error.h"
 #include "report/csv.h"
-#include "sim/random.h"
+#include "base/random.h"
 
 namespace dynav {
 namespace {

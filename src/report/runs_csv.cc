@@ -7,7 +7,7 @@
 
 #include "base/number_format.h"
 #include "dynav/input_error.h"
-#include "dynav/report_files.h"
+#include "report/report_files.h"
 #include "report/csv.h"
 
 namespace dynav {
@@ -102,6 +102,19 @@ std::string FormatRunsCsv(const std::vector<RunRecord>& records) {
            std::to_string(TicksToGoal(r)) + "\n";
   }
   return out;
+}
+
+RunRecord AsStoredInRunsCsv(const RunRecord& record) {
+  RunRecord stored = record;
+  for (double* x : {&stored.distance, &stored.min_clearance, &stored.crash_time, &stored.spl})
+    *x = RoundG10(*x);
+  return stored;
+}
+
+std::vector<RunRecord> AsStoredInRunsCsv(const std::vector<RunRecord>& records) {
+  std::vector<RunRecord> stored = Sorted(records);
+  for (RunRecord& r : stored) r = AsStoredInRunsCsv(r);
+  return stored;
 }
 
 std::vector<RunRecord> ParseRunsCsv(const std::string& text, const std::string& file_name) {

@@ -2,7 +2,7 @@
 #include <tuple>
 
 #include "base/number_format.h"
-#include "dynav/report_files.h"
+#include "report/report_files.h"
 
 namespace dynav {
 
