@@ -1,16 +1,25 @@
 #!/usr/bin/env bash
 # gcc and clang must give the same runs.csv, byte for byte: builds the dynav
-# program alone with clang in ./build-clang (Release; no tests or benchmarks,
-# to keep it short), runs the four paper worlds at RUNS runs
+# program alone with clang in ./build-clang (Release; only the program, to
+# keep it short), runs the four paper worlds at RUNS runs
 # (default 200) with it and with ./build/dynav (gcc, scripts/build.sh), and
 # compares. Exits 1 on any difference. See docs/REPRODUCIBILITY.md.
+#
+# The clang build is also the build without the renderer
+# (-DDYNAV_BUILD_RENDER=OFF, issue 22): it configures, the program builds,
+# refuses `render` in one line, writes a paper without figures, keeps the
+# pinned digests, and the layers' include roots hold (the tests of those
+# families need only the program). runs.csv does not depend on the option:
+# `dynav run` draws nothing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs="${1:-200}"
 
-CXX=clang++ bash scripts/configure.sh build-clang -DCMAKE_BUILD_TYPE=Release -DDYNAV_BUILD_TESTS=OFF \
-  -DDYNAV_BUILD_BENCH=OFF -DDYNAV_BUILD_RENDER=ON  # the command links the renderer
+CXX=clang++ bash scripts/configure.sh build-clang -DCMAKE_BUILD_TYPE=Release -DDYNAV_BUILD_TESTS=ON \
+  -DDYNAV_BUILD_BENCH=OFF -DDYNAV_BUILD_RENDER=OFF -DDYNAV_BUILD_PYTHON=OFF
 cmake --build build-clang -j"$(nproc)" --target dynav
+ctest --test-dir build-clang --output-on-failure -j"$(nproc)" -R '^(NoRender|RunsDigests|Layers)\.'
+
 
 compiler() { sed -n 's/^CMAKE_CXX_COMPILER:[A-Z]*=//p' "$1/CMakeCache.txt"; }
 gcc_cxx="$(compiler build)"

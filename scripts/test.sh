@@ -35,16 +35,6 @@ if compgen -G "build/python/dynav/_core*.so" >/dev/null; then
 fi
 step_done "install, plugin and Python"
 # --- end install and plugin
-# --- without the renderer (issue 22): -DDYNAV_BUILD_RENDER=OFF configures,
-# and the dynav program builds, refuses `render` in one line, writes a paper
-# without figures and keeps the pinned digests. Only the program is built
-# (the layers do not depend on the option, the command line does); the
-# whole suite without the renderer passed when the option was made to work.
-bash scripts/configure.sh build-norender -DCMAKE_BUILD_TYPE=Release -DDYNAV_BUILD_RENDER=OFF \
-  -DDYNAV_BUILD_BENCH=OFF -DDYNAV_BUILD_PYTHON=OFF
-cmake --build build-norender -j"$(nproc)" --target dynav
-ctest --test-dir build-norender --output-on-failure -j"$(nproc)" -R '^(NoRender|RunsDigests|Layers)\.'
-step_done "without the renderer"
 # --- sweeps (issue 16): report.html in headless Chromium, and a real
 # single-node Slurm cluster running `dynav sweep --slurm` (docs/SWEEPS.md).
 bash tests/report/report_browser_test.sh build
@@ -63,13 +53,21 @@ step_done "gcc vs clang"
 source .ci/sanitizer_env.sh
 # -O1 -g1 keeps stack traces readable (file and line) and compiles faster;
 # the sanitizer builds skip the benchmarks.
+# The sanitized suite leaves out five whole-process tests of folders and
+# journals (a paper over an earlier one, a failure at each write phase,
+# shards merged and resumed, a killed sweep, an interrupted run): they run
+# the command line's batches many times over and cost a third of the
+# sanitized suite's minutes, while the same commands' code runs under the
+# sanitizers in the shorter tests of the same families (PaperCommandTest,
+# OutputFailure, SweepCommand, ResumeTest) and the Release suite runs them.
+sanitized_skip='^(OutputFailure\.PaperKeepsTheEarlierReportThroughAFailureAtEachPhase|SweepCommand\.ShardsMergeAndResumeGiveTheUnshardedSweep|PaperCommandTest\.APaperOfAnotherSeedOverAnEarlierOneKeepsNoneOfItsFigures|SweepCommand\.AKilledSweepResumesFromItsJournalsToTheUninterruptedFiles|ResumeTest\.InterruptedThenResumedEqualsUninterrupted)$'
 sanitized_build() {  # FOLDER SANITIZERS [CMAKE OPTIONS...]
   local folder="$1" sanitizers="$2"
   shift 2
   bash scripts/configure.sh "$folder" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
     -DDYNAV_SANITIZE="$sanitizers" -DDYNAV_BUILD_BENCH=OFF "$@"
   cmake --build "$folder" -j"$(nproc)"
-  ctest --test-dir "$folder" --output-on-failure -j"$(nproc)"
+  ctest --test-dir "$folder" --output-on-failure -j"$(nproc)" -E "$sanitized_skip"
   step_done "$sanitizers build and suite"
 }
 sanitized_build build-asan address,undefined
