@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 namespace dynav {
@@ -37,10 +38,18 @@ void InflateStatic(double robot_radius, PlanningGrid* grid) {
   }
   // Static cells: every cell within reach of one (collected first, so the
   // cells marked here are not taken for static ones).
+  // memchr over the bytes finds them in the same row-major order as a cell
+  // by cell loop, at a fraction of its cost (every run does this).
   std::vector<Cell> statics;
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      if (grid->IsStatic(Cell{x, y})) statics.push_back(Cell{x, y});
+  const auto* bytes = reinterpret_cast<const unsigned char*>(grid->data());
+  const size_t count = static_cast<size_t>(grid->size());
+  const auto kStaticByte = static_cast<unsigned char>(CellState::kStatic);
+  for (size_t i = 0; i < count; ++i) {
+    const void* found = std::memchr(bytes + i, kStaticByte, count - i);
+    if (found == nullptr) break;
+    i = static_cast<size_t>(static_cast<const unsigned char*>(found) - bytes);
+    statics.push_back(grid->CellOf(static_cast<int>(i)));
+  }
   const int reach = static_cast<int>(std::ceil(r + 0.5));
   for (const Cell s : statics) {
     for (int y = std::max(0, s.y - reach); y <= std::min(h - 1, s.y + reach); ++y)

@@ -18,6 +18,9 @@ void SearchState::TracePath(int width, int end, bool jumps, const float* factors
   int straight = 0;
   int diagonal = 0;
   int index = end;
+  // Without factors every move costs at least 1, so g bounds the cells: one
+  // allocation instead of a push_back regrowth per tick (A's whole path).
+  if (factors == nullptr) cells->reserve(cells->size() + static_cast<size_t>(nodes_[end].g) + 2);
   for (;;) {
     cells->push_back(Cell{index % width, index / width});
     const int direction = nodes_[index].key & kDirectionMask;
