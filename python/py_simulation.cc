@@ -120,10 +120,11 @@ void BindSimulation(py::module_& m) {
       }, py::arg("velocity"), "Plays one tick; returns 'running', 'reached', 'crashed' or 'timeout'. A move outside max_speed "
       "raises ValueError and plays nothing (dynav.run ends such a run 'invalid' instead).")
       .def_property_readonly("done", [](const PySimulation& s) { return s.sim.done(); })
-      .def_property_readonly("record", [](const PySimulation& s) -> py::object {
+      .def_property_readonly("record", [](PySimulation& s) -> py::object {
         if (!s.sim.done()) return py::none();
         dynav::RunRecord r = s.sim.record();
-        r.spl = dynav::Spl(dynav::FreeShortestDistance(s.sim.world()), r);  // as RunBatch sets it
+        if (s.shortest < 0.0) s.shortest = dynav::FreeShortestDistance(s.sim.world());
+        r.spl = dynav::Spl(s.shortest, r);  // as RunBatch sets it
         return RecordDict(r);
       })
       // Pickled and copied as (world, planner, run, label, moves): the run is

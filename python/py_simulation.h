@@ -26,6 +26,9 @@ struct PySimulation {
   py::object grid;
   int obstacles_tick = -1;
   int grid_tick = -1;
+  // The world's obstacle-free shortest distance, for the record's SPL:
+  // found on the first read of .record, not on every one.
+  double shortest = -1.0;
 };
 
 }  // namespace dynav_python

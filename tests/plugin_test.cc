@@ -113,6 +113,20 @@ TEST(PluginTest, DynavRunLoadsAPluginFromTheCommandLine) {
   EXPECT_EQ(bad.err, kPluginDir + "/empty_plugin.so: error: registers no planner type\n");
 }
 
+// dynav sweep --plugin: every cell plays the plugin's planner.
+TEST(PluginTest, DynavSweepLoadsAPluginFromTheCommandLine) {
+  const auto out = testing::FreshTempDir("plugin-sweep");
+  const testing::CliResult sweep = testing::RunDynav(
+      "sweep --plugin " + testing::Quote(kGreedy) +
+      " examples/greedy_planner/greedy.yaml --vary obstacles.count=0,2 --runs 2 --no-plots -q --out " +
+      testing::Quote(out));
+  ASSERT_EQ(sweep.status, 0) << sweep.err;
+  const std::string table = testing::ReadFile(out / "sweep.csv");
+  size_t rows = 0;
+  for (size_t at = table.find(",G,"); at != std::string::npos; at = table.find(",G,", at + 1)) ++rows;
+  EXPECT_EQ(rows, 2u) << table;
+}
+
 // A plugin cannot cheat: five cells a tick at max_speed 1 ends every run
 // invalid, in runs.csv and in a warning, and the robot never moved.
 TEST(PluginTest, AnOverLimitCommandFromAPluginEndsTheRunInvalid) {

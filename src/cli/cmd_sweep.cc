@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "cli/arg_parser.h"
+#include "cli/plugin_option.h"
 #include "cli/earlier_runs.h"
 #include "cli/interrupt.h"
 #include "cli/run_journal.h"
@@ -67,6 +68,7 @@ struct CellPlan {
 struct SweepOptions {
   std::string world_path;
   std::vector<std::string> vary;
+  std::vector<std::string> plugins;  // --plugin, loaded before the world is read
   long long runs = 0, seed = -1, jobs = 1, slurm = 0;
   std::string planners, out = "out/sweep", shard;
   bool resume = false, quiet = false, merge = false, no_plots = false;
@@ -103,6 +105,8 @@ std::vector<CellPlan> PlanCells(const SweepOptions& o, const std::vector<SweepAx
 std::vector<std::string> SharedArgs(const SweepOptions& o) {
   std::vector<std::string> args = {fs::absolute(o.world_path).lexically_normal().string()};
   for (const std::string& v : o.vary) args.insert(args.end(), {"--vary", v});
+  for (const std::string& p : o.plugins)
+    args.insert(args.end(), {"--plugin", fs::absolute(p).lexically_normal().string()});
   if (o.runs > 0) args.insert(args.end(), {"--runs", std::to_string(o.runs)});
   if (o.seed >= 0) args.insert(args.end(), {"--seed", std::to_string(o.seed)});
   if (!o.planners.empty()) args.insert(args.end(), {"--planners", o.planners});
@@ -190,9 +194,11 @@ int SweepCommand(const Args& args) {
                 1, 10000);
   parser.AddFlag("--no-plots", &o.no_plots, "skip the plots (sweep.csv and report.html are still written)");
   parser.AddFlag("-q,--quiet", &o.quiet, "no progress bar");
+  AddPluginOption(&parser, &o.plugins);
   std::vector<std::string> positionals;
   parser.AddPositionals("WORLD.yaml", &positionals, "the world file (with --merge, then the shard folders)");
   if (!parser.Parse(args)) return kExitOk;
+  LoadPlugins(o.plugins);
   if (positionals.empty()) throw InputError("dynav", "sweep needs a WORLD.yaml (see dynav sweep --help)");
   if (o.vary.empty()) throw InputError("dynav", "sweep needs at least one --vary KEY=VALUES (see dynav sweep --help)");
   o.world_path = positionals.front();
