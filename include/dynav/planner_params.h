@@ -13,6 +13,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <typeinfo>
 #include <vector>
 
@@ -91,19 +92,19 @@ class AnyPlannerParams {
       static const T defaults;
       return defaults;
     }
-    return Cast<T>(value_.get());
+    return Cast<T>(get());
   }
   // The parameters as T to change, made from T's defaults while empty.
   template <typename T>
   T& Mutable() {
     if (!value_) value_ = std::make_unique<T>();
-    return const_cast<T&>(Cast<T>(value_.get()));
+    return Cast<T>(get());
   }
 
  private:
-  template <typename T>
-  static const T& Cast(const PlannerParams* p) {
-    const T* typed = dynamic_cast<const T*>(p);
+  template <typename T, typename Params>  // Params: PlannerParams, const or not
+  static auto& Cast(Params* p) {
+    auto* typed = dynamic_cast<std::conditional_t<std::is_const_v<Params>, const T, T>*>(p);
     if (typed == nullptr)
       throw std::logic_error(std::string("a planner's parameters are ") + typeid(*p).name() + ", not " +
                              typeid(T).name());

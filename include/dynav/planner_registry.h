@@ -52,6 +52,10 @@ const PlannerRegistration* FindPlannerType(const std::string& type);
 // Every registered type, by name.
 std::vector<const PlannerRegistration*> PlannerTypes();
 
+// A copy of def's parameters, or registration's defaults when def has none:
+// what the checks and the writer walk.
+std::unique_ptr<PlannerParams> ParamsOrDefaults(const PlannerDef& def, const PlannerRegistration& registration);
+
 // The keys a type's parameters name, in the order world.yaml writes them.
 std::vector<std::string> ParamKeys(const PlannerRegistration& registration);
 

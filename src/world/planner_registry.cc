@@ -50,6 +50,10 @@ std::vector<const PlannerRegistration*> PlannerTypes() {
   return types;
 }
 
+std::unique_ptr<PlannerParams> ParamsOrDefaults(const PlannerDef& def, const PlannerRegistration& registration) {
+  return def.params.empty() ? registration.make_params() : def.params.get()->Clone();
+}
+
 std::vector<std::string> ParamKeys(const PlannerRegistration& registration) {
   KeyList list;
   registration.make_params()->Visit(list);

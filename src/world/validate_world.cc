@@ -158,7 +158,7 @@ void CheckPlanner(const Checker& check, const PlannerDef& p) {
   if (type == nullptr) check.Fail(at + ".type", "'" + p.type + "' is not a registered planner type");
   check.Real(at + ".safety_margin", p.sensing.safety_margin, 0, false);
   check.Real(at + ".sensing_radius", p.sensing.sensing_radius, 0, true);
-  const std::unique_ptr<PlannerParams> params = p.params.empty() ? type->make_params() : p.params.get()->Clone();
+  const std::unique_ptr<PlannerParams> params = ParamsOrDefaults(p, *type);
   const std::unique_ptr<PlannerParams> defaults = type->make_params();
   if (typeid(*params) != typeid(*defaults))
     check.Fail(at, "holds the parameters of another type than its type " + p.type);

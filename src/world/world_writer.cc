@@ -78,15 +78,10 @@ void AddPlanner(const PlannerDef& p, FieldList* f) {
   f->Add({"planners", p.name, "type"}, p.type);
   f->Add({"planners", p.name, "safety_margin"}, Number(p.sensing.safety_margin));
   f->Add({"planners", p.name, "sensing_radius"}, Number(p.sensing.sensing_radius));
-  std::unique_ptr<PlannerParams> params;
-  if (!p.params.empty()) {
-    params = p.params.get()->Clone();
-  } else if (const PlannerRegistration* type = FindPlannerType(p.type)) {
-    params = type->make_params();
-  }
-  if (!params) return;  // an unregistered type: ValidateWorld reports it
+  const PlannerRegistration* type = FindPlannerType(p.type);
+  if (type == nullptr) return;  // an unregistered type: ValidateWorld reports it
   ParamWriter writer(at, f);
-  params->Visit(writer);
+  ParamsOrDefaults(p, *type)->Visit(writer);
 }
 
 }  // namespace
