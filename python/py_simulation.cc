@@ -67,6 +67,69 @@ py::tuple State(const PySimulation& s) {
                         s.sim.planner().name, moves);
 }
 
+py::list CellList(const std::vector<dynav::Cell>& cells) {
+  py::list out;
+  for (const dynav::Cell& c : cells) out.append(py::make_tuple(c.x, c.y));
+  return out;
+}
+
+py::dict OverlayDict(const dynav::Overlay& overlay) {
+  py::dict d;
+  d["label"] = overlay.label;
+  d["kind"] = dynav::OverlayKindName(overlay.kind);
+  switch (overlay.kind) {
+    case dynav::OverlayKind::kCells:
+      d["cells"] = CellList(overlay.cells);
+      break;
+    case dynav::OverlayKind::kPaths: {
+      py::list paths;
+      for (const dynav::OverlayPath& path : overlay.paths) {
+        py::list points;
+        for (const dynav::Vec2& p : path.points) points.append(py::make_tuple(p.x(), p.y()));
+        py::dict entry;
+        entry["points"] = points;
+        entry["end_radius"] = path.end_radius;
+        paths.append(entry);
+      }
+      d["paths"] = paths;
+      break;
+    }
+    case dynav::OverlayKind::kDisks: {
+      py::list disks;
+      for (const dynav::OverlayDisk& disk : overlay.disks)
+        disks.append(py::make_tuple(disk.centre.x(), disk.centre.y(), disk.radius));
+      d["disks"] = disks;
+      break;
+    }
+  }
+  return d;
+}
+
+// What the Simulation's planner would do now (Simulation.plan).
+py::dict Plan(PySimulation& s) {
+  if (s.sim.done()) throw py::value_error("Simulation.plan: the run has ended (" +
+                                          std::string(dynav::OutcomeName(s.sim.record().outcome)) + ")");
+  if (!s.planner) {
+    s.planner = dynav::CreatePlanner(s.def);
+    s.planner->StartRun(s.sim.run_context());
+    s.cost = std::make_unique<dynav::CostLayer>(s.sim.grid().size());
+  }
+  const dynav::PlanOutput plan = s.planner->Plan(s.sim.grid(), s.sim.robot(), s.sim.sensed(), s.sim.goal(), s.cost.get());
+  py::dict d;
+  d["command"] = py::make_tuple(plan.command.vx, plan.command.vy);
+  d["path"] = CellList(plan.path);
+  py::list overlays;
+  for (const dynav::Overlay& overlay : plan.diagnostics.overlays) overlays.append(OverlayDict(overlay));
+  d["overlays"] = overlays;
+  py::dict counters;
+  for (const dynav::CounterIncrement& c : plan.diagnostics.counters) {
+    const py::str name(c.name);
+    counters[name] = (counters.contains(name) ? counters[name].cast<long long>() : 0) + c.by;
+  }
+  d["counters"] = counters;
+  return d;
+}
+
 }  // namespace
 
 PySimulation::PySimulation(WorldPtr w, const dynav::PlannerDef& d, int run, const std::string& label)
@@ -119,6 +182,14 @@ void BindSimulation(py::module_& m) {
         return s.Step(CommandArg(velocity, s.sim.robot().max_speed, "Simulation.step"));
       }, py::arg("velocity"), "Plays one tick; returns 'running', 'reached', 'crashed' or 'timeout'. A move outside max_speed "
       "raises ValueError and plays nothing (dynav.run ends such a run 'invalid' instead).")
+      .def("plan", &Plan,
+           "What the Simulation's planner (the world's planner named at construction) would command now, "
+           "without playing it: a dict with 'command' (vx, vy), 'path' (the cells it means to cross, robot "
+           "cell first), 'overlays' (each a dict with 'label', 'kind' and its shapes: 'cells' [(x, y)], "
+           "'paths' [{'points': [(x, y)], 'end_radius'}] or 'disks' [(x, y, radius)]: what frames draw) and "
+           "'counters' (this tick's increments of the planner's counters). The planner is made at the first "
+           "call and keeps its state between calls, as in a run; step(plan()['command']) plays the "
+           "planner's own run. ValueError once the run has ended.")
       .def_property_readonly("done", [](const PySimulation& s) { return s.sim.done(); })
       .def_property_readonly("record", [](PySimulation& s) -> py::object {
         if (!s.sim.done()) return py::none();

@@ -4,6 +4,7 @@
 
 #include <pybind11/pybind11.h>
 
+#include <memory>
 #include <vector>
 
 #include "args.h"
@@ -29,6 +30,10 @@ struct PySimulation {
   // The world's obstacle-free shortest distance, for the record's SPL:
   // found on the first read of .record, not on every one.
   double shortest = -1.0;
+  // def's planner for .plan(), made (and started on the run) at its first
+  // call; a copy or an unpickled Simulation makes its own afresh.
+  std::unique_ptr<dynav::Planner> planner;
+  std::unique_ptr<dynav::CostLayer> cost;
 };
 
 }  // namespace dynav_python

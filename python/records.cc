@@ -22,7 +22,8 @@ py::dict RecordDict(const RunRecord& r) {
   d["distance"] = r.distance;
   d["min_clearance"] = r.min_clearance;
   d["crash_time"] = r.crash_time;
-  d["repulsion_ticks"] = r.repulsion_ticks;
+  // The planner's own counters, each a runs.csv column (RunRecord::counters).
+  for (const auto& [name, value] : r.counters) d[py::str(name)] = value;
   if (r.hit == RunRecord::kHitNone)
     d["hit"] = py::none();
   else if (r.hit == RunRecord::kHitStatic)

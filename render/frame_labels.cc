@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,12 +29,21 @@ constexpr LegendEntry kCommonLegend[] = {
     {Swatch::kOutline, kScopeColour, "local scope"},
     {Swatch::kSquare, kStaticCellColour, "static"},
 };
-constexpr LegendEntry kRepulsionEntry{Swatch::kShade, kRepulsionColour, "repulsion"};
-constexpr LegendEntry kPredictedEntry{Swatch::kDashedLine, kPredictedColour, "predicted"};
+// The swatch that stands for an overlay of each kind.
+Swatch OverlaySwatch(OverlayKind kind) {
+  switch (kind) {
+    case OverlayKind::kCells:
+      return Swatch::kShade;
+    case OverlayKind::kPaths:
+      return Swatch::kDashedLine;
+    case OverlayKind::kDisks:
+      return Swatch::kOutline;
+  }
+  return Swatch::kShade;
+}
 
-// The frame's legend: the common entries, then the planner's own elements
-// by its type (or by what this frame draws, for a type of one's own), each
-// with the label it has in this frame.
+// The frame's legend: the common entries, then the planner's overlays in the
+// order it hands them out, each with the label it has in this frame.
 std::vector<std::pair<LegendEntry, std::string>> LegendOf(const FrameSnapshot& frame) {
   // The final frame draws the obstacles where the run ended, after the
   // robot's whole path: say so, or a path seems to run through one.
@@ -41,13 +51,8 @@ std::vector<std::pair<LegendEntry, std::string>> LegendOf(const FrameSnapshot& f
   std::vector<std::pair<LegendEntry, std::string>> legend;
   for (const LegendEntry& entry : kCommonLegend)
     legend.emplace_back(entry, final_frame && entry.final_label != nullptr ? entry.final_label : entry.label);
-  const bool repulsion = frame.legend_repulsion || !frame.repulsion_cells.empty();
-  const bool predicted = frame.legend_predicted ||
-                         std::any_of(frame.obstacles.begin(), frame.obstacles.end(),
-                                     [](const FrameObstacle& o) { return !o.predicted.empty(); });
-  // Before "static", as the line has always read.
-  if (repulsion) legend.insert(legend.end() - 1, {kRepulsionEntry, kRepulsionEntry.label});
-  if (predicted) legend.emplace_back(kPredictedEntry, kPredictedEntry.label);
+  for (const Overlay& overlay : frame.overlays)
+    legend.emplace_back(LegendEntry{OverlaySwatch(overlay.kind), OverlayColour(frame, overlay), ""}, overlay.label);
   return legend;
 }
 
@@ -109,6 +114,24 @@ int DrawSwatch(Swatch swatch, Rgba colour, int x, int top, int side, Image* imag
 }
 
 }  // namespace
+
+Rgba OverlayColour(const FrameSnapshot& frame, const Overlay& overlay) {
+  int before = 0;  // overlays of the same kind ahead of this one
+  for (const Overlay& other : frame.overlays) {
+    if (&other == &overlay) break;
+    before += other.kind == overlay.kind;
+  }
+  auto pick = [before](const auto& colours) { return colours[before % std::size(colours)]; };
+  switch (overlay.kind) {
+    case OverlayKind::kCells:
+      return pick(kCellOverlayColours);
+    case OverlayKind::kPaths:
+      return pick(kPathOverlayColours);
+    case OverlayKind::kDisks:
+      return pick(kDiskOverlayColours);
+  }
+  return pick(kCellOverlayColours);
+}
 
 Rgba OutcomeColour(const std::string& outcome) {
   if (outcome == "reached") return kReachedColour;

@@ -13,6 +13,10 @@ namespace dynav {
 // The colour in which an outcome ("reached", "crashed", "timeout") is written.
 Rgba OutcomeColour(const std::string& outcome);
 
+// The colour of one of frame.overlays: the n-th overlay of its kind takes
+// the n-th colour of its kind's list (dynav/render.h), cycling.
+Rgba OverlayColour(const FrameSnapshot& frame, const Overlay& overlay);
+
 void DrawLabels(const FrameSnapshot& frame, const FrameLayout& layout, TextDrawer* title,
                 TextDrawer* legend, Image* image);
 

@@ -81,15 +81,16 @@ class FigurePainter {
     Begin();
     PaintGrid();
     PaintStaticCells();
-    PaintRepulsion();
+    PaintCellOverlays();
     PaintWalls();
     PaintScope();
     PaintPlannedPath();
     PaintTrails();
-    PaintPredicted();
+    PaintPathOverlays();
     PaintRobotPath();
     PaintStartAndGoal();
     PaintObstacles();
+    PaintDiskOverlays();
     PaintRobot();
   }
 
@@ -164,11 +165,21 @@ class FigurePainter {
     Gl().End();
   }
 
-  void PaintRepulsion() const {
-    SetColour(kRepulsionColour);
-    Gl().Begin(GL_QUADS);
-    for (const Cell& cell : frame_.repulsion_cells) CellVertices(cell.x, cell.y);
-    Gl().End();
+  // Each overlay of `kind` with its colour (OverlayColour).
+  template <typename PaintOne>
+  void ForEachOverlay(OverlayKind kind, PaintOne paint_one) const {
+    for (const Overlay& overlay : frame_.overlays)
+      if (overlay.kind == kind) paint_one(overlay, OverlayColour(frame_, overlay));
+  }
+
+  // Shaded cells, under everything but the grid and the static cells.
+  void PaintCellOverlays() const {
+    ForEachOverlay(OverlayKind::kCells, [&](const Overlay& overlay, Rgba colour) {
+      SetColour(colour);
+      Gl().Begin(GL_QUADS);
+      for (const Cell& cell : overlay.cells) CellVertices(cell.x, cell.y);
+      Gl().End();
+    });
   }
 
   // The border walls, just outside the arena.
@@ -234,28 +245,30 @@ class FigurePainter {
     Gl().End();
   }
 
-  // Planner C's predicted obstacle centres: a dashed line over its horizon
-  // and a thin ring where it expects the disk at the horizon's end.
-  void PaintPredicted() const {
-    Gl().Enable(GL_LINE_STIPPLE);
-    Gl().LineStipple(std::max(1, static_cast<int>(std::lround(Px(2)))), 0x3333);
-    Gl().LineWidth(static_cast<float>(std::max(1.0, Px(1.5))));
-    SetColour(kPredictedColour);
-    for (const FrameObstacle& obstacle : frame_.obstacles) {
-      if (obstacle.predicted.size() < 2) continue;
-      Gl().Begin(GL_LINE_STRIP);
-      for (const Vec2& p : obstacle.predicted) Gl().Vertex2d(layout_.X(p.x()), layout_.Y(p.y()));
+  // Dashed polylines (e.g. C's predicted obstacle centres over its
+  // horizon), each with a thin ring of its end_radius at its end.
+  void PaintPathOverlays() const {
+    ForEachOverlay(OverlayKind::kPaths, [&](const Overlay& overlay, Rgba colour) {
+      Gl().Enable(GL_LINE_STIPPLE);
+      Gl().LineStipple(std::max(1, static_cast<int>(std::lround(Px(2)))), 0x3333);
+      Gl().LineWidth(static_cast<float>(std::max(1.0, Px(1.5))));
+      SetColour(colour);
+      for (const OverlayPath& path : overlay.paths) {
+        if (path.points.size() < 2) continue;
+        Gl().Begin(GL_LINE_STRIP);
+        for (const Vec2& p : path.points) Gl().Vertex2d(layout_.X(p.x()), layout_.Y(p.y()));
+        Gl().End();
+      }
+      Gl().Disable(GL_LINE_STIPPLE);
+      Gl().Begin(GL_QUADS);
+      for (const OverlayPath& path : overlay.paths) {
+        if (path.points.size() < 2 || path.end_radius <= 0.0) continue;
+        const Vec2& end = path.points.back();
+        const double radius = std::max(path.end_radius * layout_.cell_px, 1.0);
+        AnnulusVertices(layout_.X(end.x()), layout_.Y(end.y()), radius - std::max(1.0, Px(1)), radius);
+      }
       Gl().End();
-    }
-    Gl().Disable(GL_LINE_STIPPLE);
-    Gl().Begin(GL_QUADS);
-    for (const FrameObstacle& obstacle : frame_.obstacles) {
-      if (obstacle.predicted.size() < 2) continue;
-      const Vec2& end = obstacle.predicted.back();
-      const double radius = std::max(obstacle.radius * layout_.cell_px, 1.0);
-      AnnulusVertices(layout_.X(end.x()), layout_.Y(end.y()), radius - std::max(1.0, Px(1)), radius);
-    }
-    Gl().End();
+    });
   }
 
   void PaintRobotPath() const {
@@ -281,21 +294,29 @@ class FigurePainter {
     Gl().End();
   }
 
-  // Red disks; those on a collision course (B's test) get a dark ring.
+  // Red disks.
   void PaintObstacles() const {
+    SetColour(kObstacleColour);
     Gl().Begin(GL_QUADS);
     for (const FrameObstacle& obstacle : frame_.obstacles) {
-      const double cx = layout_.X(obstacle.position.x());
-      const double cy = layout_.Y(obstacle.position.y());
       const double radius = std::max(obstacle.radius * layout_.cell_px, 1.0);
-      SetColour(kObstacleColour);
-      AnnulusVertices(cx, cy, 0, radius);
-      if (obstacle.on_collision_course) {
-        SetColour(kObstacleAlertColour);
-        AnnulusVertices(cx, cy, radius, radius + std::max(1.5, Px(2.5)));
-      }
+      AnnulusVertices(layout_.X(obstacle.position.x()), layout_.Y(obstacle.position.y()), 0, radius);
     }
     Gl().End();
+  }
+
+  // A ring just outside each disk (e.g. B's obstacles on a collision course).
+  void PaintDiskOverlays() const {
+    ForEachOverlay(OverlayKind::kDisks, [&](const Overlay& overlay, Rgba colour) {
+      SetColour(colour);
+      Gl().Begin(GL_QUADS);
+      for (const OverlayDisk& disk : overlay.disks) {
+        const double radius = std::max(disk.radius * layout_.cell_px, 1.0);
+        AnnulusVertices(layout_.X(disk.centre.x()), layout_.Y(disk.centre.y()), radius,
+                        radius + std::max(1.5, Px(2.5)));
+      }
+      Gl().End();
+    });
   }
 
   // The true disk, but never smaller than a few pixels so it stays visible.

@@ -24,8 +24,12 @@ GifPalette::GifPalette() {
   // In priority order: where two entries share a lookup cell, the earlier wins.
   std::vector<Rgba> exact;
   for (Rgba c : kNamedColours) exact.push_back(c);
-  exact.push_back(BlendOver(kRepulsionColour, kBackgroundColour));
-  exact.push_back(BlendOver(kRepulsionColour, kGridColour));
+  for (Rgba c : kPathOverlayColours) exact.push_back(Opaque(c));
+  for (Rgba c : kDiskOverlayColours) exact.push_back(Opaque(c));
+  for (Rgba c : kCellOverlayColours) {
+    exact.push_back(BlendOver(c, kBackgroundColour));
+    exact.push_back(BlendOver(c, kGridColour));
+  }
   colours_ = exact;
   for (Rgba c : kNamedColours) {
     for (int alpha : {64, 128, 192}) {

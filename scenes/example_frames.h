@@ -57,6 +57,8 @@ inline FrameSnapshot MovingObstaclesFrame(int tick, int count = 5, int trail_len
   const Cell robot = CellAt(frame.robot_position);
   for (int i = 0; robot.x + i <= 98; ++i) frame.planned_path.push_back(Cell{robot.x + i, robot.y + i});
 
+  Overlay shaded{"repulsion", OverlayKind::kCells};
+  Overlay course{"on course", OverlayKind::kDisks};
   for (int k = 0; k < count && k < 10; ++k) {
     FrameObstacle obstacle;
     obstacle.radius = 1.5;
@@ -67,8 +69,8 @@ inline FrameSnapshot MovingObstaclesFrame(int tick, int count = 5, int trail_len
     const Vec2 velocity =
         obstacle.position - ObstacleAt(kObstacles[k], obstacle.radius, 100, 100, tick - 1);
     const Vec2 d = frame.robot_position - obstacle.position;
-    obstacle.on_collision_course = d.dot(velocity) > 0 && d.norm() < 8;
-    if (obstacle.on_collision_course) {
+    if (d.dot(velocity) > 0 && d.norm() < 8) {
+      course.disks.push_back(OverlayDisk{obstacle.position, obstacle.radius});
       // Cells within 3 of the robot on the obstacle's side.
       const Vec2 towards = obstacle.position - frame.robot_position;
       for (int dy = -3; dy <= 3; ++dy) {
@@ -76,13 +78,14 @@ inline FrameSnapshot MovingObstaclesFrame(int tick, int count = 5, int trail_len
           const Cell c{robot.x + dx, robot.y + dy};
           if (dx * towards.x() + dy * towards.y() > 0 && c.x >= 0 && c.y >= 0 && c.x < 100 &&
               c.y < 100) {
-            frame.repulsion_cells.push_back(c);
+            shaded.cells.push_back(c);
           }
         }
       }
     }
     frame.obstacles.push_back(obstacle);
   }
+  frame.overlays = {std::move(shaded), std::move(course)};
   return frame;
 }
 

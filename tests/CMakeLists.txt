@@ -19,6 +19,14 @@ function(dynav_test_executable name sources)
     target_compile_definitions(${name} PRIVATE DYNAV_HAVE_RENDER=1)
   endif()
   add_dependencies(${name} dynav)
+  # Under the sanitizers the test code itself is not instrumented (it links
+  # the runtime, and the library it calls is): instrumenting the test
+  # batches made them compile 3.5 times slower (user time of one batch, 97 s
+  # against 27 s; docs/PERFORMANCE.md), the largest part of the sanitized
+  # build, while the checks that matter are those in the code under test.
+  if(DYNAV_SANITIZE)
+    target_compile_options(${name} PRIVATE -fno-sanitize=all)
+  endif()
   set_target_properties(${name} PROPERTIES ENABLE_EXPORTS ON)  # plugin_test loads plugins
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+#include <string>
+#include <vector>
+
 #include "sim_fixtures.h"
 #include "plan/apf_planner.h"
 
@@ -43,27 +47,30 @@ TEST(FrameRecorderTest, ReachedFrameEndsOnTheGoalWithTheWholePath) {
   EXPECT_EQ(last.robot_position, CellCentre(Cell{97, 97}));  // 48 moves of (2, 2)
 }
 
-// The legend follows the planner's type, not what a frame happens to show.
-TEST(FrameRecorderTest, LegendFlagsFollowThePlannersType) {
-  const WorldDef world = testing::OpenArena(1);
-  for (const PlannerDef& planner : world.planners) {
-    SCOPED_TRACE(planner.name);
-    std::vector<FrameSnapshot> frames;
-    FrameRecorder recorder(world, planner, 0, 0, [&](const FrameSnapshot& f) { frames.push_back(f); });
-    SimulateRun(world, planner, 0, &recorder);
-    ASSERT_EQ(frames.size(), 1u);
-    EXPECT_EQ(frames[0].legend_repulsion, planner.type == "astar-apf");
-    EXPECT_FALSE(frames[0].legend_predicted);
-  }
+// A frame carries the planner's own overlays by label, whatever they show;
+// the final frame keeps the labels (for the legend) and drops the shapes.
+TEST(FrameRecorderTest, FramesCarryThePlannersOwnOverlays) {
+  WorldDef world = testing::OpenArena(1);
   PlannerDef c;
   c.name = "C";
   c.type = "predictive";
-  std::vector<FrameSnapshot> frames;
-  FrameRecorder recorded(world, c, 0, 0, [&](const FrameSnapshot& f) { frames.push_back(f); });
-  SimulateRun(world, c, 0, &recorded);
-  ASSERT_EQ(frames.size(), 1u);
-  EXPECT_TRUE(frames[0].legend_predicted);
-  EXPECT_FALSE(frames[0].legend_repulsion);
+  world.planners.push_back(c);
+  const std::map<std::string, std::vector<std::string>> labels = {
+      {"astar", {}}, {"astar-apf", {"repulsion", "on course"}}, {"predictive", {"predicted"}}};
+  for (const PlannerDef& planner : world.planners) {
+    SCOPED_TRACE(planner.name);
+    std::vector<FrameSnapshot> frames;
+    FrameRecorder recorder(world, planner, 0, 1, [&](const FrameSnapshot& f) { frames.push_back(f); });
+    SimulateRun(world, planner, 0, &recorder);
+    ASSERT_GE(frames.size(), 2u);
+    for (const FrameSnapshot& frame : frames) {
+      std::vector<std::string> names;
+      for (const Overlay& overlay : frame.overlays) names.push_back(overlay.label);
+      EXPECT_EQ(names, labels.at(planner.type));
+    }
+    for (const Overlay& overlay : frames.back().overlays)
+      EXPECT_TRUE(overlay.cells.empty() && overlay.paths.empty() && overlay.disks.empty());
+  }
 }
 
 }  // namespace

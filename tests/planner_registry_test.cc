@@ -48,6 +48,37 @@ class PatientPlanner : public Planner {
 
 const PlannerRegistrar kPatient(RegistrationOf<PatientParams, PatientPlanner>("test-patient"));
 
+// Counts its waits and moves with counters its registration declares; with
+// count_undeclared it also counts one it does not declare.
+struct CountingParams final : PlannerParamsOf<CountingParams> {
+  int count_undeclared = 0;
+  void Visit(ParamVisitor& v) override { v.Integer("count_undeclared", &count_undeclared, 0, 1); }
+};
+class CountingPlanner : public PatientPlanner {
+ public:
+  explicit CountingPlanner(const PlannerDef& def)
+      : PatientPlanner(WithPatience(def)), undeclared_(def.Params<CountingParams>().count_undeclared == 1) {}
+  PlanOutput Plan(const PlanningGrid& grid, const RobotState& robot, const std::vector<SensedObstacle>& obstacles,
+                  Cell goal, CostLayer* cost) override {
+    PlanOutput out = PatientPlanner::Plan(grid, robot, obstacles, goal, cost);
+    const bool waits = out.command.vx == 0 && out.command.vy == 0;
+    out.diagnostics.counters.push_back(CounterIncrement{waits ? "waits" : "moves_made"});
+    if (undeclared_) out.diagnostics.counters.push_back(CounterIncrement{"surprise"});
+    return out;
+  }
+
+ private:
+  static PlannerDef WithPatience(PlannerDef def) {
+    auto patient = std::make_unique<PatientParams>();
+    patient->patience = 3;
+    def.params = AnyPlannerParams(std::move(patient));
+    return def;
+  }
+  bool undeclared_;
+};
+const PlannerRegistrar kCounting(
+    RegistrationOf<CountingParams, CountingPlanner>("test-counting", {"waits", "moves_made"}));
+
 const char* kPatientWorld =
     "name: patient\n"
     "arena: {width: 20, height: 20}\n"
@@ -68,6 +99,46 @@ TEST(PlannerRegistryTest, TypesAreListedByName) {
   EXPECT_THROW(RegisterPlanner(RegistrationOf<NoParams, PatientPlanner>("astar")), std::logic_error);
   EXPECT_THROW(RegisterPlanner(PlannerRegistration{"incomplete", nullptr, nullptr}), std::logic_error);
   EXPECT_EQ(ParamKeys(*FindPlannerType("test-patient")), (std::vector<std::string>{"patience", "mood"}));
+}
+
+// A type's counters are the run's: summed over its ticks into the record,
+// named by its registration, and a world's counter columns are its
+// planners' counters by name.
+TEST(PlannerRegistryTest, ATypesCountersAreSummedIntoItsRecords) {
+  WorldDef world = LoadWorldFromString(
+      "name: counting\n"
+      "arena: {width: 20, height: 20}\n"
+      "robot: {start: [1, 1], goal: [6, 3]}\n"
+      "obstacles: {count: 0}\n"
+      "planners:\n"
+      "  K: {type: test-counting}\n"
+      "  B: {type: astar-apf}\n",
+      "counting.yaml");
+  EXPECT_EQ(CounterNames(world), (std::vector<std::string>{"moves_made", "repulsion_ticks", "waits"}));
+  const RunRecord record = SimulateRun(world, world.planners[0], 0);
+  EXPECT_EQ(record.outcome, Outcome::kReached);
+  // Three waits, then 5 + 2 moves one cell at a time.
+  EXPECT_EQ(record.counters, (std::vector<std::pair<std::string, long long>>{{"waits", 3}, {"moves_made", 7}}));
+  EXPECT_EQ(CounterValue(record, "moves_made"), record.moves - 3);
+  EXPECT_EQ(CounterValue(record, "repulsion_ticks"), 0);  // not K's
+  // B's counter is there from the first tick, 0 in a world without threats.
+  EXPECT_EQ(SimulateRun(world, world.planners[1], 0).counters,
+            (std::vector<std::pair<std::string, long long>>{{"repulsion_ticks", 0}}));
+
+  world.planners[0].MutableParams<CountingParams>().count_undeclared = 1;
+  try {
+    SimulateRun(world, world.planners[0], 0);
+    FAIL() << "an undeclared counter was counted";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("'surprise'"), std::string::npos) << e.what();
+  }
+  for (const char* bad : {"", "Waits", "two words", "9lives", "distance", "hit", "message"}) {
+    EXPECT_FALSE(IsCounterName(bad)) << bad;
+    EXPECT_THROW(RegisterPlanner(RegistrationOf<NoParams, PatientPlanner>("test-bad-counter", {bad})),
+                 std::logic_error)
+        << bad;
+  }
+  EXPECT_TRUE(IsCounterName("moves_made2"));
 }
 
 TEST(PlannerRegistryTest, AWorldFileFindsARegisteredTypeAndItsKeys) {

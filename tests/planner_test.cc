@@ -87,6 +87,22 @@ TEST(FarthestReachableMoveTest, RandomPathsGiveLegalMoves) {
   }
 }
 
+// Whether B's repulsion was on in this plan: it counts the tick.
+bool RepulsionOn(const PlanOutput& plan) {
+  for (const CounterIncrement& c : plan.diagnostics.counters)
+    if (std::string(c.name) == "repulsion_ticks") return true;
+  return false;
+}
+
+// The overlay of plan labelled label; fails the test when there is none.
+const Overlay& OverlayOf(const PlanOutput& plan, const std::string& label) {
+  for (const Overlay& overlay : plan.diagnostics.overlays)
+    if (overlay.label == label) return overlay;
+  ADD_FAILURE() << "no overlay '" << label << "'";
+  static const Overlay none;
+  return none;
+}
+
 TEST(PlannerTest, WithoutThreatsBPlansLikeA) {
   PlanningGrid grid(40, 40);
   CostLayer cost(grid.size());
@@ -97,14 +113,16 @@ TEST(PlannerTest, WithoutThreatsBPlansLikeA) {
   const std::vector<SensedObstacle> away = {{0, Vec2(10.5, 10.5), Vec2(1, 1), 1.5}};
   const PlanOutput pa = a->Plan(grid, robot, away, Cell{30, 30}, &cost);
   const PlanOutput pb = b->Plan(grid, robot, away, Cell{30, 30}, &cost);
-  EXPECT_FALSE(pb.diagnostics.repulsion.has_value());
+  EXPECT_FALSE(RepulsionOn(pb));
+  EXPECT_TRUE(OverlayOf(pb, "on course").disks.empty());
   // Both searched the open grid and found the goal; B's repulsion stayed off.
   for (const PlanOutput* p : {&pa, &pb}) {
     ASSERT_TRUE(p->diagnostics.search.has_value());
     EXPECT_EQ(p->diagnostics.search->status, SearchStatus::kFound);
     EXPECT_GE(p->diagnostics.search->expanded, 1);
   }
-  EXPECT_FALSE(pa.diagnostics.repulsion.has_value());
+  EXPECT_TRUE(pa.diagnostics.overlays.empty());  // A draws nothing of its own
+  EXPECT_TRUE(pa.diagnostics.counters.empty());
   EXPECT_TRUE(cost.empty());
   EXPECT_EQ(pa.path.size(), pb.path.size());
   EXPECT_EQ(pa.command.vx, pb.command.vx);
@@ -128,8 +146,13 @@ TEST(PlannerTest, BShadesItsLocalScopeAndLeavesTheAwayConeCheapest) {
   // A threat coming from the east, straight at the robot.
   const std::vector<SensedObstacle> threat = {{3, Vec2(25.5, 20.5), Vec2(-1, 0), 1.5}};
   const PlanOutput out = b->Plan(grid, robot, threat, Cell{38, 20}, &cost);
-  ASSERT_TRUE(out.diagnostics.repulsion.has_value());
-  ASSERT_EQ(out.diagnostics.repulsion->collision_course_ids, std::vector<int>{3});
+  ASSERT_TRUE(RepulsionOn(out));
+  // The threat is ringed where it is, and the shaded cells are the cost layer's.
+  const Overlay& course = OverlayOf(out, "on course");
+  ASSERT_EQ(course.disks.size(), 1u);
+  EXPECT_EQ(course.disks[0].centre, Vec2(25.5, 20.5));
+  EXPECT_EQ(course.disks[0].radius, 1.5);
+  EXPECT_EQ(OverlayOf(out, "repulsion").cells.size(), cost.touched().size());
   EXPECT_GE(cost.min_factor(), 1.0f);  // the heuristic stays admissible
   // Only the cells the robot can reach this tick (v_max 1: the 3 x 3 block)
   // are shaded; every one of them is within rho0 = 6 of the threat's surface.
@@ -171,7 +194,7 @@ TEST(PlannerTest, BTakesASideStepWhenTheDetourCostsLessThanTheShading) {
   // north or east costs 1 (2.86 + less repulsion) and 1 more later on.
   auto b = CreatePlanner(def);
   const PlanOutput aside = b->Plan(grid, robot, threat, Cell{38, 38}, &cost);
-  EXPECT_TRUE(aside.diagnostics.repulsion.has_value());
+  EXPECT_TRUE(RepulsionOn(aside));
   EXPECT_EQ(std::abs(aside.command.vx) + std::abs(aside.command.vy), 1)
       << aside.command.vx << "," << aside.command.vy;
   // The paper worlds' reading, eq. (4) over the reachable cells: the cheapest
@@ -250,12 +273,12 @@ TEST(PlannerTest, BsLocalSearchAndForceReadingsStepAwayFromTheThreat) {
   // goal's unit pull, so the robot steps west.
   b_params.repulsion = ApfRepulsion::kForce;
   const PlanOutput fled = CreatePlanner(def)->Plan(grid, robot, threat, Cell{38, 20}, &cost);
-  EXPECT_TRUE(fled.diagnostics.repulsion.has_value());
+  EXPECT_TRUE(RepulsionOn(fled));
   EXPECT_EQ(fled.command.vx, -1);
   EXPECT_EQ(fled.command.vy, 0);
   // Without a threat B is A, whatever its reading.
   const PlanOutput free = CreatePlanner(def)->Plan(grid, robot, {}, Cell{38, 20}, &cost);
-  EXPECT_FALSE(free.diagnostics.repulsion.has_value());
+  EXPECT_FALSE(RepulsionOn(free));
   EXPECT_EQ(free.command.vx, 1);
   // Local search (eq. 4) on the cost layer: every cell but the away cone's
   // costs 1 / 0.2 = 5 per unit, so the cheapest f = g + h is a step west

@@ -102,7 +102,7 @@ TEST(RunsCsvTest, RoundTrip) {
     EXPECT_TRUE(parsed[i].min_clearance == clearance ||
                 std::abs(parsed[i].min_clearance - clearance) <= 1e-9 * std::abs(clearance));
     EXPECT_EQ(parsed[i].crash_time, sorted[i].crash_time);
-    EXPECT_EQ(parsed[i].repulsion_ticks, sorted[i].repulsion_ticks);
+    EXPECT_EQ(CounterValue(parsed[i], "repulsion_ticks"), CounterValue(sorted[i], "repulsion_ticks"));
     EXPECT_EQ(parsed[i].hit, sorted[i].hit);
   }
 }
@@ -171,7 +171,7 @@ TEST(RunsCsvTest, AsStoredInRunsCsvIsTheTextRoundTrip) {
     r.distance = number();
     r.min_clearance = number();
     r.crash_time = number();
-    r.repulsion_ticks = i % 13;
+    r.counters = {{"repulsion_ticks", i % 13}};
     r.spl = std::min(1.0, std::abs(number()));
     if (std::isinf(r.spl)) r.spl = 1.0;
     r.plan_us_mean = 1.5 * i;
@@ -186,9 +186,9 @@ TEST(RunsCsvTest, AsStoredInRunsCsvIsTheTextRoundTrip) {
     const RunRecord& a = stored[i];
     const RunRecord& b = parsed[i];
     EXPECT_EQ(std::tie(a.world, a.planner, a.run, a.seed, a.outcome, a.crashed, a.iterations, a.moves,
-                       a.ticks, a.repulsion_ticks, a.hit),
+                       a.ticks, a.counters, a.hit),
               std::tie(b.world, b.planner, b.run, b.seed, b.outcome, b.crashed, b.iterations, b.moves,
-                       b.ticks, b.repulsion_ticks, b.hit)) << i;
+                       b.ticks, b.counters, b.hit)) << i;
     for (auto field : {&RunRecord::distance, &RunRecord::min_clearance, &RunRecord::crash_time, &RunRecord::spl})
       EXPECT_TRUE(SameBits(a.*field, b.*field)) << i << ": " << a.*field << " vs " << b.*field;
     // runs.csv has no timings: the function keeps them (the reader leaves 0).
@@ -241,6 +241,44 @@ TEST(RunsCsvTest, WrongHeaderIsLineOne) {
   EXPECT_EQ(ParseError("world,planner,run\nw,A,0\n").line(), 1);
   EXPECT_EQ(ParseError("").line(), 1);
   EXPECT_TRUE(ParseRunsCsv(std::string(kHeader) + "\r\n", "x").empty());  // CRLF tolerated
+}
+
+// The counter columns sit between crash_time and hit, one per counter any
+// record has, by name; a planner without one writes 0 there.
+TEST(RunsCsvTest, CounterColumnsAreEveryRecordsCountersByName) {
+  RunRecord a;
+  a.world = "w";
+  a.planner = "A";
+  RunRecord x = a;
+  x.planner = "X";
+  x.counters = {{"zeta_count", 5}, {"alpha_count", 2}};
+  const std::string none = FormatRunsCsv({a});
+  EXPECT_EQ(Lines(none)[0],
+            "world,planner,run,seed,outcome,crashed,iterations,moves,ticks,distance,min_clearance,crash_time,"
+            "hit,spl,ticks_to_goal");
+  const std::vector<std::string> both = Lines(FormatRunsCsv({x, a}));
+  EXPECT_EQ(both[0],
+            "world,planner,run,seed,outcome,crashed,iterations,moves,ticks,distance,min_clearance,crash_time,"
+            "alpha_count,zeta_count,hit,spl,ticks_to_goal");
+  EXPECT_EQ(both[1], "w,A,0,0,timeout,0,0,0,0,0,inf,-1,0,0,,0,-1");
+  EXPECT_EQ(both[2], "w,X,0,0,timeout,0,0,0,0,0,inf,-1,2,5,,0,-1");
+  // Read back, every record has every column.
+  const std::vector<RunRecord> parsed = ParseRunsCsv(FormatRunsCsv({x, a}), "runs.csv");
+  ASSERT_EQ(parsed.size(), 2u);
+  EXPECT_EQ(parsed[0].counters, (std::vector<std::pair<std::string, long long>>{{"alpha_count", 0}, {"zeta_count", 0}}));
+  EXPECT_EQ(CounterValue(parsed[1], "zeta_count"), 5);
+  EXPECT_EQ(FormatRunsCsv(parsed), FormatRunsCsv({x, a}));
+}
+
+TEST(RunsCsvTest, CounterColumnsMustBeSnakeCaseAndUnique) {
+  const std::string head =
+      "world,planner,run,seed,outcome,crashed,iterations,moves,ticks,distance,min_clearance,crash_time,";
+  for (const char* counters : {"Bad,", "a b,", "x,x,", "distance,", "hit,hit,"}) {
+    const InputError e = ParseError(head + counters + "hit,spl,ticks_to_goal\n");
+    EXPECT_EQ(e.line(), 1) << counters;
+    EXPECT_NE(std::string(e.what()).find("[counters,]"), std::string::npos) << e.what();
+  }
+  EXPECT_TRUE(ParseRunsCsv(head + "a1_b,hit,spl,ticks_to_goal\n", "x").empty());
 }
 
 TEST(TimingsCsvTest, FormatsAndFillsMatchingRecords) {

@@ -54,7 +54,7 @@ inline RunRecord MakeRecord(const std::string& planner, int run, const PaperCell
   r.min_clearance = cell.crashed ? 0.0 : 0.25 + 0.01 * run;
   r.crash_time = cell.crashed ? r.moves + 0.375 : -1.0;
   r.hit = cell.crashed ? run % 3 : RunRecord::kHitNone;  // an obstacle id
-  r.repulsion_ticks = planner == "B" ? run % 7 : 0;
+  if (planner == "B") r.counters = {{"repulsion_ticks", run % 7}};
   r.plan_us_mean = 12.5 + run;
   r.plan_us_max = 40.0 + run;
   return r;

@@ -28,7 +28,7 @@ void ExpectSameRun(const RunRecord& a, const RunRecord& b) {
   EXPECT_EQ(a.distance, b.distance);
   EXPECT_EQ(a.min_clearance, b.min_clearance);
   EXPECT_EQ(a.crash_time, b.crash_time);
-  EXPECT_EQ(a.repulsion_ticks, b.repulsion_ticks);
+  EXPECT_EQ(a.counters, b.counters);
   EXPECT_EQ(a.hit, b.hit);
 }
 
@@ -41,19 +41,19 @@ TEST(SimulationApiTest, SteppingByHandIsSimulateRun) {
       Simulation sim(world, def, run);
       std::unique_ptr<Planner> planner = CreatePlanner(def);
       CostLayer cost(sim.grid().size());
-      int repulsion = 0;
+      long long repulsion = 0;
       int steps = 0;
       while (!sim.done()) {
         EXPECT_EQ(sim.tick(), steps);
         const PlanOutput plan = planner->Plan(sim.grid(), sim.robot(), sim.sensed(), sim.goal(), &cost);
-        repulsion += plan.diagnostics.repulsion ? 1 : 0;
+        for (const CounterIncrement& c : plan.diagnostics.counters) repulsion += c.by;
         const bool done = sim.Step(plan.command);
         ++steps;
         EXPECT_EQ(done, sim.done());
       }
       // The planner's own column, which SimulateRun counts from its plans.
       RunRecord record = sim.record();
-      record.repulsion_ticks = repulsion;
+      if (def.type == "astar-apf") record.counters = {{"repulsion_ticks", repulsion}};
       EXPECT_EQ(sim.tick(), expected.ticks);
       ExpectSameRun(record, expected);
     }

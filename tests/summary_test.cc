@@ -39,7 +39,9 @@ TEST(SummarizeTest, ReproducesThePaperTableOneMeans) {
   EXPECT_NEAR(b.iterations_all.mean, 131.35, 1e-12);
   EXPECT_NEAR(b.distance_all.mean, 174.6321, 1e-4);
   EXPECT_EQ(b.crashed, 1);
-  EXPECT_NEAR(b.mean_repulsion_ticks, 57.0 / 20.0, 1e-12);  // sum of run % 7 over 0..19
+  ASSERT_EQ(b.mean_counters.size(), 1u);
+  EXPECT_EQ(b.mean_counters[0].first, "repulsion_ticks");
+  EXPECT_NEAR(b.mean_counters[0].second, 57.0 / 20.0, 1e-12);  // sum of run % 7 over 0..19
   // Every fixture run has a finite clearance (crashed runs 0).
   EXPECT_EQ(a.min_clearance.n, 20);
 }

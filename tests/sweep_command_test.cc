@@ -202,7 +202,9 @@ size_t JournalRows(const fs::path& folder) {
   std::error_code missing;
   for (const auto& entry : fs::directory_iterator(JournalsOf(folder), missing)) {
     std::istringstream in(ReadFile(entry.path()));
-    for (std::string line; std::getline(in, line);) rows += !line.empty() && line[0] != '#';
+    // Past the fingerprint (#) and runs.csv's header (world,...), a row per run.
+    for (std::string line; std::getline(in, line);)
+      rows += !line.empty() && line[0] != '#' && line.rfind("world,", 0) != 0;
   }
   return rows;
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dynav/geometry.h"
+#include "dynav/overlay.h"
 
 namespace dynav {
 
@@ -15,10 +16,6 @@ struct FrameObstacle {
   Vec2 position = Vec2::Zero();
   double radius = 1.5;
   std::vector<Vec2> trail;  // earlier centres, oldest first
-  bool on_collision_course = false;  // B's test fired for it this tick
-  // Planner C's prediction of its centre, now and at the end of each tick
-  // of its horizon; empty for other planners and unsensed obstacles.
-  std::vector<Vec2> predicted;
 };
 
 struct FrameSnapshot {
@@ -37,17 +34,13 @@ struct FrameSnapshot {
   Cell goal;
 
   // The robot's local scope (cells reachable this tick, Chebyshev radius
-  // v_max around it) and the cells algorithm B shaded with repulsion.
+  // v_max around it).
   int scope_radius = 1;
-  std::vector<Cell> repulsion_cells;
   // The plan of this tick, robot cell first (may be empty).
   std::vector<Cell> planned_path;
-
-  // What the legend names besides the elements every planner has, set from
-  // the planner's type (a frame that happens to shade nothing still names
-  // B's shading; C's never does): B's repulsion shading, C's predictions.
-  bool legend_repulsion = false;
-  bool legend_predicted = false;
+  // The planner's own overlays of this tick (dynav/overlay.h), each named in
+  // the legend; the final frame keeps their labels and drops their shapes.
+  std::vector<Overlay> overlays;
 
   // Labels.
   std::string world_name;

@@ -12,7 +12,7 @@
 namespace dynav {
 
 // The frame before run `run`'s first tick: the arena, start, goal, names,
-// the legend the planner's type calls for and the robot at its start; no
+// and the robot at its start; no overlays (the planner has not planned) and no
 // obstacles (the caller adds what it has seen).
 FrameSnapshot StartingFrame(const WorldDef& world, const PlannerDef& planner, int run);
 

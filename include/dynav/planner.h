@@ -11,6 +11,7 @@
 #include "dynav/cost_layer.h"
 #include "dynav/geometry.h"
 #include "dynav/obstacle_future.h"
+#include "dynav/overlay.h"
 #include "dynav/planning_grid.h"
 #include "dynav/robot_state.h"
 #include "dynav/search_status.h"
@@ -20,31 +21,25 @@
 
 namespace dynav {
 
-// What a planner may report about how it chose, beyond the command. Only the
-// planners that have such a figure fill it; the frame code and SimulateRun
-// (B's repulsion_ticks) read it (docs/EMBEDDING.md, "A planner of one's own").
+// What a planner may report about how it chose, beyond the command, in
+// terms no layer around it needs to understand: the frame code draws the
+// overlays, SimulateRun sums the counters into the run's record (each a
+// runs.csv column), Python hands both out (docs/EMBEDDING.md, "Overlays and
+// counters").
 struct SearchDiagnostics {
   SearchStatus status = SearchStatus::kNoPath;
   int expanded = 0;  // nodes taken off the open list
 };
-struct RepulsionDiagnostics {
-  // The obstacles on a collision course this tick, by id (never empty).
-  std::vector<int> collision_course_ids;
-};
-// Where a planner expects an obstacle to be: its centre now, then at the
-// end of each tick ahead.
-struct PredictedObstacle {
-  int id = 0;  // obstacle index in the world
-  std::vector<Vec2> centres;
-};
-
-struct PredictionDiagnostics {
-  std::vector<PredictedObstacle> obstacles;  // every sensed obstacle
+// This tick's increment of one of the counters the planner's registration
+// declares (PlannerRegistration::counters).
+struct CounterIncrement {
+  const char* name = "";  // a declared counter's name
+  long long by = 1;
 };
 struct PlanDiagnostics {
-  std::optional<SearchDiagnostics> search;        // planners that search the grid (A, B, C, O)
-  std::optional<RepulsionDiagnostics> repulsion;  // B, on the ticks its repulsion is on
-  std::optional<PredictionDiagnostics> prediction;  // C: the motion it planned against
+  std::optional<SearchDiagnostics> search;  // planners that search the grid
+  std::vector<Overlay> overlays;            // every overlay of the planner, each tick
+  std::vector<CounterIncrement> counters;   // the counters this tick adds to
 };
 
 struct PlanOutput {
@@ -83,8 +78,7 @@ class Planner {
   // grid holds the static cells and the margins of the sensed obstacles
   // (marked with the planner's SensingDef). cost is scratch the caller owns,
   // one per run and the grid's size: a planner that shapes costs (B) resets
-  // and writes it, and the frame code draws the cells it touched; any other
-  // planner may ignore it. It stays an argument, not part of a context
+  // and writes it; any other planner may ignore it. It stays an argument, not part of a context
   // struct, so that planners written against the first interface compile.
   virtual PlanOutput Plan(const PlanningGrid& grid, const RobotState& robot,
                           const std::vector<SensedObstacle>& obstacles, Cell goal,

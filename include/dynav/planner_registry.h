@@ -30,22 +30,27 @@ struct PlannerRegistration {
   // The type's parameters at their defaults (NoParams for a type without keys).
   std::function<std::unique_ptr<PlannerParams>()> make_params;
   PlannerFactory create;
+  // The per-run counters its planners report (PlanDiagnostics::counters),
+  // e.g. "repulsion_ticks": each becomes a column of runs.csv and a mean of
+  // the summaries. Names are lower_snake_case.
+  std::vector<std::string> counters;
   std::string origin = "built in";  // or the plugin file it came from
 };
 
 // The registration of a planner class P constructed from a PlannerDef, whose
 // parameters are Params.
 template <typename Params, typename P>
-PlannerRegistration RegistrationOf(std::string type) {
+PlannerRegistration RegistrationOf(std::string type, std::vector<std::string> counters = {}) {
   PlannerRegistration r;
   r.type = std::move(type);
+  r.counters = std::move(counters);
   r.make_params = [] { return std::make_unique<Params>(); };
   r.create = [](const PlannerDef& def) -> std::unique_ptr<Planner> { return std::make_unique<P>(def); };
   return r;
 }
 
-// Adds a type; throws std::logic_error when its name is taken or it lacks
-// make_params or create.
+// Adds a type; throws std::logic_error when its name is taken, it lacks
+// make_params or create, or a counter's name fails IsCounterName.
 void RegisterPlanner(PlannerRegistration registration);
 // The registration of type, or null.
 const PlannerRegistration* FindPlannerType(const std::string& type);
@@ -55,6 +60,14 @@ std::vector<const PlannerRegistration*> PlannerTypes();
 // A copy of def's parameters, or registration's defaults when def has none:
 // what the checks and the writer walk.
 std::unique_ptr<PlannerParams> ParamsOrDefaults(const PlannerDef& def, const PlannerRegistration& registration);
+
+// Whether name may name a counter: lower_snake_case (a letter first) and
+// none of runs.csv's other columns (nor "message", a key of Python's records).
+bool IsCounterName(const std::string& name);
+
+// The counters of the world's planners, each once, by name: the counter
+// columns of its runs.csv. Types nobody registered declare none.
+std::vector<std::string> CounterNames(const WorldDef& world);
 
 // The keys a type's parameters name, in the order world.yaml writes them.
 std::vector<std::string> ParamKeys(const PlannerRegistration& registration);

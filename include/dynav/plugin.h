@@ -18,7 +18,9 @@
 
 // Raised whenever a type a plugin shares with dynav changes its layout or
 // meaning (PlannerDef, PlannerParams, Planner, PlanOutput, RunContext, ...).
-#define DYNAV_PLUGIN_ABI 1
+// 2 (2026-12-18): generic PlanDiagnostics (overlays, counters), counters in
+// PlannerRegistration.
+#define DYNAV_PLUGIN_ABI 2
 
 namespace dynav {
 

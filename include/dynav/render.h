@@ -50,6 +50,13 @@ inline constexpr Rgba kScopeColour{148, 103, 189, 255};       // local scope out
 inline constexpr Rgba kRepulsionColour{0, 200, 0, 90};        // B's shaded cells
 inline constexpr Rgba kPlannedPathColour{120, 180, 255, 255}; // dashed plan
 inline constexpr Rgba kPredictedColour{227, 119, 194, 255};   // C's predicted obstacle paths
+
+// The colours of a planner's overlays (dynav/overlay.h): the n-th overlay of
+// a kind in a frame takes the n-th colour of its kind, cycling. The first of
+// each are the paper planners' (B's shading and rings, C's predictions).
+inline constexpr Rgba kCellOverlayColours[] = {kRepulsionColour, {255, 190, 0, 90}, {0, 150, 255, 90}};
+inline constexpr Rgba kPathOverlayColours[] = {kPredictedColour, {23, 190, 207, 255}, {140, 86, 75, 255}};
+inline constexpr Rgba kDiskOverlayColours[] = {kObstacleAlertColour, {255, 127, 14, 255}, {44, 44, 160, 255}};
 inline constexpr Rgba kTextColour{0, 0, 0, 255};
 inline constexpr Rgba kReachedColour{0, 140, 0, 255};
 inline constexpr Rgba kCrashedColour{200, 0, 0, 255};
@@ -113,9 +120,10 @@ class FrameRenderer {
 };
 
 // The labels of the figure's legend, left to right: the elements every
-// planner has, B's "repulsion" and C's "predicted" only for those planners
-// (frame.legend_*), and in the final frame "obstacle at the end + trail",
-// since it draws the obstacles where the run ended.
+// planner has (in the final frame "obstacle at the end + trail", since it
+// draws the obstacles where the run ended), then the label of each of the
+// planner's overlays (frame.overlays), e.g. B's "repulsion" and "collision
+// course", C's "predicted".
 std::vector<std::string> FrameLegend(const FrameSnapshot& frame);
 
 // Writes image as an 8-bit RGB PNG (zlib level 1, no row filters). The file

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <limits>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace dynav {
 
@@ -18,6 +20,10 @@ const char* OutcomeName(Outcome outcome);
 bool ParseOutcome(const std::string& name, Outcome* outcome);
 // Whether a run with this outcome counts as a failure: crashed or invalid.
 bool IsFailure(Outcome outcome);
+
+struct RunRecord;
+// The value of record's counter `name`; 0 when the record has none of it.
+long long CounterValue(const RunRecord& record, const std::string& name);
 
 struct RunRecord {
   std::string world;    // WorldDef::name
@@ -35,7 +41,10 @@ struct RunRecord {
   double min_clearance = std::numeric_limits<double>::infinity();
   // Time of the first contact in ticks (tick index + fraction); -1 when none.
   double crash_time = -1.0;
-  int repulsion_ticks = 0;  // ticks in which B's repulsion was active
+  // The planner's counters (PlannerRegistration::counters), summed over the
+  // run's ticks, by name; runs.csv has a column for each counter of any
+  // planner of the world, and a planner without it reads 0 there.
+  std::vector<std::pair<std::string, long long>> counters;
   // Success weighted by path length (dynav/spl.h): the obstacle-free
   // shortest distance over max(it, distance) when reached, else 0. Set by
   // RunBatch, which knows the world's shortest distance.

@@ -156,7 +156,7 @@ int PaperCommand(const Args& args) {
                : EarlierRuns{};
     options.runs = table.world.runs;
     options.skip_runs = earlier.done;
-    std::unique_ptr<RunJournal> journal = StartJournal(journal_path, fingerprint, earlier.records, &options);
+    std::unique_ptr<RunJournal> journal = StartJournal(journal_path, fingerprint, CounterNames(as_run), earlier.records, &options);
     BatchResult result = RunBatchWithProgress(table.world, options, quiet);
     options.finished = nullptr;
     // A table short of a run would be a different experiment: fail (exit 1).

@@ -112,7 +112,7 @@ int RunCommand(const Args& args) {
     const std::string fingerprint = trace ? "" : JournalFingerprint(now.world, now.shard_index, now.shard_count);
     const EarlierRuns earlier = resume ? ReadEarlierRuns(now, planners, folder, trace, JournalPath(folder), fingerprint) : EarlierRuns{};
     std::unique_ptr<RunJournal> journal;
-    if (!trace) journal = StartJournal(JournalPath(folder), fingerprint, earlier.records, &options);
+    if (!trace) journal = StartJournal(JournalPath(folder), fingerprint, CounterNames(now.world), earlier.records, &options);
     options.runs = world.runs;
     options.skip_runs = earlier.done;
     const BatchResult result = RunBatchWithProgress(world, options, quiet);

@@ -258,7 +258,7 @@ int SweepCommand(const Args& args) {
                    : EarlierRuns{};
       options.runs = plan.world.runs;
       options.skip_runs = earlier.done;
-      std::unique_ptr<RunJournal> journal = StartJournal(journal_path, fingerprint, earlier.records, &options);
+      std::unique_ptr<RunJournal> journal = StartJournal(journal_path, fingerprint, CounterNames(now.world), earlier.records, &options);
       const BatchResult batch = RunBatchWithProgress(plan.world, options, o.quiet);
       options.finished = nullptr;
       result.records = MergeRecords({earlier.records, batch.records});

@@ -27,13 +27,14 @@ std::string BodyLine(const std::string& csv) {
   return csv.substr(start, csv.find('\n', start) - start);
 }
 
-// A runs.csv row and its two timings.csv figures per record.
-std::string JournalLines(const std::vector<RunRecord>& records) {
+// A runs.csv row (with the journal's counter columns) and its two
+// timings.csv figures per record.
+std::string JournalLines(const std::vector<RunRecord>& records, const std::vector<std::string>& counter_columns) {
   std::string lines;
   for (const RunRecord& r : records) {
     const std::string timings = BodyLine(FormatTimingsCsv({r}));  // planner,run,mean,max
     const size_t figures = timings.find(',', timings.find(',') + 1);
-    lines += BodyLine(FormatRunsCsv({r})) + timings.substr(figures) + "\n";
+    lines += BodyLine(FormatRunsCsv({r}, counter_columns)) + timings.substr(figures) + "\n";
   }
   return lines;
 }
@@ -64,16 +65,19 @@ void RemoveJournalFolder(const fs::path& folder) {
 }
 
 std::unique_ptr<RunJournal> StartJournal(const fs::path& path, const std::string& fingerprint,
+                                         const std::vector<std::string>& counter_columns,
                                          const std::vector<RunRecord>& done, BatchOptions* options) {
-  auto journal = std::make_unique<RunJournal>(path, fingerprint, done);
+  auto journal = std::make_unique<RunJournal>(path, fingerprint, counter_columns, done);
   RunJournal* to = journal.get();
   options->finished = [to](const std::vector<RunRecord>& run) { to->Append(run); };
   return journal;
 }
 
-RunJournal::RunJournal(const fs::path& path, const std::string& fingerprint, const std::vector<RunRecord>& done)
-    : path_(path.string()), last_sync_(std::chrono::steady_clock::now()) {
-  start_ = fingerprint + "\n" + JournalLines(done);
+RunJournal::RunJournal(const fs::path& path, const std::string& fingerprint,
+                       const std::vector<std::string>& counter_columns, const std::vector<RunRecord>& done)
+    : path_(path.string()), counter_columns_(counter_columns), last_sync_(std::chrono::steady_clock::now()) {
+  // The fingerprint, runs.csv's header, then the rows.
+  start_ = fingerprint + "\n" + FormatRunsCsv({}, counter_columns_) + JournalLines(done, counter_columns_);
   if (!done.empty()) Open();
 }
 
@@ -104,7 +108,7 @@ RunJournal::~RunJournal() {
 
 void RunJournal::Append(const std::vector<RunRecord>& records) {
   if (fd_ < 0) Open();
-  const std::string lines = JournalLines(records);
+  const std::string lines = JournalLines(records, counter_columns_);
   Write(lines);  // one write per run index: a kill cuts at most its last line
   const auto now = std::chrono::steady_clock::now();
   if (std::chrono::duration<double>(now - last_sync_).count() >= kSyncSeconds) {
@@ -121,7 +125,11 @@ std::vector<RunRecord> ReadJournal(const fs::path& path, const std::string& fing
     throw InputError(path.string(), "is the journal of another experiment or dynav; run without --resume to start afresh");
   text.erase(0, fingerprint.size() + 1);
   text.erase(text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1);  // a torn last line
-  std::string runs_csv = FormatRunsCsv({});
+  const size_t header_end = text.find('\n');
+  if (header_end == std::string::npos)
+    throw std::runtime_error("the journal '" + path.string() + "' is damaged; delete it to start afresh");
+  std::string runs_csv = text.substr(0, header_end + 1);
+  text.erase(0, header_end + 1);
   std::vector<std::pair<double, double>> timings;
   for (const std::string& line : SplitLines(text)) {
     const size_t max_at = line.rfind(',');

@@ -37,7 +37,8 @@ void RemoveJournalFolder(const std::filesystem::path& folder);
 // shard and dynav's commit; a journal of anything else is refused on resume.
 std::string JournalFingerprint(const WorldDef& as_run, int shard_index, int shard_count);
 
-// Writes a new journal (the fingerprint, then the rows already done, which
+// Writes a new journal (the fingerprint, runs.csv's header with the world's
+// counter columns (CounterNames), then the rows already done, which
 // --resume read back) when there are such rows or at the first Append, so a
 // batch that fails before any run leaves nothing; then appends to it. Each line is a runs.csv row
 // followed by its two timings.csv figures; lines are written at once and
@@ -46,7 +47,8 @@ std::string JournalFingerprint(const WorldDef& as_run, int shard_index, int shar
 class RunJournal {
  public:
   static constexpr double kSyncSeconds = 2.0;
-  RunJournal(const std::filesystem::path& path, const std::string& fingerprint, const std::vector<RunRecord>& done);
+  RunJournal(const std::filesystem::path& path, const std::string& fingerprint,
+             const std::vector<std::string>& counter_columns, const std::vector<RunRecord>& done);
   ~RunJournal();
   RunJournal(const RunJournal&) = delete;
   RunJournal& operator=(const RunJournal&) = delete;
@@ -57,6 +59,7 @@ class RunJournal {
   void Open();
   void Write(const std::string& text);
   std::string path_;
+  std::vector<std::string> counter_columns_;
   std::string start_;  // what Open() writes
   int fd_ = -1;
   std::chrono::steady_clock::time_point last_sync_;
@@ -66,6 +69,7 @@ class RunJournal {
 // append each finished run index to it: the batch's rows reach the journal
 // as they finish. Reset options->finished before the journal is destroyed.
 std::unique_ptr<RunJournal> StartJournal(const std::filesystem::path& path, const std::string& fingerprint,
+                                         const std::vector<std::string>& counter_columns,
                                          const std::vector<RunRecord>& done, BatchOptions* options);
 
 // The records of the journal's whole lines (a line cut by a kill is dropped);

@@ -153,8 +153,23 @@ PlanOutput ApfPlanner::Plan(const PlanningGrid& grid, const RobotState& robot,
   std::vector<const SensedObstacle*> on_course;
   for (const SensedObstacle& o : obstacles)
     if (OnCollisionCourse(o, robot_centre, params_.influence_radius)) on_course.push_back(&o);
-  if (on_course.empty()) return SearchAndMove(grid, robot, goal, cost);
+  PlanOutput out = Decide(grid, robot, on_course, goal, cost);
 
+  // Both overlays on every tick, so that the legend names them throughout.
+  Overlay shaded{kRepulsionLabel, OverlayKind::kCells};
+  for (int index : cost->touched())
+    if (cost->Factor(index) != 1.0f) shaded.cells.push_back(grid.CellOf(index));
+  Overlay course{kCollisionCourseLabel, OverlayKind::kDisks};
+  for (const SensedObstacle* o : on_course) course.disks.push_back(OverlayDisk{o->position, o->radius});
+  out.diagnostics.overlays = {std::move(shaded), std::move(course)};
+  if (!on_course.empty()) out.diagnostics.counters.push_back(CounterIncrement{kRepulsionTicks});
+  return out;
+}
+
+PlanOutput ApfPlanner::Decide(const PlanningGrid& grid, const RobotState& robot,
+                              const std::vector<const SensedObstacle*>& on_course, Cell goal, CostLayer* cost) {
+  if (on_course.empty()) return SearchAndMove(grid, robot, goal, cost);
+  const Vec2 robot_centre = CellCentre(robot.cell);
   PlanOutput out;
   if (params_.repulsion == ApfRepulsion::kForce) {
     // Sec. II.A: the robot follows the field's gradient, the goal's pull plus
@@ -187,8 +202,6 @@ PlanOutput ApfPlanner::Plan(const PlanningGrid& grid, const RobotState& robot,
       out = SearchAndMove(grid, robot, goal, cost);
     }
   }
-  RepulsionDiagnostics& repulsion = out.diagnostics.repulsion.emplace();
-  for (const SensedObstacle* o : on_course) repulsion.collision_course_ids.push_back(o->id);
   return out;
 }
 
@@ -208,7 +221,7 @@ void ApfParams::Visit(ParamVisitor& v) {
 }
 
 namespace {
-const PlannerRegistrar kApfRegistrar(RegistrationOf<ApfParams, ApfPlanner>("astar-apf"));
+const PlannerRegistrar kApfRegistrar(RegistrationOf<ApfParams, ApfPlanner>("astar-apf", {ApfPlanner::kRepulsionTicks}));
 }  // namespace
 
 }  // namespace dynav

@@ -44,7 +44,17 @@ class ApfPlanner : public AstarPlanner {
                   const std::vector<SensedObstacle>& obstacles, Cell goal,
                   CostLayer* cost) override;
 
+  // The counter of the ticks in which the repulsion was on, and the labels of
+  // the overlays: the cells it shaded and the obstacles on a collision course.
+  static constexpr const char* kRepulsionTicks = "repulsion_ticks";
+  static constexpr const char* kRepulsionLabel = "repulsion";
+  static constexpr const char* kCollisionCourseLabel = "on course";
+
  private:
+  // The command for the threats on_course (none: A's).
+  PlanOutput Decide(const PlanningGrid& grid, const RobotState& robot,
+                    const std::vector<const SensedObstacle*>& on_course, Cell goal, CostLayer* cost);
+
   const ApfParams params_;
 };
 

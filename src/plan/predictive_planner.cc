@@ -57,13 +57,14 @@ PlanOutput PredictivePlanner::Plan(const PlanningGrid& grid, const RobotState& r
   out.path = path.cells;
   out.diagnostics.search = SearchDiagnostics{path.reached ? SearchStatus::kFound : SearchStatus::kPartial,
                                              path.cells_swept};
-  PredictionDiagnostics prediction;
-  prediction.obstacles.resize(obstacles.size());
+  // Where it expects each sensed obstacle over the horizon, and its disk at the end.
+  Overlay predicted{"predicted", OverlayKind::kPaths};
+  predicted.paths.resize(obstacles.size());
   for (int i = 0; i < future.count(); ++i) {
-    prediction.obstacles[i].id = obstacles[i].id;
-    for (int t = 0; t <= horizon_; ++t) prediction.obstacles[i].centres.push_back(future.At(t * future.substeps, i));
+    predicted.paths[i].end_radius = obstacles[i].radius;
+    for (int t = 0; t <= horizon_; ++t) predicted.paths[i].points.push_back(future.At(t * future.substeps, i));
   }
-  out.diagnostics.prediction = std::move(prediction);
+  out.diagnostics.overlays.push_back(std::move(predicted));
   return out;
 }
 

@@ -18,13 +18,21 @@ constexpr int kPaperTableMaxRows = 100;
 // Sorts by (planner, run), then world, the order of every report file.
 void SortRecords(std::vector<RunRecord>* records);
 
-// runs.csv: header world,planner,run,seed,outcome,crashed,iterations,moves,
-// ticks,distance,min_clearance,crash_time,repulsion_ticks; rows sorted (the
-// records may come in any order); floats with %.10g, infinity as inf.
-// Identical records give identical bytes.
-std::string FormatRunsCsv(const std::vector<RunRecord>& records);
+// The counter columns of runs.csv for records: every counter any of them
+// has (RunRecord::counters), each once, by name.
+std::vector<std::string> CounterColumns(const std::vector<RunRecord>& records);
 
-// Reads runs.csv text back; file_name is used in messages. Malformed rows,
+// runs.csv: header world,planner,run,seed,outcome,crashed,iterations,moves,
+// ticks,distance,min_clearance,crash_time, a column per counter of
+// CounterColumns(records) (a record without it writes 0), then
+// hit,spl,ticks_to_goal; rows sorted (the records may come in any order);
+// floats with %.10g, infinity as inf. Identical records give identical bytes.
+std::string FormatRunsCsv(const std::vector<RunRecord>& records);
+// The same with the given counter columns (a journal's, fixed by its world).
+std::string FormatRunsCsv(const std::vector<RunRecord>& records, const std::vector<std::string>& counter_columns);
+
+// Reads runs.csv text back, with the counter columns its header names (each
+// record gets every one); file_name is used in messages. Malformed rows,
 // inconsistent crashed/outcome and duplicate (world, planner, run) throw
 // InputError at file:line:column. Timings are left at 0.
 std::vector<RunRecord> ParseRunsCsv(const std::string& text, const std::string& file_name);

@@ -7,6 +7,7 @@
 
 #include "base/number_format.h"
 #include "dynav/input_error.h"
+#include "dynav/planner_registry.h"
 #include "report/report_files.h"
 #include "report/csv.h"
 
@@ -16,9 +17,11 @@ namespace {
 using report::CsvField;
 using report::CsvRow;
 
-constexpr char kRunsHeader[] =
-    "world,planner,run,seed,outcome,crashed,iterations,moves,ticks,distance,min_clearance,"
-    "crash_time,repulsion_ticks,hit,spl,ticks_to_goal";
+// runs.csv's columns: these, then a column per counter (by name), then kRunsTail.
+constexpr char kRunsHead[] =
+    "world,planner,run,seed,outcome,crashed,iterations,moves,ticks,distance,min_clearance,crash_time";
+constexpr char kRunsTail[] = "hit,spl,ticks_to_goal";
+constexpr size_t kHeadColumns = 12;
 constexpr char kTimingsHeader[] = "planner,run,plan_us_mean,plan_us_max";
 constexpr std::int64_t kIntMax = std::numeric_limits<int>::max();
 
@@ -47,7 +50,36 @@ std::vector<RunRecord> Sorted(const std::vector<RunRecord>& records) {
   return sorted;
 }
 
-RunRecord ParseRunRow(const CsvRow& row) {
+std::string RunsHeader(const std::vector<std::string>& counter_columns) {
+  std::string header = kRunsHead;
+  for (const std::string& name : counter_columns) header += "," + name;
+  return header + "," + kRunsTail;
+}
+
+// The counter columns the first line of a runs.csv names, or an InputError
+// at line 1 when it is not a runs.csv header.
+std::vector<std::string> CounterColumnsOfHeader(const std::string& text, const std::string& file_name) {
+  std::string first = text.substr(0, text.find('\n'));
+  if (!first.empty() && first.back() == '\r') first.pop_back();
+  const std::vector<std::string> names = SplitHeader(first);
+  const std::vector<std::string> head = SplitHeader(kRunsHead), tail = SplitHeader(kRunsTail);
+  const auto fail = [&] {
+    throw InputError(file_name, 1, 1,
+                     "expected the header '" + std::string(kRunsHead) + ",[counters,]" + kRunsTail + "'");
+  };
+  if (names.size() < head.size() + tail.size() || !std::equal(head.begin(), head.end(), names.begin()) ||
+      !std::equal(tail.begin(), tail.end(), names.end() - static_cast<std::ptrdiff_t>(tail.size())))
+    fail();
+  std::vector<std::string> counters(names.begin() + static_cast<std::ptrdiff_t>(head.size()),
+                                    names.end() - static_cast<std::ptrdiff_t>(tail.size()));
+  std::set<std::string> seen(head.begin(), head.end());
+  seen.insert(tail.begin(), tail.end());
+  for (const std::string& name : counters)
+    if (!IsCounterName(name) || !seen.insert(name).second) fail();
+  return counters;
+}
+
+RunRecord ParseRunRow(const CsvRow& row, const std::vector<std::string>& counter_columns) {
   RunRecord r;
   r.world = row.Text(0);
   r.planner = row.Text(1);
@@ -64,21 +96,25 @@ RunRecord ParseRunRow(const CsvRow& row) {
   r.distance = row.Double(9);
   r.min_clearance = row.Double(10);
   r.crash_time = row.Double(11);
-  r.repulsion_ticks = static_cast<int>(row.Int(12, 0, kIntMax));
-  const std::string hit = row.Text(13);
+  size_t column = kHeadColumns;
+  for (const std::string& name : counter_columns)
+    r.counters.emplace_back(name, row.Int(column++, std::numeric_limits<std::int64_t>::min(),
+                                          std::numeric_limits<std::int64_t>::max()));
+  const size_t hit_column = column, spl_column = column + 1, ticks_column = column + 2;
+  const std::string hit = row.Text(hit_column);
   if (hit.empty()) {
     r.hit = RunRecord::kHitNone;
   } else if (hit == "static") {
     r.hit = RunRecord::kHitStatic;
   } else {
-    r.hit = static_cast<int>(row.Int(13, 0, kIntMax));
+    r.hit = static_cast<int>(row.Int(hit_column, 0, kIntMax));
   }
   if ((r.hit != RunRecord::kHitNone) != (r.outcome == Outcome::kCrashed))
-    row.Fail(13, "hit must name what was hit (an obstacle id or static) exactly when outcome is crashed");
-  r.spl = row.Double(14);
-  if (!(r.spl >= 0.0 && r.spl <= 1.0)) row.Fail(14, "spl must lie in [0, 1]");
-  if (row.Int(15, -1, kIntMax) != TicksToGoal(r))
-    row.Fail(15, "ticks_to_goal must be ticks for a reached run and -1 otherwise");
+    row.Fail(hit_column, "hit must name what was hit (an obstacle id or static) exactly when outcome is crashed");
+  r.spl = row.Double(spl_column);
+  if (!(r.spl >= 0.0 && r.spl <= 1.0)) row.Fail(spl_column, "spl must lie in [0, 1]");
+  if (row.Int(ticks_column, -1, kIntMax) != TicksToGoal(r))
+    row.Fail(ticks_column, "ticks_to_goal must be ticks for a reached run and -1 otherwise");
   return r;
 }
 
@@ -90,16 +126,27 @@ void SortRecords(std::vector<RunRecord>* records) {
   });
 }
 
+std::vector<std::string> CounterColumns(const std::vector<RunRecord>& records) {
+  std::set<std::string> names;
+  for (const RunRecord& r : records)
+    for (const auto& counter : r.counters) names.insert(counter.first);
+  return {names.begin(), names.end()};
+}
+
 std::string FormatRunsCsv(const std::vector<RunRecord>& records) {
-  std::string out = std::string(kRunsHeader) + "\n";
+  return FormatRunsCsv(records, CounterColumns(records));
+}
+
+std::string FormatRunsCsv(const std::vector<RunRecord>& records, const std::vector<std::string>& counter_columns) {
+  std::string out = RunsHeader(counter_columns) + "\n";
   for (const RunRecord& r : Sorted(records)) {
     out += CsvField(r.world) + "," + CsvField(r.planner) + "," + std::to_string(r.run) + "," +
            std::to_string(r.seed) + "," + OutcomeName(r.outcome) + "," + std::to_string(r.crashed) +
            "," + std::to_string(r.iterations) + "," + std::to_string(r.moves) + "," +
            std::to_string(r.ticks) + "," + FormatG10(r.distance) + "," +
-           FormatG10(r.min_clearance) + "," + FormatG10(r.crash_time) + "," +
-           std::to_string(r.repulsion_ticks) + "," + HitText(r.hit) + "," + FormatG10(r.spl) + "," +
-           std::to_string(TicksToGoal(r)) + "\n";
+           FormatG10(r.min_clearance) + "," + FormatG10(r.crash_time) + ",";
+    for (const std::string& name : counter_columns) out += std::to_string(CounterValue(r, name)) + ",";
+    out += HitText(r.hit) + "," + FormatG10(r.spl) + "," + std::to_string(TicksToGoal(r)) + "\n";
   }
   return out;
 }
@@ -118,13 +165,15 @@ std::vector<RunRecord> AsStoredInRunsCsv(const std::vector<RunRecord>& records) 
 }
 
 std::vector<RunRecord> ParseRunsCsv(const std::string& text, const std::string& file_name) {
-  const std::vector<std::string> header = SplitHeader(kRunsHeader);
-  const std::vector<std::string> lines = report::CsvDataLines(text, file_name, kRunsHeader);
+  const std::vector<std::string> counter_columns = CounterColumnsOfHeader(text, file_name);
+  const std::string header_line = RunsHeader(counter_columns);
+  const std::vector<std::string> header = SplitHeader(header_line);
+  const std::vector<std::string> lines = report::CsvDataLines(text, file_name, header_line);
   std::vector<RunRecord> records;
   std::map<std::tuple<std::string, std::string, int>, int> first_line;
   for (size_t i = 0; i < lines.size(); ++i) {
     const CsvRow row(file_name, static_cast<int>(i) + 2, header, lines[i]);
-    records.push_back(ParseRunRow(row));
+    records.push_back(ParseRunRow(row, counter_columns));
     const RunRecord& r = records.back();
     const auto [at, fresh] = first_line.emplace(std::tie(r.world, r.planner, r.run), row.line());
     if (!fresh)

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "report/find_oracle.h"
+#include "report/report_files.h"
 
 namespace dynav {
 namespace {
@@ -45,13 +46,14 @@ PaperComparison ComparePaper(const ReferenceRow& row, double our_failure_rate) {
 
 // records: one planner's runs, sorted by run index.
 PlannerSummary SummarizePlanner(const WorldDef& world, const std::string& planner,
-                                const std::vector<const RunRecord*>& records) {
+                                const std::vector<const RunRecord*>& records,
+                                const std::vector<std::string>& counter_columns) {
   PlannerSummary s;
   s.planner = planner;
   s.runs = static_cast<std::int64_t>(records.size());
   std::vector<double> iterations_all, distance_all, iterations_reached, distance_reached, clearance, spl,
       ticks_to_goal;
-  double repulsion_sum = 0.0;
+  std::vector<double> counter_sums(counter_columns.size(), 0.0);
   for (const RunRecord* r : records) {
     switch (r->outcome) {
       case Outcome::kReached:
@@ -73,7 +75,8 @@ PlannerSummary SummarizePlanner(const WorldDef& world, const std::string& planne
     iterations_all.push_back(r->iterations);
     distance_all.push_back(r->distance);
     if (std::isfinite(r->min_clearance)) clearance.push_back(r->min_clearance);
-    repulsion_sum += r->repulsion_ticks;
+    for (size_t i = 0; i < counter_columns.size(); ++i)
+      counter_sums[i] += static_cast<double>(CounterValue(*r, counter_columns[i]));
     spl.push_back(r->spl);
   }
   const std::int64_t failures = s.crashed + s.invalid;
@@ -84,7 +87,8 @@ PlannerSummary SummarizePlanner(const WorldDef& world, const std::string& planne
   s.iterations_reached = DescribeSample(iterations_reached);
   s.distance_reached = DescribeSample(distance_reached);
   s.min_clearance = DescribeSample(clearance);
-  s.mean_repulsion_ticks = s.runs > 0 ? repulsion_sum / s.runs : 0.0;
+  for (size_t i = 0; i < counter_columns.size(); ++i)
+    s.mean_counters.emplace_back(counter_columns[i], s.runs > 0 ? counter_sums[i] / s.runs : 0.0);
   s.spl = DescribeSample(spl);
   s.ticks_to_goal = DescribeSample(ticks_to_goal);
   if (const ReferenceRow* row = FindReference(world, planner)) {
@@ -136,6 +140,7 @@ WorldSummary Summarize(const WorldDef& world, const std::vector<RunRecord>& reco
   summary.world = world.name;
   summary.reference_table = world.reference.table;
   const std::vector<std::string> order = PlannerOrder(world, records);
+  const std::vector<std::string> counter_columns = CounterColumns(records);
 
   // Group per planner in run order so sums do not depend on record order.
   std::map<std::string, std::vector<const RunRecord*>> by_planner;
@@ -152,7 +157,7 @@ WorldSummary Summarize(const WorldDef& world, const std::vector<RunRecord>& reco
   if (oracle != nullptr)
     for (const RunRecord* r : by_planner[oracle->name]) oracle_outcomes[r->run] = r->outcome;
   for (const std::string& planner : order) {
-    summary.planners.push_back(SummarizePlanner(world, planner, by_planner[planner]));
+    summary.planners.push_back(SummarizePlanner(world, planner, by_planner[planner], counter_columns));
     if (!oracle_outcomes.empty()) CompareWithOracle(by_planner[planner], oracle_outcomes, &summary.planners.back());
   }
   for (size_t i = 0; i < order.size(); ++i) {

@@ -37,7 +37,10 @@ struct PlannerSummary {
   // Over runs with a finite clearance (runs without obstacles have none);
   // n == 0 when no run had one.
   MeanSd min_clearance;
-  double mean_repulsion_ticks = 0.0;
+  // The mean per run of each counter column of the world's runs.csv
+  // (report_files.h, CounterColumns), by name; 0 for a counter this
+  // planner does not keep.
+  std::vector<std::pair<std::string, double>> mean_counters;
   MeanSd spl;            // over all runs (0 for a run that did not reach)
   MeanSd ticks_to_goal;  // over reached runs
   // Against the world's oracle (the first planner of type oracle), over the

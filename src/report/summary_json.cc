@@ -52,7 +52,7 @@ void WritePlanner(JsonWriter* json, const PlannerSummary& p) {
   WriteSample(json, "iterations_reached", p.iterations_reached);
   WriteSample(json, "distance_reached", p.distance_reached);
   WriteSample(json, "min_clearance", p.min_clearance);
-  json->Field("mean_repulsion_ticks", p.mean_repulsion_ticks);
+  for (const auto& [counter, mean] : p.mean_counters) json->Field("mean_" + counter, mean);
   WriteSample(json, "spl", p.spl);
   WriteSample(json, "ticks_to_goal", p.ticks_to_goal);
   if (p.has_oracle) {

@@ -1,4 +1,5 @@
 // summary.md
+#include <algorithm>
 #include <map>
 #include <set>
 
@@ -32,16 +33,26 @@ std::string Rate(double rate, const Interval& interval) {
 
 std::string StatisticsSection(const WorldSummary& summary) {
   std::string md = "## Statistics\n\n";
-  md += TableHead({"planner", "runs", "reached", "crashed", "timeouts", "invalid", "failure rate [95% Wilson]",
-                   "iterations, all", "distance, all", "iterations, reached", "distance, reached",
-                   "min clearance", "repulsion ticks"});
+  std::vector<std::string> head = {"planner", "runs", "reached", "crashed", "timeouts", "invalid",
+                                   "failure rate [95% Wilson]", "iterations, all", "distance, all",
+                                   "iterations, reached", "distance, reached", "min clearance"};
+  // A column per counter, "repulsion_ticks" headed "repulsion ticks".
+  if (!summary.planners.empty())
+    for (const auto& counter : summary.planners.front().mean_counters) {
+      std::string words = counter.first;
+      std::replace(words.begin(), words.end(), '_', ' ');
+      head.push_back(words);
+    }
+  md += TableHead(head);
   for (const PlannerSummary& p : summary.planners) {
-    md += Row({p.planner, std::to_string(p.runs), std::to_string(p.reached),
-               std::to_string(p.crashed), std::to_string(p.timeouts), std::to_string(p.invalid),
-               Rate(p.failure_rate, p.failure_interval), MeanPlusSd(p.iterations_all, 2),
-               MeanPlusSd(p.distance_all, kDistanceDecimals), MeanPlusSd(p.iterations_reached, 2),
-               MeanPlusSd(p.distance_reached, kDistanceDecimals), MeanPlusSd(p.min_clearance, 4),
-               FormatFixed(p.mean_repulsion_ticks, 2)});
+    std::vector<std::string> row = {p.planner, std::to_string(p.runs), std::to_string(p.reached),
+                                    std::to_string(p.crashed), std::to_string(p.timeouts),
+                                    std::to_string(p.invalid), Rate(p.failure_rate, p.failure_interval),
+                                    MeanPlusSd(p.iterations_all, 2), MeanPlusSd(p.distance_all, kDistanceDecimals),
+                                    MeanPlusSd(p.iterations_reached, 2),
+                                    MeanPlusSd(p.distance_reached, kDistanceDecimals), MeanPlusSd(p.min_clearance, 4)};
+    for (const auto& counter : p.mean_counters) row.push_back(FormatFixed(counter.second, 2));
+    md += Row(row);
   }
   md +=
       "\nMeans ± sample standard deviations; \"all\" averages every run as the paper does, "

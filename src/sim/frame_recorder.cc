@@ -15,8 +15,6 @@ FrameSnapshot StartingFrame(const WorldDef& world, const PlannerDef& planner, in
   frame.scope_radius = world.robot.max_speed;
   frame.world_name = world.name;
   frame.planner_name = planner.name;
-  frame.legend_repulsion = planner.type == "astar-apf";
-  frame.legend_predicted = planner.type == "predictive";
   frame.run = run;
   frame.outcome = "running";
   frame.robot_position = CellCentre(world.robot.start);
@@ -74,7 +72,6 @@ void FrameRecorder::State::MoveObstacles(const std::vector<BodySample>& samples,
     if (o.trail.size() > static_cast<size_t>(FrameRecorder::kTrailLength)) o.trail.erase(o.trail.begin());
     o.position = PositionAt(samples, false, b.id, substeps, fraction);
     o.radius = b.radius;
-    o.on_collision_course = false;
   }
 }
 
@@ -84,16 +81,7 @@ void FrameRecorder::OnTick(const TickView& view) {
   s.frame.tick = view.tick;
   s.frame.robot_position = CellCentre(view.robot_cell);
   s.frame.planned_path = view.plan->path;
-  if (const auto& repulsion = view.plan->diagnostics.repulsion)
-    for (int id : repulsion->collision_course_ids) s.frame.obstacles[static_cast<size_t>(id)].on_collision_course = true;
-  for (FrameObstacle& o : s.frame.obstacles) o.predicted.clear();
-  if (const auto& prediction = view.plan->diagnostics.prediction)
-    for (const PredictedObstacle& p : prediction->obstacles)
-      s.frame.obstacles[static_cast<size_t>(p.id)].predicted = p.centres;
-  s.frame.repulsion_cells.clear();
-  for (int index : view.cost->touched()) {
-    if (view.cost->Factor(index) != 1.0f) s.frame.repulsion_cells.push_back(view.grid->CellOf(index));
-  }
+  s.frame.overlays = view.plan->diagnostics.overlays;
   if (s.every > 0 && view.tick % s.every == 0) s.sink(s.frame);
 
   // Remember the end of this tick for the next tick or the final frame.
@@ -108,7 +96,7 @@ void FrameRecorder::OnRunEnd(const RunRecord& record) {
   s.frame.outcome = OutcomeName(record.outcome);
   s.frame.tick = record.iterations;  // the count the tables print
   s.frame.planned_path.clear();
-  for (FrameObstacle& o : s.frame.obstacles) o.predicted.clear();
+  for (Overlay& overlay : s.frame.overlays) overlay = Overlay{overlay.label, overlay.kind};
   if (!s.last_samples.empty()) {
     // The last tick ends at its end, for a crash at the first contact, and
     // for an invalid command at its start (nothing moved).

@@ -1,4 +1,4 @@
-// Outcome names (include/dynav/run_record.h): in sim, which produces the
+// Outcome names and counters (include/dynav/run_record.h): in sim, which produces the
 // records, so that frames and reports above it can name outcomes.
 #include "dynav/run_record.h"
 
@@ -29,5 +29,11 @@ bool ParseOutcome(const std::string& name, Outcome* outcome) {
 }
 
 bool IsFailure(Outcome outcome) { return outcome == Outcome::kCrashed || outcome == Outcome::kInvalid; }
+
+long long CounterValue(const RunRecord& record, const std::string& name) {
+  for (const auto& [counter, value] : record.counters)
+    if (counter == name) return value;
+  return 0;
+}
 
 }  // namespace dynav

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 #include "collision/swept_box.h"
@@ -68,6 +69,30 @@ struct PlanTimer {
     max_us = std::max(max_us, us);
     ++count;
   }
+};
+
+// The run's sums of the counters its planner's type declares, all starting
+// at 0 so that a counter the run never touched still has its column.
+class RunCounters {
+ public:
+  explicit RunCounters(const PlannerDef& planner) : planner_(planner.name) {
+    if (const PlannerRegistration* r = FindPlannerType(planner.type))
+      for (const std::string& name : r->counters) totals_.emplace_back(name, 0);
+  }
+  void Add(const std::vector<CounterIncrement>& increments) {
+    for (const CounterIncrement& increment : increments) {
+      auto it = std::find_if(totals_.begin(), totals_.end(), [&](const auto& t) { return t.first == increment.name; });
+      if (it == totals_.end())
+        throw std::logic_error("planner '" + planner_ + "' counts '" + increment.name +
+                               "', which its type's registration does not declare");
+      it->second += increment.by;
+    }
+  }
+  const std::vector<std::pair<std::string, long long>>& totals() const { return totals_; }
+
+ private:
+  std::string planner_;
+  std::vector<std::pair<std::string, long long>> totals_;
 };
 
 }  // namespace
@@ -246,12 +271,12 @@ RunRecord SimulateRun(const WorldDef& world, const PlannerDef& planner_def, Plan
   CostLayer cost(sim.grid().size());
   std::vector<BodySample> samples;
   PlanTimer timer;
-  int repulsion_ticks = 0;
+  RunCounters counters(planner_def);
   while (!sim.done()) {
     const auto plan_start = std::chrono::steady_clock::now();
     const PlanOutput plan = planner->Plan(sim.grid(), sim.robot(), sim.sensed(), sim.goal(), &cost);
     timer.Add(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - plan_start).count());
-    if (plan.diagnostics.repulsion) ++repulsion_ticks;
+    counters.Add(plan.diagnostics.counters);
     const Cell robot_cell = sim.robot().cell;
     sim.Advance(plan.command, observer != nullptr ? &samples : nullptr);
     if (observer != nullptr) {
@@ -267,7 +292,7 @@ RunRecord SimulateRun(const WorldDef& world, const PlannerDef& planner_def, Plan
     sim.Sense();
   }
   RunRecord record = sim.record();
-  record.repulsion_ticks = repulsion_ticks;
+  record.counters = counters.totals();
   if (timer.count > 0) {
     record.plan_us_mean = timer.total_us / timer.count;
     record.plan_us_max = timer.max_us;

@@ -3,6 +3,7 @@
 #include "dynav/planner_registry.h"
 
 #include <algorithm>
+#include <set>
 #include <stdexcept>
 
 namespace dynav {
@@ -25,10 +26,25 @@ class KeyList : public ParamVisitor {
 
 }  // namespace
 
+bool IsCounterName(const std::string& name) {
+  // The other columns of runs.csv (and keys of Python's records), which a
+  // counter's column would shadow.
+  static const std::set<std::string> kTaken = {
+      "world", "planner", "run", "seed", "outcome", "crashed", "iterations", "moves", "ticks", "distance",
+      "min_clearance", "crash_time", "hit", "spl", "ticks_to_goal", "message"};
+  if (name.empty() || !(name[0] >= 'a' && name[0] <= 'z') || kTaken.count(name) > 0) return false;
+  return std::all_of(name.begin(), name.end(),
+                     [](char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_'; });
+}
+
 void RegisterPlanner(PlannerRegistration registration) {
   if (registration.type.empty()) throw std::logic_error("a planner type needs a name");
   if (!registration.make_params || !registration.create)
     throw std::logic_error("planner type '" + registration.type + "' lacks make_params or create");
+  for (const std::string& counter : registration.counters)
+    if (!IsCounterName(counter))
+      throw std::logic_error("planner type '" + registration.type + "': counter '" + counter +
+                             "' is not lower_snake_case");
   if (const PlannerRegistration* taken = FindPlannerType(registration.type))
     throw std::logic_error("planner type '" + registration.type + "' (" + registration.origin +
                            ") is registered already (" + taken->origin + ")");
@@ -52,6 +68,13 @@ std::vector<const PlannerRegistration*> PlannerTypes() {
 
 std::unique_ptr<PlannerParams> ParamsOrDefaults(const PlannerDef& def, const PlannerRegistration& registration) {
   return def.params.empty() ? registration.make_params() : def.params.get()->Clone();
+}
+
+std::vector<std::string> CounterNames(const WorldDef& world) {
+  std::set<std::string> names;
+  for (const PlannerDef& planner : world.planners)
+    if (const PlannerRegistration* r = FindPlannerType(planner.type)) names.insert(r->counters.begin(), r->counters.end());
+  return {names.begin(), names.end()};
 }
 
 std::vector<std::string> ParamKeys(const PlannerRegistration& registration) {

@@ -29,7 +29,7 @@ FrameSnapshot KnownFrame() {
   frame.start = Cell{2, 2};
   frame.goal = Cell{35, 35};
   frame.scope_radius = 2;
-  frame.repulsion_cells = {Cell{16, 16}, Cell{17, 16}};
+  frame.overlays = {Overlay{"repulsion", OverlayKind::kCells, {Cell{16, 16}, Cell{17, 16}}}};
   frame.planned_path = {Cell{15, 15}, Cell{15, 16}, Cell{15, 17}};
   frame.world_name = "known";
   frame.planner_name = "B";
@@ -109,26 +109,30 @@ TEST(FrameRendererTest, OutcomeIsWrittenInItsColour) {
   EXPECT_GT(crashed_pixels, 20);
 }
 
-// The legend names a planner's own elements by its type: B's repulsion,
-// C's predictions, neither for A and O; and the final frame says that the
-// obstacles are drawn where the run ended.
-TEST(FrameRendererTest, LegendNamesThePlannersOwnElements) {
+// The legend names the planner's own overlays by their labels, empty ones
+// too (B's shading on a tick it shades nothing), and none for a planner
+// without overlays; the final frame says that the obstacles are drawn where
+// the run ended.
+TEST(FrameRendererTest, LegendNamesThePlannersOverlays) {
   auto has = [](const std::vector<std::string>& labels, const std::string& label) {
     return std::find(labels.begin(), labels.end(), label) != labels.end();
   };
   FrameSnapshot a = KnownFrame();
-  a.repulsion_cells.clear();
+  a.overlays.clear();
   a.outcome = "running";
   EXPECT_FALSE(has(FrameLegend(a), "repulsion"));
   EXPECT_FALSE(has(FrameLegend(a), "predicted"));
   EXPECT_TRUE(has(FrameLegend(a), "obstacle + trail"));
 
   FrameSnapshot b = a;
-  b.legend_repulsion = true;  // B names its shading even in a frame that shades nothing
-  EXPECT_TRUE(has(FrameLegend(b), "repulsion"));
+  b.overlays = {Overlay{"repulsion", OverlayKind::kCells}, Overlay{"on course", OverlayKind::kDisks}};
+  const std::vector<std::string> legend_b = FrameLegend(b);
+  ASSERT_GE(legend_b.size(), 2u);
+  EXPECT_EQ(legend_b[legend_b.size() - 2], "repulsion");
+  EXPECT_EQ(legend_b.back(), "on course");
 
   FrameSnapshot c = a;
-  c.legend_predicted = true;  // C, also in its final frame, which carries no predictions
+  c.overlays = {Overlay{"predicted", OverlayKind::kPaths}};
   c.outcome = "reached";
   const std::vector<std::string> final_c = FrameLegend(c);
   EXPECT_TRUE(has(final_c, "predicted"));
@@ -137,8 +141,9 @@ TEST(FrameRendererTest, LegendNamesThePlannersOwnElements) {
   EXPECT_FALSE(has(final_c, "obstacle + trail"));
 }
 
-// What the legend says is what the strip shows: no repulsion swatch in C's.
-TEST(FrameRendererTest, LegendStripHasNoRepulsionSwatchForC) {
+// What the legend says is what the strip shows: no shading swatch without a
+// cells overlay.
+TEST(FrameRendererTest, LegendStripHasAShadeSwatchOnlyForACellsOverlay) {
   FrameRenderer renderer(800);
   auto swatch_pixels = [&](const FrameSnapshot& frame) {
     const Image image = renderer.Render(frame);
@@ -150,12 +155,50 @@ TEST(FrameRendererTest, LegendStripHasNoRepulsionSwatchForC) {
   };
   FrameSnapshot c = KnownFrame();
   c.planner_name = "C";
-  c.repulsion_cells.clear();
-  c.legend_predicted = true;
+  c.overlays = {Overlay{"predicted", OverlayKind::kPaths}};
   EXPECT_EQ(swatch_pixels(c), 0);
   FrameSnapshot b = KnownFrame();
-  b.legend_repulsion = true;
+  b.overlays[0].cells.clear();
   EXPECT_GT(swatch_pixels(b), 20);
+}
+
+// Overlays are drawn without knowing the planner: each kind in its style,
+// the n-th overlay of a kind in the n-th colour of its list.
+TEST(FrameRendererTest, OverlaysOfEachKindAreDrawnInTheirColours) {
+  FrameRenderer renderer(400);
+  FrameSnapshot frame = KnownFrame();
+  frame.outcome = "running";
+  frame.overlays = {Overlay{"first", OverlayKind::kCells, {Cell{5, 20}}},
+                    Overlay{"second", OverlayKind::kCells, {Cell{25, 30}}},
+                    Overlay{"ring", OverlayKind::kDisks, {}, {}, {OverlayDisk{Vec2(30.0, 10.0), 1.5}}},
+                    Overlay{"line", OverlayKind::kPaths, {}, {OverlayPath{{Vec2(8, 32), Vec2(28, 32)}, 0.0}}}};
+  const Image image = renderer.Render(frame);
+  auto at = [&](const Vec2& p) {
+    const Pixel px = renderer.PixelAt(frame, p);
+    return image.At(px.x, px.y);
+  };
+  const Rgba background = at(Vec2(36.2, 26.2));  // an empty spot inside a cell
+  EXPECT_EQ(at(Vec2(5.5, 20.5)), BlendOver(kCellOverlayColours[0], background));
+  EXPECT_EQ(at(Vec2(25.5, 30.5)), BlendOver(kCellOverlayColours[1], background));
+  // The ring lies just outside the obstacle's disk of radius 1.5.
+  const Pixel centre = renderer.PixelAt(frame, Vec2(30.0, 10.0));
+  const Pixel rim = renderer.PixelAt(frame, Vec2(31.5, 10.0));
+  int ring_pixels = 0;
+  for (int x = centre.x; x <= rim.x + 4; ++x) ring_pixels += image.At(x, centre.y) == kDiskOverlayColours[0];
+  EXPECT_GE(ring_pixels, 1);
+  for (int x = centre.x; x < rim.x - 1; ++x) EXPECT_EQ(image.At(x, centre.y), kObstacleColour) << x;
+  // In the arena, the dashed line has pixels of its colour along it, and
+  // none elsewhere (the legend's swatch is above the arena).
+  const int arena_top = renderer.PixelAt(frame, Vec2(0.0, frame.height)).y;
+  int line_pixels = 0, elsewhere = 0;
+  for (int y = arena_top; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      if (image.At(x, y) != kPathOverlayColours[0]) continue;
+      (std::abs(y - renderer.PixelAt(frame, Vec2(8, 32)).y) <= 2 ? line_pixels : elsewhere)++;
+    }
+  EXPECT_GT(line_pixels, 20);
+  EXPECT_EQ(elsewhere, 0);
+  EXPECT_EQ(FrameLegend(frame).back(), "line");
 }
 
 TEST(FrameRendererTest, EveryPixelIsOpaque) {
@@ -188,7 +231,7 @@ TEST(FrameRendererTest, WriteDocsImages) {
   FrameRenderer renderer(800);
   const std::string dir = folder;
   int tick = 30;  // the first moment B shades cells
-  while (examples::MovingObstaclesFrame(tick, 10).repulsion_cells.empty()) ++tick;
+  while (examples::MovingObstaclesFrame(tick, 10).overlays[0].cells.empty()) ++tick;
   WritePng(renderer.Render(examples::MovingObstaclesFrame(tick, 10)), dir + "/moving_obstacles.png");
   WritePng(renderer.Render(examples::StaticMapFrame()), dir + "/static_map_crash.png");
   GifWriter gif(dir + "/moving_obstacles.gif", 400, 400, 8);
