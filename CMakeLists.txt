@@ -48,6 +48,14 @@ find_package(Threads REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)  # header-only; the command line only
 find_package(OpenSSL REQUIRED)                 # SHA-256 of manifests (src/report/sha256.cc)
 find_package(nlohmann_json 3 CONFIG REQUIRED)  # reading manifests back (src/report/manifest.cc)
+# Header-only, for the plan layer's k-d tree (src/plan/orca.cc); only
+# compiling dynav needs it, so the installed package does not ask for it.
+find_package(nanoflann CONFIG QUIET)
+if(NOT nanoflann_FOUND)
+  message(FATAL_ERROR "nanoflann (nanoflann.hpp, Debian package libnanoflann-dev) not found: "
+                      "ORCA's neighbour search (src/plan/orca.cc) needs it; "
+                      "bash scripts/install_deps.sh installs it")
+endif()
 
 set(DYNAV_SOURCE_COMMIT "" CACHE STRING
     "Source commit to record when building outside git (default: git describe)")
@@ -133,7 +141,7 @@ target_link_libraries(dynav_world PUBLIC ${CMAKE_DL_LIBS})
 dynav_layer(physics BELOW world PRIVATE_DEPS box2d::box2d)
 dynav_layer(collision BELOW world)
 dynav_layer(grid BELOW world)
-dynav_layer(plan BELOW collision grid world)
+dynav_layer(plan BELOW collision grid world PRIVATE_DEPS $<BUILD_INTERFACE:nanoflann::nanoflann>)
 dynav_layer(sim BELOW plan physics grid collision world PRIVATE_DEPS Threads::Threads)
 target_link_libraries(dynav_sim PUBLIC Threads::Threads)
 # report: runs.csv, summaries, manifests (with dynav's version and source

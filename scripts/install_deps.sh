@@ -5,6 +5,7 @@ packages=(cmake g++ make ninja-build pkg-config
           libbox2d-dev libeigen3-dev libyaml-cpp-dev libcli11-dev
           libosmesa6-dev libpng-dev libgif-dev libfreetype-dev fonts-dejavu-core
           libgtest-dev libbenchmark-dev libboost-graph-dev
+          libnanoflann-dev           # the k-d tree of ORCA's neighbours (header-only)
           libssl-dev nlohmann-json3-dev  # manifests: SHA-256, reading them back
           pybind11-dev python3-dev python3-numpy python3-pytest python3-hypothesis  # the Python module and its tests
           python3-matplotlib chromium  # dynav sweep's plots; the report.html browser test
