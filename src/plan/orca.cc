@@ -224,18 +224,25 @@ Vec2 OrcaVelocityFromHalfPlanes(const OrcaAgent& self, const std::vector<OrcaHal
   return SolveOrcaLinearProgram3(hard, soft, self.max_speed);
 }
 
-// nanoflann's view of the agents' positions.
+// nanoflann's view of the agents' positions, copied side by side (the
+// agents' structs are ten times wider).
 struct OrcaNeighbourIndex::Tree {
   struct Points {
-    const std::vector<OrcaAgent>* agents;
-    size_t kdtree_get_point_count() const { return agents->size(); }
-    double kdtree_get_pt(size_t i, size_t dim) const { return (*agents)[i].position[static_cast<int>(dim)]; }
+    std::vector<double> xy;  // x0, y0, x1, y1, ...
+    size_t kdtree_get_point_count() const { return xy.size() / 2; }
+    double kdtree_get_pt(size_t i, size_t dim) const { return xy[2 * i + dim]; }
     template <class Box>
     bool kdtree_get_bbox(Box&) const { return false; }
   };
   using Index = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Points>, Points, 2, size_t>;
+  static Points Positions(const std::vector<OrcaAgent>& agents) {
+    Points points;
+    points.xy.reserve(2 * agents.size());
+    for (const OrcaAgent& a : agents) points.xy.push_back(a.position.x()), points.xy.push_back(a.position.y());
+    return points;
+  }
   explicit Tree(const std::vector<OrcaAgent>& agents)
-      : points{&agents}, index(2, points, nanoflann::KDTreeSingleIndexAdaptorParams(10)) {}
+      : points(Positions(agents)), index(2, points, nanoflann::KDTreeSingleIndexAdaptorParams(8)) {}
   Points points;
   Index index;
 };
@@ -244,30 +251,48 @@ OrcaNeighbourIndex::OrcaNeighbourIndex(const std::vector<OrcaAgent>& agents)
     : agents_(agents), tree_(std::make_unique<Tree>(agents)) {}
 OrcaNeighbourIndex::~OrcaNeighbourIndex() = default;
 
+namespace {
+
+// A nanoflann result set: the k nearest points closer than a range, sorted
+// by distance, then index (so the order is the same on every build); the
+// tree prunes by the range from the start, not only once k are found.
+class NearestWithinRange {
+ public:
+  NearestWithinRange(size_t k, double range2, std::vector<std::pair<double, int>>* out)
+      : k_(k), range2_(range2), out_(out) {
+    out_->clear();
+  }
+  bool full() const { return out_->size() == k_; }
+  double worstDist() const { return full() ? out_->back().first : range2_; }
+  bool addPoint(double dist2, size_t index) {
+    if (dist2 >= worstDist()) return true;
+    const std::pair<double, int> entry(dist2, static_cast<int>(index));
+    if (full()) out_->pop_back();
+    out_->insert(std::upper_bound(out_->begin(), out_->end(), entry), entry);
+    return true;
+  }
+
+ private:
+  size_t k_;
+  double range2_;
+  std::vector<std::pair<double, int>>* out_;
+};
+
+}  // namespace
+
 void OrcaNeighbourIndex::Neighbours(int self, const OrcaParams& params, std::vector<int>* out) const {
   out->clear();
   if (params.max_neighbors <= 0 || agents_.size() < 2) return;
-  const size_t k = std::min(agents_.size(), static_cast<size_t>(params.max_neighbors) + 1);  // + self
-  size_t found_index[64];
-  double found_dist2[64];
-  std::vector<size_t> big_index;
-  std::vector<double> big_dist2;
-  size_t* index = found_index;
-  double* dist2 = found_dist2;
-  if (k > 64) {
-    big_index.resize(k), big_dist2.resize(k);
-    index = big_index.data(), dist2 = big_dist2.data();
-  }
+  // One more than max_neighbors: self is found too (at distance 0).
+  thread_local std::vector<std::pair<double, int>> near;
+  near.reserve(static_cast<size_t>(params.max_neighbors) + 1);
+  NearestWithinRange result(static_cast<size_t>(params.max_neighbors) + 1,
+                            params.neighbor_dist * params.neighbor_dist, &near);
   const Vec2& p = agents_[self].position;
   const double query[2] = {p.x(), p.y()};
-  const size_t n = tree_->index.knnSearch(query, k, index, dist2);
-  std::vector<std::pair<double, int>> near;
-  near.reserve(n);
-  const double range2 = params.neighbor_dist * params.neighbor_dist;
-  for (size_t i = 0; i < n; ++i)
-    if (static_cast<int>(index[i]) != self && dist2[i] < range2) near.emplace_back(dist2[i], static_cast<int>(index[i]));
-  std::sort(near.begin(), near.end());  // ties by index: the same order on every build
-  for (size_t i = 0; i < near.size() && static_cast<int>(i) < params.max_neighbors; ++i) out->push_back(near[i].second);
+  tree_->index.findNeighbors(result, query, nanoflann::SearchParams());
+  for (const auto& [dist2, index] : near)
+    if (index != self && static_cast<int>(out->size()) < params.max_neighbors) out->push_back(index);
 }
 
 std::vector<Vec2> OrcaVelocities(const std::vector<OrcaAgent>& agents, const std::vector<OrcaSegment>& segments,
