@@ -7,8 +7,8 @@
 //
 // BM_OrcaCircleStep/0 times the step of the agents as placed (each sees its
 // two neighbours on the circle); /760 the step after 760 steps, when the
-// whole crowd is packed around the centre (the most neighbours and the most
-// 3-D programs). Each iteration is the new velocity of all 250 agents: the
+// whole crowd is packed around the centre (215 of the 250 agents on the 3-D
+// program), among the slowest steps of the run. Each iteration is the new velocity of all 250 agents: the
 // k-d tree built once, then neighbours, half-planes and linear programs per
 // agent (OrcaVelocities); `per_agent` is that over 250,
 // in seconds (1.2u: 1.2 us).

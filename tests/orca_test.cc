@@ -156,6 +156,29 @@ TEST(OrcaTest, APassiveNeighboursHalfPlaneIsCollisionFreeForTheTimeHorizon) {
   EXPECT_GT(tested, 10000);
 }
 
+// Overlapping already, the velocity obstacle is that of one time step:
+// every velocity in the half-plane has the disks apart after that step.
+TEST(OrcaTest, OverlappingDisksArePartedWithinOneTimeStep) {
+  std::mt19937 random(5);
+  const double dt = 0.25;
+  int tested = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    OrcaAgent a, b;
+    a.radius = 1.5, b.radius = 1.5, b.avoids = false;
+    a.velocity = RandomInDisk(random, 2.0);
+    b.position = RandomInDisk(random, 2.9);
+    b.velocity = RandomInDisk(random, 2.0);
+    const OrcaHalfPlane plane = AgentHalfPlane(a, b, 10.0, dt);
+    for (int k = 0; k < 20; ++k) {
+      const Vec2 v = RandomInDisk(random, 30.0);
+      if (plane.Violation(v) > -1e-9) continue;
+      ++tested;
+      EXPECT_GE((b.position + dt * b.velocity - dt * v).norm(), 3.0 - 1e-9) << trial;
+    }
+  }
+  EXPECT_GT(tested, 5000);
+}
+
 // A wall's half-plane: every velocity in it keeps A's disk off the segment
 // for time_horizon_obst (the nearest point of the segment to the moving
 // centre, sampled finely along the motion).
