@@ -1,5 +1,5 @@
-// One ORCA step of the paper's 250-agent circle (van den Berg et al. 2011,
-// Section 6: agents on a circle of radius 200, each heading for the
+// One ORCA step of the paper's 250-agent circle (van den Berg et al. 2011:
+// agents on a circle of radius 200, each heading for the
 // antipodal point; neighbour distance 15, max neighbours 10, time horizon
 // 10, radius 1.5, max speed 2, preferred speed 1, time step 0.25).
 //

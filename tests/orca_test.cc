@@ -14,7 +14,7 @@
 namespace dynav {
 namespace {
 
-Vec2 RandomInDisk(std::mt19937& random, double radius) {
+Vec2 RandomVelocityInDisk(std::mt19937& random, double radius) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   for (;;) {
     const Vec2 v(unit(random), unit(random));
@@ -39,7 +39,7 @@ struct GridOptimum {
 };
 
 // The grid spans centre +- half_width.
-GridOptimum BruteForce(const std::vector<OrcaHalfPlane>& hard, const std::vector<OrcaHalfPlane>& soft,
+GridOptimum GridBruteForce(const std::vector<OrcaHalfPlane>& hard, const std::vector<OrcaHalfPlane>& soft,
                        double max_speed, const Vec2& preferred, double h, const Vec2& centre, double half_width) {
   GridOptimum g;
   const int n = static_cast<int>(std::floor(half_width / h));
@@ -75,13 +75,13 @@ TEST(OrcaTest, LinearProgramsMatchBruteForceOn10000RandomNeighbourSets) {
     SCOPED_TRACE(trial);
     OrcaAgent a;
     a.radius = 1.5, a.max_speed = max_speed;
-    a.velocity = RandomInDisk(random, max_speed);
-    a.pref_velocity = RandomInDisk(random, 1.3 * max_speed);
+    a.velocity = RandomVelocityInDisk(random, max_speed);
+    a.pref_velocity = RandomVelocityInDisk(random, 1.3 * max_speed);
     std::vector<OrcaHalfPlane> hard, soft;
     const int wall_count = trial % 3 == 0 ? walls(random) : 0;
     for (int k = 0; k < wall_count; ++k) {
       // A wall 1.6 to 9 from A, clear of it, in a random direction.
-      const Vec2 normal = RandomInDisk(random, 1.0).normalized();
+      const Vec2 normal = RandomVelocityInDisk(random, 1.0).normalized();
       const Vec2 foot = (1.6 + 7.4 * unit(random)) * normal, along(-normal.y(), normal.x());
       const OrcaSegment wall{foot - 5 * unit(random) * along, foot + 5 * unit(random) * along};
       hard.push_back(SegmentHalfPlane(a, wall, tau_obst, dt));
@@ -91,14 +91,14 @@ TEST(OrcaTest, LinearProgramsMatchBruteForceOn10000RandomNeighbourSets) {
     for (int k = 0; k < n; ++k) {
       OrcaAgent b;
       b.radius = 1.5;
-      b.position = RandomInDisk(random, 12.0);
-      b.velocity = RandomInDisk(random, max_speed);
+      b.position = RandomVelocityInDisk(random, 12.0);
+      b.velocity = RandomVelocityInDisk(random, max_speed);
       b.avoids = unit(random) < 0.7;
       soft.push_back(AgentHalfPlane(a, b, tau, dt));
     }
     std::vector<OrcaHalfPlane> all = hard;
     all.insert(all.end(), soft.begin(), soft.end());
-    const GridOptimum grid = BruteForce(hard, soft, max_speed, a.pref_velocity, h, Vec2::Zero(), max_speed);
+    const GridOptimum grid = GridBruteForce(hard, soft, max_speed, a.pref_velocity, h, Vec2::Zero(), max_speed);
     Vec2 v;
     if (SolveOrcaLinearProgram2(all, max_speed, a.pref_velocity, &v)) {
       ++feasible;
@@ -112,7 +112,7 @@ TEST(OrcaTest, LinearProgramsMatchBruteForceOn10000RandomNeighbourSets) {
       // at least 4 times closer, as the grid converges on the optimum.
       if (grid.nearest > lp + h * std::sqrt(2.0)) {
         ++coarse;
-        const GridOptimum fine = BruteForce(hard, soft, max_speed, a.pref_velocity, h / 16, v, 4 * h);
+        const GridOptimum fine = GridBruteForce(hard, soft, max_speed, a.pref_velocity, h / 16, v, 4 * h);
         EXPECT_LE(fine.nearest - lp, (grid.nearest - lp) / 4) << "the grid misses the optimum by " << grid.nearest - lp;
       }
     } else {
@@ -141,13 +141,13 @@ TEST(OrcaTest, APassiveNeighboursHalfPlaneIsCollisionFreeForTheTimeHorizon) {
   for (int trial = 0; trial < 2000; ++trial) {
     OrcaAgent a, b;
     a.radius = 0.5, b.radius = 1.5, b.avoids = false;
-    a.velocity = RandomInDisk(random, 2.0);
-    b.position = RandomInDisk(random, 10.0);
-    b.velocity = RandomInDisk(random, 1.0);
+    a.velocity = RandomVelocityInDisk(random, 2.0);
+    b.position = RandomVelocityInDisk(random, 10.0);
+    b.velocity = RandomVelocityInDisk(random, 1.0);
     if (b.position.norm() <= a.radius + b.radius) continue;
     const OrcaHalfPlane plane = AgentHalfPlane(a, b, tau, 1.0);
     for (int k = 0; k < 20; ++k) {
-      const Vec2 v = RandomInDisk(random, 3.0);
+      const Vec2 v = RandomVelocityInDisk(random, 3.0);
       if (plane.Violation(v) > -1e-9) continue;
       ++tested;
       EXPECT_GE(ClosestApproach(b.position, v - b.velocity, tau), a.radius + b.radius - 1e-9) << trial;
@@ -165,12 +165,12 @@ TEST(OrcaTest, OverlappingDisksArePartedWithinOneTimeStep) {
   for (int trial = 0; trial < 2000; ++trial) {
     OrcaAgent a, b;
     a.radius = 1.5, b.radius = 1.5, b.avoids = false;
-    a.velocity = RandomInDisk(random, 2.0);
-    b.position = RandomInDisk(random, 2.9);
-    b.velocity = RandomInDisk(random, 2.0);
+    a.velocity = RandomVelocityInDisk(random, 2.0);
+    b.position = RandomVelocityInDisk(random, 2.9);
+    b.velocity = RandomVelocityInDisk(random, 2.0);
     const OrcaHalfPlane plane = AgentHalfPlane(a, b, 10.0, dt);
     for (int k = 0; k < 20; ++k) {
-      const Vec2 v = RandomInDisk(random, 30.0);
+      const Vec2 v = RandomVelocityInDisk(random, 30.0);
       if (plane.Violation(v) > -1e-9) continue;
       ++tested;
       EXPECT_GE((b.position + dt * b.velocity - dt * v).norm(), 3.0 - 1e-9) << trial;
@@ -189,11 +189,11 @@ TEST(OrcaTest, ASegmentsHalfPlaneIsCollisionFreeForTheTimeHorizon) {
   for (int trial = 0; trial < 500; ++trial) {
     OrcaAgent a;
     a.radius = 0.5;
-    const OrcaSegment wall{RandomInDisk(random, 6.0), RandomInDisk(random, 6.0)};
+    const OrcaSegment wall{RandomVelocityInDisk(random, 6.0), RandomVelocityInDisk(random, 6.0)};
     if ((NearestOnSegment(wall, a.position)).norm() <= a.radius) continue;
     const OrcaHalfPlane plane = SegmentHalfPlane(a, wall, tau, 1.0);
     for (int k = 0; k < 20; ++k) {
-      const Vec2 v = RandomInDisk(random, 3.0);
+      const Vec2 v = RandomVelocityInDisk(random, 3.0);
       if (plane.Violation(v) > -1e-9) continue;
       ++tested;
       double closest = std::numeric_limits<double>::infinity();
@@ -251,7 +251,7 @@ TEST(OrcaTest, TwoAgentsHeadOnPassWithoutContactSymmetrically) {
 TEST(OrcaTest, NeighboursAreTheNearestWithinTheNeighbourDistance) {
   std::mt19937 random(3);
   std::vector<OrcaAgent> agents(300);
-  for (OrcaAgent& a : agents) a.position = RandomInDisk(random, 60.0);
+  for (OrcaAgent& a : agents) a.position = RandomVelocityInDisk(random, 60.0);
   const OrcaNeighbourIndex index(agents);
   OrcaParams params;
   params.neighbor_dist = 9.0, params.max_neighbors = 7;

@@ -52,7 +52,7 @@ TEST(SocialForceTest, AWallPushesByItsExponentialPotential) {
 // V(b) with b the semi-minor axis of the ellipse through a whose foci are
 // b's position and b's position delta_t ahead: sqrt(major^2 - focal^2) / 2,
 // major = the sum of a's distances to the foci.
-double Potential(const Vec2& a, const SocialAgent& b, double radius_a, const SocialForceParams& p) {
+double EllipticalPotential(const Vec2& a, const SocialAgent& b, double radius_a, const SocialForceParams& p) {
   const Vec2 f1 = b.position, f2 = b.position + b.velocity * p.delta_t;
   const double major = (a - f1).norm() + (a - f2).norm(), focal = (f2 - f1).norm();
   const double semi_minor = 0.5 * std::sqrt(major * major - focal * focal);
@@ -67,10 +67,10 @@ TEST(SocialForceTest, AgentRepulsionIsMinusTheGradientOfTheEllipticalPotential) 
     const SocialAgent b{Vec2(u(random), u(random)), Vec2(0.5 * u(random), 0.5 * u(random)), 0.3};
     const SocialAgent a{Vec2(u(random), u(random)), Vec2::Zero(), 0.2};
     const double h = 1e-6;
-    const Vec2 numeric(-(Potential(a.position + Vec2(h, 0), b, a.radius, p) -
-                         Potential(a.position - Vec2(h, 0), b, a.radius, p)) / (2 * h),
-                       -(Potential(a.position + Vec2(0, h), b, a.radius, p) -
-                         Potential(a.position - Vec2(0, h), b, a.radius, p)) / (2 * h));
+    const Vec2 numeric(-(EllipticalPotential(a.position + Vec2(h, 0), b, a.radius, p) -
+                         EllipticalPotential(a.position - Vec2(h, 0), b, a.radius, p)) / (2 * h),
+                       -(EllipticalPotential(a.position + Vec2(0, h), b, a.radius, p) -
+                         EllipticalPotential(a.position - Vec2(0, h), b, a.radius, p)) / (2 * h));
     const Vec2 f = SocialAgentRepulsion(a, b, p);
     EXPECT_NEAR((f - numeric).norm(), 0.0, 1e-5 * std::max(1.0, numeric.norm())) << trial;
   }

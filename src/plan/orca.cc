@@ -18,7 +18,7 @@ namespace {
 // non-empty: rounding, not geometry.
 constexpr double kOrcaEps = 1e-9;
 
-double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+double OrcaCross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // A linear constraint n . x >= b; n need not be unit (the 3-D program's
 // planes projected onto a line of another are differences of normals).
@@ -93,7 +93,7 @@ bool SolveIncremental(const std::vector<OrcaConstraint>& constraints, double max
   return true;
 }
 
-std::vector<OrcaConstraint> Constraints(const std::vector<OrcaHalfPlane>& planes) {
+std::vector<OrcaConstraint> OrcaConstraints(const std::vector<OrcaHalfPlane>& planes) {
   std::vector<OrcaConstraint> out;
   out.reserve(planes.size());
   for (const OrcaHalfPlane& h : planes) out.push_back({h.normal, h.offset});
@@ -122,7 +122,7 @@ OrcaHalfPlane AgentHalfPlane(const OrcaAgent& a, const OrcaAgent& b, double time
     // Nearest a leg: the ray from 0 tangent to D(p, r) on v's side of p.
     const double leg = std::sqrt(dist2 - r2);
     Vec2 dir;
-    if (Cross(p, w) > 0) {  // left leg: p turned counter-clockwise by asin(r / |p|)
+    if (OrcaCross(p, w) > 0) {  // left leg: p turned counter-clockwise by asin(r / |p|)
       dir = Vec2(p.x() * leg - p.y() * r, p.x() * r + p.y() * leg) / dist2;
       n = Vec2(-dir.y(), dir.x());
     } else {
@@ -158,12 +158,12 @@ OrcaHalfPlane SegmentHalfPlane(const OrcaAgent& a, const OrcaSegment& s, double 
 
 bool SolveOrcaLinearProgram2(const std::vector<OrcaHalfPlane>& planes, double max_speed, const Vec2& preferred,
                              Vec2* v, size_t* failed) {
-  return SolveIncremental(Constraints(planes), max_speed, OrcaObjective::kNearest, preferred, v, failed);
+  return SolveIncremental(OrcaConstraints(planes), max_speed, OrcaObjective::kNearest, preferred, v, failed);
 }
 
 Vec2 SolveOrcaLinearProgram3(const std::vector<OrcaHalfPlane>& hard_in, const std::vector<OrcaHalfPlane>& soft_in,
                              double max_speed) {
-  std::vector<OrcaConstraint> hard = Constraints(hard_in);
+  std::vector<OrcaConstraint> hard = OrcaConstraints(hard_in);
   std::vector<OrcaHalfPlane> soft = soft_in;
   Vec2 x = Vec2::Zero();
   if (!SolveIncremental(hard, max_speed, OrcaObjective::kNearest, Vec2::Zero(), &x, nullptr)) {

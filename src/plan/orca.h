@@ -40,7 +40,7 @@ struct OrcaAgent {
 // A static obstacle's edge: a LineSegment, solid on both sides.
 using OrcaSegment = LineSegment;
 
-// The paper's parameters (its Section 6 names them for the 250-agent circle).
+// The paper's parameters; the defaults are those of its 250-agent circle.
 struct OrcaParams {
   double neighbor_dist = 15.0;     // only agents whose centres are closer count
   int max_neighbors = 10;          // of those, at most this many, nearest first

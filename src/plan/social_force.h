@@ -6,9 +6,9 @@
 // Units: any length and time unit, used consistently (dynav's planner: cells
 // and ticks). A force here is an acceleration, length per time unit squared.
 //
-// F_a = (v0 e_a - v_a) / tau                              driving term (eq. 2)
-//     + sum_b w(e_a, -f_ab) f_ab,  f_ab = -grad_r V(b(r)) agents (eqs. 3-4, 6)
-//     + sum_B -grad_r U(|r_aB|)                           walls (eq. 5)
+// F_a = (v0 e_a - v_a) / tau                              driving term
+//     + sum_b w(e_a, -f_ab) f_ab,  f_ab = -grad_r V(b(r)) agents
+//     + sum_B -grad_r U(|r_aB|)                           walls
 // with r = r_a - r_b, y = r - v_b delta_t (b's velocity times delta_t),
 // 2 b = sqrt((|r| + |y|)^2 - (|v_b| delta_t)^2), the semi-minor axis of the
 // ellipse through a with foci at b and at b's position delta_t ahead;
