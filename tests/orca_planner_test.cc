@@ -19,7 +19,7 @@ TEST(OrcaPlannerTest, ItsKeysAreReadAndChecked) {
   const PlannerRegistration* orca = FindPlannerType("orca");
   ASSERT_NE(orca, nullptr);
   EXPECT_EQ(ParamKeys(*orca), (std::vector<std::string>{"neighbor_dist", "max_neighbors", "time_horizon",
-                                                         "time_horizon_obst", "preferred_speed"}));
+                                                         "time_horizon_obst", "preferred_speed", "toward"}));
   const WorldDef world = LoadWorldFromString(
       "planners:\n  R: {type: orca, time_horizon: 8, max_neighbors: 3, preferred_speed: 2}\n", "good.yaml");
   ASSERT_EQ(world.planners.size(), 1u);
@@ -98,6 +98,42 @@ TEST(OrcaPlannerTest, AnObstacleComingAtTheRobotIsAvoided) {
   EXPECT_EQ(r.outcome, Outcome::kReached);
   EXPECT_GT(r.min_clearance, 0.4);
   EXPECT_LT(r.moves, 45);  // a step aside, not a retreat (33 moves without the obstacle)
+}
+
+// A wall across the way to the goal: heading straight for the goal
+// (`toward: goal`, the default) both local methods stop in front of it, as
+// the potential field does; along A*'s path over the static cells
+// (`toward: path`) both walk around it. Social force does so without its
+// wall term (U0 0): with the paper's U0 and R the wall's corner, which the
+// robot's moves pass 0.21 from, pushes it back each time (docs/MODEL.md).
+TEST(OrcaPlannerTest, TowardPathLeadsAroundAWallWhereTowardGoalStops) {
+  PlanningGrid grid(40, 21);
+  for (int y = 3; y <= 17; ++y) grid.Set(Cell{20, y}, CellState::kStatic);
+  CostLayer cost(grid.size());
+  const Cell goal{30, 10};
+  for (const char* type : {"orca", "social-force"})
+    for (const char* toward : {"goal", "path"}) {
+      SCOPED_TRACE(std::string(type) + ", toward " + toward);
+      const bool walls_off = std::string(type) == "social-force" && std::string(toward) == "path";
+      const WorldDef world = LoadWorldFromString(std::string("planners:\n  P: {type: ") + type + ", toward: " +
+                                                     toward + (walls_off ? ", U0: 0" : "") + "}\n",
+                                                 "toward.yaml");
+      const std::unique_ptr<Planner> planner = CreatePlanner(world.planners[0]);
+      planner->StartRun(RunContext{});
+      RobotState robot{Cell{10, 10}, 1, 0.5};
+      int ticks = 0;
+      for (; ticks < 200 && robot.cell != goal; ++ticks) {
+        const MoveCommand c = planner->Plan(grid, robot, {}, goal, &cost).command;
+        robot.cell = Cell{robot.cell.x + c.vx, robot.cell.y + c.vy};
+        ASSERT_FALSE(grid.IsBlocked(robot.cell));
+      }
+      if (std::string(toward) == "goal") {
+        EXPECT_NE(robot.cell, goal);
+        EXPECT_LT(robot.cell.x, 20);
+      } else {
+        EXPECT_EQ(robot.cell, goal);
+      }
+    }
 }
 
 }  // namespace

@@ -15,7 +15,7 @@ TEST(SocialForcePlannerTest, ItsKeysAreThePapersNamesReadAndChecked) {
   const PlannerRegistration* sf = FindPlannerType("social-force");
   ASSERT_NE(sf, nullptr);
   EXPECT_EQ(ParamKeys(*sf),
-            (std::vector<std::string>{"v0", "tau", "V0", "sigma", "delta_t", "U0", "R", "phi", "c"}));
+            (std::vector<std::string>{"v0", "tau", "V0", "sigma", "delta_t", "U0", "R", "phi", "c", "toward"}));
   const WorldDef world =
       LoadWorldFromString("planners:\n  S: {type: social-force, V0: 3, v0: 1.2, sigma: 0.5}\n", "good.yaml");
   ASSERT_EQ(world.planners.size(), 1u);

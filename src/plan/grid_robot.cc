@@ -31,6 +31,22 @@ MoveCommand NearestLegalMove(const std::vector<MoveCommand>& moves, const Vec2& 
   return best;
 }
 
+Vec2 AimPoint::Aim(const PlanningGrid& grid, const RobotState& robot, Cell goal, Toward toward) {
+  if (toward == Toward::kGoal) return CellCentre(goal);
+  if (!have_static_) {
+    // Static and inflated cells never change in a run; the obstacles' do.
+    static_grid_.Resize(grid.width(), grid.height());
+    for (int i = 0; i < grid.size(); ++i)
+      static_grid_.Set(i, grid.At(i) == CellState::kObstacle ? CellState::kFree : grid.At(i));
+    have_static_ = true;
+  }
+  SearchOptions options;
+  options.partial_when_unreachable = true;
+  const PathResult path = search_.Find(static_grid_, robot.cell, goal, options);
+  if (path.cells.size() < 2) return CellCentre(goal);
+  return CellCentre(path.cells[std::min(static_cast<size_t>(robot.max_speed), path.cells.size() - 1)]);
+}
+
 std::vector<LineSegment> StaticEdgesNear(const PlanningGrid& grid, const Vec2& centre, double reach) {
   const double w = grid.width(), h = grid.height();
   std::vector<LineSegment> edges = {{Vec2(0, 0), Vec2(w, 0)}, {Vec2(w, 0), Vec2(w, h)},

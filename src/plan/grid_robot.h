@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "dynav/astar.h"
 #include "dynav/planner.h"
 #include "plan/line_segment.h"
 
@@ -36,6 +37,25 @@ class LastCommand {
   bool has_ = false;
   Cell from_;
   MoveCommand command_;
+};
+
+// Where a planner of a continuous command heads (its key `toward`): the
+// goal cell's centre, straight (through walls: a wall across the way is a
+// local minimum), or along a shortest path over the static cells: the
+// centre of the path cell max_speed moves ahead (the goal's at the end), the
+// path found by A* every tick on the planning grid without the obstacles'
+// margins (the paper's e: the direction to the next corner of the route).
+enum class Toward { kGoal, kPath };
+
+class AimPoint {
+ public:
+  void Reset() { have_static_ = false; }
+  Vec2 Aim(const PlanningGrid& grid, const RobotState& robot, Cell goal, Toward toward);
+
+ private:
+  bool have_static_ = false;
+  PlanningGrid static_grid_;  // the first tick's grid with the obstacles' cells free
+  AstarSearch search_;
 };
 
 // The static geometry within reach of centre (a point of the segment closer

@@ -5,14 +5,16 @@
 // Every tick the robot is an ORCA agent at its cell's centre with its
 // velocity (the last command, if it moved by it), radius r_r, the disk of
 // max speed v_max sqrt(2) (the smallest holding the move set) and the
-// preferred velocity preferred_speed towards the goal cell's centre (the
-// whole way when nearer). Sensed obstacles are passive disks: they do not
+// preferred velocity preferred_speed towards the goal cell's centre, or
+// along A*'s path over the static cells (`toward`; the whole way when
+// nearer). Sensed obstacles are passive disks: they do not
 // avoid the robot, so the robot takes the whole of u (no u/2). Static cells'
 // free-facing edges and the border are segments (time_horizon_obst). The
 // ORCA velocity is rounded to the move set: of the legal moves, those of
-// least violation of the robot's ORCA half-planes (every move inside all of
-// them ties at 0), and of those the nearest the ORCA velocity, the first in
-// scan order.
+// least violation of the obstacles' ORCA half-planes (every move inside all
+// of them ties at 0; the static half-planes shape the ORCA velocity, and the
+// legality test keeps the move clear of static cells), and of those the
+// nearest the ORCA velocity, the first in scan order.
 #include <cmath>
 #include <limits>
 
@@ -30,6 +32,7 @@ struct OrcaPlannerParams final : PlannerParamsOf<OrcaPlannerParams> {
   double time_horizon = 5.0;       // tau, ticks: collision-free this long against obstacles
   double time_horizon_obst = 2.0;  // tau for static cells and the border, ticks
   double preferred_speed = 1.0;    // |v_pref|, units per tick
+  Toward toward = Toward::kGoal;   // v_pref points at the goal, or along A*'s static path
   void Visit(ParamVisitor& v) override {
     constexpr double kNoMax = std::numeric_limits<double>::infinity();
     v.Number("neighbor_dist", &neighbor_dist, 0, kNoMax, true);
@@ -37,6 +40,7 @@ struct OrcaPlannerParams final : PlannerParamsOf<OrcaPlannerParams> {
     v.Number("time_horizon", &time_horizon, 0, kNoMax, true);
     v.Number("time_horizon_obst", &time_horizon_obst, 0, kNoMax, true);
     v.Number("preferred_speed", &preferred_speed, 0, kNoMax, true);
+    v.Choice("toward", &toward, {"goal", "path"});
   }
 };
 
@@ -44,7 +48,10 @@ class OrcaPlanner : public Planner {
  public:
   explicit OrcaPlanner(const PlannerDef& def) : params_(def.Params<OrcaPlannerParams>()) {}
 
-  void StartRun(const RunContext&) override { last_.Reset(); }
+  void StartRun(const RunContext&) override {
+    last_.Reset();
+    aim_.Reset();
+  }
 
   PlanOutput Plan(const PlanningGrid& grid, const RobotState& robot, const std::vector<SensedObstacle>& obstacles,
                   Cell goal, CostLayer* cost) override {
@@ -59,7 +66,7 @@ class OrcaPlanner : public Planner {
     self.velocity = last_.Velocity(robot.cell);
     self.radius = robot.radius;
     self.max_speed = robot.max_speed * std::sqrt(2.0);
-    const Vec2 to_goal = CellCentre(goal) - self.position;
+    const Vec2 to_goal = aim_.Aim(grid, robot, goal, params_.toward) - self.position;
     const double distance = to_goal.norm();
     if (distance > 0) self.pref_velocity = to_goal * (std::min(params_.preferred_speed, distance) / distance);
     agents.push_back(self);
@@ -77,7 +84,10 @@ class OrcaPlanner : public Planner {
     const Vec2 velocity = OrcaVelocityFromHalfPlanes(self, planes, static_count);
 
     PlanOutput out;
-    out.command = RoundToMoves(LegalMoves(grid, robot), planes, velocity);
+    // Static cells are the legality test's (exact for this tick): the
+    // rounding weighs the obstacles' half-planes only.
+    const std::vector<OrcaHalfPlane> obstacle_planes(planes.begin() + static_count, planes.end());
+    out.command = RoundToMoves(LegalMoves(grid, robot), obstacle_planes, velocity);
     out.path = {robot.cell, Cell{robot.cell.x + out.command.vx, robot.cell.y + out.command.vy}};
     last_.Record(robot.cell, out.command);
     return out;
@@ -99,6 +109,7 @@ class OrcaPlanner : public Planner {
 
   const OrcaPlannerParams params_;
   LastCommand last_;
+  AimPoint aim_;
 };
 
 const PlannerRegistrar kOrcaPlannerRegistrar(RegistrationOf<OrcaPlannerParams, OrcaPlanner>("orca"));

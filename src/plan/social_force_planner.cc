@@ -4,11 +4,12 @@
 //
 // Every tick the robot is a pedestrian at its cell's centre with its velocity
 // (the last command, if it moved by it) and desired direction e towards the
-// goal cell's centre. The sensed obstacles repel it by their elliptical
-// potential, the static cells' free-facing edges and the border by theirs;
-// one explicit Euler step of one tick gives the new velocity v + F, capped
-// at v_max sqrt(2) (the paper caps at a maximal speed), which is rounded to
-// the legal move nearest it (the first in scan order of equal distance).
+// goal cell's centre, or along A*'s path over the static cells (`toward`).
+// The sensed obstacles repel it by their elliptical potential, the static
+// cells' free-facing edges and the border by theirs; one explicit Euler step
+// of one tick gives the new velocity v + F, capped at v_max sqrt(2) (the
+// paper caps at a maximal speed), which is rounded to the legal move nearest
+// it (the first in scan order of equal distance).
 #include <cmath>
 #include <limits>
 
@@ -21,7 +22,8 @@ namespace dynav {
 namespace {
 
 struct SocialForcePlannerParams final : PlannerParamsOf<SocialForcePlannerParams> {
-  SocialForceParams model;  // the paper's names, in units and ticks
+  SocialForceParams model;         // the paper's names, in units and ticks
+  Toward toward = Toward::kGoal;   // e points at the goal, or along A*'s static path
   void Visit(ParamVisitor& v) override {
     constexpr double kNoMax = std::numeric_limits<double>::infinity();
     v.Number("v0", &model.v0, 0, kNoMax, true);
@@ -33,6 +35,7 @@ struct SocialForcePlannerParams final : PlannerParamsOf<SocialForcePlannerParams
     v.Number("R", &model.R, 0, kNoMax, true);
     v.Number("phi", &model.phi, 0, 180);
     v.Number("c", &model.c, 0, 1);
+    v.Choice("toward", &toward, {"goal", "path"});
   }
 };
 
@@ -42,9 +45,13 @@ constexpr double kSocialWallReachInR = 30.0;
 
 class SocialForcePlanner : public Planner {
  public:
-  explicit SocialForcePlanner(const PlannerDef& def) : params_(def.Params<SocialForcePlannerParams>().model) {}
+  explicit SocialForcePlanner(const PlannerDef& def)
+      : params_(def.Params<SocialForcePlannerParams>().model), toward_(def.Params<SocialForcePlannerParams>().toward) {}
 
-  void StartRun(const RunContext&) override { last_.Reset(); }
+  void StartRun(const RunContext&) override {
+    last_.Reset();
+    aim_.Reset();
+  }
 
   PlanOutput Plan(const PlanningGrid& grid, const RobotState& robot, const std::vector<SensedObstacle>& obstacles,
                   Cell goal, CostLayer* cost) override {
@@ -53,7 +60,7 @@ class SocialForcePlanner : public Planner {
     self.position = CellCentre(robot.cell);
     self.velocity = last_.Velocity(robot.cell);
     self.radius = robot.radius;
-    const Vec2 to_goal = CellCentre(goal) - self.position;
+    const Vec2 to_goal = aim_.Aim(grid, robot, goal, toward_) - self.position;
     const Vec2 e = to_goal.norm() > 0 ? Vec2(to_goal.normalized()) : Vec2::Zero();
     std::vector<SocialAgent> others;
     others.reserve(obstacles.size());
@@ -73,7 +80,9 @@ class SocialForcePlanner : public Planner {
 
  private:
   const SocialForceParams params_;
+  const Toward toward_;
   LastCommand last_;
+  AimPoint aim_;
 };
 
 const PlannerRegistrar kSocialForcePlannerRegistrar(
