@@ -11,6 +11,7 @@
 #include "dynav/planner_registry.h"
 #include "dynav/simulation.h"
 #include "dynav/world_loader.h"
+#include "planner_walk.h"
 
 namespace dynav {
 namespace {
@@ -107,9 +108,7 @@ TEST(OrcaPlannerTest, AnObstacleComingAtTheRobotIsAvoided) {
 // wall term (U0 0): with the paper's U0 and R the wall's corner, which the
 // robot's moves pass 0.21 from, pushes it back each time (docs/MODEL.md).
 TEST(OrcaPlannerTest, TowardPathLeadsAroundAWallWhereTowardGoalStops) {
-  PlanningGrid grid(40, 21);
-  for (int y = 3; y <= 17; ++y) grid.Set(Cell{20, y}, CellState::kStatic);
-  CostLayer cost(grid.size());
+  const PlanningGrid grid = testing::WallAcrossTheWay();
   const Cell goal{30, 10};
   for (const char* type : {"orca", "social-force"})
     for (const char* toward : {"goal", "path"}) {
@@ -120,18 +119,12 @@ TEST(OrcaPlannerTest, TowardPathLeadsAroundAWallWhereTowardGoalStops) {
                                                  "toward.yaml");
       const std::unique_ptr<Planner> planner = CreatePlanner(world.planners[0]);
       planner->StartRun(RunContext{});
-      RobotState robot{Cell{10, 10}, 1, 0.5};
-      int ticks = 0;
-      for (; ticks < 200 && robot.cell != goal; ++ticks) {
-        const MoveCommand c = planner->Plan(grid, robot, {}, goal, &cost).command;
-        robot.cell = Cell{robot.cell.x + c.vx, robot.cell.y + c.vy};
-        ASSERT_FALSE(grid.IsBlocked(robot.cell));
-      }
+      const Cell end = testing::WalkOnGrid(*planner, grid, RobotState{Cell{10, 10}, 1, 0.5}, goal, 200);
       if (std::string(toward) == "goal") {
-        EXPECT_NE(robot.cell, goal);
-        EXPECT_LT(robot.cell.x, 20);
+        EXPECT_NE(end, goal);
+        EXPECT_LT(end.x, 20);
       } else {
-        EXPECT_EQ(robot.cell, goal);
+        EXPECT_EQ(end, goal);
       }
     }
 }

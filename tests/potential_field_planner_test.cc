@@ -12,6 +12,7 @@
 #include "dynav/planner_registry.h"
 #include "dynav/simulation.h"
 #include "dynav/world_loader.h"
+#include "planner_walk.h"
 
 namespace dynav {
 namespace {
@@ -98,9 +99,7 @@ TEST(PotentialFieldPlannerTest, EachMoveIsTheBestProgressAlongKhatibsForce) {
 // A wall across the way to the goal: the field's minimum in front of it
 // holds the robot, which A* walks around.
 TEST(PotentialFieldPlannerTest, AWallAcrossTheWayIsALocalMinimumAStarEscapes) {
-  PlanningGrid grid(40, 21);
-  for (int y = 3; y <= 17; ++y) grid.Set(Cell{20, y}, CellState::kStatic);
-  CostLayer cost(grid.size());
+  const PlanningGrid grid = testing::WallAcrossTheWay();
   const Cell goal{30, 10};
   for (const char* type : {"apf", "astar"}) {
     SCOPED_TRACE(type);
@@ -108,18 +107,12 @@ TEST(PotentialFieldPlannerTest, AWallAcrossTheWayIsALocalMinimumAStarEscapes) {
     def.name = "P";
     def.type = type;
     const std::unique_ptr<Planner> planner = CreatePlanner(def);
-    RobotState robot{Cell{10, 10}, 1, 0.5};
-    int ticks = 0;
-    for (; ticks < 200 && robot.cell != goal; ++ticks) {
-      const MoveCommand c = planner->Plan(grid, robot, {}, goal, &cost).command;
-      robot.cell = Cell{robot.cell.x + c.vx, robot.cell.y + c.vy};
-      ASSERT_FALSE(grid.IsBlocked(robot.cell));
-    }
+    const Cell end = testing::WalkOnGrid(*planner, grid, RobotState{Cell{10, 10}, 1, 0.5}, goal, 200);
     if (std::string(type) == "apf") {
-      EXPECT_NE(robot.cell, goal);
-      EXPECT_LT(robot.cell.x, 20);  // never past the wall
+      EXPECT_NE(end, goal);
+      EXPECT_LT(end.x, 20);  // never past the wall
     } else {
-      EXPECT_EQ(robot.cell, goal);
+      EXPECT_EQ(end, goal);
     }
   }
 }
