@@ -19,6 +19,6 @@ physics: {substeps: 4}
 planners:
   A: {type: astar, safety_margin: 0.0, sensing_radius: 15.0}
   ORCA: {type: orca, safety_margin: 0.0, sensing_radius: 15.0, neighbor_dist: 15.0, max_neighbors: 10,
-         time_horizon: 5.0, time_horizon_obst: 2.0, preferred_speed: 1.0}
+         time_horizon: 5.0, time_horizon_obst: 0.5, preferred_speed: 1.0}
   SF: {type: social-force, safety_margin: 0.0, sensing_radius: 15.0}
   APF: {type: apf, safety_margin: 0.0, sensing_radius: 15.0}

@@ -30,7 +30,7 @@ struct OrcaPlannerParams final : PlannerParamsOf<OrcaPlannerParams> {
   double neighbor_dist = 15.0;     // units: only obstacles whose centres are closer count
   int max_neighbors = 10;          // of those, the nearest this many
   double time_horizon = 5.0;       // tau, ticks: collision-free this long against obstacles
-  double time_horizon_obst = 2.0;  // tau for static cells and the border, ticks
+  double time_horizon_obst = 0.5;  // tau for static cells and the border, ticks
   double preferred_speed = 1.0;    // |v_pref|, units per tick
   Toward toward = Toward::kGoal;   // v_pref points at the goal, or along A*'s static path
   void Visit(ParamVisitor& v) override {
