@@ -20,11 +20,13 @@ constexpr double kOrcaEps = 1e-9;
 
 double OrcaCross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-// A linear constraint n . x >= b; n need not be unit (the 3-D program's
-// planes projected onto a line of another are differences of normals).
-struct OrcaConstraint {
-  Vec2 n;
-  double b;
+// The solvers read half-planes in place: normal . x >= offset, where the
+// 3-D program's planes projected onto another's line have normals that are
+// differences of unit normals, not unit themselves.
+struct OrcaPlanes {
+  const OrcaHalfPlane* data;
+  size_t size;
+  const OrcaHalfPlane& operator[](size_t i) const { return data[i]; }
 };
 
 // What a program optimises: the point nearest target, or the farthest along
@@ -34,22 +36,22 @@ enum class OrcaObjective { kNearest, kDirection };
 // The optimum on the line of constraints[i] subject to the disk and
 // constraints[0, i): the 1-D step of the incremental algorithm. current
 // breaks ties of a direction objective perpendicular to the line.
-bool OptimumOnLine(const std::vector<OrcaConstraint>& constraints, size_t i, double max_speed,
-                   OrcaObjective objective, const Vec2& target, const Vec2& current, Vec2* out) {
-  const Vec2 n = constraints[i].n;
+bool OptimumOnLine(OrcaPlanes constraints, size_t i, double max_speed, OrcaObjective objective, const Vec2& target,
+                   const Vec2& current, Vec2* out) {
+  const Vec2 n = constraints[i].normal;
   const double n2 = n.squaredNorm();
-  if (n2 == 0.0) {  // 0 >= b: all or nothing
+  if (n2 == 0.0) {  // 0 >= offset: all or nothing
     *out = current;
-    return constraints[i].b <= kOrcaEps;
+    return constraints[i].offset <= kOrcaEps;
   }
-  const Vec2 x0 = n * (constraints[i].b / n2);         // the line's point nearest 0
+  const Vec2 x0 = n * (constraints[i].offset / n2);         // the line's point nearest 0
   const Vec2 d = Vec2(-n.y(), n.x()) / std::sqrt(n2);  // along the line
   const double room = max_speed * max_speed - x0.squaredNorm();
   if (room < -kOrcaEps) return false;  // the line misses the disk
   double hi = std::sqrt(std::max(room, 0.0)), lo = -hi;
   for (size_t j = 0; j < i; ++j) {
-    const double num = constraints[j].b - constraints[j].n.dot(x0), den = constraints[j].n.dot(d);
-    if (std::abs(den) <= kOrcaEps * constraints[j].n.norm()) {
+    const double num = constraints[j].offset - constraints[j].normal.dot(x0), den = constraints[j].normal.dot(d);
+    if (std::abs(den) <= kOrcaEps * constraints[j].normal.norm()) {
       if (num > kOrcaEps) return false;  // parallel and excluded
       continue;
     }
@@ -70,8 +72,8 @@ bool OptimumOnLine(const std::vector<OrcaConstraint>& constraints, size_t i, dou
 }
 
 // The incremental program over constraints in order, inside D(0, max_speed).
-bool SolveIncremental(const std::vector<OrcaConstraint>& constraints, double max_speed, OrcaObjective objective,
-                      const Vec2& target, Vec2* x, size_t* failed) {
+bool SolveIncremental(OrcaPlanes constraints, double max_speed, OrcaObjective objective, const Vec2& target,
+                      Vec2* x, size_t* failed) {
   Vec2 best = Vec2::Zero();
   if (objective == OrcaObjective::kDirection) {
     best = max_speed * target;
@@ -79,8 +81,8 @@ bool SolveIncremental(const std::vector<OrcaConstraint>& constraints, double max
     const double len = target.norm();
     best = len > max_speed ? Vec2(target * (max_speed / len)) : target;
   }
-  for (size_t i = 0; i < constraints.size(); ++i) {
-    if (constraints[i].n.dot(best) >= constraints[i].b - kOrcaEps) continue;
+  for (size_t i = 0; i < constraints.size; ++i) {
+    if (constraints[i].normal.dot(best) >= constraints[i].offset - kOrcaEps) continue;
     Vec2 next = best;
     if (!OptimumOnLine(constraints, i, max_speed, objective, target, best, &next)) {
       *x = best;
@@ -93,11 +95,35 @@ bool SolveIncremental(const std::vector<OrcaConstraint>& constraints, double max
   return true;
 }
 
-std::vector<OrcaConstraint> OrcaConstraints(const std::vector<OrcaHalfPlane>& planes) {
-  std::vector<OrcaConstraint> out;
-  out.reserve(planes.size());
-  for (const OrcaHalfPlane& h : planes) out.push_back({h.normal, h.offset});
-  return out;
+OrcaPlanes AllOf(const std::vector<OrcaHalfPlane>& planes) { return OrcaPlanes{planes.data(), planes.size()}; }
+
+// The 3-D program over hard and soft (see SolveOrcaLinearProgram3), the
+// hard ones feasible with the disk.
+Vec2 SolveMinMaxViolation(OrcaPlanes hard, OrcaPlanes soft, double max_speed) {
+  // Variables (v, d): minimise d subject to soft[j].Violation(v) <= d, the
+  // hard half-planes and the disk. With soft[0] alone the optimum maximises
+  // soft[0]'s normal; each later soft[i] that the optimum so far violates by
+  // more than d is tight at the new optimum: d = soft[i].Violation(v), so v
+  // maximises soft[i]'s normal subject to soft[j].Violation(v) <=
+  // soft[i].Violation(v), j < i, i.e. (n_j - n_i) . v >= b_j - b_i.
+  Vec2 x = Vec2::Zero();
+  SolveIncremental(hard, max_speed, OrcaObjective::kDirection, soft[0].normal, &x, nullptr);
+  double d = soft[0].Violation(x);
+  thread_local std::vector<OrcaHalfPlane> plane;  // the hard half-planes, then the projected ones
+  plane.assign(hard.data, hard.data + hard.size);
+  for (size_t i = 1; i < soft.size; ++i) {
+    if (soft[i].Violation(x) <= d + kOrcaEps) continue;
+    plane.resize(hard.size);
+    for (size_t j = 0; j < i; ++j)
+      plane.push_back(OrcaHalfPlane{soft[j].normal - soft[i].normal, soft[j].offset - soft[i].offset});
+    Vec2 next;
+    // Infeasible only by rounding (the problem has an optimum): keep x.
+    if (SolveIncremental(AllOf(plane), max_speed, OrcaObjective::kDirection, soft[i].normal, &next, nullptr)) {
+      x = next;
+      d = soft[i].Violation(x);
+    }
+  }
+  return x;
 }
 
 }  // namespace
@@ -158,41 +184,19 @@ OrcaHalfPlane SegmentHalfPlane(const OrcaAgent& a, const OrcaSegment& s, double 
 
 bool SolveOrcaLinearProgram2(const std::vector<OrcaHalfPlane>& planes, double max_speed, const Vec2& preferred,
                              Vec2* v, size_t* failed) {
-  return SolveIncremental(OrcaConstraints(planes), max_speed, OrcaObjective::kNearest, preferred, v, failed);
+  return SolveIncremental(AllOf(planes), max_speed, OrcaObjective::kNearest, preferred, v, failed);
 }
 
-Vec2 SolveOrcaLinearProgram3(const std::vector<OrcaHalfPlane>& hard_in, const std::vector<OrcaHalfPlane>& soft_in,
+Vec2 SolveOrcaLinearProgram3(const std::vector<OrcaHalfPlane>& hard, const std::vector<OrcaHalfPlane>& soft,
                              double max_speed) {
-  std::vector<OrcaConstraint> hard = OrcaConstraints(hard_in);
-  std::vector<OrcaHalfPlane> soft = soft_in;
   Vec2 x = Vec2::Zero();
-  if (!SolveIncremental(hard, max_speed, OrcaObjective::kNearest, Vec2::Zero(), &x, nullptr)) {
-    soft.insert(soft.begin(), hard_in.begin(), hard_in.end());
-    hard.clear();
+  if (!SolveIncremental(AllOf(hard), max_speed, OrcaObjective::kNearest, Vec2::Zero(), &x, nullptr)) {
+    std::vector<OrcaHalfPlane> all = hard;
+    all.insert(all.end(), soft.begin(), soft.end());
+    return SolveMinMaxViolation(OrcaPlanes{nullptr, 0}, AllOf(all), max_speed);
   }
   if (soft.empty()) return x;
-  // Variables (v, d): minimise d subject to soft[j].Violation(v) <= d, the
-  // hard half-planes and the disk. With soft[0] alone the optimum maximises
-  // soft[0]'s normal; each later soft[i] that the optimum so far violates by
-  // more than d is tight at the new optimum: d = soft[i].Violation(v), so v
-  // maximises soft[i]'s normal subject to soft[j].Violation(v) <=
-  // soft[i].Violation(v), j < i, i.e. (n_j - n_i) . v >= b_j - b_i.
-  SolveIncremental(hard, max_speed, OrcaObjective::kDirection, soft[0].normal, &x, nullptr);
-  double d = soft[0].Violation(x);
-  std::vector<OrcaConstraint> plane = hard;
-  for (size_t i = 1; i < soft.size(); ++i) {
-    if (soft[i].Violation(x) <= d + kOrcaEps) continue;
-    plane.resize(hard.size());
-    for (size_t j = 0; j < i; ++j)
-      plane.push_back({soft[j].normal - soft[i].normal, soft[j].offset - soft[i].offset});
-    Vec2 next;
-    // Infeasible only by rounding (the problem has an optimum): keep x.
-    if (SolveIncremental(plane, max_speed, OrcaObjective::kDirection, soft[i].normal, &next, nullptr)) {
-      x = next;
-      d = soft[i].Violation(x);
-    }
-  }
-  return x;
+  return SolveMinMaxViolation(AllOf(hard), AllOf(soft), max_speed);
 }
 
 double MaxViolation(const std::vector<OrcaHalfPlane>& planes, const Vec2& v) {
@@ -219,9 +223,12 @@ Vec2 OrcaVelocityFromHalfPlanes(const OrcaAgent& self, const std::vector<OrcaHal
   Vec2 v;
   size_t failed = 0;
   if (SolveOrcaLinearProgram2(planes, self.max_speed, self.pref_velocity, &v, &failed)) return v;
-  const std::vector<OrcaHalfPlane> hard(planes.begin(), planes.begin() + static_count);
-  const std::vector<OrcaHalfPlane> soft(planes.begin() + static_count, planes.end());
-  return SolveOrcaLinearProgram3(hard, soft, self.max_speed);
+  // The same as SolveOrcaLinearProgram3 over the two parts, without copies.
+  // Failing among the static half-planes, they are infeasible together: all
+  // count as relaxed.
+  if (failed < static_count) return SolveMinMaxViolation(OrcaPlanes{nullptr, 0}, AllOf(planes), self.max_speed);
+  const OrcaPlanes hard{planes.data(), static_count}, soft{planes.data() + static_count, planes.size() - static_count};
+  return SolveMinMaxViolation(hard, soft, self.max_speed);
 }
 
 // nanoflann's view of the agents' positions, copied side by side (the
