@@ -53,14 +53,33 @@ step_done "gcc vs clang"
 source .ci/sanitizer_env.sh
 # -O1 -g1 keeps stack traces readable (file and line) and compiles faster;
 # the sanitizer builds skip the benchmarks.
-# The sanitized suite leaves out five whole-process tests of folders and
-# journals (a paper over an earlier one, a failure at each write phase,
-# shards merged and resumed, a killed sweep, an interrupted run): they run
-# the command line's batches many times over and cost a third of the
-# sanitized suite's minutes, while the same commands' code runs under the
-# sanitizers in the shorter tests of the same families (PaperCommandTest,
-# OutputFailure, SweepCommand, ResumeTest) and the Release suite runs them.
-sanitized_skip='^(OutputFailure\.PaperKeepsTheEarlierReportThroughAFailureAtEachPhase|SweepCommand\.ShardsMergeAndResumeGiveTheUnshardedSweep|PaperCommandTest\.APaperOfAnotherSeedOverAnEarlierOneKeepsNoneOfItsFigures|SweepCommand\.AKilledSweepResumesFromItsJournalsToTheUninterruptedFiles|ResumeTest\.InterruptedThenResumedEqualsUninterrupted)$'
+# The sanitized suite leaves out the longest tests, which repeat one code
+# path over many runs, while the same code runs under the sanitizers in the
+# shorter tests of the same families, and the Release suite runs them all:
+# - five whole-process tests of folders and journals (a paper over an
+#   earlier one, a failure at each write phase, shards merged and resumed,
+#   a killed sweep, an interrupted run), whose commands' code runs in
+#   PaperCommandTest, OutputFailure, SweepCommand and ResumeTest;
+# - five property sweeps over hundreds of runs (walls, the oracle's bound,
+#   energy on maps, one world of the pairing family, the pinned digests),
+#   whose physics, planners and collision code every SimulationTest,
+#   PairingTest and MapWorldTest run covers.
+# The first five were a third of the sanitized suite's minutes; the other
+# five took 182 of the remaining 639 s of test time (build-asan's
+# Testing/Temporary/CTestCostData.txt, 2026-12-17).
+sanitized_skip_tests=(
+  'OutputFailure\.PaperKeepsTheEarlierReportThroughAFailureAtEachPhase'
+  'SweepCommand\.ShardsMergeAndResumeGiveTheUnshardedSweep'
+  'PaperCommandTest\.APaperOfAnotherSeedOverAnEarlierOneKeepsNoneOfItsFigures'
+  'SweepCommand\.AKilledSweepResumesFromItsJournalsToTheUninterruptedFiles'
+  'ResumeTest\.InterruptedThenResumedEqualsUninterrupted'
+  'RobotWallsTest\.NoTickOverlapsStaticGeometryAndEveryContactIsACrash'
+  'OracleBoundTest\.OracleLosesNoRunAndEveryFailureIsUnavoidable'
+  'EnergyTest\.MapWorldsKeepTheirEnergyOverMaxTicks'
+  'AcceptedRange/PairingTest\.EveryPlannerMeetsTheSameObstacles/2'
+  'RunsDigests\.PaperWorldsAt50Runs'
+)
+sanitized_skip="^($(IFS='|'; echo "${sanitized_skip_tests[*]}"))\$"
 sanitized_build() {  # FOLDER SANITIZERS [CMAKE OPTIONS...]
   local folder="$1" sanitizers="$2"
   shift 2

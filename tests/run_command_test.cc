@@ -182,6 +182,22 @@ TEST(RunCommandTest, AnUnwritableOutFailsBeforeAnyRunWithExitTwo) {
   EXPECT_EQ(file.out + read_only.out + full.out, "");  // no summary: nothing ran
 }
 
+// Issue 26: the free-space estimate left traces out. 2 MB holds two runs'
+// rows but not their trace (about 1.3 MB written; estimated 4.4 MB).
+TEST(RunCommandTest, TheFreeSpaceCheckCountsTheTrace) {
+  const auto dir = FreshTempDir("trace-space");
+  const std::string run = "run worlds/paper/table1-sparse.yaml --runs 2 --quiet --out '" + dir.string() + "'";
+  const auto rows = RunDynav(run, "DYNAV_TEST_FREE_BYTES=2000000");
+  EXPECT_EQ(rows.status, 0) << rows.err;
+  const auto traced = RunDynav(run + " --trace", "DYNAV_TEST_FREE_BYTES=2000000");
+  EXPECT_EQ(traced.status, 2);
+  EXPECT_NE(traced.err.find("bytes but"), std::string::npos) << traced.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "table1-sparse" / "trace.csv"));
+  // With room, the trace written is within the estimate.
+  ASSERT_EQ(RunDynav(run + " --trace").status, 0);
+  EXPECT_LT(std::filesystem::file_size(dir / "table1-sparse" / "trace.csv"), 4400000u);
+}
+
 // Issue 26: a byte that is not UTF-8 in --out made manifest.json invalid
 // JSON, which --resume and merge then refused.
 TEST(RunCommandTest, AnOutThatIsNotUtf8StillGivesAManifestResumeReads) {

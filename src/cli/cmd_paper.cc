@@ -133,8 +133,13 @@ int PaperCommand(const Args& args) {
   }
 
   size_t rows = 0;
-  for (const PaperTableResult& table : tables) rows += static_cast<size_t>(table.world.runs) * table.world.planners.size();
-  CheckOutputTarget(out, EstimatedFolderBytes(static_cast<int>(rows), 1));
+  int figures = 0;  // per table: a figure per planner, the pair figure and a GIF
+  for (const PaperTableResult& table : tables) {
+    rows += static_cast<size_t>(table.world.runs) * table.world.planners.size();
+    figures += static_cast<int>(table.world.planners.size()) + 2;
+  }
+  CheckOutputTarget(out, EstimatedFolderBytes(static_cast<int>(rows), 1) +
+                             (no_figures ? 0 : EstimatedFigureBytes(figures, static_cast<int>(size))));
   // The whole folder is one output set: an interrupted or failed paper
   // leaves the earlier one as it was.
   OutputSet set(out);

@@ -93,8 +93,10 @@ int RunCommand(const Args& args) {
                                  "'; each world needs its own output folder");
     SelectPlanners(world, options.planners);  // unknown planner names fail here
     // Before hours of runs: the folder is writable and has room for the rows.
+    const size_t planner_count = SelectPlanners(world, options.planners).size();
     CheckOutputTarget((std::filesystem::path(out) / world.name).string(),
-                      EstimatedFolderBytes(world.runs, SelectPlanners(world, options.planners).size()));
+                      EstimatedFolderBytes(world.runs, planner_count) +
+                          (trace ? EstimatedTraceBytes(world, world.runs, planner_count) : 0));
     worlds.push_back(std::move(world));
   }
 

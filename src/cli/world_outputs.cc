@@ -1,6 +1,8 @@
 #include "cli/world_outputs.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 
 #include "base/text_input.h"
@@ -41,6 +43,22 @@ std::uintmax_t EstimatedFolderBytes(int runs, size_t planners) {
   constexpr std::uintmax_t kRowBytes = 400;  // a runs.csv row and its timings.csv row, rounded up
   constexpr std::uintmax_t kFixedBytes = 256 * 1024;  // summaries, world.yaml, manifest, a map copy
   return static_cast<std::uintmax_t>(runs) * planners * kRowBytes + kFixedBytes;
+}
+
+std::uintmax_t EstimatedTraceBytes(const WorldDef& world, int runs, size_t planners) {
+  constexpr std::uintmax_t kTraceRowBytes = 90;  // planner,run,tick,substep,kind,id and six %.10g numbers
+  const Cell start = world.robot.start, goal = world.robot.goal;
+  const int walk = std::max(std::abs(goal.x - start.x), std::abs(goal.y - start.y)) / std::max(1, world.robot.max_speed);
+  const std::uintmax_t ticks = static_cast<std::uintmax_t>(std::min(world.max_ticks, 2 * walk + 10));
+  const size_t obstacles = world.obstacles.has_list ? world.obstacles.list.size()
+                                                     : static_cast<size_t>(std::max(0, world.obstacles.count));
+  const std::uintmax_t bodies = obstacles + 1;
+  const std::uintmax_t rows_per_tick = bodies * (static_cast<std::uintmax_t>(world.physics.substeps) + 1);
+  return static_cast<std::uintmax_t>(runs) * planners * ticks * rows_per_tick * kTraceRowBytes;
+}
+
+std::uintmax_t EstimatedFigureBytes(int figures, int size_px) {
+  return static_cast<std::uintmax_t>(figures) * static_cast<std::uintmax_t>(size_px) * static_cast<std::uintmax_t>(size_px);
 }
 
 WorldDef WorldAsRunBy(const WorldDef& world, const std::vector<PlannerDef>& planners) {

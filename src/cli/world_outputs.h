@@ -27,9 +27,18 @@ inline constexpr char kManifestName[] = "manifest.json";
 BatchResult RunBatchWithProgress(const WorldDef& world, BatchOptions options, bool quiet);
 
 // About how many bytes a folder of runs x planners rows takes (runs.csv,
-// timings.csv and the rest; traces and figures not counted), for the free
+// timings.csv and the rest; traces and figures apart, below), for the free
 // space check before any run (CheckOutputTarget).
 std::uintmax_t EstimatedFolderBytes(int runs, size_t planners);
+
+// About how many bytes world's trace.csv takes for runs x planners runs: a
+// row per body and substep boundary of each tick, over twice the ticks of
+// a straight walk to the goal (at most max_ticks).
+std::uintmax_t EstimatedTraceBytes(const WorldDef& world, int runs, size_t planners);
+
+// About how many bytes `figures` figures (PNGs or GIFs) of size_px take: a
+// byte a pixel, well above what the renderer's PNGs need.
+std::uintmax_t EstimatedFigureBytes(int figures, int size_px);
 
 // The world as a command runs it (dynav/world_writer.h): the selected
 // planners, and the map named by the copy kept beside the outputs.
