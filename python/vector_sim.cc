@@ -39,6 +39,7 @@ bool Terminated(EnvStatus status) {
 VectorSim::VectorSim(std::shared_ptr<const dynav::WorldDef> world, dynav::PlannerDef planner,
                      int num_envs, int threads, RewardDef reward, bool frames)
     : world_(std::move(world)),
+      model_(dynav::Model::Compile(*world_, /*space_time=*/false)),
       planner_(std::move(planner)),
       reward_(reward),
       max_obstacles_(world_->obstacles.has_list ? static_cast<int>(world_->obstacles.list.size())
@@ -49,7 +50,11 @@ VectorSim::VectorSim(std::shared_ptr<const dynav::WorldDef> world, dynav::Planne
 
 void VectorSim::Start(int i, int run) {
   Slot& env = envs_[i];
-  env.sim = std::make_unique<dynav::Simulation>(*world_, planner_, run);
+  // Every env shares the world's one compiled model; a reset reuses the state.
+  if (env.sim)
+    env.sim->Reset(run);
+  else
+    env.sim = std::make_unique<dynav::Simulation>(model_, planner_, run);
   env.run = run;
   env.ended = false;
   if (frames_) env.frame.Start(*world_, planner_, run);

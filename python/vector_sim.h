@@ -108,6 +108,7 @@ class VectorSim {
   EnvStatus Play(int i, dynav::MoveCommand command, double* reward);
 
   std::shared_ptr<const dynav::WorldDef> world_;
+  std::shared_ptr<const dynav::Model> model_;  // world_ compiled, for every env
   dynav::PlannerDef planner_;
   RewardDef reward_;
   int max_obstacles_ = 0;

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "dynav/input_error.h"
 #include "dynav/planner.h"

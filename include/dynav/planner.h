@@ -60,11 +60,16 @@ class ObstacleTruth {
   virtual const ObstacleFuture& Cover(int ticks) = 0;
 };
 
+class Model;  // dynav/model.h
+
 // What a planner may know of its run before the first tick.
 struct RunContext {
-  const WorldDef* world = nullptr;  // the model; outlives the run
+  const WorldDef* world = nullptr;  // the run's world; outlives the run
   int run_index = 0;
   ObstacleTruth* truth = nullptr;   // only the oracle may use it
+  // The world compiled (dynav/model.h), shared by every run of it; may be
+  // null (a caller's own loop), and then a planner computes what it needs.
+  const Model* model = nullptr;
 };
 
 class Planner {

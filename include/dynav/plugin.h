@@ -19,7 +19,7 @@
 // Raised whenever a type a plugin shares with dynav changes its layout or
 // meaning (PlannerDef, PlannerParams, Planner, PlanOutput, RunContext, ...).
 // 2 (2026-12-18): generic PlanDiagnostics (overlays, counters), counters in
-// PlannerRegistration.
+// PlannerRegistration, RunContext::model.
 #define DYNAV_PLUGIN_ABI 2
 
 namespace dynav {

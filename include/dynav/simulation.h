@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dynav/cost_layer.h"
+#include "dynav/model.h"
 #include "dynav/planner.h"
 #include "dynav/planning_grid.h"
 #include "dynav/run_record.h"
@@ -50,11 +51,11 @@ class RunObserver {
 // Throws InputError when random placement finds no room.
 std::vector<ObstacleSpec> PlaceObstacles(const WorldDef& world, int run_index);
 
-// The mutable state of one run (docs/EMBEDDING.md). The WorldDef is the
-// read-only model and must outlive the Simulation; the Simulation owns what
-// changes as the run goes: the obstacles' course (simulated once, the same
-// for every planner of the run), the planning grid, the tick, the robot and
-// the record.
+// The mutable state of one run (docs/EMBEDDING.md), the data beside the
+// world's compiled Model (dynav/model.h), which it shares: the Simulation
+// owns what changes as the run goes: the obstacles' course (simulated once,
+// the same for every planner of the run), the planning grid, the tick, the
+// robot and the record.
 //
 // At every tick the robot has sensed the obstacles (sensed()) and the grid
 // holds the static cells and those obstacles' margins; a planner reads both
@@ -63,15 +64,23 @@ std::vector<ObstacleSpec> PlaceObstacles(const WorldDef& world, int run_index);
 // tick as it was planned (traces, frames) call the two apart.
 class Simulation {
  public:
-  // Run run_index of world, sensed with planner's sensing radius and marked
-  // with its safety margin; planner.name names the run in its record.
-  // Throws InputError when random placement finds no room.
+  // Run run_index of the compiled world, sensed with planner's sensing
+  // radius and marked with its safety margin; planner.name names the run in
+  // its record. Throws InputError when random placement finds no room.
+  Simulation(std::shared_ptr<const Model> model, const PlannerDef& planner, int run_index);
+  // The same with world compiled for this Simulation alone (without the
+  // space-time tables: Model::Compile(world, false)); world need not
+  // outlive it. Many runs of one world share one Model instead.
   Simulation(const WorldDef& world, const PlannerDef& planner, int run_index);
   ~Simulation();
+  // Starts run run_index afresh, with the same model and planner: the state
+  // is what a new Simulation of that run has.
+  void Reset(int run_index);
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  const WorldDef& world() const;
+  const WorldDef& world() const;  // model().world()
+  const Model& model() const;
   const PlannerDef& planner() const;
   // Whether the run has ended (reached, crashed, timed out or invalid).
   bool done() const;
@@ -102,6 +111,7 @@ class Simulation {
   void Sense();
 
  private:
+  void Start(std::shared_ptr<const Model> model, const PlannerDef& planner, int run_index);
   struct State;
   std::unique_ptr<State> state_;
 };
@@ -113,6 +123,11 @@ RunRecord SimulateRun(const WorldDef& world, const PlannerDef& planner, int run_
                       RunObserver* observer = nullptr, const PlannerFactory& factory = {});
 // The same with a planner the caller built (it is used for this run only).
 RunRecord SimulateRun(const WorldDef& world, const PlannerDef& planner_def, Planner* planner,
+                      int run_index, RunObserver* observer = nullptr);
+// Both with the world compiled once (dynav/model.h): what RunBatch does.
+RunRecord SimulateRun(std::shared_ptr<const Model> model, const PlannerDef& planner, int run_index,
+                      RunObserver* observer = nullptr, const PlannerFactory& factory = {});
+RunRecord SimulateRun(std::shared_ptr<const Model> model, const PlannerDef& planner_def, Planner* planner,
                       int run_index, RunObserver* observer = nullptr);
 
 }  // namespace dynav

@@ -8,7 +8,7 @@ void OraclePlanner::StartRun(const RunContext& context) {
   if (context.truth == nullptr)
     throw std::logic_error("the oracle needs its run's obstacle course (RunContext::truth; Simulation::run_context)");
   world_ = context.world;
-  search_ = std::make_unique<SpaceTimeSearch>(*world_);
+  search_ = SpaceTimeSearch::ForRun(context);
   truth_ = context.truth;
   path_ = SpaceTimePath{};
   path_start_ = -1;

@@ -18,8 +18,8 @@ void PredictivePlanner::StartRun(const RunContext& context) {
   // Only the world's geometry, never the run index: C knows what it senses.
   world_ = *context.world;
   world_.planners.clear();
-  search_ = std::make_unique<SpaceTimeSearch>(world_);
-  search_->CostToGo();  // once per run, before the first tick is timed
+  search_ = SpaceTimeSearch::ForRun(context);
+  search_->CostToGo();  // before the first tick is timed (a copy of the model's has it)
 }
 
 PlanOutput PredictivePlanner::Plan(const PlanningGrid& grid, const RobotState& robot,

@@ -7,6 +7,7 @@
 #include <queue>
 
 #include "collision/swept_box.h"
+#include "dynav/model.h"
 #include "collision/swept_circle.h"
 
 namespace dynav {
@@ -124,6 +125,12 @@ void ShiftRowOr(const std::uint64_t* src, std::uint64_t* dst, int words, int dx)
 }
 
 }  // namespace
+
+std::unique_ptr<SpaceTimeSearch> SpaceTimeSearch::ForRun(const RunContext& context) {
+  if (context.model != nullptr && context.model->space_time() != nullptr)
+    return std::make_unique<SpaceTimeSearch>(*context.model->space_time());
+  return std::make_unique<SpaceTimeSearch>(*context.world);
+}
 
 SpaceTimeSearch::SpaceTimeSearch(const WorldDef& world)
     : width_(world.arena.width),

@@ -21,6 +21,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "dynav/planner.h"
@@ -51,6 +52,11 @@ struct SpaceTimePath {
 
 class SpaceTimeSearch {
  public:
+  // The search for a run: a copy of the compiled model's (its static tables
+  // and cost-to-go made once per world, dynav/model.h), or, without a model,
+  // one built from context.world.
+  static std::unique_ptr<SpaceTimeSearch> ForRun(const RunContext& context);
+
   // The static part of the problem: the arena, the robot's disk and move set
   // and the goal region (the cells on which a run counts as reached).
   explicit SpaceTimeSearch(const WorldDef& world);

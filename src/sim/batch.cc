@@ -8,6 +8,7 @@
 
 #include "dynav/input_error.h"
 #include "dynav/simulation.h"
+#include "dynav/model.h"
 #include "dynav/spl.h"
 #include "sim/energy_guard.h"
 
@@ -40,7 +41,10 @@ BatchResult RunBatch(const WorldDef& world, const BatchOptions& options) {
   // Slot [task][planner]: each worker writes only its own slots, so the
   // result does not depend on scheduling.
   const size_t np = planners.size();
-  const double shortest = FreeShortestDistance(world);  // once per world, for SPL
+  // Once per world, shared read-only by every worker and run: the static
+  // grid, the space-time tables and the free shortest distance (for SPL).
+  const std::shared_ptr<const Model> model = Model::Compile(world);
+  const double shortest = model->free_shortest_distance();
   std::vector<RunRecord> records(run_indices.size() * np);
   std::vector<std::unique_ptr<RunObserver>> observers(records.size());
   std::vector<char> finished(run_indices.size(), 0);
@@ -57,7 +61,7 @@ BatchResult RunBatch(const WorldDef& world, const BatchOptions& options) {
         for (size_t p = 0; p < np; ++p) {
           const size_t slot = task * np + p;
           if (options.observer) observers[slot] = options.observer(planners[p], run_indices[task]);
-          records[slot] = SimulateRun(world, planners[p], run_indices[task], observers[slot].get(),
+          records[slot] = SimulateRun(model, planners[p], run_indices[task], observers[slot].get(),
                                       options.factory);
           records[slot].spl = Spl(shortest, records[slot]);
         }

@@ -11,7 +11,6 @@
 
 #include "collision/swept_box.h"
 #include "collision/swept_circle.h"
-#include "grid/inflation.h"
 #include "grid/rasterizer.h"
 #include "sim/obstacle_course.h"
 #include "base/random.h"
@@ -98,14 +97,16 @@ class RunCounters {
 }  // namespace
 
 struct Simulation::State {
-  State(const WorldDef& w, const PlannerDef& p, int run_index)
-      : world(w),
+  State(std::shared_ptr<const Model> m, const PlannerDef& p, int run_index)
+      : model(std::move(m)),
+        world(model->world()),
         planner(p),
-        course(w, run_index),
-        grid(w.arena.width, w.arena.height),
-        robot{w.robot.start, w.robot.max_speed, w.robot.radius} {}
+        course(world, run_index),
+        grid(model->static_grid()),
+        robot{world.robot.start, world.robot.max_speed, world.robot.radius} {}
 
-  const WorldDef& world;
+  std::shared_ptr<const Model> model;  // what no run changes
+  const WorldDef& world;               // model's
   const PlannerDef planner;
   ObstacleCourse course;  // the run's obstacles, the same for every planner
   PlanningGrid grid;
@@ -125,14 +126,26 @@ struct Simulation::State {
 };
 
 Simulation::Simulation(const WorldDef& world, const PlannerDef& planner, int run_index)
-    : state_(std::make_unique<State>(world, planner, run_index)) {
+    : Simulation(Model::Compile(world, /*space_time=*/false), planner, run_index) {}
+
+Simulation::Simulation(std::shared_ptr<const Model> model, const PlannerDef& planner, int run_index) {
+  Start(std::move(model), planner, run_index);
+}
+
+void Simulation::Reset(int run_index) {
+  std::shared_ptr<const Model> model = state_->model;
+  const PlannerDef planner = state_->planner;
+  Start(std::move(model), planner, run_index);
+}
+
+void Simulation::Start(std::shared_ptr<const Model> model, const PlannerDef& planner, int run_index) {
+  state_ = std::make_unique<State>(std::move(model), planner, run_index);
   State& st = *state_;
+  const WorldDef& world = st.world;
   st.record.world = world.name;
   st.record.planner = planner.name;
   st.record.run = run_index;
   st.record.seed = RunSeed(world.seed, static_cast<std::uint64_t>(run_index));
-  st.grid.ResetToStatic(world.arena.blocked);
-  InflateStatic(world.robot.radius, &st.grid);
   if (AtGoal(world, st.robot.cell))
     st.Finish(Outcome::kReached);
   else if (world.max_ticks <= 0)
@@ -151,8 +164,9 @@ Cell Simulation::goal() const { return state_->world.robot.goal; }
 const std::vector<SensedObstacle>& Simulation::sensed() const { return state_->sensed; }
 const PlanningGrid& Simulation::grid() const { return state_->grid; }
 const RunRecord& Simulation::record() const { return state_->record; }
+const Model& Simulation::model() const { return *state_->model; }
 RunContext Simulation::run_context() {
-  return RunContext{&state_->world, state_->record.run, &state_->course};
+  return RunContext{&state_->world, state_->record.run, &state_->course, state_->model.get()};
 }
 
 void Simulation::Sense() {
@@ -266,7 +280,12 @@ void Simulation::Advance(MoveCommand command, std::vector<BodySample>* samples) 
 
 RunRecord SimulateRun(const WorldDef& world, const PlannerDef& planner_def, Planner* planner,
                       int run_index, RunObserver* observer) {
-  Simulation sim(world, planner_def, run_index);
+  return SimulateRun(Model::Compile(world, /*space_time=*/false), planner_def, planner, run_index, observer);
+}
+
+RunRecord SimulateRun(std::shared_ptr<const Model> model, const PlannerDef& planner_def, Planner* planner,
+                      int run_index, RunObserver* observer) {
+  Simulation sim(std::move(model), planner_def, run_index);
   planner->StartRun(sim.run_context());
   CostLayer cost(sim.grid().size());
   std::vector<BodySample> samples;
@@ -303,8 +322,13 @@ RunRecord SimulateRun(const WorldDef& world, const PlannerDef& planner_def, Plan
 
 RunRecord SimulateRun(const WorldDef& world, const PlannerDef& planner_def, int run_index,
                       RunObserver* observer, const PlannerFactory& factory) {
+  return SimulateRun(Model::Compile(world, /*space_time=*/false), planner_def, run_index, observer, factory);
+}
+
+RunRecord SimulateRun(std::shared_ptr<const Model> model, const PlannerDef& planner_def, int run_index,
+                      RunObserver* observer, const PlannerFactory& factory) {
   std::unique_ptr<Planner> planner = factory ? factory(planner_def) : CreatePlanner(planner_def);
-  return SimulateRun(world, planner_def, planner.get(), run_index, observer);
+  return SimulateRun(std::move(model), planner_def, planner.get(), run_index, observer);
 }
 
 }  // namespace dynav

@@ -3,15 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include "plan/space_time_search.h"
+#include "dynav/model.h"
 
 namespace dynav {
 
-double FreeShortestDistance(const WorldDef& world) {
-  const SpaceTimeSearch search(world);
-  const Cell s = world.robot.start;
-  return search.CostToGo()[static_cast<size_t>(s.y) * world.arena.width + s.x];
-}
+double FreeShortestDistance(const WorldDef& world) { return Model::Compile(world)->free_shortest_distance(); }
 
 double Spl(double shortest, const RunRecord& record) {
   if (record.outcome != Outcome::kReached) return 0.0;
