@@ -16,19 +16,6 @@
 namespace dynav {
 namespace {
 
-// Every field of runs.csv, and the counters.
-void ExpectSameRecord(const RunRecord& a, const RunRecord& b) {
-  EXPECT_EQ(a.outcome, b.outcome);
-  EXPECT_EQ(a.iterations, b.iterations);
-  EXPECT_EQ(a.moves, b.moves);
-  EXPECT_EQ(a.ticks, b.ticks);
-  EXPECT_EQ(a.distance, b.distance);
-  EXPECT_EQ(a.min_clearance, b.min_clearance);
-  EXPECT_EQ(a.crash_time, b.crash_time);
-  EXPECT_EQ(a.hit, b.hit);
-  EXPECT_EQ(a.counters, b.counters);
-}
-
 // Table I's world with a map (static cells that inflate) and all four planners.
 WorldDef FourPlannerMapWorld() {
   WorldDef world = LoadWorld(DYNAV_SOURCE_DIR "/worlds/paper/table1-sparse.yaml");
@@ -43,7 +30,7 @@ TEST(ModelTest, OneModelForEveryRunGivesWhatAWorldPerRunGives) {
   ASSERT_NE(model->space_time(), nullptr);
   for (const PlannerDef& planner : world.planners) {
     SCOPED_TRACE(planner.name);
-    for (int run = 0; run < 4; ++run) ExpectSameRecord(SimulateRun(model, planner, run), SimulateRun(world, planner, run));
+    for (int run = 0; run < 4; ++run) testing::ExpectSameRun(SimulateRun(model, planner, run), SimulateRun(world, planner, run));
   }
 }
 
@@ -84,7 +71,7 @@ TEST(ModelTest, ResetIsAFreshRun) {
       sim.Step(MoveCommand{1, 1});
       other.Step(MoveCommand{1, 1});
     }
-    ExpectSameRecord(sim.record(), other.record());
+    testing::ExpectSameRun(sim.record(), other.record());
   }
 }
 
@@ -105,7 +92,7 @@ TEST(ModelTest, WorkersShareOneModel) {
   two.jobs = 2;
   const BatchResult a = RunBatch(world, one), b = RunBatch(world, two);
   ASSERT_EQ(a.records.size(), b.records.size());
-  for (size_t i = 0; i < a.records.size(); ++i) ExpectSameRecord(a.records[i], b.records[i]);
+  for (size_t i = 0; i < a.records.size(); ++i) testing::ExpectSameRun(a.records[i], b.records[i]);
 }
 
 }  // namespace

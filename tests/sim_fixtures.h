@@ -2,6 +2,9 @@
 // that several test files share.
 #pragma once
 
+#include <gtest/gtest.h>
+
+#include "dynav/run_record.h"
 #include "dynav/world_def.h"
 #include "plan/apf_planner.h"
 
@@ -47,6 +50,24 @@ inline WorldDef TableOneLike() {
   world.seed = 7;
   world.obstacles.count = 5;
   return world;
+}
+
+// The runs.csv columns (planning time is wall clock and left out).
+inline void ExpectSameRun(const RunRecord& a, const RunRecord& b) {
+  EXPECT_EQ(a.world, b.world);
+  EXPECT_EQ(a.planner, b.planner);
+  EXPECT_EQ(a.run, b.run);
+  EXPECT_EQ(a.seed, b.seed);
+  EXPECT_EQ(a.outcome, b.outcome);
+  EXPECT_EQ(a.crashed, b.crashed);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(a.moves, b.moves);
+  EXPECT_EQ(a.ticks, b.ticks);
+  EXPECT_EQ(a.distance, b.distance);
+  EXPECT_EQ(a.min_clearance, b.min_clearance);
+  EXPECT_EQ(a.crash_time, b.crash_time);
+  EXPECT_EQ(a.counters, b.counters);
+  EXPECT_EQ(a.hit, b.hit);
 }
 
 }  // namespace dynav::testing

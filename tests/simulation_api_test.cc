@@ -14,24 +14,6 @@
 namespace dynav {
 namespace {
 
-// The runs.csv columns (planning time is wall clock and left out).
-void ExpectSameRun(const RunRecord& a, const RunRecord& b) {
-  EXPECT_EQ(a.world, b.world);
-  EXPECT_EQ(a.planner, b.planner);
-  EXPECT_EQ(a.run, b.run);
-  EXPECT_EQ(a.seed, b.seed);
-  EXPECT_EQ(a.outcome, b.outcome);
-  EXPECT_EQ(a.crashed, b.crashed);
-  EXPECT_EQ(a.iterations, b.iterations);
-  EXPECT_EQ(a.moves, b.moves);
-  EXPECT_EQ(a.ticks, b.ticks);
-  EXPECT_EQ(a.distance, b.distance);
-  EXPECT_EQ(a.min_clearance, b.min_clearance);
-  EXPECT_EQ(a.crash_time, b.crash_time);
-  EXPECT_EQ(a.counters, b.counters);
-  EXPECT_EQ(a.hit, b.hit);
-}
-
 TEST(SimulationApiTest, SteppingByHandIsSimulateRun) {
   WorldDef world = testing::TableOneLike();
   world.obstacles.count = 20;
@@ -55,7 +37,7 @@ TEST(SimulationApiTest, SteppingByHandIsSimulateRun) {
       RunRecord record = sim.record();
       if (def.type == "astar-apf") record.counters = {{"repulsion_ticks", repulsion}};
       EXPECT_EQ(sim.tick(), expected.ticks);
-      ExpectSameRun(record, expected);
+      testing::ExpectSameRun(record, expected);
     }
   }
 }
