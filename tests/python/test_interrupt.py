@@ -11,8 +11,13 @@ import dynav
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 TABLE1 = os.path.join(ROOT, "worlds", "paper", "table1-sparse.yaml")
 
+# Python's own Ctrl-C handler in the child, whatever it inherits: a shell
+# without job control starts background commands with SIGINT ignored, and a
+# Python started so keeps ignoring it (a CI run launched with `cmd &` then
+# saw every batch finish).
 SCRIPT = """
-import sys, time, dynav
+import signal, sys, time, dynav
+signal.signal(signal.SIGINT, signal.default_int_handler)
 world = dynav.load_world(sys.argv[1])
 print("ready", flush=True)
 try:
