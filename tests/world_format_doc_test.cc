@@ -127,7 +127,7 @@ TEST(WorldFormatDoc, KeyTablesAreTheLoadersKeys) {
   const std::map<std::string, std::vector<std::vector<std::string>>> expected = {
       {"Top level", {kTopLevelKeys}},
       {"`arena`", {kArenaKeys}},
-      {"`robot`", {kRobotKeys}},
+      {"`robot`", {kRobotKeys, kSensorKeys, kSensorNoiseKeys}},
       {"`obstacles`", {kObstaclesKeys, kListedObstacleKeys}},
       {"`physics`", {kPhysicsKeys}},
       {"`planners`", {PlannerKeys()}},

@@ -34,6 +34,20 @@ struct ArenaDef {
   bool DiskOverlapsBlocked(const Vec2& centre, double radius, Cell* cell = nullptr) const;
 };
 
+// The robot's obstacle sensor (docs/MODEL.md, "Sensing"), shared by every
+// planner of the world; a planner's sensing_radius overrides radius.
+enum class SensorType { kDisk, kFov };
+
+struct SensorDef {
+  SensorType type = SensorType::kDisk;
+  double radius = 15.0;          // range: an obstacle's disk must come closer than this
+  double fov = 360.0;            // kFov: the cone's full angle, degrees in (0, 360]
+  double noise_position = 0.0;   // standard deviation of each sensed coordinate, units
+  double noise_velocity = 0.0;   // standard deviation of each velocity component, units per tick
+  double dropout = 0.0;          // chance in [0, 1] that a seen obstacle is missed this tick
+  int latency = 0;               // ticks between seeing and the planner's input
+};
+
 struct RobotDef {
   Cell start{1, 1};
   Cell goal{98, 98};
@@ -42,6 +56,7 @@ struct RobotDef {
   // Reached when the distance to the goal cell centre is below this.
   // A negative value means "v_max" (the paper's convention).
   double goal_tolerance = -1.0;
+  SensorDef sensor;
 
   double EffectiveGoalTolerance() const {
     return goal_tolerance < 0.0 ? static_cast<double>(max_speed) : goal_tolerance;
@@ -73,7 +88,10 @@ struct PhysicsDef {
 
 // What the Sense step of a run uses (Simulation::Sense): which obstacles the
 // robot sees and how wide it marks them in the planning grid. A world file
-// gives both as keys of the planner (safety_margin, sensing_radius).
+// gives both as keys of the planner (safety_margin, sensing_radius); the
+// loader gives a planner without sensing_radius robot.sensor.radius, so this
+// is the range the planner's sensor uses (every other sensor key is
+// robot.sensor's).
 struct SensingDef {
   double safety_margin = 0.5;    // added to r_o + r_r when marking cells
   double sensing_radius = 15.0;  // obstacles farther than this are not seen

@@ -5,6 +5,7 @@
 // every machine.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 namespace dynav {
@@ -23,6 +24,13 @@ inline std::uint64_t RunSeed(std::uint64_t world_seed, std::uint64_t run_index) 
   return SplitMix64(SplitMix64(world_seed) + run_index);
 }
 
+// A seed that depends on (seed, a, b) alone, for draws made by counter
+// rather than in sequence (the sensor's, per tick and obstacle): nested
+// SplitMix64, so neighbouring counters get unrelated streams.
+inline std::uint64_t CounterSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b) {
+  return SplitMix64(SplitMix64(SplitMix64(seed) + a) + b);
+}
+
 class Random {
  public:
   explicit Random(std::uint64_t seed) : state_(seed) {}
@@ -38,6 +46,14 @@ class Random {
   double Uniform() { return static_cast<double>(NextBits() >> 11) * 0x1.0p-53; }
   // Uniform in [lo, hi).
   double Uniform(double lo, double hi) { return lo + (hi - lo) * Uniform(); }
+  // Two independent standard normal numbers (Box-Muller; 1 - U lies in
+  // (0, 1], so the logarithm is finite).
+  void Gaussians(double* a, double* b) {
+    const double radius = std::sqrt(-2.0 * std::log(1.0 - Uniform()));
+    const double angle = 6.283185307179586 * Uniform();
+    *a = radius * std::cos(angle);
+    *b = radius * std::sin(angle);
+  }
 
  private:
   std::uint64_t state_;

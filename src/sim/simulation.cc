@@ -14,6 +14,7 @@
 #include "grid/inflation.h"
 #include "grid/rasterizer.h"
 #include "sim/obstacle_course.h"
+#include "sim/sensor.h"
 #include "base/random.h"
 
 namespace dynav {
@@ -23,17 +24,6 @@ bool AtGoal(const WorldDef& world, Cell cell) {
   const RobotDef& robot = world.robot;
   return cell == robot.goal ||
          (CellCentre(cell) - CellCentre(robot.goal)).norm() < robot.EffectiveGoalTolerance();
-}
-
-// Obstacles whose disk comes within sensing_radius of the robot's centre.
-void SenseObstacles(const std::vector<ObstacleState>& obstacles, const Vec2& robot_centre,
-                    double sensing_radius, std::vector<SensedObstacle>* sensed) {
-  sensed->clear();
-  for (size_t i = 0; i < obstacles.size(); ++i) {
-    const ObstacleState& o = obstacles[i];
-    if ((o.position - robot_centre).norm() - o.radius < sensing_radius)
-      sensed->push_back(SensedObstacle{static_cast<int>(i), o.position, o.velocity, o.radius});
-  }
 }
 
 void AppendSamples(int substep, const Vec2& robot_position, const Vec2& robot_velocity,
@@ -115,6 +105,7 @@ struct Simulation::State {
   bool done = false;
   std::vector<ObstacleState> before, after;
   std::vector<SensedObstacle> sensed;
+  ObstacleSensor sensor{world, planner};  // robot.sensor with the planner's range
 
   void Finish(Outcome outcome) {
     done = true;
@@ -160,7 +151,7 @@ void Simulation::Sense() {
   if (st.done) return;
   // Sense: the obstacles at the start of the tick.
   st.course.StatesAt(st.tick * st.course.substeps(), &st.before);
-  SenseObstacles(st.before, CellCentre(st.robot.cell), st.planner.sensing.sensing_radius, &st.sensed);
+  st.sensor.Sense(st.record.seed, st.tick, st.robot.cell, st.before, &st.sensed);
   // Rasterize: static cells, then the sensed obstacles with their margins.
   // Only last tick's marks are cleared: a full reset costs O(cells).
   st.grid.ClearObstacles();

@@ -8,6 +8,7 @@
 
 #include "dynav/input_error.h"
 #include "dynav/planner_registry.h"
+#include "world/world_keys.h"
 #include "world/world_limits.h"
 #include "world/yaml_message.h"
 
@@ -186,6 +187,14 @@ void ValidateWorld(const WorldDef& world) {
   check.Int("robot.max_speed", robot.max_speed, 1, kMaxRobotSpeed);
   if (!(robot.goal_tolerance < 0.0))  // negative: the default, v_max
     check.Real("robot.goal_tolerance", robot.goal_tolerance, 0, false);
+  const SensorDef& sensor = robot.sensor;
+  check.Int("robot.sensor.type", static_cast<int>(sensor.type), 0, static_cast<int>(kSensorTypes.size()) - 1);
+  check.Real("robot.sensor.radius", sensor.radius, 0, true);
+  check.Real("robot.sensor.fov", sensor.fov, 0, true, 360);
+  check.Real("robot.sensor.noise.position", sensor.noise_position, 0, false);
+  check.Real("robot.sensor.noise.velocity", sensor.noise_velocity, 0, false);
+  check.Real("robot.sensor.dropout", sensor.dropout, 0, false, 1);
+  check.Int("robot.sensor.latency", sensor.latency, 0, kMaxSensorLatency);
   CheckRobotCell(check, "robot.start", robot.start, world);
   CheckRobotCell(check, "robot.goal", robot.goal, world);
   if (robot.start == robot.goal) check.Fail("robot.goal", "the goal " + yaml::CellText(robot.goal) + " equals the start");

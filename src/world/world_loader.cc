@@ -119,6 +119,29 @@ std::string RobotDiskConflict(Cell cell, double radius, const ArenaDef& arena) {
   return "";
 }
 
+void ReadSensorNoise(const Value& value, SensorDef* sensor) {
+  const Mapping map = value.AsMapping();
+  map.AllowOnly(kSensorNoiseKeys);
+  if (const auto v = map.Get("position")) sensor->noise_position = v->AsDouble(Range::AtLeast(0));
+  if (const auto v = map.Get("velocity")) sensor->noise_velocity = v->AsDouble(Range::AtLeast(0));
+}
+
+void ReadSensor(const Value& value, SensorDef* sensor) {
+  const Mapping map = value.AsMapping();
+  map.AllowOnly(kSensorKeys);
+  if (const auto v = map.Get("type")) sensor->type = static_cast<SensorType>(v->AsWordIndex(kSensorTypes));
+  if (sensor->type != SensorType::kFov)
+    for (const std::string& key : kFovSensorKeys)
+      if (map.Has(key))
+        map.FailKey(key, "robot.sensor." + key + " applies to type fov only, and the sensor has type " +
+                             kSensorTypes[static_cast<size_t>(sensor->type)]);
+  if (const auto v = map.Get("radius")) sensor->radius = v->AsDouble(Range::Positive());
+  if (const auto v = map.Get("fov")) sensor->fov = v->AsDouble(Range::LeftOpen(0, 360));
+  if (const auto v = map.Get("noise")) ReadSensorNoise(*v, sensor);
+  if (const auto v = map.Get("dropout")) sensor->dropout = v->AsDouble(Range::Closed(0, 1));
+  if (const auto v = map.Get("latency")) sensor->latency = v->AsInt(0, kMaxSensorLatency);
+}
+
 void ReadRobot(const Value& value, const ArenaDef& arena, RobotDef* robot) {
   const Mapping map = value.AsMapping();
   map.AllowOnly(kRobotKeys);
@@ -141,6 +164,7 @@ void ReadRobot(const Value& value, const ArenaDef& arena, RobotDef* robot) {
   }
   if (const auto v = map.Get("max_speed")) robot->max_speed = v->AsInt(1, kMaxRobotSpeed);
   if (const auto v = map.Get("goal_tolerance")) robot->goal_tolerance = v->AsDouble(Range::AtLeast(0));
+  if (const auto v = map.Get("sensor")) ReadSensor(*v, &robot->sensor);
 }
 
 // No obstacle may ever reach Box2D's clamp; refused at the key that set the
@@ -261,7 +285,8 @@ bool ListsKey(const std::vector<std::string>& keys, const std::string& key) {
   return std::find(keys.begin(), keys.end(), key) != keys.end();
 }
 
-PlannerDef ReadPlanner(const std::string& name, const Value& value) {
+// A planner without sensing_radius senses with the robot's sensor's range.
+PlannerDef ReadPlanner(const std::string& name, const Value& value, const SensorDef& sensor) {
   const Mapping map = value.AsMapping();
   const std::vector<const PlannerRegistration*> types = PlannerTypes();
   std::vector<std::vector<std::string>> type_keys;
@@ -280,6 +305,7 @@ PlannerDef ReadPlanner(const std::string& name, const Value& value) {
   map.AllowOnly(keys);
   PlannerDef planner;
   planner.name = name;
+  planner.sensing.sensing_radius = sensor.radius;
   const PlannerRegistration& type = *types[chosen];
   // A key of another type: name the types it belongs to.
   for (const std::string& key : keys) {
@@ -319,23 +345,24 @@ std::vector<std::string> ReadPlugins(const Value& value, const std::string& worl
   return resolved;
 }
 
-std::vector<PlannerDef> DefaultPlanners() {
+std::vector<PlannerDef> DefaultPlanners(const SensorDef& sensor) {
   PlannerDef a;
   a.name = "A";
-  PlannerDef b;
+  a.sensing.sensing_radius = sensor.radius;
+  PlannerDef b = a;
   b.name = "B";
   b.type = "astar-apf";
   return {a, b};
 }
 
-std::vector<PlannerDef> ReadPlanners(const Value& value) {
+std::vector<PlannerDef> ReadPlanners(const Value& value, const SensorDef& sensor) {
   const Mapping map = value.AsMapping();
   if (map.entries().empty()) value.Fail("lists no planner");
   std::vector<PlannerDef> planners;
   for (const Mapping::Entry& entry : map.entries()) {
     if (const std::string problem = NameProblem(entry.key); !problem.empty())
       map.FailKey(entry.key, "planner name " + yaml::Quote(entry.key) + " " + problem);
-    planners.push_back(ReadPlanner(entry.key, entry.value));
+    planners.push_back(ReadPlanner(entry.key, entry.value, sensor));
   }
   return planners;
 }
@@ -396,7 +423,8 @@ WorldDef ReadWorld(const Mapping& root, const std::string& source) {
   if (const auto v = root.Get("obstacles")) ReadObstacles(*v, &world);
   if (const auto v = root.Get("plugins"))
     world.plugins = ReadPlugins(*v, std::filesystem::path(source).parent_path().string());
-  world.planners = root.Has("planners") ? ReadPlanners(*root.Get("planners")) : DefaultPlanners();
+  world.planners = root.Has("planners") ? ReadPlanners(*root.Get("planners"), world.robot.sensor)
+                                         : DefaultPlanners(world.robot.sensor);
   if (const auto v = root.Get("reference")) world.reference = ReadReference(*v, world.planners);
   ValidateWorld(world);  // a net: every bound was checked at its key above
   return world;

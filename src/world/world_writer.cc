@@ -8,6 +8,7 @@
 
 #include "base/number_format.h"
 #include "dynav/planner_registry.h"
+#include "world/world_keys.h"
 
 namespace dynav {
 namespace {
@@ -106,6 +107,14 @@ std::vector<WorldField> WorldFields(const WorldDef& w) {
   f.Add({"robot", "radius"}, Number(w.robot.radius));
   // Spelled out: the default (v_max) is what this run used.
   f.Add({"robot", "goal_tolerance"}, Number(w.robot.EffectiveGoalTolerance()));
+  const SensorDef& sensor = w.robot.sensor;
+  f.Add({"robot", "sensor", "type"}, kSensorTypes.at(static_cast<size_t>(sensor.type)));
+  f.Add({"robot", "sensor", "radius"}, Number(sensor.radius));
+  if (sensor.type == SensorType::kFov) f.Add({"robot", "sensor", "fov"}, Number(sensor.fov));
+  f.Add({"robot", "sensor", "noise", "position"}, Number(sensor.noise_position));
+  f.Add({"robot", "sensor", "noise", "velocity"}, Number(sensor.noise_velocity));
+  f.Add({"robot", "sensor", "dropout"}, Number(sensor.dropout));
+  f.Add({"robot", "sensor", "latency"}, std::to_string(sensor.latency));
   const ObstaclesDef& o = w.obstacles;
   f.Add({"obstacles", "radius"}, Number(o.radius));
   // The random obstacles' keys are errors beside a list (world_keys.h).
