@@ -11,6 +11,7 @@
 
 #include "base/random.h"
 #include "collision/ray_cast.h"
+#include "dynav/simulation.h"
 #include "dynav/world_loader.h"
 #include "dynav/world_writer.h"
 
@@ -506,6 +507,47 @@ TEST(SensorWorldTest, WorldYamlWritesTheSensorBack) {
   const WorldDef again = LoadWorldFromString(text, "inline.yaml");
   EXPECT_EQ(FirstDifference(world, again).name, "");
   EXPECT_EQ(FormatWorldYaml(again), text);
+}
+
+// --- Whole runs ------------------------------------------------------------
+
+TEST(SensorRunTest, EveryPlannerTypeRunsWithANoisyDelayedConeAndReplays) {
+  const WorldDef world = LoadWorldFromString(
+      "name: noisy\nseed: 3\nmax_ticks: 300\narena: {map: " DYNAV_SOURCE_DIR "/worlds/maps/random-64-64-10.map}\n"
+      "robot: {start: [1, 1], goal: [62, 62], sensor: {type: fov, fov: 120, radius: 12, "
+      "noise: {position: 2, velocity: 0.5}, dropout: 0.3, latency: 2}}\n"
+      "obstacles: {count: 12, radius: 0.9}\n"
+      "planners: {A: {type: astar}, B: {type: astar-apf}, C: {type: predictive}, O: {type: oracle}, "
+      "P: {type: apf}, R: {type: orca}, S: {type: social-force}}\n",
+      "inline.yaml");
+  for (const PlannerDef& planner : world.planners)
+    for (int run = 0; run < 2; ++run) {
+      const RunRecord a = SimulateRun(world, planner, run), b = SimulateRun(world, planner, run);
+      EXPECT_GT(a.ticks, 0) << planner.name;
+      EXPECT_EQ(a.outcome, b.outcome) << planner.name;
+      EXPECT_EQ(a.ticks, b.ticks) << planner.name;
+      EXPECT_EQ(a.distance, b.distance) << planner.name;
+      EXPECT_EQ(a.min_clearance, b.min_clearance) << planner.name;
+    }
+}
+
+// The disk sensor given in the file is the sensing of a world without it:
+// the same records, run for run.
+TEST(SensorRunTest, AnExplicitDiskSensorIsTheDefault) {
+  const std::string body = "seed: 11\nobstacles: {count: 8, max_speed: 1.5}\n";
+  const WorldDef plain = LoadWorldFromString("name: p\n" + body, "inline.yaml");
+  const WorldDef disk = LoadWorldFromString(
+      "name: p\nrobot: {sensor: {type: disk, radius: 15, noise: {position: 0, velocity: 0}, dropout: 0, latency: 0}}\n" +
+          body,
+      "inline.yaml");
+  for (size_t p = 0; p < plain.planners.size(); ++p)
+    for (int run = 0; run < 5; ++run) {
+      const RunRecord a = SimulateRun(plain, plain.planners[p], run), b = SimulateRun(disk, disk.planners[p], run);
+      EXPECT_EQ(a.outcome, b.outcome);
+      EXPECT_EQ(a.ticks, b.ticks);
+      EXPECT_EQ(a.distance, b.distance);
+      EXPECT_EQ(a.min_clearance, b.min_clearance);
+    }
 }
 
 }  // namespace
