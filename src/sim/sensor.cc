@@ -57,13 +57,12 @@ void ForBlockedCells(const ArenaDef& arena, const Vec2& lo, const Vec2& hi, Visi
 }
 
 // Whether the segment from the pose's centre to p touches a blocked cell or
-// an obstacle's disk other than skip (closed shapes: grazing blocks).
+// one of the occluders' disks (closed shapes: grazing blocks).
 bool SegmentBlocked(const Vec2& c, const Vec2& p, const ArenaDef& arena, const std::vector<ObstacleState>& obstacles,
-                    size_t skip) {
-  for (size_t k = 0; k < obstacles.size(); ++k)
-    if (k != skip &&
-        SweepCircles(c, p, obstacles[k].position, obstacles[k].position, obstacles[k].radius).min_distance <=
-            obstacles[k].radius)
+                    const std::vector<size_t>& occluders) {
+  for (const size_t k : occluders)
+    if (SweepCircles(c, p, obstacles[k].position, obstacles[k].position, obstacles[k].radius).min_distance <=
+        obstacles[k].radius)
       return true;
   const double length = (p - c).norm();
   if (length == 0.0) return false;
@@ -98,6 +97,8 @@ bool ConeSees(const SensorPose& pose, const ArenaDef& arena, const std::vector<O
   // the rays through the open disk are phi in (-alpha, alpha).
   const double theta0 = AngleOf(o.position - c);
   const double alpha = std::asin(o.radius / dist);
+  // The open fan (-alpha, alpha) must meet the closed cone.
+  if (pose.half_angle < kPi && !(std::abs(WrapToPi(theta0 - pose.heading)) < pose.half_angle + alpha)) return false;
   std::vector<double> critical = {0.0};
   const auto add_angle = [&](double theta) {
     const double phi = WrapToPi(theta - theta0);
@@ -112,10 +113,15 @@ bool ConeSees(const SensorPose& pose, const ArenaDef& arena, const std::vector<O
     add_angle(pose.heading + pose.half_angle);
   }
   CircleCrossings(c, pose.range, o.position, o.radius, &points);
+  // Every entry point lies closer than dist: a disk farther than that
+  // touches no segment to one.
+  std::vector<size_t> occluders;
   for (size_t k = 0; k < obstacles.size(); ++k) {
     if (k == target) continue;
     const ObstacleState& other = obstacles[k];
     const double d = (other.position - c).norm();
+    if (d - other.radius > dist) continue;
+    occluders.push_back(k);
     if (d > other.radius) {
       const double theta = AngleOf(other.position - c), half = std::asin(other.radius / d);
       add_angle(theta - half);
@@ -151,7 +157,7 @@ bool ConeSees(const SensorPose& pose, const ArenaDef& arena, const std::vector<O
     if (!entry.hit) continue;
     // The centre ray's entry is the disk's nearest point, in range above.
     if (phi != 0.0 && !(entry.distance < pose.range)) continue;
-    if (!SegmentBlocked(c, c + entry.distance * u, arena, obstacles, target)) return true;
+    if (!SegmentBlocked(c, c + entry.distance * u, arena, obstacles, occluders)) return true;
   }
   return false;
 }
