@@ -54,6 +54,20 @@ TEST(WorldOverridesTest, CreatesKeysAndMapsTheFileLeavesOut) {
   fs::remove(path);
 }
 
+TEST(WorldOverridesTest, SetsTheSensorsNestedKeys) {
+  const WorldDef world = LoadWorld(kTableOnePath, {{"robot.sensor.type", "fov", "--vary"},
+                                                   {"robot.sensor.fov", "90", "--vary"},
+                                                   {"robot.sensor.noise.position", "0.5", "--vary"},
+                                                   {"robot.sensor.latency", "2", "--vary"}});
+  EXPECT_EQ(world.robot.sensor.type, SensorType::kFov);
+  EXPECT_EQ(world.robot.sensor.fov, 90.0);
+  EXPECT_EQ(world.robot.sensor.noise_position, 0.5);
+  EXPECT_EQ(world.robot.sensor.latency, 2);
+  // The paper worlds give every planner sensing_radius 15, which stays.
+  EXPECT_EQ(LoadWorld(kTableOnePath, {{"robot.sensor.radius", "40", "--vary"}}).planners[0].sensing.sensing_radius,
+            15.0);
+}
+
 TEST(WorldOverridesTest, ABadValueIsReportedAtItsKeyNamingTheOverride) {
   // obstacles.count is on line 13, column 3 of table1-sparse.yaml.
   EXPECT_EQ(ErrorOf({{"obstacles.count", "abc", "--vary"}}),
