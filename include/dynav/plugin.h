@@ -19,8 +19,8 @@
 // Raised whenever a type a plugin shares with dynav changes its layout or
 // meaning (PlannerDef, PlannerParams, Planner, PlanOutput, RunContext, ...).
 // 2 (2026-12-18): generic PlanDiagnostics (overlays, counters), counters in
-// PlannerRegistration.
-#define DYNAV_PLUGIN_ABI 2
+// PlannerRegistration. 3 (2026-12-18): RobotDef::sensor (robot.sensor).
+#define DYNAV_PLUGIN_ABI 3
 
 namespace dynav {
 
