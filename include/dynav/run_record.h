@@ -21,6 +21,13 @@ bool ParseOutcome(const std::string& name, Outcome* outcome);
 // Whether a run with this outcome counts as a failure: crashed or invalid.
 bool IsFailure(Outcome outcome);
 
+// runs.csv's columns (SPEC section 5): these, then one per counter (by
+// name), then kRunsCsvTailColumns. A counter may take none of their names.
+inline constexpr const char* kRunsCsvHeadColumns[] = {
+    "world", "planner", "run", "seed", "outcome", "crashed", "iterations", "moves", "ticks", "distance",
+    "min_clearance", "crash_time"};
+inline constexpr const char* kRunsCsvTailColumns[] = {"hit", "spl", "ticks_to_goal"};
+
 struct RunRecord;
 // The value of record's counter `name`; 0 when the record has none of it.
 long long CounterValue(const RunRecord& record, const std::string& name);

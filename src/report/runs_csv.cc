@@ -1,5 +1,6 @@
 // runs.csv and timings.csv.
 #include <algorithm>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <set>
@@ -17,11 +18,16 @@ namespace {
 using report::CsvField;
 using report::CsvRow;
 
-// runs.csv's columns: these, then a column per counter (by name), then kRunsTail.
-constexpr char kRunsHead[] =
-    "world,planner,run,seed,outcome,crashed,iterations,moves,ticks,distance,min_clearance,crash_time";
-constexpr char kRunsTail[] = "hit,spl,ticks_to_goal";
-constexpr size_t kHeadColumns = 12;
+// runs.csv's columns (dynav/run_record.h): the head, a column per counter,
+// the tail.
+std::string JoinColumns(const char* const* begin, const char* const* end) {
+  std::string joined;
+  for (const char* const* c = begin; c != end; ++c) joined += (joined.empty() ? "" : ",") + std::string(*c);
+  return joined;
+}
+const std::string kRunsHead = JoinColumns(std::begin(kRunsCsvHeadColumns), std::end(kRunsCsvHeadColumns));
+const std::string kRunsTail = JoinColumns(std::begin(kRunsCsvTailColumns), std::end(kRunsCsvTailColumns));
+constexpr size_t kHeadColumns = std::size(kRunsCsvHeadColumns);
 constexpr char kTimingsHeader[] = "planner,run,plan_us_mean,plan_us_max";
 constexpr std::int64_t kIntMax = std::numeric_limits<int>::max();
 
@@ -65,7 +71,7 @@ std::vector<std::string> CounterColumnsOfHeader(const std::string& text, const s
   const std::vector<std::string> head = SplitHeader(kRunsHead), tail = SplitHeader(kRunsTail);
   const auto fail = [&] {
     throw InputError(file_name, 1, 1,
-                     "expected the header '" + std::string(kRunsHead) + ",[counters,]" + kRunsTail + "'");
+                     "expected the header '" + kRunsHead + ",[counters,]" + kRunsTail + "'");
   };
   if (names.size() < head.size() + tail.size() || !std::equal(head.begin(), head.end(), names.begin()) ||
       !std::equal(tail.begin(), tail.end(), names.end() - static_cast<std::ptrdiff_t>(tail.size())))

@@ -2,6 +2,8 @@
 // files (PlannerRegistrar) or from plugins; the world loader looks types up.
 #include "dynav/planner_registry.h"
 
+#include "dynav/run_record.h"
+
 #include <algorithm>
 #include <set>
 #include <stdexcept>
@@ -27,12 +29,14 @@ class KeyList : public ParamVisitor {
 }  // namespace
 
 bool IsCounterName(const std::string& name) {
-  // The other columns of runs.csv (and keys of Python's records), which a
-  // counter's column would shadow.
-  static const std::set<std::string> kTaken = {
-      "world", "planner", "run", "seed", "outcome", "crashed", "iterations", "moves", "ticks", "distance",
-      "min_clearance", "crash_time", "hit", "spl", "ticks_to_goal", "message"};
-  if (name.empty() || !(name[0] >= 'a' && name[0] <= 'z') || kTaken.count(name) > 0) return false;
+  // The other columns of runs.csv, and "message", a key of Python's records:
+  // a counter's column would shadow them.
+  if (name == "message") return false;
+  for (const char* column : kRunsCsvHeadColumns)
+    if (name == column) return false;
+  for (const char* column : kRunsCsvTailColumns)
+    if (name == column) return false;
+  if (name.empty() || !(name[0] >= 'a' && name[0] <= 'z')) return false;
   return std::all_of(name.begin(), name.end(),
                      [](char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_'; });
 }
