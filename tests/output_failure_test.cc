@@ -4,7 +4,9 @@
 // test hook injects the failure at each phase).
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <map>
 
 #include "cli_runner.h"
@@ -31,26 +33,57 @@ const std::vector<Phase> kPhases = {
     {"DYNAV_TEST_NO_EXCHANGE=1 DYNAV_TEST_FAIL_OUTPUT=rename-second", 1},
     {"DYNAV_TEST_FAIL_OUTPUT=rename:exit", 137}};
 
+// A mount point's set is staged inside it and moved in entry by entry
+// (output_set.h); DYNAV_TEST_IN_PLACE=1 takes that path for every folder
+// that exists, so the tests below create their targets first.
+const std::string kInPlace = "DYNAV_TEST_IN_PLACE=1 ";
+const std::vector<Phase> kInPlacePhases = {
+    {"DYNAV_TEST_FAIL_OUTPUT=stage", 1}, {"DYNAV_TEST_FAIL_OUTPUT=write", 1},
+    {"DYNAV_TEST_FAIL_OUTPUT=sync", 1},  {"DYNAV_TEST_FAIL_OUTPUT=rename", 1},
+    {"DYNAV_TEST_FAIL_OUTPUT=rename-second", 1}};
+
+// Erases the journals (beside a folder, or in it when it is a mount point)
+// from a snapshot and says how many entries they were.
+size_t EraseJournals(std::map<std::string, std::string>* snapshot) {
+  size_t erased = 0;
+  for (auto at = snapshot->begin(); at != snapshot->end();)
+    at = at->first.find(".journal") != std::string::npos ? (++erased, snapshot->erase(at)) : std::next(at);
+  return erased;
+}
+
 const std::string kWorld = "worlds/paper/table1-sparse.yaml";
 
-TEST(OutputFailure, ResumeKeepsEveryFinishedRowThroughAFailureAtEachPhase) {
-  const auto dir = FreshTempDir("fail-resume");
+void ExpectResumeKeepsEveryFinishedRow(const std::string& name, const std::vector<Phase>& phases,
+                                       const std::string& mode) {
+  const auto dir = FreshTempDir(name);
   const std::string run = "run " + kWorld + " --quiet ";
   ASSERT_EQ(RunDynav(run + "--runs 6 --out " + Quote(dir / "whole")).status, 0);
-  ASSERT_EQ(RunDynav(run + "--runs 3 --out " + Quote(dir / "parts")).status, 0);
+  if (!mode.empty()) fs::create_directories(dir / "parts" / "table1-sparse");
+  ASSERT_EQ(RunDynav(run + "--runs 3 --out " + Quote(dir / "parts"), mode).status, 0);
   const auto before = Snapshot(dir / "parts");
-  for (const Phase& phase : kPhases) {
-    const auto r = RunDynav(run + "--runs 6 --resume --out " + Quote(dir / "parts"), phase.env);
+  for (const Phase& phase : phases) {
+    const auto r = RunDynav(run + "--runs 6 --resume --out " + Quote(dir / "parts"), mode + phase.env);
     EXPECT_EQ(r.status, phase.status) << phase.env << ": " << r.err;
     if (phase.status == 1) EXPECT_NE(r.err.find("injected failure"), std::string::npos) << r.err;
     // The failed write leaves the finished runs in the journal for --resume (issue 26).
     auto after = Snapshot(dir / "parts");
-    EXPECT_EQ(after.erase(".table1-sparse.journal"), 1u) << phase.env;
+    EXPECT_EQ(EraseJournals(&after), 1u) << phase.env;
     EXPECT_EQ(after, before) << phase.env;
   }
-  ASSERT_EQ(RunDynav(run + "--runs 6 --resume --out " + Quote(dir / "parts")).status, 0);
+  ASSERT_EQ(RunDynav(run + "--runs 6 --resume --out " + Quote(dir / "parts"), mode).status, 0);
   EXPECT_EQ(ReadFile(dir / "parts" / "table1-sparse" / "runs.csv"),
             ReadFile(dir / "whole" / "table1-sparse" / "runs.csv"));
+  auto resumed = Snapshot(dir / "parts");
+  EXPECT_EQ(EraseJournals(&resumed), 0u);  // removed once the folder holds the rows
+}
+
+TEST(OutputFailure, ResumeKeepsEveryFinishedRowThroughAFailureAtEachPhase) {
+  ExpectResumeKeepsEveryFinishedRow("fail-resume", kPhases, "");
+}
+
+// Issue 26: `--out` at a mount point failed at the final swap.
+TEST(OutputFailure, ResumeIntoAMountPointKeepsEveryFinishedRowThroughAFailureAtEachPhase) {
+  ExpectResumeKeepsEveryFinishedRow("fail-resume-in-place", kInPlacePhases, kInPlace);
 }
 
 TEST(OutputFailure, MergeIntoAnEarlierMergeKeepsItThroughAFailureAtEachPhase) {
@@ -76,24 +109,49 @@ TEST(OutputFailure, MergeIntoAnEarlierMergeKeepsItThroughAFailureAtEachPhase) {
   EXPECT_NE(Snapshot(dir / "m"), before);
 }
 
-TEST(OutputFailure, PaperKeepsTheEarlierReportThroughAFailureAtEachPhase) {
-  const auto dir = FreshTempDir("fail-paper");
+void ExpectPaperKeepsTheEarlierReport(const std::string& name, const std::vector<Phase>& phases,
+                                      const std::string& mode) {
+  const auto dir = FreshTempDir(name);
   const std::string paper = "paper --no-figures --quiet --out " + Quote(dir / "p") + " --runs ";
-  ASSERT_EQ(RunDynav(paper + "2").status, 0);
+  if (!mode.empty()) fs::create_directories(dir / "p");
+  ASSERT_EQ(RunDynav(paper + "2", mode).status, 0);
   const auto before = Snapshot(dir);
-  for (const Phase& phase : kPhases) {
-    EXPECT_EQ(RunDynav(paper + "3", phase.env).status, phase.status) << phase.env;
+  for (const Phase& phase : phases) {
+    EXPECT_EQ(RunDynav(paper + "3", mode + phase.env).status, phase.status) << phase.env;
     // Nothing changes beside the folder either, but for the journals that
     // keep the finished runs for --resume (issue 26).
     auto after = Snapshot(dir);
-    size_t journal_entries = 0;
-    for (auto at = after.begin(); at != after.end();)
-      at = at->first.rfind(".p.journals", 0) == 0 ? (++journal_entries, after.erase(at)) : std::next(at);
     // The folder and one journal per table, but for a failure to stage,
     // which comes before any run.
-    EXPECT_EQ(journal_entries, phase.env == "DYNAV_TEST_FAIL_OUTPUT=stage" ? 0u : 5u) << phase.env;
+    EXPECT_EQ(EraseJournals(&after), phase.env == "DYNAV_TEST_FAIL_OUTPUT=stage" ? 0u : 5u) << phase.env;
     EXPECT_EQ(after, before) << phase.env;
   }
+}
+
+TEST(OutputFailure, PaperKeepsTheEarlierReportThroughAFailureAtEachPhase) {
+  ExpectPaperKeepsTheEarlierReport("fail-paper", kPhases, "");
+}
+
+TEST(OutputFailure, PaperIntoAMountPointKeepsTheEarlierReportThroughAFailureAtEachPhase) {
+  ExpectPaperKeepsTheEarlierReport("fail-paper-in-place", kInPlacePhases, kInPlace);
+}
+
+// Issue 26: `paper --out` at a mount point failed at the final swap ("Device
+// or resource busy"). A bind mount in a mount namespace of its own is a real
+// one: rename(2) refuses it as it would a disk's.
+TEST(OutputFailure, PaperIntoARealMountPointWritesAndReplacesItsSet) {
+  const auto dir = FreshTempDir("mount-point");
+  fs::create_directories(dir / "m");
+  if (std::system("unshare -m true 2>/dev/null") != 0) GTEST_SKIP() << "no mount namespaces here (needs root)";
+  const std::string paper = "'" DYNAV_EXE "' paper --no-figures --quiet --out " + Quote(dir / "m");
+  const std::string script = "cd '" DYNAV_SOURCE_DIR "' && mount --bind " + Quote(dir / "m") + " " +
+                             Quote(dir / "m") + " && " + paper + " --runs 3 --seed 7 && " + paper + " --runs 2";
+  std::ofstream(dir / "mount.sh") << script << "\n";
+  ASSERT_EQ(std::system(("unshare -m sh " + Quote(dir / "mount.sh") + " >/dev/null").c_str()), 0);
+  ASSERT_EQ(RunDynav("paper --no-figures --quiet --runs 2 --out " + Quote(dir / "whole")).status, 0);
+  // The second set replaced the first whole, and nothing hidden is left in it.
+  EXPECT_EQ(testing::Outputs(dir / "m"), testing::Outputs(dir / "whole"));
+  EXPECT_EQ(Snapshot(dir / "m").size(), Snapshot(dir / "whole").size());
 }
 
 // Issue 26: a paper that failed to write its folder lost every computed run.

@@ -39,6 +39,14 @@ class ScopedEnv {
   const char* name_;
 };
 
+// The three ways a set is moved in: one atomic exchange, two renames, and
+// entry by entry (a mount point).
+struct Mode {
+  const char* env;
+  const char* value;
+};
+const Mode kModes[] = {{"DYNAV_TEST_NO_EXCHANGE", "0"}, {"DYNAV_TEST_NO_EXCHANGE", "1"}, {"DYNAV_TEST_IN_PLACE", "1"}};
+
 const std::vector<NamedFile> kNewSet = {{"runs.csv", "new rows\n"}, {"summary.md", "# new\n"},
                                         {"figures/A.png", "new png"}};
 
@@ -62,23 +70,25 @@ TEST(OutputSet, NewFolderAppearsWhole) {
 
 // Issue 26: an earlier experiment's files stayed beside the new set, unlisted.
 TEST(OutputSet, ExistingFolderIsReplacedWhole) {
-  for (const char* no_exchange : {"0", "1"}) {
-    ScopedEnv env("DYNAV_TEST_NO_EXCHANGE", no_exchange);
-    const auto dir = FreshTempDir(std::string("set-replace") + no_exchange);
+  for (const Mode& mode : kModes) {
+    ScopedEnv env(mode.env, mode.value);
+    const std::string no_exchange = std::string(mode.env) + "=" + mode.value;
+    const auto dir = FreshTempDir("set-replace" + no_exchange);
     const fs::path folder = OldFolder(dir);
     WriteFilesAtomic(folder.string(), kNewSet);
     EXPECT_EQ(Snapshot(folder, /*list_folders=*/false),
               (std::map<std::string, std::string>{{"runs.csv", "new rows\n"}, {"summary.md", "# new\n"},
                                                   {"figures/A.png", "new png"}}))
-        << "no_exchange=" << no_exchange;
+        << no_exchange;
     EXPECT_EQ(Entries(dir), std::vector<std::string>{"world"});
   }
 }
 
 TEST(OutputSet, KeepOldFilesKeepsTheFilesTheSetDoesNotReplace) {
-  for (const char* no_exchange : {"0", "1"}) {
-    ScopedEnv env("DYNAV_TEST_NO_EXCHANGE", no_exchange);
-    const auto dir = FreshTempDir(std::string("set-keep") + no_exchange);
+  for (const Mode& mode : kModes) {
+    ScopedEnv env(mode.env, mode.value);
+    const std::string no_exchange = std::string(mode.env) + "=" + mode.value;
+    const auto dir = FreshTempDir("set-keep" + no_exchange);
     const fs::path folder = OldFolder(dir);
     OutputSet set(folder.string(), OutputSet::OldFiles::kKeep);
     for (const NamedFile& file : kNewSet) set.Add(file.name, file.content);
@@ -89,7 +99,7 @@ TEST(OutputSet, KeepOldFilesKeepsTheFilesTheSetDoesNotReplace) {
                                                                      {"figures/B.png", "b"},
                                                                      {"manifest.json", "{}"},
                                                                      {"render.png", "another command's"}}))
-        << "no_exchange=" << no_exchange;
+        << no_exchange;
     EXPECT_EQ(Entries(dir), std::vector<std::string>{"world"});
   }
 }
@@ -98,18 +108,21 @@ TEST(OutputSet, FailureAtEveryPhaseLeavesTheOldFilesAndNoStaging) {
   struct Case {
     const char* phase;
     const char* no_exchange;
+    const char* in_place = "0";
   };
   for (const Case c : {Case{"stage", "0"}, Case{"write", "0"}, Case{"sync", "0"}, Case{"link", "0"},
-                       Case{"rename", "0"}, Case{"rename", "1"}, Case{"rename-second", "1"}}) {
-    const auto dir = FreshTempDir(std::string("set-fail-") + c.phase + c.no_exchange);
+                       Case{"rename", "0"}, Case{"rename", "1"}, Case{"rename-second", "1"},
+                       Case{"link", "0", "1"}, Case{"rename", "0", "1"}, Case{"rename-second", "0", "1"}}) {
+    const auto dir = FreshTempDir(std::string("set-fail-") + c.phase + c.no_exchange + c.in_place);
     const fs::path folder = OldFolder(dir);
     const auto before = Snapshot(folder);
     {
       ScopedEnv fail("DYNAV_TEST_FAIL_OUTPUT", c.phase);
       ScopedEnv exchange("DYNAV_TEST_NO_EXCHANGE", c.no_exchange);
+      ScopedEnv in_place("DYNAV_TEST_IN_PLACE", c.in_place);
       EXPECT_THROW(WriteFilesAtomic(folder.string(), kNewSet), std::runtime_error) << c.phase;
     }
-    EXPECT_EQ(Snapshot(folder), before) << c.phase << " no_exchange=" << c.no_exchange;
+    EXPECT_EQ(Snapshot(folder), before) << c.phase << " no_exchange=" << c.no_exchange << " in_place=" << c.in_place;
     EXPECT_EQ(Entries(dir), std::vector<std::string>{"world"}) << c.phase;
     // A new folder that fails at any of its phases does not appear at all.
     if (std::string(c.phase) == "link" || std::string(c.phase) == "rename-second") continue;  // old folders only
@@ -140,6 +153,42 @@ TEST(OutputSet, KilledAtTheRenameLeavesEitherTheOldOrTheNewSet) {
     ASSERT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 137) << phase;
     EXPECT_EQ(Snapshot(folder), before) << phase;  // a staging folder may be left beside it
+  }
+}
+
+// Issue 26: a mount point's set is moved in entry by entry. A kill part-way
+// leaves a mix, which the next set into the folder undoes before it stages,
+// so the folder holds the last whole set again.
+TEST(OutputSet, AKilledInPlaceCommitIsUndoneByTheNextSet) {
+  for (const char* phase : {"link:exit", "rename:exit", "rename-second:exit"}) {
+    const auto dir = FreshTempDir(std::string("set-kill-in-place-") + phase);
+    const fs::path folder = OldFolder(dir);
+    const auto before = Snapshot(folder);
+    const pid_t child = fork();
+    if (child == 0) {
+      setenv("DYNAV_TEST_FAIL_OUTPUT", phase, 1);
+      setenv("DYNAV_TEST_IN_PLACE", "1", 1);
+      try {
+        WriteFilesAtomic(folder.string(), kNewSet);
+      } catch (...) {
+      }
+      _exit(0);  // not reached when the hook ends the process
+    }
+    int status = 0;
+    waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status));
+    ASSERT_EQ(WEXITSTATUS(status), 137) << phase;
+    if (std::string(phase) == "rename-second:exit") {
+      // The old entries are in a hidden folder and one new entry is in place.
+      EXPECT_NE(Snapshot(folder), before);
+      EXPECT_FALSE(fs::exists(folder / "manifest.json"));
+    }
+    {
+      ScopedEnv in_place("DYNAV_TEST_IN_PLACE", "1");
+      OutputSet undo(folder.string());  // dropped uncommitted: it only recovers
+    }
+    EXPECT_EQ(Snapshot(folder), before) << phase;
+    EXPECT_EQ(Entries(dir), std::vector<std::string>{"world"}) << phase;
   }
 }
 

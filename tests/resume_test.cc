@@ -80,6 +80,26 @@ TEST(ResumeTest, InterruptedThenResumedEqualsUninterrupted) {
   }
 }
 
+// Issue 26: Ctrl-C in `paper` killed it, with no word of what was kept.
+// Now it stops after the runs under way, says so, leaves the earlier folder
+// alone (here: none), and --resume writes the uninterrupted paper's files.
+TEST(ResumeTest, AnInterruptedPaperResumesToTheUninterruptedFiles) {
+  const auto dir = FreshTempDir("resume-paper");
+  const std::string paper = "paper --no-figures --quiet --jobs 2 --runs 30 --out ";
+  ASSERT_EQ(RunDynav(paper + "'" + (dir / "whole").string() + "'").status, 0);
+  const testing::CliResult interrupted =
+      RunDynav(paper + "'" + (dir / "p").string() + "'",
+               "bash tests/interrupt_when_file_exists.sh '" + (dir / ".p.journals" / "table1-sparse.journal").string() + "'");
+  ASSERT_EQ(interrupted.status, 130) << "the paper finished before the signal; " << interrupted.err;
+  EXPECT_EQ(interrupted.err, "dynav: interrupted in table1-sparse; finished runs kept in " + (dir / ".p.journals").string() +
+                                 "; continue with --resume\n");
+  EXPECT_FALSE(std::filesystem::exists(dir / "p"));
+  const auto resumed = RunDynav(paper + "'" + (dir / "p").string() + "' --resume");
+  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(testing::Outputs(dir / "p"), testing::Outputs(dir / "whole"));
+  EXPECT_FALSE(std::filesystem::exists(dir / ".p.journals"));
+}
+
 TEST(ResumeTest, TraceOfAResumedBatchEqualsTheWholeTrace) {
   // Without a signal: an earlier complete shard of run indices, resumed to
   // more runs, gives the trace of one run over all of them.

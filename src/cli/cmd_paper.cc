@@ -13,6 +13,7 @@
 #include "cli/arg_parser.h"
 #include "cli/earlier_runs.h"
 #include "cli/installed_data.h"
+#include "cli/interrupt.h"
 #include "cli/run_journal.h"
 #ifdef DYNAV_HAVE_RENDER
 #include "cli/run_figures.h"
@@ -114,7 +115,7 @@ int PaperCommand(const Args& args) {
                    "PREFIX/share/dynav/worlds/paper)");
   parser.AddInt("--size", &size, "PX", "figure size in pixels", 64, 4096);
   parser.AddFlag("--no-figures", &no_figures, "skip the figures and GIFs");
-  parser.AddFlag("--resume", &resume, "continue a paper that was killed or failed to write DIR, from its journals");
+  parser.AddFlag("--resume", &resume, "continue a paper that was interrupted, killed or failed to write DIR, from its journals");
   parser.AddFlag("-q,--quiet", &quiet, "no progress bar");
   if (!parser.Parse(args)) return kExitOk;
   if (jobs == 0) jobs = std::max(1u, std::thread::hardware_concurrency());
@@ -145,6 +146,9 @@ int PaperCommand(const Args& args) {
   OutputSet set(out);
   BatchOptions options;
   options.jobs = static_cast<int>(jobs);
+  // Ctrl-C stops after the runs under way; the journals hold every finished
+  // one, so the earlier folder stays as it was and --resume goes on.
+  options.stop = InstallInterruptHandlers();
   std::vector<std::string> table_pages;
   if (!resume) RemoveJournalFolder(out);  // a kill's journals, now stale
   const bool killed_here = resume && HasJournals(out);
@@ -166,6 +170,11 @@ int PaperCommand(const Args& args) {
     options.finished = nullptr;
     // A table short of a run would be a different experiment: fail (exit 1).
     if (!result.failures.empty()) throw std::runtime_error(result.failures.front());
+    if (result.interrupted) {
+      std::fprintf(stderr, "dynav: interrupted in %s; finished runs kept in %s; continue with --resume\n",
+                   table.world.name.c_str(), JournalFolder(out).string().c_str());
+      return InterruptExitStatus();
+    }
     // As runs.csv stores them (like the tables' summary.md), so a resumed
     // paper gives the bytes of an uninterrupted one.
     table.records = AsStoredInRunsCsv(MergeRecords({earlier.records, result.records}));

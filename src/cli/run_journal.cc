@@ -10,6 +10,7 @@
 #include "base/text_input.h"
 #include "dynav/atomic_file.h"
 #include "report/build_info.h"
+#include "report/output_set.h"
 #include "dynav/input_error.h"
 #include "report/report_files.h"
 #include "report/sha256.h"
@@ -49,7 +50,8 @@ std::string JournalFingerprint(const WorldDef& as_run, int shard_index, int shar
 fs::path JournalPath(const fs::path& folder) {
   fs::path target = folder.lexically_normal();
   if (target.filename().empty()) target = target.parent_path();
-  return target.parent_path() / ("." + target.filename().string() + ".journal");
+  // Beside the folder, or inside it when it is a mount point (output_set.h).
+  return CompanionFolder(target.string()) / ("." + target.filename().string() + ".journal");
 }
 
 fs::path JournalFolder(const fs::path& folder) { return JournalPath(folder).string() + "s"; }

@@ -47,9 +47,12 @@ void SyncPath(const std::string& path, bool folder) {
 }
 
 // Hard links (or, where links are refused, copies) of every entry of `from`
-// that `to` lacks, recursing into folders both hold.
-void LinkMissing(const fs::path& from, const fs::path& to) {
+// that `to` lacks, recursing into folders both hold; names starting with
+// `skip` (a set's hidden companions, its own staging among them) are left.
+void LinkMissing(const fs::path& from, const fs::path& to, const std::string& skip = "") {
   for (const fs::directory_entry& entry : fs::directory_iterator(from)) {
+    const std::string name = entry.path().filename().string();
+    if (!skip.empty() && name.compare(0, skip.size(), skip) == 0) continue;
     const fs::path target = to / entry.path().filename();
     std::error_code ec;
     const fs::file_status status = fs::symlink_status(target, ec);
@@ -90,22 +93,106 @@ fs::path TargetOf(const std::string& folder) {
   return target;
 }
 
-// ".NAME.staging-PID-": the prefix of this process's staging folders; the
-// PID lets a later set tell a dead process's leftovers from a live one's.
-std::string StagingPrefix(const fs::path& target) { return "." + target.filename().string() + ".staging-"; }
+// ".NAME.": the prefix of every hidden companion of a target (staging and
+// old folders, journals), so that a set never mistakes one for its content.
+std::string CompanionPrefix(const fs::path& target) { return "." + target.filename().string() + "."; }
+bool IsCompanion(const fs::path& target, const std::string& name) {
+  const std::string prefix = CompanionPrefix(target);
+  return name.compare(0, prefix.size(), prefix) == 0;
+}
 
-// Removes staging folders beside target whose process is gone (a kill -9).
-void RemoveDeadStaging(const fs::path& target) {
-  const std::string prefix = StagingPrefix(target);
+// A mount point cannot be renamed (EBUSY) and its parent is another file
+// system, so its set is staged inside it and moved in entry by entry.
+// DYNAV_TEST_IN_PLACE=1 takes that path for any existing folder.
+bool IsInPlace(const fs::path& target) {
   std::error_code ec;
-  for (const fs::directory_entry& entry : fs::directory_iterator(ParentOf(target), ec)) {
+  if (!fs::is_directory(target, ec)) return false;
+  if (const char* v = std::getenv("DYNAV_TEST_IN_PLACE"); v != nullptr && std::string(v) == "1") return true;
+  struct statx info;
+  if (statx(AT_FDCWD, target.c_str(), 0, STATX_BASIC_STATS, &info) == 0 &&
+      (info.stx_attributes_mask & STATX_ATTR_MOUNT_ROOT) != 0)
+    return (info.stx_attributes & STATX_ATTR_MOUNT_ROOT) != 0;  // bind mounts of one file system too
+  struct stat self, parent;
+  return stat(target.c_str(), &self) == 0 && stat(ParentOf(target).c_str(), &parent) == 0 &&
+         self.st_dev != parent.st_dev;
+}
+
+fs::path CompanionFolderOf(const fs::path& target) { return IsInPlace(target) ? target : fs::path(ParentOf(target)); }
+
+// The PID in "PREFIXkind-PID-XXXXXX", or 0.
+long PidOf(const std::string& name, const std::string& kind_prefix) {
+  if (name.compare(0, kind_prefix.size(), kind_prefix) != 0) return 0;
+  return std::strtol(name.c_str() + kind_prefix.size(), nullptr, 10);
+}
+
+bool IsDead(long pid) { return pid > 0 && pid != getpid() && kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH; }
+
+// The entries of folder that belong to the set (not target's companions),
+// manifests last when manifests_last, else first: a folder that shows a
+// manifest is a whole set.
+std::vector<std::string> SetEntries(const fs::path& folder, const fs::path& target, bool manifests_last) {
+  std::vector<std::string> names;
+  for (const fs::directory_entry& entry : fs::directory_iterator(folder)) {
     const std::string name = entry.path().filename().string();
-    if (name.compare(0, prefix.size(), prefix) != 0) continue;
-    const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
-    if (pid <= 0 || pid == getpid() || kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
-    std::error_code ignored;
-    fs::remove_all(entry.path(), ignored);
+    if (!IsCompanion(target, name)) names.push_back(name);
   }
+  auto is_manifest = [](const std::string& n) {
+    const std::string suffix = "manifest.json";
+    return n.size() >= suffix.size() && n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  std::stable_partition(names.begin(), names.end(),
+                        [&](const std::string& n) { return is_manifest(n) != manifests_last; });
+  return names;
+}
+
+// Written into the old folder of an in-place commit once every old entry is
+// in it: from then on the target's entries are the new set's.
+constexpr const char* kMovedOutMarker = ".moved-out";
+
+// Puts an in-place commit's old entries back into target; new entries the
+// commit had moved in (when the marker says it got that far) are removed.
+void RestoreInPlace(const fs::path& target, const fs::path& old) {
+  std::error_code ec;
+  if (fs::exists(old / kMovedOutMarker, ec))
+    for (const std::string& name : SetEntries(target, target, false)) fs::remove_all(target / name, ec);
+  for (const fs::directory_entry& entry : fs::directory_iterator(old, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name != kMovedOutMarker) rename(entry.path().c_str(), (target / name).c_str());
+  }
+  fs::remove_all(old, ec);
+}
+
+// What dead processes (a kill -9) left among target's companions: staging
+// folders are removed; an old folder is put back, so the target again holds
+// the last set that was committed whole.
+void RecoverDeadSets(const fs::path& target) {
+  const std::string staging_prefix = CompanionPrefix(target) + "staging-";
+  const std::string old_prefix = CompanionPrefix(target) + "old-";
+  std::error_code ec;
+  std::vector<fs::path> dead_staging, dead_old;
+  for (const fs::directory_entry& entry : fs::directory_iterator(CompanionFolderOf(target), ec)) {
+    const std::string name = entry.path().filename().string();
+    if (IsDead(PidOf(name, staging_prefix))) dead_staging.push_back(entry.path());
+    if (IsDead(PidOf(name, old_prefix))) dead_old.push_back(entry.path());
+  }
+  std::error_code ignored;
+  for (const fs::path& path : dead_old) {
+    if (path.parent_path() == target) {
+      RestoreInPlace(target, path);
+    } else if (!fs::exists(fs::symlink_status(target, ignored))) {
+      rename(path.c_str(), target.c_str());  // killed between the two renames
+    } else {
+      fs::remove_all(path, ignored);
+    }
+  }
+  for (const fs::path& path : dead_staging) fs::remove_all(path, ignored);
+}
+
+// A unique hidden folder "PREFIXkind-PID-XXXXXX" in `in`.
+std::string MakeCompanionFolder(const fs::path& in, const fs::path& target, const std::string& kind) {
+  std::string pattern = (in / (CompanionPrefix(target) + kind + "-" + std::to_string(getpid()) + "-XXXXXX")).string();
+  if (mkdtemp(pattern.data()) == nullptr) Fail("create a hidden folder for", target.string(), errno);
+  return pattern;
 }
 
 // The nearest folder at or above path that exists: where the set's parent
@@ -129,18 +216,24 @@ std::uintmax_t FreeBytes(const fs::path& at) {
 
 }  // namespace
 
+fs::path CompanionFolder(const std::string& folder) { return CompanionFolderOf(TargetOf(folder)); }
+
 void CheckOutputFolder(const std::string& folder) {
   const fs::path target = TargetOf(folder);
   std::error_code ec;
   if (!fs::exists(fs::symlink_status(target, ec))) return;
   if (!fs::is_directory(target, ec)) throw InputError(target.string(), "exists and is not a folder; choose another --out");
+  bool has_set_entries = false;
   for (const fs::directory_entry& entry : fs::directory_iterator(target, ec)) {
     const std::string name = entry.path().filename().string();
     const std::string suffix = "manifest.json";
     if (name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
       return;
+    // An in-place commit cut short by a kill: the next set puts it right.
+    if (name.compare(0, CompanionPrefix(target).size() + 4, CompanionPrefix(target) + "old-") == 0) return;
+    if (!IsCompanion(target, name)) has_set_entries = true;
   }
-  if (!fs::is_empty(target, ec))
+  if (has_set_entries)
     throw InputError(target.string(), "holds files but no dynav manifest.json: dynav replaces only folders it "
                                       "wrote (or empty ones); choose another --out or move the folder away");
 }
@@ -149,13 +242,8 @@ void CheckOutputTarget(const std::string& folder, std::uintmax_t bytes_needed) {
   CheckOutputFolder(folder);
   const fs::path target = TargetOf(folder);
   std::error_code ec;
-  // The set is swapped in by renaming the folder, which a mount point refuses (EBUSY).
-  struct stat self, parent;
-  if (stat(target.c_str(), &self) == 0 && stat(ParentOf(target).c_str(), &parent) == 0 &&
-      self.st_dev != parent.st_dev)
-    throw InputError(target.string(), "is a mount point, which dynav cannot replace whole; choose a folder inside "
-                                      "it as --out");
-  const fs::path at = ExistingAncestor(ParentOf(target), target.string());
+  // Where the staging folder will be made: beside the target, or in it (a mount point).
+  const fs::path at = ExistingAncestor(CompanionFolderOf(target), target.string());
   // A probe file: permissions, read-only mounts and quotas all show here, not after the runs.
   std::string probe = (at / ".dynav-probe-XXXXXX").string();
   const int fd = mkstemp(probe.data());
@@ -180,15 +268,13 @@ OutputSet::OutputSet(const std::string& folder, OldFiles old_files) : old_files_
   std::error_code ec;
   if (target == target.root_path()) throw InputError(folder, "is a root folder; choose another --out");
   folder_ = target.string();
+  in_place_ = IsInPlace(target);
   const std::string parent = ParentOf(target);
   fs::create_directories(parent, ec);
   if (ec) throw std::runtime_error("cannot create folder '" + parent + "': " + ec.message());
-  RemoveDeadStaging(target);
+  RecoverDeadSets(target);
   MaybeInjectFailure("stage");
-  std::string pattern =
-      (fs::path(parent) / (StagingPrefix(target) + std::to_string(getpid()) + "-XXXXXX")).string();
-  if (mkdtemp(pattern.data()) == nullptr) Fail("create a staging folder beside", folder_, errno);
-  staging_ = pattern;
+  staging_ = MakeCompanionFolder(CompanionFolderOf(target), target, "staging");
   chmod(staging_.c_str(), 0755);  // mkdtemp makes 0700; outputs are shared like any folder
 }
 
@@ -231,7 +317,7 @@ void OutputSet::Commit() {
     if (!fs::is_directory(folder_, ec)) throw std::runtime_error("cannot write into '" + folder_ + "': not a folder");
     if (old_files_ == OldFiles::kKeep) {
       try {
-        LinkMissing(folder_, staging_);
+        LinkMissing(folder_, staging_, CompanionPrefix(folder_));
       } catch (const fs::filesystem_error& e) {
         throw std::runtime_error("cannot keep the other files of '" + folder_ + "': " + e.what());
       }
@@ -240,7 +326,9 @@ void OutputSet::Commit() {
   }
 
   MaybeInjectFailure("rename");
-  if (!existed) {
+  if (in_place_) {
+    CommitInPlace();
+  } else if (!existed) {
     if (rename(staging_.c_str(), folder_.c_str()) != 0) Fail("move the staged files into", folder_, errno);
   } else if (!NoExchange() && renameat2(AT_FDCWD, staging_.c_str(), AT_FDCWD, folder_.c_str(), RENAME_EXCHANGE) == 0) {
     // staging_ now holds the old folder.
@@ -249,8 +337,7 @@ void OutputSet::Commit() {
       Fail("move the staged files into", folder_, errno);
     // No atomic exchange here: move the old folder aside, the new one in,
     // and put the old one back if the second rename fails.
-    std::string aside = (fs::path(parent) / ("." + fs::path(folder_).filename().string() + ".old-XXXXXX")).string();
-    if (mkdtemp(aside.data()) == nullptr) Fail("create a folder beside", folder_, errno);
+    const std::string aside = MakeCompanionFolder(parent, folder_, "old");
     rmdir(aside.c_str());
     if (rename(folder_.c_str(), aside.c_str()) != 0) Fail("move aside", folder_, errno);
     int error = 0;
@@ -268,9 +355,36 @@ void OutputSet::Commit() {
     staging_ = aside;  // the old folder, removed below
   }
   committed_ = true;
-  SyncPath(parent, true);
+  SyncPath(in_place_ ? folder_ : parent, true);
   // The old files (or nothing): best effort, the new set is in place.
   fs::remove_all(staging_, ec);
+}
+
+// The old entries go into a hidden folder (manifests first), a marker says
+// they all did, the new entries come in (manifests last), and the old folder
+// is removed. A failure puts the old entries back; so does the next set
+// after a kill (RecoverDeadSets), so the target never keeps a mix.
+void OutputSet::CommitInPlace() {
+  const fs::path target(folder_);
+  const fs::path old = MakeCompanionFolder(target, target, "old");
+  auto move = [](const fs::path& from, const fs::path& to) {
+    if (rename(from.c_str(), to.c_str()) != 0) Fail("move '" + from.string() + "' to", to.string(), errno);
+  };
+  try {
+    for (const std::string& name : SetEntries(target, target, /*manifests_last=*/false)) move(target / name, old / name);
+    WriteFileAtomic((old / kMovedOutMarker).string(), "");
+    bool first = true;
+    for (const std::string& name : SetEntries(staging_, target, /*manifests_last=*/true)) {
+      move(fs::path(staging_) / name, target / name);
+      if (first) MaybeInjectFailure("rename-second");  // old entries out, one new one in
+      first = false;
+    }
+  } catch (...) {
+    RestoreInPlace(target, old);
+    throw;
+  }
+  std::error_code ignored;
+  fs::remove_all(old, ignored);
 }
 
 void WriteFilesAtomic(const std::string& folder, const std::vector<NamedFile>& files) {

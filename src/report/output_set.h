@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -11,7 +12,10 @@ namespace dynav {
 // Files are staged in a hidden folder beside the target
 // (PARENT/.NAME.staging-PID-XXXXXX) and moved in by Commit(): a new folder by
 // one rename; an existing one by one atomic exchange (renameat2
-// RENAME_EXCHANGE). The set replaces the whole folder, so no file of an
+// RENAME_EXCHANGE). A mount point can be neither renamed nor reached by a
+// rename from its parent's file system, so there the staging folder goes
+// inside it and Commit() moves entries in one by one, in an order that a
+// failure, or the next set after a kill, undoes (CommitInPlace). The set replaces the whole folder, so no file of an
 // earlier experiment stays beside it unlisted; OldFiles::kKeep (render, which
 // adds figures to a run's folder) first hard-links every old file the set
 // does not replace into the staging folder. A new set removes the staging
@@ -23,7 +27,8 @@ namespace dynav {
 // Test hook: DYNAV_TEST_FAIL_OUTPUT=PHASE (stage, write, sync, link, rename)
 // throws at that phase, PHASE:exit ends the process there as a kill would;
 // DYNAV_TEST_NO_EXCHANGE=1 takes the two-rename path used where the file
-// system has no RENAME_EXCHANGE.
+// system has no RENAME_EXCHANGE; DYNAV_TEST_IN_PLACE=1 treats every existing
+// target as a mount point.
 //
 // Only folders that dynav wrote (a *manifest.json at the top) or empty ones
 // are replaced: CheckOutputFolder throws InputError for any other, so that
@@ -51,11 +56,18 @@ class OutputSet {
   void Commit();
 
  private:
+  void CommitInPlace();
+
   std::string folder_;
   std::string staging_;
   OldFiles old_files_;
+  bool in_place_ = false;  // a mount point: staged inside, moved in entry by entry
   bool committed_ = false;
 };
+
+// Where folder's hidden companions go (staging folders, journals): its
+// parent, or folder itself when it is a mount point.
+std::filesystem::path CompanionFolder(const std::string& folder);
 
 // Throws InputError unless folder is missing, empty, or holds a dynav
 // manifest (manifest.json, P-runK.manifest.json). Commands call it before
@@ -64,8 +76,8 @@ void CheckOutputFolder(const std::string& folder);
 
 // CheckOutputFolder, and then what would otherwise fail only after the runs
 // (InputError): a file where a parent folder must go, a folder that refuses a
-// probe file (permissions, read-only), a mount point as the target, and
-// less free space than bytes_needed.
+// probe file (permissions, read-only), and less free space than
+// bytes_needed.
 void CheckOutputTarget(const std::string& folder, std::uintmax_t bytes_needed);
 
 }  // namespace dynav
