@@ -112,6 +112,7 @@ class Simulation {
 
  private:
   void Start(std::shared_ptr<const Model> model, const PlannerDef& planner, int run_index);
+  void AdvanceContinuous(const MoveCommand& command, std::vector<BodySample>* samples);
   struct State;
   std::unique_ptr<State> state_;
 };

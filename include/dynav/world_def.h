@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "dynav/geometry.h"
+#include "dynav/kinematics.h"
 #include "dynav/planner_params.h"
 
 namespace dynav {
@@ -57,9 +58,14 @@ struct RobotDef {
   // A negative value means "v_max" (the paper's convention).
   double goal_tolerance = -1.0;
   SensorDef sensor;
+  // robot.model and its limits; a continuous robot's max_speed key is
+  // kinematics.max_speed, and max_speed above is its ceiling (the planners'
+  // local map, cells per tick).
+  KinematicsDef kinematics;
 
   double EffectiveGoalTolerance() const {
-    return goal_tolerance < 0.0 ? static_cast<double>(max_speed) : goal_tolerance;
+    if (goal_tolerance >= 0.0) return goal_tolerance;
+    return kinematics.continuous() ? kinematics.max_speed : static_cast<double>(max_speed);
   }
 };
 

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "plan/heuristic.h"
+#include "plan/path_tracker.h"
 
 namespace dynav {
 namespace {
@@ -149,11 +150,13 @@ PlanOutput ApfPlanner::Plan(const PlanningGrid& grid, const RobotState& robot,
                             const std::vector<SensedObstacle>& obstacles, Cell goal,
                             CostLayer* cost) {
   cost->Reset();
-  const Vec2 robot_centre = CellCentre(robot.cell);
+  const Vec2 robot_centre = RobotCentre(robot);
   std::vector<const SensedObstacle*> on_course;
   for (const SensedObstacle& o : obstacles)
     if (OnCollisionCourse(o, robot_centre, params_.influence_radius)) on_course.push_back(&o);
   PlanOutput out = Decide(grid, robot, on_course, goal, cost);
+  // A continuous robot tracks the path (or the chosen step) instead.
+  if (robot.kinematics.continuous()) out.command = TrackPath(grid, robot, out.path);
 
   // Both overlays on every tick, so that the legend names them throughout.
   Overlay shaded{kRepulsionLabel, OverlayKind::kCells};

@@ -1,5 +1,7 @@
 #include "plan/astar_planner.h"
 
+#include "plan/path_tracker.h"
+
 namespace dynav {
 
 // The words of the heuristic key, for A and B alike.
@@ -13,7 +15,10 @@ PlanOutput AstarPlanner::Plan(const PlanningGrid& grid, const RobotState& robot,
                               const std::vector<SensedObstacle>& /*obstacles*/, Cell goal,
                               CostLayer* cost) {
   cost->Reset();
-  return SearchAndMove(grid, robot, goal, nullptr);
+  PlanOutput out = SearchAndMove(grid, robot, goal, nullptr);
+  // A continuous robot tracks the path instead of jumping along it.
+  if (robot.kinematics.continuous()) out.command = TrackPath(grid, robot, out.path);
+  return out;
 }
 
 PlanOutput AstarPlanner::SearchAndMove(const PlanningGrid& grid, const RobotState& robot,

@@ -22,6 +22,7 @@
 #include "dynav/planner_registry.h"
 #include "plan/grid_robot.h"
 #include "plan/orca.h"
+#include "plan/path_tracker.h"
 
 namespace dynav {
 namespace {
@@ -62,10 +63,11 @@ class OrcaPlanner : public Planner {
     std::vector<OrcaAgent> agents;
     agents.reserve(obstacles.size() + 1);
     OrcaAgent self;
-    self.position = CellCentre(robot.cell);
-    self.velocity = last_.Velocity(robot.cell);
+    const bool continuous = robot.kinematics.continuous();
+    self.position = RobotCentre(robot);
+    self.velocity = continuous ? robot.velocity : last_.Velocity(robot.cell);
     self.radius = robot.radius;
-    self.max_speed = robot.max_speed * std::sqrt(2.0);
+    self.max_speed = continuous ? robot.kinematics.max_speed : robot.max_speed * std::sqrt(2.0);
     const Vec2 to_goal = aim_.Aim(grid, robot, goal, params_.toward) - self.position;
     const double distance = to_goal.norm();
     if (distance > 0) self.pref_velocity = to_goal * (std::min(params_.preferred_speed, distance) / distance);
@@ -84,6 +86,12 @@ class OrcaPlanner : public Planner {
     const Vec2 velocity = OrcaVelocityFromHalfPlanes(self, planes, static_count);
 
     PlanOutput out;
+    if (continuous) {
+      // A continuous robot takes the ORCA velocity itself, within its limits.
+      out.command = CommandToward(robot, velocity);
+      out.path = {robot.cell};
+      return out;
+    }
     // Static cells are the legality test's (exact for this tick): the
     // rounding weighs the obstacles' half-planes only.
     const std::vector<OrcaHalfPlane> obstacle_planes(planes.begin() + static_count, planes.end());

@@ -16,6 +16,7 @@
 #include "dynav/planner.h"
 #include "dynav/planner_registry.h"
 #include "plan/grid_robot.h"
+#include "plan/path_tracker.h"
 #include "plan/social_force.h"
 
 namespace dynav {
@@ -57,8 +58,9 @@ class SocialForcePlanner : public Planner {
                   Cell goal, CostLayer* cost) override {
     cost->Reset();
     SocialAgent self;
-    self.position = CellCentre(robot.cell);
-    self.velocity = last_.Velocity(robot.cell);
+    const bool continuous = robot.kinematics.continuous();
+    self.position = RobotCentre(robot);
+    self.velocity = continuous ? robot.velocity : last_.Velocity(robot.cell);
     self.radius = robot.radius;
     const Vec2 to_goal = aim_.Aim(grid, robot, goal, toward_) - self.position;
     const Vec2 e = to_goal.norm() > 0 ? Vec2(to_goal.normalized()) : Vec2::Zero();
@@ -68,10 +70,16 @@ class SocialForcePlanner : public Planner {
     const std::vector<LineSegment> walls =
         StaticEdgesNear(grid, self.position, self.radius + kSocialWallReachInR * params_.R);
     Vec2 velocity = self.velocity + SocialForce(self, e, others, walls, params_);  // one tick
-    const double cap = robot.max_speed * std::sqrt(2.0);
+    const double cap = continuous ? robot.kinematics.max_speed : robot.max_speed * std::sqrt(2.0);
     if (velocity.norm() > cap) velocity *= cap / velocity.norm();
 
     PlanOutput out;
+    if (continuous) {
+      // A continuous robot takes the velocity itself, within its limits.
+      out.command = CommandToward(robot, velocity);
+      out.path = {robot.cell};
+      return out;
+    }
     out.command = NearestLegalMove(LegalMoves(grid, robot), velocity);
     out.path = {robot.cell, Cell{robot.cell.x + out.command.vx, robot.cell.y + out.command.vy}};
     last_.Record(robot.cell, out.command);

@@ -47,6 +47,7 @@ struct FrameRecorder::State {
   FrameSink sink;
   std::vector<BodySample> last_samples;
   int substeps;
+  bool continuous;  // a holonomic or unicycle robot: its path is its samples
 
   // Moves the obstacles to where they are at `fraction` of the tick whose
   // samples are given (linear within a substep), extending their trails.
@@ -56,7 +57,7 @@ struct FrameRecorder::State {
 FrameRecorder::FrameRecorder(const WorldDef& world, const PlannerDef& planner, int run, int every,
                              FrameSink sink)
     : state_(new State{StartingFrame(world, planner, run), every, std::move(sink), {},
-                       world.physics.substeps}) {}
+                       world.physics.substeps, world.robot.kinematics.continuous()}) {}
 
 FrameRecorder::~FrameRecorder() = default;
 
@@ -80,12 +81,22 @@ void FrameRecorder::OnTick(const TickView& view) {
   s.MoveObstacles(*view.samples, 0.0);
   s.frame.tick = view.tick;
   s.frame.robot_position = CellCentre(view.robot_cell);
+  if (s.continuous)
+    for (const BodySample& b : *view.samples)
+      if (b.is_robot && b.substep == 0) s.frame.robot_position = b.position;
   s.frame.planned_path = view.plan->path;
   s.frame.overlays = view.plan->diagnostics.overlays;
   if (s.every > 0 && view.tick % s.every == 0) s.sink(s.frame);
 
   // Remember the end of this tick for the next tick or the final frame.
   s.last_samples = *view.samples;
+  if (s.continuous) {
+    // The robot where it was at each substep's end: a turning unicycle's
+    // arc shows as its chords.
+    for (const BodySample& b : *view.samples)
+      if (b.is_robot && b.substep > 0 && s.frame.robot_path.back() != b.position) s.frame.robot_path.push_back(b.position);
+    return;
+  }
   const MoveCommand c = view.plan->command;
   const Vec2 next = CellCentre(Cell{view.robot_cell.x + c.vx, view.robot_cell.y + c.vy});
   if (s.frame.robot_path.empty() || s.frame.robot_path.back() != next) s.frame.robot_path.push_back(next);

@@ -13,6 +13,7 @@
 #include "collision/swept_circle.h"
 #include "grid/rasterizer.h"
 #include "sim/obstacle_course.h"
+#include "sim/robot_motion.h"
 #include "sim/sensor.h"
 #include "base/random.h"
 
@@ -23,6 +24,27 @@ bool AtGoal(const WorldDef& world, Cell cell) {
   const RobotDef& robot = world.robot;
   return cell == robot.goal ||
          (CellCentre(cell) - CellCentre(robot.goal)).norm() < robot.EffectiveGoalTolerance();
+}
+
+// A continuous robot's goal test: its centre, not its cell's.
+bool AtGoal(const WorldDef& world, const RobotState& robot) {
+  if (!robot.kinematics.continuous()) return AtGoal(world, robot.cell);
+  return robot.cell == world.robot.goal ||
+         (robot.position - CellCentre(world.robot.goal)).norm() < world.robot.EffectiveGoalTolerance();
+}
+
+// The robot at the start of a run: a continuous one at its start cell's
+// centre, standing, a unicycle heading at the goal unless robot.heading says.
+RobotState StartingRobot(const RobotDef& def) {
+  RobotState robot{def.start, def.max_speed, def.radius};
+  robot.kinematics = def.kinematics;
+  robot.position = CellCentre(def.start);
+  if (def.kinematics.model == RobotModel::kUnicycle) {
+    const Vec2 to_goal = CellCentre(def.goal) - robot.position;
+    robot.heading = std::isnan(def.kinematics.heading) ? std::atan2(to_goal.y(), to_goal.x())
+                                                       : WrapAngle(def.kinematics.heading);
+  }
+  return robot;
 }
 
 void AppendSamples(int substep, const Vec2& robot_position, const Vec2& robot_velocity,
@@ -93,7 +115,7 @@ struct Simulation::State {
         planner(p),
         course(world, run_index),
         grid(model->static_grid()),
-        robot{world.robot.start, world.robot.max_speed, world.robot.radius} {}
+        robot(StartingRobot(world.robot)) {}
 
   std::shared_ptr<const Model> model;  // what no run changes
   const WorldDef& world;               // model's
@@ -137,7 +159,7 @@ void Simulation::Start(std::shared_ptr<const Model> model, const PlannerDef& pla
   st.record.planner = planner.name;
   st.record.run = run_index;
   st.record.seed = RunSeed(world.seed, static_cast<std::uint64_t>(run_index));
-  if (AtGoal(world, st.robot.cell))
+  if (AtGoal(world, st.robot))
     st.Finish(Outcome::kReached);
   else if (world.max_ticks <= 0)
     st.Finish(Outcome::kTimeout);
@@ -181,6 +203,10 @@ bool Simulation::Step(MoveCommand command) {
 void Simulation::Advance(MoveCommand command, std::vector<BodySample>* samples) {
   State& st = *state_;
   assert(!st.done);
+  if (st.robot.kinematics.continuous()) {
+    AdvanceContinuous(command, samples);
+    return;
+  }
   const WorldDef& world = st.world;
   const ArenaDef& arena = world.arena;
   RobotState& robot = st.robot;
@@ -264,6 +290,88 @@ void Simulation::Advance(MoveCommand command, std::vector<BodySample>* samples) 
   record.distance += v.norm();
   robot.cell = Cell{robot.cell.x + command.vx, robot.cell.y + command.vy};
   if (AtGoal(world, robot.cell))
+    st.Finish(Outcome::kReached);
+  else if (st.tick >= world.max_ticks)
+    st.Finish(Outcome::kTimeout);
+}
+
+// Advance for a holonomic or unicycle robot: the same pipeline as the grid
+// robot's, along the model's exact path (an arc for a turning unicycle),
+// swept per substep against each obstacle and over the tick against static
+// cells and the border.
+void Simulation::AdvanceContinuous(const MoveCommand& command, std::vector<BodySample>* samples) {
+  State& st = *state_;
+  const WorldDef& world = st.world;
+  const ArenaDef& arena = world.arena;
+  RobotState& robot = st.robot;
+  RunRecord& record = st.record;
+  const int substeps = world.physics.substeps;
+  const int tick = st.tick;
+  if (const std::string problem = ContinuousCommandProblem(robot, command); !problem.empty()) {
+    if (samples != nullptr) {
+      samples->clear();
+      AppendSamples(0, robot.position, Vec2::Zero(), robot.radius, st.before, samples);
+    }
+    record.message = "planner '" + record.planner + "' at run " + std::to_string(record.run) + ", tick " +
+                     std::to_string(tick) + " commanded " + problem + "; the run ends invalid";
+    record.ticks = tick + 1;
+    st.tick = tick + 1;
+    st.Finish(Outcome::kInvalid);
+    return;
+  }
+  const Arc path = ContinuousPath(robot, command);
+  if (samples != nullptr) {
+    samples->clear();
+    AppendSamples(0, path.At(0.0), path.VelocityAt(0.0), robot.radius, st.before, samples);
+  }
+  const SweptHit wall = SweepArcStatic(path, robot.radius, arena.width, arena.height,
+                                       [&arena](int x, int y) { return arena.IsBlocked(Cell{x, y}); });
+  double first_contact = -1.0;  // ticks since the run began
+  for (int s = 0; s < substeps; ++s) {
+    double substep_contact = 2.0;  // fraction of the tick; > 1 means none
+    int substep_hit = RunRecord::kHitNone;
+    const Arc piece = path.Piece(double(s) / substeps, double(s + 1) / substeps);
+    st.course.StatesAt(tick * substeps + s + 1, &st.after);
+    double substep_min_distance = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < st.after.size() && first_contact < 0.0; ++i) {
+      const double contact = st.after[i].radius + robot.radius;
+      const SweptContact c = SweepArcCircle(piece, st.before[i].position, st.after[i].position, contact);
+      substep_min_distance = std::min(substep_min_distance, c.min_distance - contact);
+      if (c.hit && (s + c.time) / substeps < substep_contact) {
+        substep_contact = (s + c.time) / substeps;
+        substep_hit = static_cast<int>(i);
+      }
+    }
+    if (wall.hit && wall.time <= double(s + 1) / substeps && wall.time < substep_contact) {
+      substep_contact = wall.time;
+      substep_hit = RunRecord::kHitStatic;
+    }
+    if (first_contact < 0.0) {
+      record.min_clearance = std::min(record.min_clearance, substep_min_distance);
+      if (substep_contact <= 1.0) {
+        first_contact = tick + substep_contact;
+        record.hit = substep_hit;
+      }
+    }
+    if (samples != nullptr) {
+      const double t = double(s + 1) / substeps;
+      AppendSamples(s + 1, path.At(t), path.VelocityAt(t), robot.radius, st.after, samples);
+    }
+    std::swap(st.before, st.after);
+  }
+  st.course.ForgetBefore((tick + 1) * substeps);
+  record.ticks = tick + 1;
+  st.tick = tick + 1;
+  if (first_contact >= 0.0) {
+    record.crash_time = first_contact;
+    if (record.hit != RunRecord::kHitStatic) record.min_clearance = 0.0;
+    st.Finish(Outcome::kCrashed);
+    return;
+  }
+  ++record.moves;
+  record.distance += std::abs(path.speed);  // the arc's length
+  FinishContinuousMove(path, command, &robot);
+  if (AtGoal(world, robot))
     st.Finish(Outcome::kReached);
   else if (st.tick >= world.max_ticks)
     st.Finish(Outcome::kTimeout);

@@ -153,6 +153,23 @@ class ParamChecker : public ParamVisitor {
   std::string at_;
 };
 
+// robot.model and its limits (the loader's bounds, world_limits.h).
+void CheckKinematics(const Checker& check, const RobotDef& robot) {
+  const KinematicsDef& k = robot.kinematics;
+  check.Int("robot.model", static_cast<int>(k.model), 0, static_cast<int>(kRobotModels.size()) - 1);
+  if (!k.continuous()) return;
+  check.Real("robot.max_speed", k.max_speed, 0, true, kMaxRobotSpeed);
+  check.Real("robot.max_accel", k.max_accel, 0, true, kMaxRobotAccel);
+  if (robot.max_speed != std::max(1, static_cast<int>(std::ceil(k.max_speed - 1e-9))))
+    check.Fail("robot.max_speed", "the grid's max_speed " + std::to_string(robot.max_speed) +
+                                      " is not the ceiling of the continuous robot's " + yaml::FormatNumber(k.max_speed));
+  if (k.model != RobotModel::kUnicycle) return;
+  check.Real("robot.max_omega", k.max_omega, 0, true, kMaxRobotOmega);
+  check.Real("robot.max_alpha", k.max_alpha, 0, true, kMaxRobotAlpha);
+  if (!std::isnan(k.heading))
+    check.Real("robot.heading", k.heading, -kMaxRobotAlpha, false, kMaxRobotAlpha);
+}
+
 void CheckPlanner(const Checker& check, const PlannerDef& p) {
   const std::string at = "planners." + p.name;
   const PlannerRegistration* type = FindPlannerType(p.type);
@@ -195,6 +212,7 @@ void ValidateWorld(const WorldDef& world) {
   check.Real("robot.sensor.noise.velocity", sensor.noise_velocity, 0, false);
   check.Real("robot.sensor.dropout", sensor.dropout, 0, false, 1);
   check.Int("robot.sensor.latency", sensor.latency, 0, kMaxSensorLatency);
+  CheckKinematics(check, robot);
   CheckRobotCell(check, "robot.start", robot.start, world);
   CheckRobotCell(check, "robot.goal", robot.goal, world);
   if (robot.start == robot.goal) check.Fail("robot.goal", "the goal " + yaml::CellText(robot.goal) + " equals the start");

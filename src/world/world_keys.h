@@ -13,8 +13,14 @@ inline const std::vector<std::string> kTopLevelKeys = {"name",  "seed",    "runs
                                                        "arena", "robot",   "obstacles", "physics",
                                                        "planners", "reference", "plugins"};
 inline const std::vector<std::string> kArenaKeys = {"width", "height", "map"};
-inline const std::vector<std::string> kRobotKeys = {"start", "goal", "max_speed", "radius", "goal_tolerance",
-                                                    "sensor"};
+inline const std::vector<std::string> kRobotKeys = {"start",     "goal",      "max_speed", "radius",
+                                                    "goal_tolerance", "sensor", "model", "max_accel",
+                                                    "max_omega", "max_alpha", "heading"};
+// The values of robot.model, in RobotModel's order, and the keys only some
+// models read (errors beside another model).
+inline const std::vector<std::string> kRobotModels = {"grid", "holonomic", "unicycle"};
+inline const std::vector<std::string> kContinuousRobotKeys = {"max_accel"};
+inline const std::vector<std::string> kUnicycleRobotKeys = {"max_omega", "max_alpha", "heading"};
 inline const std::vector<std::string> kSensorKeys = {"type", "radius", "fov", "noise", "dropout", "latency"};
 // Keys of robot.sensor that only a type reads: errors beside another type.
 inline const std::vector<std::string> kFovSensorKeys = {"fov"};

@@ -14,6 +14,13 @@ constexpr int kMaxRuns = 1'000'000;
 constexpr int kMaxTicks = 1'000'000;
 constexpr int kMaxSubsteps = 64;
 constexpr int kMaxRobotSpeed = 10;         // cells per tick along each axis
+// Continuous robots (robot.model holonomic, unicycle): per tick, and per
+// tick per tick for the changes. A unicycle turns at most half a turn per
+// tick, so that no coordinate of its arc turns back twice within one
+// (the static sweep, src/collision/swept_arc.cc, relies on it).
+constexpr double kMaxRobotAccel = 20.0;
+constexpr double kMaxRobotOmega = 3.141592653589793;
+constexpr double kMaxRobotAlpha = 6.283185307179586;
 constexpr int kMaxSensorLatency = 1000;    // ticks
 constexpr int kMaxObstacleCount = 100'000;
 // A world's seed: the range of --seed (a signed 64-bit integer's).

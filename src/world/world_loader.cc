@@ -142,6 +142,30 @@ void ReadSensor(const Value& value, SensorDef* sensor) {
   if (const auto v = map.Get("latency")) sensor->latency = v->AsInt(0, kMaxSensorLatency);
 }
 
+// robot.model and the keys of its limits (a key of another model is an
+// error at the key); a continuous robot's max_speed is a real number.
+void ReadRobotModel(const Mapping& map, RobotDef* robot) {
+  KinematicsDef& k = robot->kinematics;
+  if (const auto v = map.Get("model")) k.model = static_cast<RobotModel>(v->AsWordIndex(kRobotModels));
+  const std::string model = kRobotModels[static_cast<size_t>(k.model)];
+  for (const std::string& key : kContinuousRobotKeys)
+    if (!k.continuous() && map.Has(key))
+      map.FailKey(key, "robot." + key + " applies to models holonomic and unicycle only, and robot.model is " + model);
+  for (const std::string& key : kUnicycleRobotKeys)
+    if (k.model != RobotModel::kUnicycle && map.Has(key))
+      map.FailKey(key, "robot." + key + " applies to model unicycle only, and robot.model is " + model);
+  if (!k.continuous()) {
+    if (const auto v = map.Get("max_speed")) robot->max_speed = v->AsInt(1, kMaxRobotSpeed);
+    return;
+  }
+  if (const auto v = map.Get("max_speed")) k.max_speed = v->AsDouble(Range::LeftOpen(0, kMaxRobotSpeed));
+  robot->max_speed = std::max(1, static_cast<int>(std::ceil(k.max_speed - 1e-9)));
+  if (const auto v = map.Get("max_accel")) k.max_accel = v->AsDouble(Range::LeftOpen(0, kMaxRobotAccel));
+  if (const auto v = map.Get("max_omega")) k.max_omega = v->AsDouble(Range::LeftOpen(0, kMaxRobotOmega));
+  if (const auto v = map.Get("max_alpha")) k.max_alpha = v->AsDouble(Range::LeftOpen(0, kMaxRobotAlpha));
+  if (const auto v = map.Get("heading")) k.heading = v->AsDouble(Range::Closed(-kMaxRobotAlpha, kMaxRobotAlpha));
+}
+
 void ReadRobot(const Value& value, const ArenaDef& arena, RobotDef* robot) {
   const Mapping map = value.AsMapping();
   map.AllowOnly(kRobotKeys);
@@ -162,7 +186,7 @@ void ReadRobot(const Value& value, const ArenaDef& arena, RobotDef* robot) {
     const auto radius = map.Get("radius");
     (given ? *given : radius ? *radius : value).Fail(conflict);
   }
-  if (const auto v = map.Get("max_speed")) robot->max_speed = v->AsInt(1, kMaxRobotSpeed);
+  ReadRobotModel(map, robot);
   if (const auto v = map.Get("goal_tolerance")) robot->goal_tolerance = v->AsDouble(Range::AtLeast(0));
   if (const auto v = map.Get("sensor")) ReadSensor(*v, &robot->sensor);
 }

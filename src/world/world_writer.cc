@@ -3,6 +3,7 @@
 #include "dynav/world_writer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 
@@ -103,7 +104,20 @@ std::vector<WorldField> WorldFields(const WorldDef& w) {
   for (size_t i = 0; i < w.plugins.size(); ++i) f.AddItem({"plugins", std::to_string(i)}, Quoted(w.plugins[i]));
   f.Add({"robot", "start"}, CellPair(w.robot.start));
   f.Add({"robot", "goal"}, CellPair(w.robot.goal));
-  f.Add({"robot", "max_speed"}, std::to_string(w.robot.max_speed));
+  const KinematicsDef& k = w.robot.kinematics;
+  // A grid robot's world is written as before robot.model existed.
+  if (k.continuous()) {
+    f.Add({"robot", "model"}, kRobotModels.at(static_cast<size_t>(k.model)));
+    f.Add({"robot", "max_speed"}, Number(k.max_speed));
+    f.Add({"robot", "max_accel"}, Number(k.max_accel));
+  } else {
+    f.Add({"robot", "max_speed"}, std::to_string(w.robot.max_speed));
+  }
+  if (k.model == RobotModel::kUnicycle) {
+    f.Add({"robot", "max_omega"}, Number(k.max_omega));
+    f.Add({"robot", "max_alpha"}, Number(k.max_alpha));
+    if (!std::isnan(k.heading)) f.Add({"robot", "heading"}, Number(k.heading));
+  }
   f.Add({"robot", "radius"}, Number(w.robot.radius));
   // Spelled out: the default (v_max) is what this run used.
   f.Add({"robot", "goal_tolerance"}, Number(w.robot.EffectiveGoalTolerance()));

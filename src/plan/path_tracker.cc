@@ -1,0 +1,123 @@
+#include "plan/path_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dynav {
+namespace {
+
+constexpr double kTrackPi = 3.141592653589793;
+
+double WrapBearing(double a) {
+  a = std::remainder(a, 2 * kTrackPi);
+  return a <= -kTrackPi ? a + 2 * kTrackPi : a;
+}
+
+// The holonomic command: the velocity moved towards desired by at most
+// max_accel, then capped at max_speed (both convex, so the result keeps
+// both limits).
+MoveCommand LimitedVelocity(const RobotState& robot, Vec2 desired) {
+  const KinematicsDef& k = robot.kinematics;
+  if (desired.norm() > k.max_speed) desired *= k.max_speed / desired.norm();
+  Vec2 change = desired - robot.velocity;
+  if (change.norm() > k.max_accel) change *= k.max_accel / change.norm();
+  Vec2 u = robot.velocity + change;
+  if (u.norm() > k.max_speed) u *= k.max_speed / u.norm();
+  return MoveCommand::Velocity(u);
+}
+
+// Pure pursuit (Coulter 1992) towards target: the arc through the robot's
+// pose and target has curvature 2 sin(alpha) / l, alpha the target's
+// bearing and l its distance. A target behind the robot turns it in place.
+MoveCommand PursueTwist(const RobotState& robot, const Vec2& target) {
+  const KinematicsDef& k = robot.kinematics;
+  const Vec2 to = target - robot.position;
+  const double l = to.norm();
+  if (l < 1e-9) return LimitedTwist(robot, 0.0, 0.0);
+  const double alpha = WrapBearing(std::atan2(to.y(), to.x()) - robot.heading);
+  if (std::abs(alpha) > kTrackPi / 2) return LimitedTwist(robot, 0.0, std::copysign(k.max_omega, alpha));
+  const double curvature = 2.0 * std::sin(alpha) / l;
+  double speed = std::min(k.max_speed, l);
+  double omega = speed * curvature;
+  if (std::abs(omega) > k.max_omega) {
+    // Keep the arc, slow down: the turn rate is the tighter limit.
+    speed = k.max_omega / std::abs(curvature);
+    omega = std::copysign(k.max_omega, curvature);
+  }
+  return LimitedTwist(robot, speed, omega);
+}
+
+}  // namespace
+
+double TrackingLookahead(const RobotState& robot) {
+  return std::max(2.0, 2.0 * robot.kinematics.max_speed);
+}
+
+Vec2 LookaheadPoint(const RobotState& robot, const std::vector<Cell>& path, double lookahead) {
+  Vec2 from = robot.position;
+  double left = lookahead;
+  for (size_t i = 1; i < path.size(); ++i) {
+    const Vec2 to = CellCentre(path[i]);
+    const double length = (to - from).norm();
+    if (length >= left) return from + (to - from) * (left / length);
+    left -= length;
+    from = to;
+  }
+  return from;
+}
+
+double StoppingSpeed(double gap, double max_accel) {
+  if (gap <= 0.0) return 0.0;
+  // From v braking by a: v + (v - a) + ... <= v^2 / (2a) + v / 2 + a / 8
+  // (the last partial step at most a / 8 over the continuous sum), which
+  // is (v + a / 2)^2 / (2a).
+  const double a = max_accel;
+  return std::max(0.0, std::sqrt(2.0 * a * gap) - 0.5 * a);
+}
+
+Vec2 BorderSpeedCap(const PlanningGrid& grid, const RobotState& robot, const Vec2& desired) {
+  const Vec2 p = robot.position;
+  const double r = robot.radius, a = robot.kinematics.max_accel;
+  Vec2 v = desired;
+  // A little short of touching, so that rounding never makes it an overlap.
+  constexpr double kSlack = 1e-6;
+  if (v.x() > 0) v.x() = std::min(v.x(), StoppingSpeed(grid.width() - r - kSlack - p.x(), a));
+  if (v.x() < 0) v.x() = std::max(v.x(), -StoppingSpeed(p.x() - r - kSlack, a));
+  if (v.y() > 0) v.y() = std::min(v.y(), StoppingSpeed(grid.height() - r - kSlack - p.y(), a));
+  if (v.y() < 0) v.y() = std::max(v.y(), -StoppingSpeed(p.y() - r - kSlack, a));
+  return v;
+}
+
+MoveCommand TrackPath(const PlanningGrid& grid, const RobotState& robot, const std::vector<Cell>& path) {
+  const bool holonomic = robot.kinematics.model == RobotModel::kHolonomic;
+  if (path.size() < 2) return holonomic ? LimitedVelocity(robot, Vec2::Zero()) : LimitedTwist(robot, 0.0, 0.0);
+  const Vec2 target = LookaheadPoint(robot, path, TrackingLookahead(robot));
+  if (holonomic) return LimitedVelocity(robot, BorderSpeedCap(grid, robot, target - robot.position));
+  MoveCommand twist = PursueTwist(robot, target);
+  // Slow down along the heading where the border is near; the speed
+  // cannot drop below what max_accel allows.
+  const Vec2 along(std::cos(robot.heading), std::sin(robot.heading));
+  const Vec2 capped = BorderSpeedCap(grid, robot, along * twist.speed);
+  double speed = twist.speed;
+  if (speed > 0 && std::abs(along.x()) > 1e-9) speed = std::min(speed, std::abs(capped.x()) / std::abs(along.x()));
+  if (speed > 0 && std::abs(along.y()) > 1e-9) speed = std::min(speed, std::abs(capped.y()) / std::abs(along.y()));
+  return LimitedTwist(robot, speed, twist.omega);
+}
+
+MoveCommand CommandToward(const RobotState& robot, const Vec2& velocity) {
+  if (robot.kinematics.model == RobotModel::kHolonomic) return LimitedVelocity(robot, velocity);
+  const double speed = velocity.norm();
+  if (speed < 1e-12) return LimitedTwist(robot, 0.0, 0.0);
+  const double error = WrapBearing(std::atan2(velocity.y(), velocity.x()) - robot.heading);
+  return LimitedTwist(robot, speed * std::max(0.0, std::cos(error)), error);
+}
+
+MoveCommand LimitedTwist(const RobotState& robot, double speed, double omega) {
+  const KinematicsDef& k = robot.kinematics;
+  speed = std::clamp(speed, robot.speed - k.max_accel, robot.speed + k.max_accel);
+  omega = std::clamp(omega, robot.omega - k.max_alpha, robot.omega + k.max_alpha);
+  return MoveCommand::Twist(std::clamp(speed, -k.max_speed, k.max_speed),
+                            std::clamp(omega, -k.max_omega, k.max_omega));
+}
+
+}  // namespace dynav
