@@ -21,7 +21,8 @@ constexpr double kPi = 3.141592653589793;
 std::string World(const std::string& robot, const std::string& obstacles = "{count: 0}") {
   return "name: k\nseed: 3\nmax_ticks: 50\narena: {width: 20, height: 20}\n"
          "robot: " + robot + "\nobstacles: " + obstacles +
-         "\nplanners:\n  A: {type: astar}\n  B: {type: astar-apf}\n";
+         "\nplanners:\n  A: {type: astar}\n  B: {type: astar-apf}\n  orca: {type: orca}\n  sf: {type: social-force}\n"
+         "  dwa: {type: dwa}\n";
 }
 
 WorldDef Load(const std::string& text) { return LoadWorldFromString(text, "k.yaml"); }

@@ -12,15 +12,16 @@
 // horizon ticks and the robot's disk is predicted at substeps_per_tick
 // instants a tick against the sensed obstacles moving on with their sensed
 // velocity, the static cells and the border. A command is admissible when
-// the predicted path stays clear and its speed can still stop within that
-// clearance (StoppingSpeed of the clearance; Fox et al.'s
-// v <= sqrt(2 dist a)). Of the admissible ones it takes the greatest
+// the predicted path stays clear of the obstacles, its speed can stop
+// within that clearance and within the distance it travels before it would
+// touch static geometry (StoppingSpeed; Fox et al.'s v <= sqrt(2 dist a)).
+// Of the admissible ones it takes the greatest
 //   heading_weight * heading + clearance_weight * clearance + velocity_weight * velocity,
 // each term normalised by its largest value over the window (Fox et al.'s
 // smoothing): heading = 1 - |error| / pi, the error between the predicted
 // end heading (holonomic: the velocity) and the aim's bearing from the robot, the cell of A*'s
 // static path max_speed ahead (the global path of the navigation stacks);
-// clearance = the least predicted surface distance, capped at
+// clearance = the least predicted surface distance to an obstacle, capped at
 // clearance_cap; velocity = speed / max_speed. No admissible command: the
 // robot brakes as hard as it may. The grid robot is not its model: it waits.
 #include <algorithm>
@@ -39,11 +40,11 @@ constexpr double kDwaPi = 3.141592653589793;
 
 struct DwaParams final : PlannerParamsOf<DwaParams> {
   double heading_weight = 0.8;    // Fox et al.'s alpha
-  double clearance_weight = 0.2;  // beta
+  double clearance_weight = 1.0;  // beta
   double velocity_weight = 0.1;   // gamma
   int samples_speed = 7;          // lattice points along v (holonomic: along each axis)
   int samples_omega = 11;         // unicycle: lattice points along omega
-  int horizon = 3;                // ticks the command is held in prediction
+  int horizon = 6;                // ticks the command is held in prediction
   int substeps_per_tick = 4;      // predicted instants per tick
   double clearance_cap = 3.0;     // units: farther clearance scores as this
   void Visit(ParamVisitor& v) override {
@@ -175,7 +176,8 @@ class DwaPlanner : public Planner {
     const bool holonomic = robot.kinematics.model == RobotModel::kHolonomic;
     const Vec2 u(c->command.velocity_x, c->command.velocity_y);
     const int steps = params_.horizon * params_.substeps_per_tick;
-    double clearance = std::numeric_limits<double>::infinity();
+    double clearance = std::numeric_limits<double>::infinity();  // to the obstacles
+    double static_hit = -1.0;  // distance travelled to the first static contact; none
     Vec2 p = robot.position;
     double heading = robot.heading;
     for (int s = 1; s <= steps; ++s) {
@@ -188,12 +190,17 @@ class DwaPlanner : public Planner {
         p = robot.position + chord * Vec2(std::cos(robot.heading + half), std::sin(robot.heading + half));
         heading = robot.heading + c->command.omega * t;
       }
-      clearance = std::min(clearance, StaticClearance(grid, p, robot.radius));
+      // Static geometry, as Fox et al.: the distance travelled before the
+      // path would hit it, which the speed must be able to stop within.
+      if (static_hit < 0.0 && StaticClearance(grid, p, robot.radius) <= 0.0)
+        static_hit = c->speed * std::max(0.0, t - 1.0 / params_.substeps_per_tick);
       for (const SensedObstacle& o : obstacles)
         clearance = std::min(clearance, (p - (o.position + o.velocity * t)).norm() - o.radius - robot.radius);
       if (clearance <= 0.0) return false;
     }
-    if (c->speed > StoppingSpeed(clearance, robot.kinematics.max_accel)) return false;
+    const double a = robot.kinematics.max_accel;
+    if (static_hit >= 0.0 && c->speed > StoppingSpeed(static_hit, a)) return false;
+    if (c->speed > StoppingSpeed(clearance, a)) return false;
     // The bearing from where the robot is now: from the predicted end it
     // would flip as the end passes the aim near the goal.
     const Vec2 to_aim = aim - robot.position;
