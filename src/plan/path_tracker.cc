@@ -88,11 +88,40 @@ Vec2 BorderSpeedCap(const PlanningGrid& grid, const RobotState& robot, const Vec
   return v;
 }
 
+// The holonomic command towards desired that keeps the border caps
+// whenever max_accel allows: braking into the caps' box comes first (the
+// box's nearest point to the velocity), then the rest of the change goes
+// towards desired. A per-axis cap alone can fall short, as max_accel bounds
+// the norm of the change of both axes together.
+MoveCommand CappedVelocity(const PlanningGrid& grid, const RobotState& robot, const Vec2& desired) {
+  const double a = robot.kinematics.max_accel;
+  const Vec2 v = robot.velocity;
+  const Vec2 inside = BorderSpeedCap(grid, robot, v);  // the box's point nearest v (the box holds 0)
+  const Vec2 brake = inside - v;
+  if (brake.norm() >= a) return MoveCommand::Velocity(v + brake * (a / brake.norm()));
+  // From inside towards the capped desired velocity as far as |u - v| <= a
+  // lets: the largest s in [0, 1] with |brake + s e| <= a.
+  Vec2 d = BorderSpeedCap(grid, robot, desired);
+  if (d.norm() > robot.kinematics.max_speed) d *= robot.kinematics.max_speed / d.norm();
+  const Vec2 e = d - inside;
+  const double ee = e.squaredNorm();
+  double s = 1.0;
+  if (ee > 0.0 && (brake + e).norm() > a) {
+    const double be = brake.dot(e), c = brake.squaredNorm() - a * a;  // c < 0
+    s = std::clamp((-be + std::sqrt(std::max(0.0, be * be - ee * c))) / ee, 0.0, 1.0);
+  }
+  Vec2 u = inside + s * e;
+  // Rounding: never beyond the limits the simulator checks.
+  if ((u - v).norm() > a) u = v + (u - v) * (a / (u - v).norm());
+  if (u.norm() > robot.kinematics.max_speed) u *= robot.kinematics.max_speed / u.norm();
+  return MoveCommand::Velocity(u);
+}
+
 MoveCommand TrackPath(const PlanningGrid& grid, const RobotState& robot, const std::vector<Cell>& path) {
   const bool holonomic = robot.kinematics.model == RobotModel::kHolonomic;
   if (path.size() < 2) return holonomic ? LimitedVelocity(robot, Vec2::Zero()) : LimitedTwist(robot, 0.0, 0.0);
   const Vec2 target = LookaheadPoint(robot, path, TrackingLookahead(robot));
-  if (holonomic) return LimitedVelocity(robot, BorderSpeedCap(grid, robot, target - robot.position));
+  if (holonomic) return CappedVelocity(grid, robot, target - robot.position);
   MoveCommand twist = PursueTwist(robot, target);
   // Slow down along the heading where the border is near; the speed
   // cannot drop below what max_accel allows.
