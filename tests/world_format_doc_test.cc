@@ -129,6 +129,7 @@ TEST(WorldFormatDoc, KeyTablesAreTheLoadersKeys) {
       {"`arena`", {kArenaKeys}},
       {"`robot`", {kRobotKeys, kSensorKeys, kSensorNoiseKeys}},
       {"`obstacles`", {kObstaclesKeys, kListedObstacleKeys}},
+      {"`obstacles.crowd`", {kCrowdKeys, kAgentKeys, kCrowdOrcaKeys, kCrowdSocialForceKeys}},
       {"`physics`", {kPhysicsKeys}},
       {"`planners`", {PlannerKeys()}},
       {"`reference`", {kReferenceKeys, kReferenceRowKeys}},

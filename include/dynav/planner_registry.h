@@ -65,8 +65,13 @@ std::unique_ptr<PlannerParams> ParamsOrDefaults(const PlannerDef& def, const Pla
 // none of runs.csv's other columns (nor "message", a key of Python's records).
 bool IsCounterName(const std::string& name);
 
-// The counters of the world's planners, each once, by name: the counter
-// columns of its runs.csv. Types nobody registered declare none.
+// A crowd world's runs.csv column: the ticks in which the robot came closer
+// than obstacles.crowd.personal_distance to an agent (docs/MODEL.md, "Crowds").
+inline constexpr const char kDiscomfortCounter[] = "discomfort_ticks";
+
+// The counters of the world's planners, each once, by name, and a crowd
+// world's kDiscomfortCounter: the counter columns of its runs.csv. Types
+// nobody registered declare none.
 std::vector<std::string> CounterNames(const WorldDef& world);
 
 // The keys a type's parameters name, in the order world.yaml writes them.

@@ -72,6 +72,69 @@ struct ObstacleSpec {
 
 enum class SpeedMode { kFixed, kUniform };
 
+// How obstacles move (docs/MODEL.md, "Crowds"): ballistic disks (the paper's),
+// or agents that steer toward goals by ORCA or the social force model.
+enum class ObstacleBehaviour { kBallistic, kOrca, kSocialForce };
+// Where the agents start and go: on a circle with antipodal goals, across a
+// square (CrowdNav's two scenarios), or as listed in CrowdDef::agents.
+enum class CrowdScenario { kCircleCrossing, kSquareCrossing, kAgents };
+// circle-crossing: evenly spaced (the ORCA paper's circle, turned by a random
+// angle per run) or at random angles (CrowdNav's).
+enum class CrowdPlacement { kEven, kRandom };
+// What an agent does within arrival_distance of its goal: stand still (it
+// keeps avoiding others), or head back to where it started.
+enum class ArrivalRule { kStop, kNewGoal };
+
+// One listed agent.
+struct AgentSpec {
+  Vec2 start = Vec2::Zero();  // centre, arena units
+  Vec2 goal = Vec2::Zero();
+  double radius = 1.5;
+};
+
+// ORCA's parameters for crowd agents, as the paper names them; the defaults
+// are those of its 250-agent circle, one time unit a tick.
+struct CrowdOrcaDef {
+  double neighbor_dist = 15.0;      // units
+  int max_neighbors = 10;
+  double time_horizon = 10.0;       // ticks
+  double time_horizon_obst = 10.0;  // ticks
+};
+
+// Helbing and Molnar's parameters for crowd agents (v0 is the crowd's
+// preferred_speed); units and ticks.
+struct CrowdSocialForceDef {
+  double tau = 0.5;
+  double V0 = 2.1;
+  double sigma = 0.3;
+  double delta_t = 2.0;
+  double U0 = 10.0;
+  double R = 0.2;
+  double phi = 100.0;  // degrees
+  double c = 0.5;
+};
+
+// The agents' goals and steering; read only when the behaviour is not
+// ballistic. The agents' radius is ObstaclesDef::radius (or each listed
+// agent's), their speed limit ObstaclesDef::max_speed.
+struct CrowdDef {
+  CrowdScenario scenario = CrowdScenario::kCircleCrossing;
+  CrowdPlacement placement = CrowdPlacement::kEven;
+  double radius = 4.0;         // the circle's radius, or half the square's side
+  bool has_centre = false;     // false: the arena's centre
+  Vec2 centre = Vec2::Zero();
+  double preferred_speed = 1.0;     // units per tick toward the goal
+  double arrival_distance = -1.0;   // arrived closer than this; negative: the agent's radius
+  ArrivalRule on_arrival = ArrivalRule::kStop;
+  bool sees_robot = false;     // true: agents avoid the robot too
+  // The robot's discomfort: a tick in which its disk comes closer than this
+  // to an agent's counts in runs.csv's discomfort_ticks (CrowdNav's 0.2).
+  double personal_distance = 0.2;
+  std::vector<AgentSpec> agents;    // kAgents
+  CrowdOrcaDef orca;
+  CrowdSocialForceDef social_force;
+};
+
 struct ObstaclesDef {
   int count = 5;                 // random obstacles (ignored when list is given)
   double radius = 1.5;           // r_o
@@ -80,6 +143,15 @@ struct ObstaclesDef {
   double spawn_clearance = 3.0;  // keep-out disk around start and goal centres
   bool has_list = false;         // true: use list instead of random placement
   std::vector<ObstacleSpec> list;
+  ObstacleBehaviour behaviour = ObstacleBehaviour::kBallistic;
+  CrowdDef crowd;                // behaviour orca or social-force only
+
+  bool IsCrowd() const { return behaviour != ObstacleBehaviour::kBallistic; }
+  // The number of obstacles every run has.
+  int AgentCount() const {
+    if (IsCrowd() && crowd.scenario == CrowdScenario::kAgents) return static_cast<int>(crowd.agents.size());
+    return has_list ? static_cast<int>(list.size()) : count;
+  }
 };
 
 struct PhysicsDef {

@@ -23,6 +23,7 @@
 #include "report/output_set.h"
 #include "report/report_files.h"
 #include "report/summary.h"
+#include "sim/crowd_figures.h"
 #include "dynav/trace_csv.h"
 #include "dynav/world_loader.h"
 
@@ -146,6 +147,9 @@ int RunCommand(const Args& args) {
     WriteRunFolder(folder.string(), now, world, records, files, sources[w]);  // RESUME.txt goes with the old set
     RemoveJournal(&journal, folder, &options);  // the folder holds every row now
     std::printf("%s", FormatSummaryText(world, Summarize(world, records)).c_str());
+    // A crowd's own figures, the robot aside (the same for every planner
+    // while the agents do not see the robot): run 0's crowd.
+    if (world.obstacles.IsCrowd()) std::printf("  %s", FormatCrowdFigures(0, MeasureCrowd(world, 0)).c_str());
     std::printf("  written to %s/\n%s", folder.string().c_str(), w + 1 < worlds.size() ? "\n" : "");
   }
   return kExitOk;

@@ -11,6 +11,9 @@ namespace dynav {
 namespace {
 
 constexpr float kObstacleDensity = 1.0f;
+// Box2D collision filter bits: static geometry has Box2D's default category 1.
+constexpr uint16 kStaticCategory = 0x0001;
+constexpr uint16 kAgentCategory = 0x0002;
 constexpr int kVelocityIterations = 8;
 constexpr int kPositionIterations = 3;
 // Skin of the static outline, units. Box2D lets a contact sink b2_linearSlop
@@ -78,7 +81,7 @@ struct PhysicsWorld::Impl {
     body->SetEnabled(true);
   }
 
-  void AddObstacle(const ObstacleSpec& spec) {
+  void AddObstacle(const ObstacleSpec& spec, bool agent) {
     b2BodyDef def;
     def.type = b2_dynamicBody;
     def.position = ToB2(spec.position);
@@ -97,6 +100,14 @@ struct PhysicsWorld::Impl {
     // Box2D bounces only above this closing speed (default 1): slow obstacles
     // would stop dead on walls.
     fixture.restitutionThreshold = 0.0f;
+    if (agent) {
+      // Agents stop at walls rather than bounce (their steering turns them),
+      // and pass through each other in the physics: ORCA or the social
+      // force alone keeps them apart, as in the models' own simulators.
+      fixture.restitution = 0.0f;
+      fixture.filter.categoryBits = kAgentCategory;
+      fixture.filter.maskBits = kStaticCategory;
+    }
     body->CreateFixture(&fixture);
     obstacles.push_back(body);
   }
@@ -113,7 +124,7 @@ PhysicsWorld::PhysicsWorld(const WorldDef& world, const std::vector<ObstacleSpec
   } else {
     impl_->AddStaticOutlines(world.arena);
   }
-  for (const ObstacleSpec& spec : obstacles) impl_->AddObstacle(spec);
+  for (const ObstacleSpec& spec : obstacles) impl_->AddObstacle(spec, world.obstacles.IsCrowd());
   impl_->energy = ObstacleKineticEnergy();
 }
 
@@ -137,6 +148,9 @@ void PhysicsWorld::Step(double dt) {
   m.velocities_before.resize(m.obstacles.size());
   for (size_t i = 0; i < m.obstacles.size(); ++i) m.velocities_before[i] = m.obstacles[i]->GetLinearVelocity();
   m.world.Step(static_cast<float>(dt), kVelocityIterations, kPositionIterations);
+  // Infinity: never project (a crowd starts at rest, energy 0, and infinity
+  // times 0 is no tolerance at all).
+  if (std::isinf(m.projection_tolerance)) return;
   const double now = ObstacleKineticEnergy();
   if (std::abs(now - m.energy) <= m.projection_tolerance * m.energy) return;
   // Restore the energy on the obstacles whose velocity this step changed
@@ -157,6 +171,10 @@ void PhysicsWorld::Step(double dt) {
       body->SetLinearVelocity(scale * body->GetLinearVelocity());
   }
   m.corrected += std::abs(now - m.energy) / m.energy;
+}
+
+void PhysicsWorld::SetVelocities(const std::vector<Vec2>& velocities) {
+  for (size_t i = 0; i < impl_->obstacles.size(); ++i) impl_->obstacles[i]->SetLinearVelocity(ToB2(velocities[i]));
 }
 
 double PhysicsWorld::EnergyCorrected() const { return impl_->corrected; }

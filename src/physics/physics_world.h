@@ -32,7 +32,10 @@ inline constexpr double kEnergyProjectionTolerance = 1e-4;
 class PhysicsWorld {
  public:
   // Builds the arena walls or, on a map, the outline of its static cells,
-  // and one dynamic circle per obstacle.
+  // and one dynamic circle per obstacle. A crowd's agents (a world whose
+  // obstacles.behaviour is not ballistic) meet only the static geometry,
+  // inelastically, never each other: how agents keep apart is their
+  // steering model's business (docs/MODEL.md, "Crowds").
   // Every step that leaves the obstacles' kinetic energy further than
   // projection_tolerance (a fraction) from its starting value is projected
   // back onto it; tests pass infinity to see Box2D's own result.
@@ -48,6 +51,9 @@ class PhysicsWorld {
 
   // Advances Box2D by dt ticks (one substep).
   void Step(double dt);
+  // Sets every obstacle's velocity, in id order: a crowd's agents steer
+  // (sim/crowd_steering.h) before each step.
+  void SetVelocities(const std::vector<Vec2>& velocities);
 
   // Total kinetic energy of the obstacles (density 1, so mass = pi r^2).
   double ObstacleKineticEnergy() const;

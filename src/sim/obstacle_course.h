@@ -13,6 +13,7 @@
 #include "dynav/planner.h"
 #include "dynav/world_def.h"
 #include "physics/physics_world.h"
+#include "sim/crowd_steering.h"
 
 namespace dynav {
 
@@ -34,9 +35,21 @@ class ObstacleCourse : public ObstacleTruth {
   // ObstacleTruth: centres from the last ForgetBefore on.
   const ObstacleFuture& Cover(int ticks) override;
 
+  // Where the robot moves in tick t: from position at velocity (units per
+  // tick). Read only by a crowd that sees the robot (sees_robot true), whose
+  // course then depends on the robot: the tick loop tells it each tick
+  // before asking for the tick's states, and nothing may read further ahead.
+  void SetRobotMotion(int tick, const Vec2& position, const Vec2& velocity, double radius);
+
+  // A crowd's steering and figures; nullptr for ballistic obstacles.
+  const CrowdSteering* crowd() const { return crowd_.get(); }
+  // The last boundary simulated.
+  int last_boundary() const { return last_boundary_; }
+
  private:
   void SimulateOneStep();
 
+  std::unique_ptr<CrowdSteering> crowd_;  // before physics_: it places the agents
   std::unique_ptr<PhysicsWorld> physics_;
   std::string where_;  // "world W, run R", for the energy guard
   int substeps_;
@@ -48,6 +61,11 @@ class ObstacleCourse : public ObstacleTruth {
   std::vector<Vec2> velocities_;
   std::vector<ObstacleState> scratch_;
   std::vector<Vec2> centres_;
+  std::vector<Vec2> steered_;  // a crowd's velocities for the next step
+  bool sees_robot_ = false;
+  int robot_tick_ = -1;  // the tick of robot_from_, robot_velocity_
+  Vec2 robot_from_ = Vec2::Zero(), robot_velocity_ = Vec2::Zero();
+  double robot_radius_ = 0.0;
 };
 
 }  // namespace dynav

@@ -6,6 +6,7 @@
 #include "dynav/input_error.h"
 #include "dynav/simulation.h"
 #include "base/random.h"
+#include "sim/crowd_placement.h"
 
 namespace dynav {
 namespace {
@@ -18,6 +19,12 @@ constexpr double kTwoPi = 6.283185307179586;
 std::vector<ObstacleSpec> PlaceObstacles(const WorldDef& world, int run_index) {
   const ObstaclesDef& def = world.obstacles;
   if (def.has_list) return def.list;
+  if (def.IsCrowd()) {
+    // Agents start standing: their steering sets their velocities.
+    std::vector<ObstacleSpec> starts;
+    for (const AgentSpec& a : PlaceAgents(world, run_index)) starts.push_back(ObstacleSpec{a.start, Vec2::Zero(), a.radius});
+    return starts;
+  }
 
   Random random(RunSeed(world.seed, static_cast<std::uint64_t>(run_index)));
   const double r = def.radius;

@@ -137,6 +137,7 @@ void Simulation::Start(std::shared_ptr<const Model> model, const PlannerDef& pla
   st.record.planner = planner.name;
   st.record.run = run_index;
   st.record.seed = RunSeed(world.seed, static_cast<std::uint64_t>(run_index));
+  if (world.obstacles.IsCrowd()) st.record.counters.emplace_back(kDiscomfortCounter, 0);
   if (AtGoal(world, st.robot.cell))
     st.Finish(Outcome::kReached);
   else if (world.max_ticks <= 0)
@@ -214,8 +215,10 @@ void Simulation::Advance(MoveCommand command, std::vector<BodySample>* samples) 
     samples->clear();
     AppendSamples(0, p, v, robot.radius, st.before, samples);
   }
+  st.course.SetRobotMotion(tick, p, v, robot.radius);
   const SweptHit wall = SweepDiskStatic(p, p + v, robot.radius, arena.width, arena.height, is_static);
   double first_contact = -1.0;  // ticks since the run began
+  double tick_min_distance = std::numeric_limits<double>::infinity();
   for (int s = 0; s < substeps; ++s) {
     double substep_contact = 2.0;  // fraction of the tick; > 1 means none
     int substep_hit = RunRecord::kHitNone;
@@ -239,6 +242,7 @@ void Simulation::Advance(MoveCommand command, std::vector<BodySample>* samples) 
     }
     if (first_contact < 0.0) {
       record.min_clearance = std::min(record.min_clearance, substep_min_distance);
+      tick_min_distance = std::min(tick_min_distance, substep_min_distance);
       if (substep_contact <= 1.0) {
         first_contact = tick + substep_contact;
         record.hit = substep_hit;
@@ -248,6 +252,9 @@ void Simulation::Advance(MoveCommand command, std::vector<BodySample>* samples) 
     std::swap(st.before, st.after);
   }
   st.course.ForgetBefore((tick + 1) * substeps);
+  // A crowd's discomfort: this tick came closer than the personal distance.
+  if (world.obstacles.IsCrowd() && tick_min_distance < world.obstacles.crowd.personal_distance)
+    ++record.counters.front().second;
   record.ticks = tick + 1;
   st.tick = tick + 1;
 
@@ -302,7 +309,8 @@ RunRecord SimulateRun(std::shared_ptr<const Model> model, const PlannerDef& plan
     sim.Sense();
   }
   RunRecord record = sim.record();
-  record.counters = counters.totals();
+  // After the simulation's own (a crowd's discomfort_ticks), the planner's.
+  for (const auto& total : counters.totals()) record.counters.push_back(total);
   if (timer.count > 0) {
     record.plan_us_mean = timer.total_us / timer.count;
     record.plan_us_max = timer.max_us;

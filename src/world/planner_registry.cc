@@ -78,6 +78,9 @@ std::vector<std::string> CounterNames(const WorldDef& world) {
   std::set<std::string> names;
   for (const PlannerDef& planner : world.planners)
     if (const PlannerRegistration* r = FindPlannerType(planner.type)) names.insert(r->counters.begin(), r->counters.end());
+  // A crowd's runs count the robot's discomfort (not a planner's counter,
+  // but a column like one: only crowd worlds have it).
+  if (world.obstacles.IsCrowd()) names.insert(kDiscomfortCounter);
   return {names.begin(), names.end()};
 }
 

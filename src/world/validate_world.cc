@@ -40,7 +40,19 @@ double ObstacleSpeedBound(const ObstaclesDef& obstacles) {
   return r_min > 0.0 ? std::sqrt(sum) / r_min : 0.0;
 }
 
+std::string CrowdSpeedProblem(const ObstaclesDef& obstacles, const PhysicsDef& physics) {
+  const double clamp = kMaxUnitsPerStep * physics.substeps;
+  if (kSpeedHeadroom * obstacles.max_speed <= clamp) return "";
+  const int needed = static_cast<int>(std::ceil(kSpeedHeadroom * obstacles.max_speed / kMaxUnitsPerStep));
+  return "agents at max_speed " + yaml::FormatNumber(obstacles.max_speed) +
+         " would reach Box2D's clamp of 2 units per step with physics.substeps " +
+         std::to_string(physics.substeps) + " (the speed plus 5 % must stay within " +
+         yaml::FormatNumber(clamp) + " units per tick): raise physics.substeps to " + std::to_string(needed) +
+         " or more (docs/MODEL.md, \"Speed\")";
+}
+
 std::string SpeedProblem(const ObstaclesDef& obstacles, const PhysicsDef& physics) {
+  if (obstacles.IsCrowd()) return CrowdSpeedProblem(obstacles, physics);
   const double bound = ObstacleSpeedBound(obstacles);
   const double clamp = kMaxUnitsPerStep * physics.substeps;
   if (kSpeedHeadroom * bound <= clamp) return "";
@@ -55,6 +67,55 @@ std::string SpeedProblem(const ObstaclesDef& obstacles, const PhysicsDef& physic
          std::to_string(physics.substeps) + " the bound plus 5 % must stay within " +
          yaml::FormatNumber(clamp / kSpeedHeadroom) + ": raise physics.substeps to " + std::to_string(needed) +
          " or more, or lower the speeds or the count (docs/MODEL.md, \"Speed\")";
+}
+
+std::string CrowdLayoutProblem(const WorldDef& world, int* agent) {
+  *agent = -1;
+  const ObstaclesDef& o = world.obstacles;
+  const CrowdDef& crowd = o.crowd;
+  const ArenaDef& arena = world.arena;
+  auto inside = [&](const Vec2& p, double r) {
+    return p.x() >= r && p.y() >= r && p.x() <= arena.width - r && p.y() <= arena.height - r;
+  };
+  auto point = [](const Vec2& p) { return "(" + yaml::FormatNumber(p.x()) + ", " + yaml::FormatNumber(p.y()) + ")"; };
+  if (crowd.scenario != CrowdScenario::kAgents) {
+    const Vec2 centre = crowd.has_centre ? crowd.centre : Vec2(arena.width / 2.0, arena.height / 2.0);
+    const double reach = crowd.radius + o.radius;
+    if (!inside(centre + Vec2(reach, reach), 0.0) || !inside(centre - Vec2(reach, reach), 0.0))
+      return std::string(crowd.scenario == CrowdScenario::kCircleCrossing ? "the circle" : "the square") +
+             " of radius " + yaml::FormatNumber(crowd.radius) + " around " + point(centre) +
+             " with agents of radius " + yaml::FormatNumber(o.radius) + " does not lie inside the " +
+             std::to_string(arena.width) + " x " + std::to_string(arena.height) + " arena";
+    constexpr double kPi = 3.14159265358979323846;
+    if (crowd.scenario == CrowdScenario::kCircleCrossing && crowd.placement == CrowdPlacement::kEven &&
+        o.count >= 2 && 2.0 * crowd.radius * std::sin(kPi / o.count) < 2.0 * o.radius)
+      return std::to_string(o.count) + " agents of radius " + yaml::FormatNumber(o.radius) +
+             " evenly spaced on a circle of radius " + yaml::FormatNumber(crowd.radius) +
+             " overlap (neighbours " + yaml::FormatNumber(2.0 * crowd.radius * std::sin(kPi / o.count)) +
+             " apart, centre to centre)";
+    return "";
+  }
+  const Vec2 robot = CellCentre(world.robot.start);
+  for (size_t i = 0; i < crowd.agents.size(); ++i) {
+    *agent = static_cast<int>(i);
+    const AgentSpec& a = crowd.agents[i];
+    for (const auto& [name, p] : {std::make_pair("start", a.start), std::make_pair("goal", a.goal)}) {
+      if (!inside(p, a.radius))
+        return std::string("the ") + name + " disk of radius " + yaml::FormatNumber(a.radius) + " at " + point(p) +
+               " does not lie inside the arena";
+      Cell blocked;
+      if (arena.DiskOverlapsBlocked(p, a.radius, &blocked))
+        return std::string("the ") + name + " disk at " + point(p) + " overlaps the blocked cell " +
+               yaml::CellText(blocked);
+    }
+    if ((a.start - robot).norm() < a.radius + world.robot.radius)
+      return "starts overlapping the robot at its start " + yaml::CellText(world.robot.start);
+    for (size_t j = 0; j < i; ++j)
+      if ((a.start - crowd.agents[j].start).norm() < a.radius + crowd.agents[j].radius)
+        return "starts overlapping agent " + std::to_string(j);
+  }
+  *agent = -1;
+  return "";
 }
 
 namespace {
@@ -101,6 +162,41 @@ void CheckRobotCell(const Checker& check, const std::string& field, Cell cell, c
                           yaml::CellText(blocked));
 }
 
+void CheckCrowd(const Checker& check, const WorldDef& world) {
+  const ObstaclesDef& o = world.obstacles;
+  const CrowdDef& c = o.crowd;
+  if (o.has_list) check.Fail("obstacles.list", "lists ballistic obstacles; a crowd's agents are obstacles.crowd.agents");
+  check.Real("obstacles.max_speed", o.max_speed, 0, true);
+  check.Real("obstacles.crowd.radius", c.radius, 0, true);
+  check.Real("obstacles.crowd.preferred_speed", c.preferred_speed, 0, true, o.max_speed);
+  if (!(c.arrival_distance < 0.0)) check.Real("obstacles.crowd.arrival_distance", c.arrival_distance, 0, true);
+  if (c.has_centre && !(std::isfinite(c.centre.x()) && std::isfinite(c.centre.y())))
+    check.Fail("obstacles.crowd.centre", "must be finite");
+  check.Real("obstacles.crowd.personal_distance", c.personal_distance, 0, false);
+  check.Real("obstacles.crowd.orca.neighbor_dist", c.orca.neighbor_dist, 0, true);
+  check.Int("obstacles.crowd.orca.max_neighbors", c.orca.max_neighbors, 1, kMaxCrowdNeighbors);
+  check.Real("obstacles.crowd.orca.time_horizon", c.orca.time_horizon, 0, true);
+  check.Real("obstacles.crowd.orca.time_horizon_obst", c.orca.time_horizon_obst, 0, true);
+  const CrowdSocialForceDef& f = c.social_force;
+  check.Real("obstacles.crowd.social_force.tau", f.tau, 0, true);
+  check.Real("obstacles.crowd.social_force.V0", f.V0, 0, false);
+  check.Real("obstacles.crowd.social_force.sigma", f.sigma, 0, true);
+  check.Real("obstacles.crowd.social_force.delta_t", f.delta_t, 0, false);
+  check.Real("obstacles.crowd.social_force.U0", f.U0, 0, false);
+  check.Real("obstacles.crowd.social_force.R", f.R, 0, true);
+  check.Real("obstacles.crowd.social_force.phi", f.phi, 0, true, 180);
+  check.Real("obstacles.crowd.social_force.c", f.c, 0, false, 1);
+  if (c.scenario == CrowdScenario::kAgents && c.agents.size() > kMaxListedObstacles)
+    check.Fail("obstacles.crowd.agents", "lists " + std::to_string(c.agents.size()) + " agents, at most " +
+                                             std::to_string(kMaxListedObstacles) + " are allowed");
+  for (size_t i = 0; c.scenario == CrowdScenario::kAgents && i < c.agents.size(); ++i)
+    check.Real("obstacles.crowd.agents[" + std::to_string(i) + "].radius", c.agents[i].radius, 0, true);
+  int agent = -1;
+  if (const std::string problem = CrowdLayoutProblem(world, &agent); !problem.empty())
+    check.Fail(agent >= 0 ? "obstacles.crowd.agents[" + std::to_string(agent) + "]" : "obstacles.crowd.radius",
+               problem);
+}
+
 void CheckObstacles(const Checker& check, const WorldDef& world) {
   const ObstaclesDef& o = world.obstacles;
   const ArenaDef& arena = world.arena;
@@ -131,6 +227,8 @@ void CheckObstacles(const Checker& check, const WorldDef& world) {
   }
   if (const std::string problem = SpeedProblem(o, world.physics); !problem.empty())
     check.Fail(o.has_list ? "obstacles.list" : "obstacles.max_speed", problem);
+  check.Int("obstacles.behaviour", static_cast<int>(o.behaviour), 0, static_cast<int>(kObstacleBehaviours.size()) - 1);
+  if (o.IsCrowd()) CheckCrowd(check, world);
 }
 
 // Checks every parameter against the bounds its type names: the rule set
@@ -209,6 +307,8 @@ void ValidateWorld(const WorldDef& world) {
       check.Fail("planners", "planner name " + yaml::Quote(p.name) + " " + problem);
     if (!names.insert(p.name).second) check.Fail("planners." + p.name, "is named twice");
     CheckPlanner(check, p);
+    if (world.obstacles.IsCrowd() && world.obstacles.crowd.sees_robot && p.type == "oracle")
+      check.Fail("planners." + p.name, OracleUnavailable(p.name));
   }
 }
 

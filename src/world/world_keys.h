@@ -21,8 +21,23 @@ inline const std::vector<std::string> kFovSensorKeys = {"fov"};
 inline const std::vector<std::string> kSensorNoiseKeys = {"position", "velocity"};
 // The values of robot.sensor.type, in SensorType's order.
 inline const std::vector<std::string> kSensorTypes = {"disk", "fov"};
-inline const std::vector<std::string> kObstaclesKeys = {"count",           "radius", "max_speed", "speed",
-                                                        "spawn_clearance", "list"};
+inline const std::vector<std::string> kObstaclesKeys = {"count", "radius", "max_speed", "speed", "spawn_clearance",
+                                                        "list",  "behaviour", "crowd"};
+// The values of obstacles.behaviour, in ObstacleBehaviour's order.
+inline const std::vector<std::string> kObstacleBehaviours = {"ballistic", "orca", "social-force"};
+// obstacles.crowd (behaviour orca or social-force), its agents and models.
+inline const std::vector<std::string> kCrowdKeys = {"scenario",   "placement",  "radius",       "centre",
+                                                    "preferred_speed", "arrival_distance", "on_arrival",
+                                                    "sees_robot", "personal_distance", "agents",     "orca",         "social_force"};
+// The values of crowd.scenario, crowd.placement, crowd.on_arrival, in their enums' order.
+inline const std::vector<std::string> kCrowdScenarios = {"circle-crossing", "square-crossing", "agents"};
+inline const std::vector<std::string> kCrowdPlacements = {"even", "random"};
+inline const std::vector<std::string> kArrivalRules = {"stop", "new-goal"};
+inline const std::vector<std::string> kAgentKeys = {"start", "goal", "radius"};
+inline const std::vector<std::string> kCrowdOrcaKeys = {"neighbor_dist", "max_neighbors", "time_horizon",
+                                                        "time_horizon_obst"};
+inline const std::vector<std::string> kCrowdSocialForceKeys = {"tau", "V0", "sigma", "delta_t",
+                                                               "U0",  "R",  "phi",   "c"};
 // Keys of obstacles that only random obstacles read: errors beside `list`.
 inline const std::vector<std::string> kRandomObstacleKeys = {"max_speed", "speed", "spawn_clearance"};
 inline const std::vector<std::string> kListedObstacleKeys = {"position", "velocity", "radius"};

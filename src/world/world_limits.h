@@ -27,6 +27,31 @@ constexpr double kMaxUnitsPerStep = 2.0;
 // contact solver does not conserve energy exactly.
 constexpr double kSpeedHeadroom = 1.05;
 
+constexpr int kMaxCrowdNeighbors = 1000;   // crowd.orca.max_neighbors
+// Why crowd agents of this max_speed would reach Box2D's clamp, or "" when
+// they do not: their speed is set every step, so the bound is max_speed
+// itself (no energy argument), with kSpeedHeadroom for contacts.
+std::string CrowdSpeedProblem(const ObstaclesDef& obstacles, const PhysicsDef& physics);
+
+// Whether the crowd's agents fit where the world puts them, or "" when they
+// do: the circle or square inside the arena, evenly spaced agents apart,
+// listed agents' starts and goals inside the arena and off blocked cells,
+// their starts apart from each other and from the robot's start. *agent is
+// the listed agent at fault, or -1 (the scenario's radius and centre).
+std::string CrowdLayoutProblem(const WorldDef& world, int* agent);
+// The agents' arrival distance: crowd.arrival_distance, or their radius.
+inline double ArrivalDistance(const CrowdDef& crowd, double agent_radius) {
+  return crowd.arrival_distance < 0.0 ? agent_radius : crowd.arrival_distance;
+}
+
+// Why planner `name` of type oracle cannot run beside a crowd that sees the
+// robot: the one message of the loader and ValidateWorld.
+inline std::string OracleUnavailable(const std::string& name) {
+  return "planner " + name + " has type oracle, which is not available when obstacles.crowd.sees_robot is true: "
+         "the agents then avoid the robot, so their future depends on what the robot does and no plan can be "
+         "made against it in advance (docs/MODEL.md, \"Crowds\")";
+}
+
 // Names become folder names and CSV fields: letters, digits, '.', '_' and
 // '-', not empty, not starting with '.', at most kMaxNameLength characters.
 constexpr size_t kMaxNameLength = 255;

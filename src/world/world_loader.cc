@@ -17,6 +17,7 @@
 #include "dynav/planner_registry.h"
 #include "dynav/plugin.h"
 #include "dynav/validate_world.h"
+#include "world/crowd_reader.h"
 #include "world/world_keys.h"
 #include "world/world_limits.h"
 #include "world/world_overrides.h"
@@ -232,6 +233,20 @@ void ReadObstacles(const Value& value, WorldDef* world) {
       if (map.Has(key))
         map.FailKey(key, "obstacles." + key + " applies to random obstacles (count) only and has no effect "
                          "beside obstacles.list: give each listed obstacle its velocity instead");
+  if (const auto v = map.Get("behaviour"))
+    obstacles.behaviour = static_cast<ObstacleBehaviour>(v->AsWordIndex(kObstacleBehaviours));
+  if (obstacles.IsCrowd()) {
+    if (map.Has("list"))
+      map.FailKey("list", "obstacles.list lists ballistic obstacles, and the behaviour is " +
+                              kObstacleBehaviours[static_cast<size_t>(obstacles.behaviour)] +
+                              ": list agents with their goals as obstacles.crowd.agents");
+    if (map.Has("speed"))
+      map.FailKey("speed", "obstacles.speed draws ballistic obstacles' speeds; agents steer at "
+                           "obstacles.crowd.preferred_speed");
+  } else if (map.Has("crowd")) {
+    map.FailKey("crowd", "obstacles.crowd applies to obstacles.behaviour orca or social-force only, and the "
+                         "behaviour is ballistic");
+  }
   if (const auto v = map.Get("count")) obstacles.count = v->AsInt(0, kMaxObstacleCount);
   if (const auto v = map.Get("radius")) {
     obstacles.radius = v->AsDouble(Range::Positive());
@@ -250,6 +265,10 @@ void ReadObstacles(const Value& value, WorldDef* world) {
   if (!list) {
     const auto at = map.Get("max_speed") ? map.Get("max_speed") : map.Get("count");
     CheckSpeedsForPhysics(at ? *at : value, obstacles, world->physics);
+    if (obstacles.IsCrowd()) {
+      const auto crowd = map.Get("crowd");
+      ReadCrowd(crowd ? &*crowd : nullptr, value, world);
+    }
     return;
   }
   const std::vector<Value> items = list->AsSequence();
@@ -425,6 +444,10 @@ WorldDef ReadWorld(const Mapping& root, const std::string& source) {
     world.plugins = ReadPlugins(*v, std::filesystem::path(source).parent_path().string());
   world.planners = root.Has("planners") ? ReadPlanners(*root.Get("planners"), world.robot.sensor)
                                          : DefaultPlanners(world.robot.sensor);
+  if (world.obstacles.IsCrowd() && world.obstacles.crowd.sees_robot)
+    for (const PlannerDef& p : world.planners)
+      if (p.type == "oracle")
+        root.Get("planners")->AsMapping().FailKey(p.name, OracleUnavailable(p.name));
   if (const auto v = root.Get("reference")) world.reference = ReadReference(*v, world.planners);
   ValidateWorld(world);  // a net: every bound was checked at its key above
   return world;

@@ -53,6 +53,50 @@ class FieldList {
   std::vector<WorldField> fields_;
 };
 
+// A crowd's keys, defaults spelled out. A ballistic world writes no
+// behaviour at all, so the paper worlds' world.yaml is what it always was.
+void AddCrowd(const ObstaclesDef& o, FieldList* f) {
+  const CrowdDef& c = o.crowd;
+  f->Add({"obstacles", "behaviour"}, kObstacleBehaviours.at(static_cast<size_t>(o.behaviour)));
+  const std::vector<std::string> at = {"obstacles", "crowd"};
+  auto add = [&](const std::string& key, std::string value) {
+    std::vector<std::string> path = at;
+    path.push_back(key);
+    f->Add(std::move(path), std::move(value));
+  };
+  if (c.scenario == CrowdScenario::kAgents) {
+    for (size_t i = 0; i < c.agents.size(); ++i) {
+      const AgentSpec& a = c.agents[i];
+      f->AddItem({"obstacles", "crowd", "agents", std::to_string(i)},
+                 "{start: " + Pair(a.start.x(), a.start.y()) + ", goal: " + Pair(a.goal.x(), a.goal.y()) +
+                     ", radius: " + Number(a.radius) + "}");
+    }
+  } else {
+    add("scenario", kCrowdScenarios.at(static_cast<size_t>(c.scenario)));
+    if (c.scenario == CrowdScenario::kCircleCrossing)
+      add("placement", kCrowdPlacements.at(static_cast<size_t>(c.placement)));
+    add("radius", Number(c.radius));
+    if (c.has_centre) add("centre", Pair(c.centre.x(), c.centre.y()));
+  }
+  add("preferred_speed", Number(c.preferred_speed));
+  if (c.arrival_distance >= 0.0) add("arrival_distance", Number(c.arrival_distance));
+  add("on_arrival", kArrivalRules.at(static_cast<size_t>(c.on_arrival)));
+  add("sees_robot", c.sees_robot ? "true" : "false");
+  add("personal_distance", Number(c.personal_distance));
+  if (o.behaviour == ObstacleBehaviour::kOrca) {
+    f->Add({"obstacles", "crowd", "orca", "neighbor_dist"}, Number(c.orca.neighbor_dist));
+    f->Add({"obstacles", "crowd", "orca", "max_neighbors"}, std::to_string(c.orca.max_neighbors));
+    f->Add({"obstacles", "crowd", "orca", "time_horizon"}, Number(c.orca.time_horizon));
+    f->Add({"obstacles", "crowd", "orca", "time_horizon_obst"}, Number(c.orca.time_horizon_obst));
+  } else {
+    const CrowdSocialForceDef& s = c.social_force;
+    const std::pair<const char*, double> values[] = {{"tau", s.tau}, {"V0", s.V0}, {"sigma", s.sigma},
+                                                     {"delta_t", s.delta_t}, {"U0", s.U0}, {"R", s.R},
+                                                     {"phi", s.phi}, {"c", s.c}};
+    for (const auto& [key, value] : values) f->Add({"obstacles", "crowd", "social_force", key}, Number(value));
+  }
+}
+
 // Writes every parameter of a planner, defaults included: world.yaml says
 // what ran.
 class ParamWriter : public ParamVisitor {
@@ -119,9 +163,11 @@ std::vector<WorldField> WorldFields(const WorldDef& w) {
   f.Add({"obstacles", "radius"}, Number(o.radius));
   // The random obstacles' keys are errors beside a list (world_keys.h).
   if (!o.has_list) {
-    f.Add({"obstacles", "count"}, std::to_string(o.count));
+    // A crowd's speeds are its agents' (no `speed`); listed agents have no count.
+    if (!o.IsCrowd() || o.crowd.scenario != CrowdScenario::kAgents)
+      f.Add({"obstacles", "count"}, std::to_string(o.count));
     f.Add({"obstacles", "max_speed"}, Number(o.max_speed));
-    f.Add({"obstacles", "speed"}, o.speed == SpeedMode::kUniform ? "uniform" : "fixed");
+    if (!o.IsCrowd()) f.Add({"obstacles", "speed"}, o.speed == SpeedMode::kUniform ? "uniform" : "fixed");
     f.Add({"obstacles", "spawn_clearance"}, Number(o.spawn_clearance));
   } else {
     for (size_t i = 0; i < o.list.size(); ++i) {
@@ -131,6 +177,7 @@ std::vector<WorldField> WorldFields(const WorldDef& w) {
                     ", velocity: " + Pair(s.velocity.x(), s.velocity.y()) + ", radius: " + Number(s.radius) + "}");
     }
   }
+  if (o.IsCrowd()) AddCrowd(o, &f);
   for (const PlannerDef& p : w.planners) AddPlanner(p, &f);
   if (!w.reference.table.empty()) {
     f.Add({"reference", "table"}, Quoted(w.reference.table));
