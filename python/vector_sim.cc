@@ -42,8 +42,7 @@ VectorSim::VectorSim(std::shared_ptr<const dynav::WorldDef> world, dynav::Planne
       model_(dynav::Model::Compile(*world_, /*space_time=*/false)),
       planner_(std::move(planner)),
       reward_(reward),
-      max_obstacles_(world_->obstacles.has_list ? static_cast<int>(world_->obstacles.list.size())
-                                                : world_->obstacles.count),
+      max_obstacles_(world_->obstacles.AgentCount()),
       frames_(frames),
       envs_(num_envs),
       pool_(std::min(threads, num_envs)) {}

@@ -147,7 +147,7 @@ struct ObstaclesDef {
   CrowdDef crowd;                // behaviour orca or social-force only
 
   bool IsCrowd() const { return behaviour != ObstacleBehaviour::kBallistic; }
-  // The number of obstacles every run has.
+  // The number of obstacles (or agents) every run has.
   int AgentCount() const {
     if (IsCrowd() && crowd.scenario == CrowdScenario::kAgents) return static_cast<int>(crowd.agents.size());
     return has_list ? static_cast<int>(list.size()) : count;

@@ -20,8 +20,7 @@ std::string SizeText(const ArenaDef& arena) {
 }
 
 std::string Summary(const WorldDef& world) {
-  const size_t obstacles = world.obstacles.has_list ? world.obstacles.list.size()
-                                                    : static_cast<size_t>(world.obstacles.count);
+  const size_t obstacles = static_cast<size_t>(world.obstacles.AgentCount());
   std::string planners;
   for (const PlannerDef& planner : world.planners)
     planners += (planners.empty() ? "" : ",") + planner.name;

@@ -50,8 +50,7 @@ std::uintmax_t EstimatedTraceBytes(const WorldDef& world, int runs, size_t plann
   const Cell start = world.robot.start, goal = world.robot.goal;
   const int walk = std::max(std::abs(goal.x - start.x), std::abs(goal.y - start.y)) / std::max(1, world.robot.max_speed);
   const std::uintmax_t ticks = static_cast<std::uintmax_t>(std::min(world.max_ticks, 2 * walk + 10));
-  const size_t obstacles = world.obstacles.has_list ? world.obstacles.list.size()
-                                                     : static_cast<size_t>(std::max(0, world.obstacles.count));
+  const size_t obstacles = static_cast<size_t>(std::max(0, world.obstacles.AgentCount()));
   const std::uintmax_t bodies = obstacles + 1;
   const std::uintmax_t rows_per_tick = bodies * (static_cast<std::uintmax_t>(world.physics.substeps) + 1);
   return static_cast<std::uintmax_t>(runs) * planners * ticks * rows_per_tick * kTraceRowBytes;
