@@ -96,11 +96,11 @@ obstacles:
 
 TEST(CrowdKeys, ErrorsPointAtTheirKeys) {
   EXPECT_EQ(ErrorOf("obstacles:\n  crowd: {radius: 3}\n"),
-            "w.yaml:2:3: error: obstacles: obstacles.crowd applies to obstacles.behaviour orca or social-force "
+            "w.yaml:2:3: error: obstacles.crowd applies to obstacles.behaviour orca or social-force "
             "only, and the behaviour is ballistic");
   EXPECT_NE(ErrorOf("obstacles:\n  behaviour: walking\n").find("w.yaml:2:14: error: obstacles.behaviour"),
             std::string::npos);
-  EXPECT_NE(ErrorOf("obstacles:\n  behaviour: orca\n  list: []\n").find("w.yaml:3:3: error: obstacles: obstacles.list lists"),
+  EXPECT_NE(ErrorOf("obstacles:\n  behaviour: orca\n  list: []\n").find("w.yaml:3:3: error: obstacles.list lists"),
             std::string::npos);
   EXPECT_NE(ErrorOf("obstacles:\n  behaviour: orca\n  speed: uniform\n").find("w.yaml:3:3: error:"), std::string::npos);
   std::string e = ErrorOf(std::string(kCircle) + "    on_arrival: vanish\n");
@@ -111,24 +111,24 @@ TEST(CrowdKeys, ErrorsPointAtTheirKeys) {
   EXPECT_NE(e.find("w.yaml:15:5: error:"), std::string::npos) << e;
   EXPECT_NE(e.find("applies to obstacles.behaviour social-force only"), std::string::npos) << e;
   e = ErrorOf(std::string(kCircle) + "    orca: {max_neighbors: 0}\n");
-  EXPECT_EQ(e.rfind("w.yaml:15:30: error: obstacles.crowd.orca.max_neighbors", 0), 0u) << e;
+  EXPECT_EQ(e.rfind("w.yaml:15:27: error: obstacles.crowd.orca.max_neighbors", 0), 0u) << e;
   // The circle must lie in the arena.
   e = ErrorOf("arena: {width: 21, height: 21}\nrobot: {start: [1, 1], goal: [2, 2]}\nobstacles:\n"
               "  behaviour: orca\n  crowd: {radius: 10}\n");
-  EXPECT_EQ(e.rfind("w.yaml:5:20: error: obstacles.crowd.radius: the circle of radius 10", 0), 0u) << e;
+  EXPECT_EQ(e.rfind("w.yaml:5:19: error: obstacles.crowd.radius: the circle of radius 10", 0), 0u) << e;
   // Evenly spaced agents must not overlap.
   e = ErrorOf("obstacles:\n  behaviour: orca\n  count: 40\n  radius: 1\n  crowd: {radius: 10, placement: even}\n");
   EXPECT_NE(e.find("40 agents of radius 1 evenly spaced on a circle of radius 10 overlap"), std::string::npos) << e;
   // Listed agents exclude count, and must fit.
   e = ErrorOf("obstacles:\n  behaviour: orca\n  count: 2\n  crowd: {agents: [{start: [5, 5], goal: [9, 9]}]}\n");
-  EXPECT_EQ(e.rfind("w.yaml:3:3: error: obstacles: obstacles.count and obstacles.crowd.agents exclude", 0), 0u) << e;
+  EXPECT_EQ(e.rfind("w.yaml:3:3: error: obstacles.count and obstacles.crowd.agents exclude", 0), 0u) << e;
   e = ErrorOf("obstacles:\n  behaviour: orca\n  crowd: {agents: [{start: [5, 5], goal: [99.5, 9]}]}\n");
-  EXPECT_EQ(e.rfind("w.yaml:3:21: error: obstacles.crowd.agents[0]: the goal disk", 0), 0u) << e;
+  EXPECT_EQ(e.rfind("w.yaml:3:20: error: obstacles.crowd.agents[0]: the goal disk", 0), 0u) << e;
   e = ErrorOf("obstacles:\n  behaviour: orca\n  crowd: {placement: even, scenario: square-crossing}\n");
   EXPECT_NE(e.find("applies to scenario circle-crossing only"), std::string::npos) << e;
   // The oracle is not available when agents see the robot.
   e = ErrorOf(std::string(kCircle) + "    sees_robot: true\nplanners:\n  A: {type: astar}\n  O: {type: oracle}\n");
-  EXPECT_NE(e.find("w.yaml:18:3: error: planners: planner O has type oracle, which is not available"),
+  EXPECT_NE(e.find("w.yaml:18:3: error: planner O has type oracle, which is not available"),
             std::string::npos)
       << e;
   // Agents' speed against Box2D's clamp: their max_speed, not the energy bound.
