@@ -68,6 +68,7 @@ TEST(CrowdKeys, AreReadWithTheirDefaults) {
 TEST(CrowdKeys, WrittenAndReadBack) {
   const std::string listed = R"(name: l
 arena: {width: 30, height: 30}
+robot: {start: [1, 1], goal: [28, 28]}
 obstacles:
   behaviour: social-force
   radius: 0.5
