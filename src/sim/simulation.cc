@@ -27,6 +27,13 @@ bool AtGoal(const WorldDef& world, Cell cell) {
 }
 
 // A continuous robot's goal test: its centre, not its cell's.
+// A crowd's discomfort (runs.csv discomfort_ticks, the record's first
+// counter): the tick came closer to an agent than the personal distance.
+void CountDiscomfort(const WorldDef& world, double tick_min_distance, RunRecord* record) {
+  if (world.obstacles.IsCrowd() && tick_min_distance < world.obstacles.crowd.personal_distance)
+    ++record->counters.front().second;
+}
+
 bool AtGoal(const WorldDef& world, const RobotState& robot) {
   if (!robot.kinematics.continuous()) return AtGoal(world, robot.cell);
   return robot.cell == world.robot.goal ||
@@ -159,6 +166,7 @@ void Simulation::Start(std::shared_ptr<const Model> model, const PlannerDef& pla
   st.record.planner = planner.name;
   st.record.run = run_index;
   st.record.seed = RunSeed(world.seed, static_cast<std::uint64_t>(run_index));
+  if (world.obstacles.IsCrowd()) st.record.counters.emplace_back(kDiscomfortCounter, 0);
   if (AtGoal(world, st.robot))
     st.Finish(Outcome::kReached);
   else if (world.max_ticks <= 0)
@@ -240,8 +248,10 @@ void Simulation::Advance(MoveCommand command, std::vector<BodySample>* samples) 
     samples->clear();
     AppendSamples(0, p, v, robot.radius, st.before, samples);
   }
+  st.course.SetRobotMotion(tick, p, v, robot.radius);
   const SweptHit wall = SweepDiskStatic(p, p + v, robot.radius, arena.width, arena.height, is_static);
   double first_contact = -1.0;  // ticks since the run began
+  double tick_min_distance = std::numeric_limits<double>::infinity();
   for (int s = 0; s < substeps; ++s) {
     double substep_contact = 2.0;  // fraction of the tick; > 1 means none
     int substep_hit = RunRecord::kHitNone;
@@ -265,6 +275,7 @@ void Simulation::Advance(MoveCommand command, std::vector<BodySample>* samples) 
     }
     if (first_contact < 0.0) {
       record.min_clearance = std::min(record.min_clearance, substep_min_distance);
+      tick_min_distance = std::min(tick_min_distance, substep_min_distance);
       if (substep_contact <= 1.0) {
         first_contact = tick + substep_contact;
         record.hit = substep_hit;
@@ -274,6 +285,7 @@ void Simulation::Advance(MoveCommand command, std::vector<BodySample>* samples) 
     std::swap(st.before, st.after);
   }
   st.course.ForgetBefore((tick + 1) * substeps);
+  CountDiscomfort(world, tick_min_distance, &record);
   record.ticks = tick + 1;
   st.tick = tick + 1;
 
@@ -324,9 +336,11 @@ void Simulation::AdvanceContinuous(const MoveCommand& command, std::vector<BodyS
     samples->clear();
     AppendSamples(0, path.At(0.0), path.VelocityAt(0.0), robot.radius, st.before, samples);
   }
+  st.course.SetRobotMotion(tick, path.At(0.0), path.VelocityAt(0.0), robot.radius);  // agents that see it
   const SweptHit wall = SweepArcStatic(path, robot.radius, arena.width, arena.height,
                                        [&arena](int x, int y) { return arena.IsBlocked(Cell{x, y}); });
   double first_contact = -1.0;  // ticks since the run began
+  double tick_min_distance = std::numeric_limits<double>::infinity();
   for (int s = 0; s < substeps; ++s) {
     double substep_contact = 2.0;  // fraction of the tick; > 1 means none
     int substep_hit = RunRecord::kHitNone;
@@ -348,6 +362,7 @@ void Simulation::AdvanceContinuous(const MoveCommand& command, std::vector<BodyS
     }
     if (first_contact < 0.0) {
       record.min_clearance = std::min(record.min_clearance, substep_min_distance);
+      tick_min_distance = std::min(tick_min_distance, substep_min_distance);
       if (substep_contact <= 1.0) {
         first_contact = tick + substep_contact;
         record.hit = substep_hit;
@@ -360,6 +375,7 @@ void Simulation::AdvanceContinuous(const MoveCommand& command, std::vector<BodyS
     std::swap(st.before, st.after);
   }
   st.course.ForgetBefore((tick + 1) * substeps);
+  CountDiscomfort(world, tick_min_distance, &record);
   record.ticks = tick + 1;
   st.tick = tick + 1;
   if (first_contact >= 0.0) {
@@ -410,7 +426,8 @@ RunRecord SimulateRun(std::shared_ptr<const Model> model, const PlannerDef& plan
     sim.Sense();
   }
   RunRecord record = sim.record();
-  record.counters = counters.totals();
+  // After the simulation's own (a crowd's discomfort_ticks), the planner's.
+  for (const auto& total : counters.totals()) record.counters.push_back(total);
   if (timer.count > 0) {
     record.plan_us_mean = timer.total_us / timer.count;
     record.plan_us_max = timer.max_us;
