@@ -16,7 +16,6 @@
 namespace dynav {
 namespace {
 
-constexpr double kPi = 3.141592653589793;
 
 std::string World(const std::string& robot, const std::string& obstacles = "{count: 0}") {
   return "name: k\nseed: 3\nmax_ticks: 50\narena: {width: 20, height: 20}\n"
@@ -103,14 +102,14 @@ TEST(ContinuousRobotTest, UnicycleFollowsItsArcExactly) {
   Simulation sim(w, w.planners[0], 0);
   EXPECT_EQ(sim.robot().heading, 0.0);
   // A quarter circle of radius 1 about (5.5, 6.5): from (5.5, 5.5) to (6.5, 6.5).
-  sim.Step(MoveCommand::Twist(kPi / 2, kPi / 2));
+  sim.Step(MoveCommand::Twist(M_PI / 2, M_PI / 2));
   EXPECT_NEAR((sim.robot().position - Vec2(6.5, 6.5)).norm(), 0.0, 1e-12);
-  EXPECT_NEAR(sim.robot().heading, kPi / 2, 1e-12);
+  EXPECT_NEAR(sim.robot().heading, M_PI / 2, 1e-12);
   EXPECT_EQ(sim.robot().cell, (Cell{6, 6}));
-  EXPECT_NEAR(sim.record().distance, kPi / 2, 1e-12);
+  EXPECT_NEAR(sim.record().distance, M_PI / 2, 1e-12);
   // The default heading points at the goal.
   const WorldDef g = Load(World("{model: unicycle, start: [5, 5], goal: [15, 15]}"));
-  EXPECT_NEAR(Simulation(g, g.planners[0], 0).robot().heading, kPi / 4, 1e-12);
+  EXPECT_NEAR(Simulation(g, g.planners[0], 0).robot().heading, M_PI / 4, 1e-12);
 }
 
 TEST(ContinuousRobotTest, CrashInsideTheArcThatTheEndsMiss) {

@@ -22,7 +22,6 @@
 namespace dynav {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 const char kCircle[] = R"(name: c
 arena: {width: 21, height: 21}
@@ -155,7 +154,7 @@ TEST(CrowdPlacement, EvenCircleIsAntipodalAndEvenlySpaced) {
       EXPECT_NEAR((a.start - centre).norm(), 200.0, 1e-9);
       EXPECT_NEAR((a.start + a.goal - 2 * centre).norm(), 0.0, 1e-9) << "goal antipodal";
       const double angle = std::atan2(a.start.y() - 220, a.start.x() - 220);
-      const double step = std::remainder(angle - first - 2 * kPi * i / 250, 2 * kPi);
+      const double step = std::remainder(angle - first - 2 * M_PI * i / 250, 2 * M_PI);
       EXPECT_NEAR(step, 0.0, 1e-9) << i;
       EXPECT_EQ(a.radius, 1.5);
     }

@@ -11,7 +11,6 @@
 namespace dynav {
 namespace {
 
-constexpr double kPi = 3.141592653589793;
 
 // How many random cases the dense-sampling tests run: a sample here, a
 // million from scripts/check_swept_arc.sh (docs/MODEL.md gives its result).
@@ -38,13 +37,13 @@ TEST(SweptArcTest, ClosedFormMatchesIntegratedMotion) {
   EXPECT_NEAR((piece.At(0.5) - arc.At(0.5)).norm(), 0.0, 1e-14);
   EXPECT_NEAR((piece.At(1.0) - arc.At(0.75)).norm(), 0.0, 1e-14);
   // A quarter circle of radius 1 about (0, 1).
-  const Arc quarter{Vec2(0, 0), 0.0, kPi / 2, kPi / 2};
+  const Arc quarter{Vec2(0, 0), 0.0, M_PI / 2, M_PI / 2};
   EXPECT_NEAR((quarter.At(1.0) - Vec2(1, 1)).norm(), 0.0, 1e-15);
 }
 
 // The half circle of radius 1 about (0, 1), from (0, 0) through (1, 1) at
 // t = 1/2 to (0, 2): the hand-worked cases below ride on it.
-const Arc kHalfCircle{Vec2(0, 0), 0.0, kPi, kPi};
+const Arc kHalfCircle{Vec2(0, 0), 0.0, M_PI, M_PI};
 
 TEST(SweptArcTest, GrazingAStaticDiskByHand) {
   // To (3, 1) the squared distance is 10 - 6 sin(pi t): least, 2, at t = 1/2.
@@ -54,7 +53,7 @@ TEST(SweptArcTest, GrazingAStaticDiskByHand) {
   const double r = 2.001;
   const SweptContact touch = SweepArcCircle(kHalfCircle, Vec2(3, 1), Vec2(3, 1), r);
   ASSERT_TRUE(touch.hit);
-  EXPECT_NEAR(touch.time, std::asin((10 - r * r) / 6) / kPi, 1e-9);
+  EXPECT_NEAR(touch.time, std::asin((10 - r * r) / 6) / M_PI, 1e-9);
 }
 
 TEST(SweptArcTest, TangentToAMovingDiskByHand) {
@@ -74,7 +73,7 @@ TEST(SweptArcTest, ContactInsideTheArcThatEndPointsAndChordMiss) {
   const SweptContact c = SweepArcCircle(kHalfCircle, Vec2(1.2, 1), Vec2(1.2, 1), 0.5);
   ASSERT_TRUE(c.hit);
   // sin-phi form: (1.2 - sin)^2 + cos^2 = 0.25 -> sin = (1.44 + 1 - 0.25) / 2.4.
-  EXPECT_NEAR(c.time, std::asin((1.44 + 1 - 0.25) / 2.4) / kPi, 1e-9);
+  EXPECT_NEAR(c.time, std::asin((1.44 + 1 - 0.25) / 2.4) / M_PI, 1e-9);
   EXPECT_NEAR(c.min_distance, 0.2, 1e-9);
   const SweptContact chord = SweepCircles(kHalfCircle.At(0), kHalfCircle.At(1), Vec2(1.2, 1), Vec2(1.2, 1), 0.5);
   EXPECT_FALSE(chord.hit);
@@ -86,7 +85,7 @@ TEST(SweptArcTest, StaticCellAndBorderByHand) {
   // The half circle about (2, 2.5) from (2, 1.5): widest at (3, 2.5) at
   // t = 1/2. The blocked cell [4, 5) x [2, 3) faces it with the middle of
   // its side x = 4 (its corners stay 1.06 or more away).
-  const Arc arc{Vec2(2, 1.5), 0.0, kPi, kPi};
+  const Arc arc{Vec2(2, 1.5), 0.0, M_PI, M_PI};
   const auto none = [](int, int) { return false; };
   const auto cell = [](int x, int y) { return x == 4 && y == 2; };
   EXPECT_FALSE(SweepArcStatic(arc, 0.5, 10, 10, none).hit);
@@ -96,12 +95,12 @@ TEST(SweptArcTest, StaticCellAndBorderByHand) {
   const SweptHit in = SweepArcStatic(arc, 1.01, 10, 10, cell);
   ASSERT_TRUE(in.hit);
   // x(t) = 2 + sin(pi t) reaches 4 - 1.01 = 2.99 where sin(pi t) = 0.99.
-  EXPECT_NEAR(in.time, std::asin(0.99) / kPi, 1e-9);
+  EXPECT_NEAR(in.time, std::asin(0.99) / M_PI, 1e-9);
   // The border of an arena 4 wide, the same way.
   EXPECT_FALSE(SweepArcStatic(arc, 1.0, 4, 10, none).hit);
   const SweptHit border = SweepArcStatic(arc, 1.01, 4, 10, none);
   ASSERT_TRUE(border.hit);
-  EXPECT_NEAR(border.time, std::asin(0.99) / kPi, 1e-9);
+  EXPECT_NEAR(border.time, std::asin(0.99) / M_PI, 1e-9);
   // End points alone see nothing: both ends are clear of the cell.
   EXPECT_FALSE(SweepDiskStatic(arc.At(0), arc.At(0), 1.01, 10, 10, cell).hit);
   EXPECT_FALSE(SweepDiskStatic(arc.At(1), arc.At(1), 1.01, 10, 10, cell).hit);
@@ -131,7 +130,7 @@ TEST(SweptArcTest, MovingDisksAgreeWithDenseSampling) {
   const int n = 400;
   int hits = 0;
   for (int k = 0; k < cases; ++k) {
-    const Arc arc{Vec2(2 * u(rng), 2 * u(rng)), kPi * u(rng), 1.5 + 1.5 * u(rng), kPi * u(rng)};
+    const Arc arc{Vec2(2 * u(rng), 2 * u(rng)), M_PI * u(rng), 1.5 + 1.5 * u(rng), M_PI * u(rng)};
     const Vec2 b0(3 * u(rng), 3 * u(rng));
     const Vec2 b1 = b0 + Vec2(2 * u(rng), 2 * u(rng));
     const double r = 1.75 + 1.25 * u(rng);
@@ -184,7 +183,7 @@ TEST(SweptArcTest, StaticCellsAgreeWithDenseSampling) {
     std::vector<char> blocked(w * h);
     for (char& b : blocked) b = u(rng) < 0.12;
     const auto is_static = [&](int x, int y) { return blocked[y * w + x] != 0; };
-    const Arc arc{Vec2(1 + 6 * u(rng), 1 + 6 * u(rng)), 2 * kPi * u(rng), 3 * u(rng), kPi * (2 * u(rng) - 1)};
+    const Arc arc{Vec2(1 + 6 * u(rng), 1 + 6 * u(rng)), 2 * M_PI * u(rng), 3 * u(rng), M_PI * (2 * u(rng) - 1)};
     const double r = 0.2 + 0.4 * u(rng);
     const SweptHit c = SweepArcStatic(arc, r, w, h, is_static);
     double first = 2.0;
