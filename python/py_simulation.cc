@@ -171,6 +171,13 @@ void BindSimulation(py::module_& m) {
         }
         return s.obstacles;
       }, "float64 (N, 6): x, y, vx, vy, radius, id of the obstacles sensed this tick (read-only)")
+      .def_property_readonly("scan", [](const PySimulation& s) -> py::object {
+        const std::vector<double>& ranges = s.sim.scan();
+        py::array_t<double> out(static_cast<py::ssize_t>(ranges.size()));
+        std::copy(ranges.begin(), ranges.end(), out.mutable_data());
+        return ReadOnly(std::move(out));
+      }, "float64 (beams,): a lidar's ranges as the planner gets them this tick, counter-clockwise from beam 0 "
+         "(empty for other sensors, and before a delayed reading arrives; read-only)")
       .def_property_readonly("grid", [](PySimulation& s) {
         if (s.grid_tick != s.sim.tick()) {
           s.grid = GridArray(s.sim);

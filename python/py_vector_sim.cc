@@ -26,6 +26,7 @@ struct Outputs {
     goal = Make<std::int64_t>({2});
     obstacles = Make<double>({v.max_obstacles(), VectorSim::kObstacleColumns});
     grid = Make<std::uint8_t>({v.height(), v.width()});
+    if (v.scan_beams() > 0) scan = Make<double>({v.scan_beams()});
   }
   template <typename T>
   py::array_t<T> Make(std::vector<py::ssize_t> shape) const {
@@ -33,7 +34,8 @@ struct Outputs {
     return py::array_t<T>(shape);
   }
   ObservationBuffers Buffers() {
-    return {robot.mutable_data(), goal.mutable_data(), obstacles.mutable_data(), grid.mutable_data()};
+    return {robot.mutable_data(), goal.mutable_data(), obstacles.mutable_data(), grid.mutable_data(),
+            scan ? scan.mutable_data() : nullptr};
   }
   py::dict Dict() const {
     py::dict d;
@@ -41,6 +43,7 @@ struct Outputs {
     d["goal"] = goal;
     d["obstacles"] = obstacles;
     d["grid"] = grid;
+    if (scan) d["scan"] = scan;
     return d;
   }
   py::ssize_t n;
@@ -48,6 +51,7 @@ struct Outputs {
   py::array_t<std::int64_t> robot, goal;
   py::array_t<double> obstacles;
   py::array_t<std::uint8_t> grid;
+  py::array_t<double> scan;  // a lidar's ranges; none for other sensors
 };
 
 // The batch of actions as int64 (N, 2), checked: integers (or integral
@@ -133,6 +137,8 @@ void BindVectorSim(py::module_& m) {
       .def_property_readonly("num_envs", &VectorSim::num_envs)
       .def_property_readonly("threads", &VectorSim::threads)
       .def_property_readonly("max_obstacles", &VectorSim::max_obstacles)
+      .def_property_readonly("scan_beams", &VectorSim::scan_beams)
+      .def_property_readonly("scan_range", &VectorSim::scan_range)
       .def_property_readonly("width", &VectorSim::width)
       .def_property_readonly("height", &VectorSim::height)
       .def_property_readonly("max_speed", &VectorSim::max_speed)

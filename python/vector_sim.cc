@@ -70,8 +70,12 @@ void VectorSim::Observe(int i, const ObservationBuffers& obs) const {
   goal[1] = sim.goal().y;
 
   double* row = obs.obstacles + static_cast<std::size_t>(i) * max_obstacles_ * kObstacleColumns;
-  const auto& sensed = sim.sensed();
-  assert(static_cast<int>(sensed.size()) <= max_obstacles_);
+  // A lidar may estimate more disks than the world holds (one split in
+  // two): the first max_obstacles_ in beam order are kept.
+  const auto& all = sim.sensed();
+  const size_t kept = std::min(all.size(), static_cast<size_t>(max_obstacles_));
+  assert(scan_beams() > 0 || kept == all.size());
+  const std::vector<dynav::SensedObstacle> sensed(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(kept));
   for (const dynav::SensedObstacle& o : sensed) {
     *row++ = o.position.x();
     *row++ = o.position.y();
@@ -84,6 +88,17 @@ void VectorSim::Observe(int i, const ObservationBuffers& obs) const {
     std::fill(row, row + kObstacleColumns - 1, 0.0);
     row[kObstacleColumns - 1] = -1.0;
     row += kObstacleColumns;
+  }
+
+  // The scan reads the range on every beam until the first reading
+  // arrives (latency): nothing seen yet.
+  if (obs.scan != nullptr) {
+    double* scan = obs.scan + static_cast<std::size_t>(i) * scan_beams();
+    const std::vector<double>& ranges = sim.scan();
+    if (ranges.empty())
+      std::fill(scan, scan + scan_beams(), scan_range());
+    else
+      std::copy(ranges.begin(), ranges.end(), scan);
   }
 
   // [y, x] is the grid's own row-major index y * width + x.

@@ -32,12 +32,14 @@ struct RewardDef {
 enum class EnvStatus : std::uint8_t { kRunning = 0, kReached, kCrashed, kTimeout, kInvalid };
 
 // One observation per env, each a slice of these buffers (row-major):
-// robot and goal (2) int64, obstacles (K, 6) float64, grid (H, W) uint8.
+// robot and goal (2) int64, obstacles (K, 6) float64, grid (H, W) uint8,
+// and with a lidar scan (B) float64.
 struct ObservationBuffers {
   std::int64_t* robot = nullptr;
   std::int64_t* goal = nullptr;
   double* obstacles = nullptr;
   std::uint8_t* grid = nullptr;
+  double* scan = nullptr;  // null unless scan_beams() > 0
 };
 
 struct StepBuffers {
@@ -63,6 +65,12 @@ class VectorSim {
   int num_envs() const { return static_cast<int>(envs_.size()); }
   int threads() const { return pool_.threads(); }
   int max_obstacles() const { return max_obstacles_; }
+  // A lidar's beams (the observation's `scan`), 0 for other sensors; its
+  // range, the largest value a beam reads (the planner's sensing_radius).
+  int scan_beams() const {
+    return world_->robot.sensor.type == dynav::SensorType::kLidar ? world_->robot.sensor.beams : 0;
+  }
+  double scan_range() const { return planner_.sensing.sensing_radius; }
   int width() const { return world_->arena.width; }
   int height() const { return world_->arena.height; }
   int max_speed() const { return world_->robot.max_speed; }

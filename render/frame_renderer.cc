@@ -84,12 +84,15 @@ class FigurePainter {
     PaintCellOverlays();
     PaintWalls();
     PaintScope();
+    PaintFieldOfView();
     PaintPlannedPath();
     PaintTrails();
     PaintPathOverlays();
     PaintRobotPath();
     PaintStartAndGoal();
     PaintObstacles();
+    PaintBeams();
+    PaintEstimates();
     PaintDiskOverlays();
     PaintRobot();
   }
@@ -301,6 +304,54 @@ class FigurePainter {
     for (const FrameObstacle& obstacle : frame_.obstacles) {
       const double radius = std::max(obstacle.radius * layout_.cell_px, 1.0);
       AnnulusVertices(layout_.X(obstacle.position.x()), layout_.Y(obstacle.position.y()), 0, radius);
+    }
+    Gl().End();
+  }
+
+  // The sensor's cone (a circle at 360 degrees), translucent, clipped to
+  // nothing: it may reach past the border.
+  void PaintFieldOfView() const {
+    const FrameSensor& sensor = frame_.sensor;
+    if (!sensor.shown) return;
+    const double r = sensor.range * layout_.cell_px;
+    const double cx = layout_.X(sensor.centre.x()), cy = layout_.Y(sensor.centre.y());
+    const int steps = std::max(8, static_cast<int>(std::ceil(sensor.half_angle * 32)));
+    SetColour(kFieldOfViewColour);
+    Gl().Begin(GL_TRIANGLES);
+    for (int i = 0; i < steps; ++i) {
+      const double a0 = sensor.heading - sensor.half_angle + 2.0 * sensor.half_angle * i / steps;
+      const double a1 = sensor.heading - sensor.half_angle + 2.0 * sensor.half_angle * (i + 1) / steps;
+      Gl().Vertex2d(cx, cy);
+      Gl().Vertex2d(cx + r * std::cos(a0), cy + r * std::sin(a0));
+      Gl().Vertex2d(cx + r * std::cos(a1), cy + r * std::sin(a1));
+    }
+    Gl().End();
+  }
+
+  // A lidar's beams, thin, from the robot to each return: grey to the map
+  // or the range, orange to an obstacle.
+  void PaintBeams() const {
+    const FrameSensor& sensor = frame_.sensor;
+    if (sensor.beam_ends.empty()) return;
+    Gl().LineWidth(static_cast<float>(std::max(1.0, Px(0.6))));
+    Gl().Begin(GL_LINES);
+    for (size_t k = 0; k < sensor.beam_ends.size(); ++k) {
+      SetColour(sensor.beam_foreground[k] ? kBeamHitColour : kBeamColour);
+      Gl().Vertex2d(layout_.X(sensor.centre.x()), layout_.Y(sensor.centre.y()));
+      Gl().Vertex2d(layout_.X(sensor.beam_ends[k].x()), layout_.Y(sensor.beam_ends[k].y()));
+    }
+    Gl().End();
+  }
+
+  // What the planner sensed, a thin ring on its estimated disk, so that it
+  // shows beside the true (red) disk.
+  void PaintEstimates() const {
+    SetColour(kEstimateColour);
+    Gl().Begin(GL_QUADS);
+    for (const OverlayDisk& disk : frame_.sensor.estimates) {
+      const double radius = std::max(disk.radius * layout_.cell_px, 1.0);
+      AnnulusVertices(layout_.X(disk.centre.x()), layout_.Y(disk.centre.y()), std::max(0.0, radius - std::max(1.0, Px(1.5))),
+                      radius);
     }
     Gl().End();
   }

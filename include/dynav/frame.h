@@ -18,6 +18,21 @@ struct FrameObstacle {
   std::vector<Vec2> trail;  // earlier centres, oldest first
 };
 
+// What the robot's sensor covered this tick (docs/MODEL.md, "Sensing"):
+// the field of view (a wedge, a circle at 360 degrees), a lidar's beams
+// (the robot to each return) and what the planner got, drawn as rings
+// beside the true disks. The default disk sensor without noise shows none.
+struct FrameSensor {
+  bool shown = false;
+  Vec2 centre = Vec2::Zero();
+  double heading = 0.0;     // radians
+  double half_angle = 0.0;  // radians; pi for a full circle
+  double range = 0.0;
+  std::vector<Vec2> beam_ends;                  // a lidar's returns (or its range), one per beam
+  std::vector<std::uint8_t> beam_foreground;    // per beam: an obstacle's return
+  std::vector<OverlayDisk> estimates;           // the sensed obstacles the planner got
+};
+
 struct FrameSnapshot {
   // Arena and static cells (row-major, y up: static_cells[y * width + x]).
   int width = 100;
@@ -41,6 +56,8 @@ struct FrameSnapshot {
   // The planner's own overlays of this tick (dynav/overlay.h), each named in
   // the legend; the final frame keeps their labels and drops their shapes.
   std::vector<Overlay> overlays;
+  // The sensor of this tick; the final frame shows none.
+  FrameSensor sensor;
 
   // Labels.
   std::string world_name;

@@ -11,6 +11,7 @@
 #include "dynav/planner.h"
 #include "dynav/planning_grid.h"
 #include "dynav/run_record.h"
+#include "dynav/sensor_view.h"
 #include "dynav/world_def.h"
 
 namespace dynav {
@@ -36,6 +37,8 @@ struct TickView {
   const CostLayer* cost = nullptr;
   // Robot then obstacles, for substeps 0..substeps.
   const std::vector<BodySample>* samples = nullptr;
+  // The tick's sensing (dynav/sensor_view.h).
+  const SensorView* sensor = nullptr;
 };
 
 // Watches a run tick by tick (traces, frames). Runs without one pay nothing.
@@ -89,6 +92,12 @@ class Simulation {
   Cell goal() const;
   // This tick's sensed obstacles and planning grid.
   const std::vector<SensedObstacle>& sensed() const;
+  // A lidar's ranges as this tick's planner input gets them (latency
+  // applied; robot.sensor.beams of them, none before the first reading
+  // arrives or for another sensor type).
+  const std::vector<double>& scan() const;
+  // This tick's sensing, for frames (valid until the next Sense()).
+  SensorView sensor_view() const;
   const PlanningGrid& grid() const;
   // The record so far; complete (outcome, iterations) once done().
   const RunRecord& record() const;

@@ -36,12 +36,13 @@ struct ArenaDef {
 
 // The robot's obstacle sensor (docs/MODEL.md, "Sensing"), shared by every
 // planner of the world; a planner's sensing_radius overrides radius.
-enum class SensorType { kDisk, kFov };
+enum class SensorType { kDisk, kFov, kLidar };
 
 struct SensorDef {
   SensorType type = SensorType::kDisk;
-  double radius = 15.0;          // range: an obstacle's disk must come closer than this
-  double fov = 360.0;            // kFov: the cone's full angle, degrees in (0, 360]
+  double radius = 15.0;          // range: an obstacle's disk must come closer than this (kLidar: `range`)
+  double fov = 360.0;            // kFov, kLidar: the cone's full angle, degrees in (0, 360]
+  int beams = 360;               // kLidar: rays spread evenly over fov
   double noise_position = 0.0;   // standard deviation of each sensed coordinate, units
   double noise_velocity = 0.0;   // standard deviation of each velocity component, units per tick
   double dropout = 0.0;          // chance in [0, 1] that a seen obstacle is missed this tick

@@ -76,6 +76,11 @@ class Env(_Base):
                                   this tick; K is the world's obstacle count and
                                   rows past the sensed ones have id -1 (zeros else)
       grid      uint8 (h, w)      [y, x], 1 where the planners see a blocked cell
+      scan      float64 (B,)      only when robot.sensor is a lidar: its B beams'
+                                  ranges as the planner gets them (latency applied;
+                                  the range where nothing returned or before the
+                                  first reading arrives); the obstacles are then its
+                                  estimates, ids its tracks' (unbounded)
     action: (vx, vy), integers in [-max_speed, max_speed] (MultiDiscrete with start).
     reward: dynav.Reward (default +1 reaching the goal, -1 crashing, -0.001 a tick).
     render(): with render_mode="rgb_array", the frame `dynav render` would draw

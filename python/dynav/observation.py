@@ -15,13 +15,21 @@ def single_spaces(core):
     # where -1 marks a padding row (fewer than k obstacles sensed).
     low = np.full((k, 6), -np.inf)
     high = np.full((k, 6), np.inf)
-    low[:, 4], low[:, 5], high[:, 5] = 0.0, -1.0, k - 1
-    observation = Dict({
+    # A lidar's ids are its tracks' (docs/MODEL.md, "The lidar's estimate"),
+    # numbered on as tracks start: unbounded above.
+    beams = core.scan_beams
+    low[:, 4], low[:, 5], high[:, 5] = 0.0, -1.0, (np.inf if beams > 0 else k - 1)
+    spaces = {
         "robot": Box(0, cell_high, shape=(2,), dtype=np.int64),
         "goal": Box(0, cell_high, shape=(2,), dtype=np.int64),
         "obstacles": Box(low, high, shape=(k, 6), dtype=np.float64),
         "grid": Box(0, 1, shape=(h, w), dtype=np.uint8),
-    })
+    }
+    if beams > 0:
+        # One range per beam, in the beams' order (counter-clockwise from
+        # beam 0); the range itself where nothing returned.
+        spaces["scan"] = Box(0.0, core.scan_range, shape=(beams,), dtype=np.float64)
+    observation = Dict(spaces)
     action = MultiDiscrete([2 * v + 1, 2 * v + 1], dtype=np.int64, start=[-v, -v])
     return observation, action
 

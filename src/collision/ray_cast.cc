@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 namespace dynav {
@@ -36,6 +37,56 @@ RayEntry RayBoxEntry(const Vec2& origin, const Vec2& direction, double max_dista
     leave = std::min(leave, s1);
   }
   return enter <= leave ? RayEntry{true, enter} : RayEntry{};
+}
+
+RayEntry RayCellsEntry(const Vec2& origin, const Vec2& direction, double max_distance, const ArenaDef& arena) {
+  if (arena.blocked.empty()) return RayEntry{};
+  const double inf = std::numeric_limits<double>::infinity();
+  const double dx = direction.x(), dy = direction.y();
+  int x = std::clamp(static_cast<int>(std::floor(origin.x())), 0, arena.width - 1);
+  int y = std::clamp(static_cast<int>(std::floor(origin.y())), 0, arena.height - 1);
+  if (arena.IsBlocked(Cell{x, y})) return RayEntry{true, 0.0};
+  const int sx = dx > 0.0 ? 1 : -1, sy = dy > 0.0 ? 1 : -1;
+  // The s at which the ray crosses the next vertical (horizontal) grid
+  // line, written as RayBoxEntry writes a slab's near side.
+  const auto next_x = [&](int cx) { return dx == 0.0 ? inf : ((dx > 0.0 ? cx + 1 : cx) - origin.x()) / dx; };
+  const auto next_y = [&](int cy) { return dy == 0.0 ? inf : ((dy > 0.0 ? cy + 1 : cy) - origin.y()) / dy; };
+  const auto blocked = [&](int cx, int cy) {
+    return cx >= 0 && cy >= 0 && cx < arena.width && cy < arena.height && arena.IsBlocked(Cell{cx, cy});
+  };
+  double tx = next_x(x), ty = next_y(y);
+  for (;;) {
+    const double s = std::min(tx, ty);
+    if (!(s <= max_distance)) return RayEntry{};
+    if (tx == ty) {
+      // Through a corner: the closed cells on both sides are touched too.
+      if (blocked(x + sx, y) || blocked(x, y + sy) || blocked(x + sx, y + sy)) return RayEntry{true, s};
+      x += sx;
+      y += sy;
+      tx = next_x(x);
+      ty = next_y(y);
+    } else if (tx < ty) {
+      x += sx;
+      if (blocked(x, y)) return RayEntry{true, s};
+      tx = next_x(x);
+    } else {
+      y += sy;
+      if (blocked(x, y)) return RayEntry{true, s};
+      ty = next_y(y);
+    }
+    if (x < 0 || y < 0 || x >= arena.width || y >= arena.height) return RayEntry{};
+  }
+}
+
+double RayBorderExit(const Vec2& origin, const Vec2& direction, double width, double height) {
+  double exit = std::numeric_limits<double>::infinity();
+  const double hi[2] = {width, height};
+  for (int axis = 0; axis < 2; ++axis) {
+    const double d = direction[axis];
+    if (d > 0.0) exit = std::min(exit, (hi[axis] - origin[axis]) / d);
+    if (d < 0.0) exit = std::min(exit, (0.0 - origin[axis]) / d);
+  }
+  return std::max(exit, 0.0);
 }
 
 }  // namespace dynav

@@ -1,8 +1,10 @@
-// Rays against disks and axis-aligned boxes: where a ray from a point first
-// enters a shape (the sensor's visibility tests, src/sim/sensor.cc).
+// Rays against disks, axis-aligned boxes, a map's blocked cells and the
+// arena's border: where a ray from a point first enters a shape (the
+// sensors' visibility tests and the lidar's beams, src/sim/).
 #pragma once
 
 #include "dynav/geometry.h"
+#include "dynav/world_def.h"
 
 namespace dynav {
 
@@ -22,5 +24,16 @@ RayEntry RayDiskEntry(const Vec2& origin, const Vec2& direction, const Vec2& cen
 // an edge or through a corner reaches it there.
 RayEntry RayBoxEntry(const Vec2& origin, const Vec2& direction, double max_distance, const Vec2& lo,
                      const Vec2& hi);
+
+// The same ray, from a point of the arena, up to max_distance, against the
+// closed blocked cells of arena: the smallest s at which it reaches one.
+// Walks the cells the ray crosses (Amanatides and Woo), so the cost grows
+// with the distance, not the map; through a grid corner it also meets the
+// two cells beside the corner. Each entry is computed as RayBoxEntry
+// computes it for that cell, so the two agree bit for bit.
+RayEntry RayCellsEntry(const Vec2& origin, const Vec2& direction, double max_distance, const ArenaDef& arena);
+
+// Where the ray from a point of [0, width] x [0, height] leaves it.
+double RayBorderExit(const Vec2& origin, const Vec2& direction, double width, double height);
 
 }  // namespace dynav

@@ -1,6 +1,7 @@
 #include "dynav/frame_recorder.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace dynav {
 
@@ -37,6 +38,28 @@ Vec2 PositionAt(const std::vector<BodySample>& samples, bool is_robot, int id, i
     if (b.substep == before + 1) to = b.position;
   }
   return from + (at - before) * (to - from);
+}
+
+// The frame's picture of the tick's sensing: nothing for the noise-free
+// disk sensor (the paper's), otherwise the field of view, the beams and
+// what the planner got.
+FrameSensor SensorOfFrame(const SensorView& view) {
+  FrameSensor out;
+  if (view.exact) return out;
+  out.shown = true;
+  out.centre = view.centre;
+  out.heading = view.heading;
+  out.half_angle = view.half_angle;
+  out.range = view.range;
+  if (view.ranges != nullptr)
+    for (size_t k = 0; k < view.ranges->size(); ++k) {
+      const double a = view.first_angle + view.spacing * static_cast<double>(k);
+      out.beam_ends.push_back(view.centre + (*view.ranges)[k] * Vec2(std::cos(a), std::sin(a)));
+      out.beam_foreground.push_back((*view.foreground)[k]);
+    }
+  if (view.sensed != nullptr)
+    for (const SensedObstacle& s : *view.sensed) out.estimates.push_back(OverlayDisk{s.position, s.radius});
+  return out;
 }
 
 }  // namespace
@@ -82,6 +105,7 @@ void FrameRecorder::OnTick(const TickView& view) {
   s.frame.robot_position = CellCentre(view.robot_cell);
   s.frame.planned_path = view.plan->path;
   s.frame.overlays = view.plan->diagnostics.overlays;
+  if (view.sensor != nullptr) s.frame.sensor = SensorOfFrame(*view.sensor);
   if (s.every > 0 && view.tick % s.every == 0) s.sink(s.frame);
 
   // Remember the end of this tick for the next tick or the final frame.
@@ -97,6 +121,7 @@ void FrameRecorder::OnRunEnd(const RunRecord& record) {
   s.frame.tick = record.iterations;  // the count the tables print
   s.frame.planned_path.clear();
   for (Overlay& overlay : s.frame.overlays) overlay = Overlay{overlay.label, overlay.kind};
+  s.frame.sensor = FrameSensor{};
   if (!s.last_samples.empty()) {
     // The last tick ends at its end, for a crash at the first contact, and
     // for an invalid command at its start (nothing moved).

@@ -192,6 +192,45 @@ void CorruptReading(const SensorDef& sensor, std::uint64_t run_seed, int tick, s
   seen->resize(kept);
 }
 
+namespace {
+
+// How far a lidar's estimate may move in a tick and still be the same
+// obstacle: the fastest an obstacle of the world moves, plus a unit for the
+// estimate's own error.
+double TrackGate(const WorldDef& world) {
+  double speed = world.obstacles.has_list ? 0.0 : world.obstacles.max_speed;
+  for (const ObstacleSpec& o : world.obstacles.list) speed = std::max(speed, o.velocity.norm());
+  return speed + 1.0;
+}
+
+// The largest obstacle the world may hold (the lidar's clustering allows
+// for its grazing returns).
+double LargestObstacle(const WorldDef& world) {
+  double radius = world.obstacles.has_list ? 0.0 : world.obstacles.radius;
+  for (const ObstacleSpec& o : world.obstacles.list) radius = std::max(radius, o.radius);
+  return radius;
+}
+
+}  // namespace
+
+ObstacleSensor::ObstacleSensor(const WorldDef& world, const PlannerDef& planner)
+    : world_(world), sensor_(EffectiveSensor(world, planner)), tracker_(TrackGate(world)) {}
+
+void ObstacleSensor::Read(std::uint64_t run_seed, int tick, const std::vector<ObstacleState>& truth,
+                          Reading* reading) {
+  reading->tick = tick;
+  reading->ranges.clear();
+  if (sensor_.type == SensorType::kLidar) {
+    CastLidar(pose_, sensor_.beams, world_.arena, truth, &scan_);
+    EstimateDisks(pose_, scan_, LargestObstacle(world_), &disks_);
+    tracker_.Update(tick, disks_, &reading->obstacles);
+    reading->ranges = scan_.ranges;
+  } else {
+    SeeObstacles(sensor_, pose_, world_.arena, truth, &reading->obstacles);
+  }
+  CorruptReading(sensor_, run_seed, tick, &reading->obstacles);
+}
+
 void ObstacleSensor::Sense(std::uint64_t run_seed, int tick, Cell robot_cell, const std::vector<ObstacleState>& truth,
                            std::vector<SensedObstacle>* sensed) {
   // The heading: the last move's direction (a wait keeps it), toward the
@@ -203,23 +242,20 @@ void ObstacleSensor::Sense(std::uint64_t run_seed, int tick, Cell robot_cell, co
     heading_ = AngleOf(Vec2(robot_cell.x - last_cell_.x, robot_cell.y - last_cell_.y));
   }
   last_cell_ = robot_cell;
-  SensorPose pose;
-  pose.centre = CellCentre(robot_cell);
-  pose.heading = heading_;
-  pose.half_angle = sensor_.type == SensorType::kFov ? sensor_.fov * kPi / 360.0 : kPi;
-  pose.range = sensor_.radius;
-  if (sensor_.latency == 0) {
-    SeeObstacles(sensor_, pose, world_.arena, truth, sensed);
-    CorruptReading(sensor_, run_seed, tick, sensed);
-    return;
-  }
-  while (!readings_.empty() && readings_.back().first >= tick) readings_.pop_back();
-  readings_.emplace_back(tick, std::vector<SensedObstacle>());
-  SeeObstacles(sensor_, pose, world_.arena, truth, &readings_.back().second);
-  CorruptReading(sensor_, run_seed, tick, &readings_.back().second);
-  while (readings_.size() > 1 && readings_[1].first <= tick - sensor_.latency) readings_.pop_front();
+  pose_.centre = CellCentre(robot_cell);
+  pose_.heading = heading_;
+  pose_.half_angle = sensor_.type == SensorType::kDisk ? kPi : sensor_.fov * kPi / 360.0;
+  pose_.range = sensor_.radius;
+  while (!readings_.empty() && readings_.back().tick >= tick) readings_.pop_back();
+  readings_.emplace_back();
+  Read(run_seed, tick, truth, &readings_.back());
+  while (readings_.size() > 1 && readings_[1].tick <= tick - sensor_.latency) readings_.pop_front();
   sensed->clear();
-  if (readings_.front().first <= tick - sensor_.latency) *sensed = readings_.front().second;
+  delayed_ranges_.clear();
+  if (readings_.front().tick <= tick - sensor_.latency) {
+    *sensed = readings_.front().obstacles;
+    delayed_ranges_ = readings_.front().ranges;
+  }
 }
 
 }  // namespace dynav

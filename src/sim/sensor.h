@@ -11,22 +11,15 @@
 #include "dynav/sensed_obstacle.h"
 #include "dynav/world_def.h"
 #include "physics/physics_world.h"
+#include "sim/disk_tracker.h"
+#include "sim/lidar_scan.h"
+#include "sim/sensor_pose.h"
 
 namespace dynav {
 
 // The sensor a planner of the world uses: robot.sensor with the planner's
 // range (its sensing_radius; docs/WORLD_FORMAT.md, "Sensing").
 SensorDef EffectiveSensor(const WorldDef& world, const PlannerDef& planner);
-
-// Where the sensor stands and looks: a cone of half-angle half_angle
-// (radians, pi for a full circle) around heading (radians, x axis 0,
-// counter-clockwise) reaching range from centre.
-struct SensorPose {
-  Vec2 centre = Vec2::Zero();
-  double heading = 0.0;
-  double half_angle = 3.141592653589793;
-  double range = 15.0;
-};
 
 // Whether the disk sensor sees obstacle o: its disk comes closer than range
 // to the centre (centre distance minus radius below range).
@@ -52,12 +45,11 @@ void SeeObstacles(const SensorDef& sensor, const SensorPose& pose, const ArenaDe
 void CorruptReading(const SensorDef& sensor, std::uint64_t run_seed, int tick, std::vector<SensedObstacle>* seen);
 
 // One planner's sensor over a run: keeps the heading (the direction of the
-// robot's last move, toward the goal before the first) and the readings
-// that wait out the latency.
+// robot's last move, toward the goal before the first), a lidar's tracks,
+// and the readings that wait out the latency.
 class ObstacleSensor {
  public:
-  ObstacleSensor(const WorldDef& world, const PlannerDef& planner)
-      : world_(world), sensor_(EffectiveSensor(world, planner)) {}
+  ObstacleSensor(const WorldDef& world, const PlannerDef& planner);
 
   // Senses truth at tick for the robot on robot_cell; *sensed receives what
   // the planner gets this tick: the reading of tick - latency, or nothing
@@ -67,14 +59,34 @@ class ObstacleSensor {
 
   const SensorDef& sensor() const { return sensor_; }
   double heading() const { return heading_; }
+  // This tick's pose and, for a lidar, its scan as cast now (before the
+  // latency; what frames draw).
+  const SensorPose& pose() const { return pose_; }
+  const LidarScan& scan() const { return scan_; }
+  // A lidar's ranges as the planner gets them this tick (latency applied;
+  // empty before the first reading arrives, and for other sensors).
+  const std::vector<double>& delayed_ranges() const { return delayed_ranges_; }
 
  private:
+  struct Reading {
+    int tick = 0;
+    std::vector<SensedObstacle> obstacles;
+    std::vector<double> ranges;
+  };
+  // The reading of this tick, before latency.
+  void Read(std::uint64_t run_seed, int tick, const std::vector<ObstacleState>& truth, Reading* reading);
+
   const WorldDef& world_;
   SensorDef sensor_;
   bool started_ = false;
   Cell last_cell_;
   double heading_ = 0.0;
-  std::deque<std::pair<int, std::vector<SensedObstacle>>> readings_;  // by tick, oldest first
+  SensorPose pose_;
+  LidarScan scan_;
+  std::vector<DiskEstimate> disks_;
+  DiskTracker tracker_;
+  std::vector<double> delayed_ranges_;
+  std::deque<Reading> readings_;  // by tick, oldest first
 };
 
 }  // namespace dynav

@@ -153,6 +153,27 @@ int Simulation::tick() const { return state_->tick; }
 const RobotState& Simulation::robot() const { return state_->robot; }
 Cell Simulation::goal() const { return state_->world.robot.goal; }
 const std::vector<SensedObstacle>& Simulation::sensed() const { return state_->sensed; }
+const std::vector<double>& Simulation::scan() const { return state_->sensor.delayed_ranges(); }
+SensorView Simulation::sensor_view() const {
+  const ObstacleSensor& sensor = state_->sensor;
+  SensorView view;
+  const SensorDef& def = sensor.sensor();
+  view.type = def.type;
+  view.exact = def.type == SensorType::kDisk && def.noise_position == 0.0 && def.noise_velocity == 0.0 &&
+               def.dropout == 0.0 && def.latency == 0;
+  view.centre = sensor.pose().centre;
+  view.heading = sensor.pose().heading;
+  view.half_angle = sensor.pose().half_angle;
+  view.range = sensor.pose().range;
+  if (view.type == SensorType::kLidar) {
+    view.first_angle = sensor.scan().first_angle;
+    view.spacing = sensor.scan().spacing;
+    view.ranges = &sensor.scan().ranges;
+    view.foreground = &sensor.scan().foreground;
+  }
+  view.sensed = &state_->sensed;
+  return view;
+}
 const PlanningGrid& Simulation::grid() const { return state_->grid; }
 const RunRecord& Simulation::record() const { return state_->record; }
 const Model& Simulation::model() const { return *state_->model; }
@@ -297,6 +318,8 @@ RunRecord SimulateRun(std::shared_ptr<const Model> model, const PlannerDef& plan
       view.grid = &sim.grid();
       view.cost = &cost;
       view.samples = &samples;
+      const SensorView sensor = sim.sensor_view();
+      view.sensor = &sensor;
       observer->OnTick(view);
     }
     sim.Sense();

@@ -191,6 +191,7 @@ void ValidateWorld(const WorldDef& world) {
   check.Int("robot.sensor.type", static_cast<int>(sensor.type), 0, static_cast<int>(kSensorTypes.size()) - 1);
   check.Real("robot.sensor.radius", sensor.radius, 0, true);
   check.Real("robot.sensor.fov", sensor.fov, 0, true, 360);
+  check.Int("robot.sensor.beams", sensor.beams, 1, kMaxLidarBeams);
   check.Real("robot.sensor.noise.position", sensor.noise_position, 0, false);
   check.Real("robot.sensor.noise.velocity", sensor.noise_velocity, 0, false);
   check.Real("robot.sensor.dropout", sensor.dropout, 0, false, 1);

@@ -15,12 +15,15 @@ inline const std::vector<std::string> kTopLevelKeys = {"name",  "seed",    "runs
 inline const std::vector<std::string> kArenaKeys = {"width", "height", "map"};
 inline const std::vector<std::string> kRobotKeys = {"start", "goal", "max_speed", "radius", "goal_tolerance",
                                                     "sensor"};
-inline const std::vector<std::string> kSensorKeys = {"type", "radius", "fov", "noise", "dropout", "latency"};
-// Keys of robot.sensor that only a type reads: errors beside another type.
-inline const std::vector<std::string> kFovSensorKeys = {"fov"};
+inline const std::vector<std::string> kSensorKeys = {"type",  "radius", "range",   "fov",
+                                                     "beams", "noise",  "dropout", "latency"};
+// Keys of robot.sensor that only some types read: errors beside another
+// type. A lidar's range is `range`, the other types' `radius`.
+inline const std::vector<std::string> kFovSensorKeys = {"fov"};      // fov, lidar
+inline const std::vector<std::string> kLidarSensorKeys = {"range", "beams"};
 inline const std::vector<std::string> kSensorNoiseKeys = {"position", "velocity"};
 // The values of robot.sensor.type, in SensorType's order.
-inline const std::vector<std::string> kSensorTypes = {"disk", "fov"};
+inline const std::vector<std::string> kSensorTypes = {"disk", "fov", "lidar"};
 inline const std::vector<std::string> kObstaclesKeys = {"count",           "radius", "max_speed", "speed",
                                                         "spawn_clearance", "list"};
 // Keys of obstacles that only random obstacles read: errors beside `list`.

@@ -15,6 +15,7 @@ constexpr int kMaxTicks = 1'000'000;
 constexpr int kMaxSubsteps = 64;
 constexpr int kMaxRobotSpeed = 10;         // cells per tick along each axis
 constexpr int kMaxSensorLatency = 1000;    // ticks
+constexpr int kMaxLidarBeams = 4096;       // a lidar's rays per tick
 constexpr int kMaxObstacleCount = 100'000;
 // A world's seed: the range of --seed (a signed 64-bit integer's).
 constexpr long long kMaxSeed = 9'223'372'036'854'775'807;

@@ -130,13 +130,20 @@ void ReadSensor(const Value& value, SensorDef* sensor) {
   const Mapping map = value.AsMapping();
   map.AllowOnly(kSensorKeys);
   if (const auto v = map.Get("type")) sensor->type = static_cast<SensorType>(v->AsWordIndex(kSensorTypes));
-  if (sensor->type != SensorType::kFov)
-    for (const std::string& key : kFovSensorKeys)
-      if (map.Has(key))
-        map.FailKey(key, "robot.sensor." + key + " applies to type fov only, and the sensor has type " +
-                             kSensorTypes[static_cast<size_t>(sensor->type)]);
-  if (const auto v = map.Get("radius")) sensor->radius = v->AsDouble(Range::Positive());
+  const std::string type = kSensorTypes[static_cast<size_t>(sensor->type)];
+  const bool lidar = sensor->type == SensorType::kLidar;
+  const auto refuse = [&](const std::vector<std::string>& keys, bool applies, const std::string& types) {
+    for (const std::string& key : keys)
+      if (!applies && map.Has(key))
+        map.FailKey(key, "robot.sensor." + key + " applies to type " + types + ", and the sensor has type " + type);
+  };
+  refuse(kFovSensorKeys, sensor->type != SensorType::kDisk, "fov or lidar only");
+  refuse(kLidarSensorKeys, lidar, "lidar only");
+  if (lidar && map.Has("radius"))
+    map.FailKey("radius", "a lidar's range is robot.sensor.range, not robot.sensor.radius");
+  if (const auto v = map.Get(lidar ? "range" : "radius")) sensor->radius = v->AsDouble(Range::Positive());
   if (const auto v = map.Get("fov")) sensor->fov = v->AsDouble(Range::LeftOpen(0, 360));
+  if (const auto v = map.Get("beams")) sensor->beams = v->AsInt(1, kMaxLidarBeams);
   if (const auto v = map.Get("noise")) ReadSensorNoise(*v, sensor);
   if (const auto v = map.Get("dropout")) sensor->dropout = v->AsDouble(Range::Closed(0, 1));
   if (const auto v = map.Get("latency")) sensor->latency = v->AsInt(0, kMaxSensorLatency);

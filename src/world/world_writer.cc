@@ -109,8 +109,10 @@ std::vector<WorldField> WorldFields(const WorldDef& w) {
   f.Add({"robot", "goal_tolerance"}, Number(w.robot.EffectiveGoalTolerance()));
   const SensorDef& sensor = w.robot.sensor;
   f.Add({"robot", "sensor", "type"}, kSensorTypes.at(static_cast<size_t>(sensor.type)));
-  f.Add({"robot", "sensor", "radius"}, Number(sensor.radius));
-  if (sensor.type == SensorType::kFov) f.Add({"robot", "sensor", "fov"}, Number(sensor.fov));
+  const bool lidar = sensor.type == SensorType::kLidar;
+  f.Add({"robot", "sensor", lidar ? "range" : "radius"}, Number(sensor.radius));
+  if (sensor.type != SensorType::kDisk) f.Add({"robot", "sensor", "fov"}, Number(sensor.fov));
+  if (lidar) f.Add({"robot", "sensor", "beams"}, std::to_string(sensor.beams));
   f.Add({"robot", "sensor", "noise", "position"}, Number(sensor.noise_position));
   f.Add({"robot", "sensor", "noise", "velocity"}, Number(sensor.noise_velocity));
   f.Add({"robot", "sensor", "dropout"}, Number(sensor.dropout));

@@ -1,2 +1,2 @@
-# expect: :2:30: error: robot.sensor.fov applies to type fov only, and the sensor has type disk
+# expect: :2:30: error: robot.sensor.fov applies to type fov or lidar only, and the sensor has type disk
 robot: {sensor: {radius: 10, fov: 90}}
