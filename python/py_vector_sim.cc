@@ -26,7 +26,8 @@ struct Outputs {
     goal = Make<std::int64_t>({2});
     obstacles = Make<double>({v.max_obstacles(), VectorSim::kObstacleColumns});
     grid = Make<std::uint8_t>({v.height(), v.width()});
-    if (v.scan_beams() > 0) scan = Make<double>({v.scan_beams()});
+    has_scan = v.scan_beams() > 0;
+    if (has_scan) scan = Make<double>({v.scan_beams()});
   }
   template <typename T>
   py::array_t<T> Make(std::vector<py::ssize_t> shape) const {
@@ -35,7 +36,7 @@ struct Outputs {
   }
   ObservationBuffers Buffers() {
     return {robot.mutable_data(), goal.mutable_data(), obstacles.mutable_data(), grid.mutable_data(),
-            scan ? scan.mutable_data() : nullptr};
+            has_scan ? scan.mutable_data() : nullptr};
   }
   py::dict Dict() const {
     py::dict d;
@@ -43,7 +44,7 @@ struct Outputs {
     d["goal"] = goal;
     d["obstacles"] = obstacles;
     d["grid"] = grid;
-    if (scan) d["scan"] = scan;
+    if (has_scan) d["scan"] = scan;
     return d;
   }
   py::ssize_t n;
@@ -51,7 +52,8 @@ struct Outputs {
   py::array_t<std::int64_t> robot, goal;
   py::array_t<double> obstacles;
   py::array_t<std::uint8_t> grid;
-  py::array_t<double> scan;  // a lidar's ranges; none for other sensors
+  bool has_scan = false;
+  py::array_t<double> scan;  // a lidar's ranges; only when has_scan
 };
 
 // The batch of actions as int64 (N, 2), checked: integers (or integral

@@ -51,16 +51,16 @@ std::vector<std::pair<LegendEntry, std::string>> LegendOf(const FrameSnapshot& f
   std::vector<std::pair<LegendEntry, std::string>> legend;
   for (const LegendEntry& entry : kCommonLegend)
     legend.emplace_back(entry, final_frame && entry.final_label != nullptr ? entry.final_label : entry.label);
-  if (frame.sensor.shown) {
-    legend.emplace_back(LegendEntry{Swatch::kShade, kFieldOfViewColour, ""}, "field of view");
-    if (!frame.sensor.beam_ends.empty()) {
-      legend.emplace_back(LegendEntry{Swatch::kLine, kBeamColour, ""}, "lidar beam");
-      legend.emplace_back(LegendEntry{Swatch::kLine, kBeamHitColour, ""}, "beam on obstacle");
-    }
-    legend.emplace_back(LegendEntry{Swatch::kOutline, kEstimateColour, ""}, "sensed (estimate)");
-  }
   for (const Overlay& overlay : frame.overlays)
     legend.emplace_back(LegendEntry{OverlaySwatch(overlay.kind), OverlayColour(frame, overlay), ""}, overlay.label);
+  // The sensor's, short: the line has no room to spare (beams that hit an
+  // obstacle are orange, docs/MODEL.md).
+  if (frame.sensor.shown) {
+    legend.emplace_back(LegendEntry{Swatch::kShade, kFieldOfViewColour, ""}, "view");
+    if (!frame.sensor.beam_ends.empty())
+      legend.emplace_back(LegendEntry{Swatch::kLine, BlendOver(kBeamColour, kBackgroundColour), ""}, "beams");
+    legend.emplace_back(LegendEntry{Swatch::kOutline, kEstimateColour, ""}, "sensed");
+  }
   return legend;
 }
 

@@ -350,8 +350,8 @@ class FigurePainter {
     Gl().Begin(GL_QUADS);
     for (const OverlayDisk& disk : frame_.sensor.estimates) {
       const double radius = std::max(disk.radius * layout_.cell_px, 1.0);
-      AnnulusVertices(layout_.X(disk.centre.x()), layout_.Y(disk.centre.y()), std::max(0.0, radius - std::max(1.0, Px(1.5))),
-                      radius);
+      const double half = std::max(1.0, Px(1.25));
+      AnnulusVertices(layout_.X(disk.centre.x()), layout_.Y(disk.centre.y()), std::max(0.0, radius - half), radius + half);
     }
     Gl().End();
   }

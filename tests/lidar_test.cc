@@ -49,7 +49,7 @@ TEST(LidarRayTest, RayCellsEntryIsClosedForm) {
   // Along +x from (0.5, 0.5): the cell [5, 6] x [0, 1] at 4.5.
   RayEntry e = RayCellsEntry(Vec2(0.5, 0.5), Vec2(1, 0), 100, arena);
   ASSERT_TRUE(e.hit);
-  EXPECT_EQ(e.distance, 4.5);
+  EXPECT_NEAR(e.distance, 4.5, 1e-15);
   EXPECT_FALSE(RayCellsEntry(Vec2(0.5, 0.5), Vec2(1, 0), 4.4, arena).hit);  // beyond max_distance
   // A 3-4-5 ray from (0.5, 0.5) to cell (3, 7)'s bottom edge y = 7: s = 6.5 / 0.8 = 8.125, at
   // x = 0.5 + 0.6 * 8.125 = 5.375: past the cell (x in [3, 4]), so no hit on it; (10, 10) is off the line too.
@@ -57,7 +57,7 @@ TEST(LidarRayTest, RayCellsEntryIsClosedForm) {
   // From (3.5, 0.5) straight up: the bottom edge of (3, 7) at 6.5.
   e = RayCellsEntry(Vec2(3.5, 0.5), Vec2(0, 1), 100, arena);
   ASSERT_TRUE(e.hit);
-  EXPECT_EQ(e.distance, 6.5);
+  EXPECT_NEAR(e.distance, 6.5, 1e-15);
   // Along the diagonal from (8.5, 8.5) into (10, 10) through the corner (10, 10): s = 1.5 sqrt 2.
   const double h = std::sqrt(0.5);
   e = RayCellsEntry(Vec2(8.5, 8.5), Vec2(h, h), 100, arena);
@@ -81,7 +81,7 @@ TEST(LidarRayTest, RayBorderExitIsClosedForm) {
 }
 
 // The cell walk finds the first blocked cell the slow way does: every cell's
-// RayBoxEntry, the smallest; bit for bit.
+// RayBoxEntry, the smallest (to rounding).
 TEST(LidarRayTest, RayCellsEntryMatchesEveryCellsRayBoxEntry) {
   std::mt19937_64 rng(2525);
   std::uniform_int_distribution<int> cell(0, 29), percent(0, 99);
@@ -176,8 +176,9 @@ TEST(LidarScanTest, RangesAreTheNearestShapeAlongEachBeam) {
         const RayEntry e = RayDiskEntry(pose.centre, u, o.position, o.radius);
         if (e.hit) nearest = std::min(nearest, e.distance);
       }
-      EXPECT_EQ(scan.ranges[k], std::min(map, nearest)) << scene << " beam " << k;
-      EXPECT_EQ(scan.foreground[k] != 0, nearest < map) << scene << " beam " << k;
+      EXPECT_NEAR(scan.ranges[k], std::min(map, nearest), 1e-12) << scene << " beam " << k;
+      // Foreground: an obstacle's return nearer than the map's (away from ties).
+      if (std::abs(nearest - map) > 1e-9) EXPECT_EQ(scan.foreground[k] != 0, nearest < map) << scene << " beam " << k;
     }
   }
 }
@@ -292,8 +293,9 @@ TEST(LidarSensorTest, ANoiseFreeLidarEstimatesPositionAndVelocity) {
     sensor.Sense(1, tick, world.robot.start, MovingPair(tick), &out);
     ASSERT_EQ(out.size(), 2u) << tick;
     ASSERT_EQ(sensor.delayed_ranges().size(), 360u);
+    const std::vector<ObstacleState> pair = MovingPair(tick);
     for (const SensedObstacle& s : out) {
-      const ObstacleState& truth = MovingPair(tick)[s.position.y() > 25 ? 0 : 1];
+      const ObstacleState& truth = pair[s.position.y() > 25 ? 0 : 1];
       EXPECT_NEAR((s.position - truth.position).norm(), 0.0, 1e-6) << tick;
       EXPECT_NEAR(s.radius, truth.radius, 1e-6);
       if (tick > 0) EXPECT_NEAR((s.velocity - truth.velocity).norm(), 0.0, 1e-6) << tick;

@@ -51,8 +51,8 @@ inline constexpr Rgba kRepulsionColour{0, 200, 0, 90};        // B's shaded cell
 inline constexpr Rgba kPlannedPathColour{120, 180, 255, 255}; // dashed plan
 inline constexpr Rgba kPredictedColour{227, 119, 194, 255};   // C's predicted obstacle paths
 inline constexpr Rgba kFieldOfViewColour{255, 200, 40, 45};    // the sensor's cone or circle
-inline constexpr Rgba kBeamColour{170, 170, 170, 255};         // a lidar beam to the map or its range
-inline constexpr Rgba kBeamHitColour{255, 127, 14, 255};       // a lidar beam to an obstacle
+inline constexpr Rgba kBeamColour{120, 120, 120, 90};          // a lidar beam to the map or its range
+inline constexpr Rgba kBeamHitColour{255, 127, 14, 200};       // a lidar beam to an obstacle
 inline constexpr Rgba kEstimateColour{0, 128, 128, 255};       // ring: what the planner sensed
 
 // The colours of a planner's overlays (dynav/overlay.h): the n-th overlay of

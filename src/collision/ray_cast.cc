@@ -48,7 +48,8 @@ RayEntry RayCellsEntry(const Vec2& origin, const Vec2& direction, double max_dis
   if (arena.IsBlocked(Cell{x, y})) return RayEntry{true, 0.0};
   const int sx = dx > 0.0 ? 1 : -1, sy = dy > 0.0 ? 1 : -1;
   // The s at which the ray crosses the next vertical (horizontal) grid
-  // line, written as RayBoxEntry writes a slab's near side.
+  // line, divided as RayBoxEntry divides a slab's near side, so that a
+  // corner is a tie exactly when RayBoxEntry finds one.
   const auto next_x = [&](int cx) { return dx == 0.0 ? inf : ((dx > 0.0 ? cx + 1 : cx) - origin.x()) / dx; };
   const auto next_y = [&](int cy) { return dy == 0.0 ? inf : ((dy > 0.0 ? cy + 1 : cy) - origin.y()) / dy; };
   const auto blocked = [&](int cx, int cy) {

@@ -30,7 +30,8 @@ RayEntry RayBoxEntry(const Vec2& origin, const Vec2& direction, double max_dista
 // Walks the cells the ray crosses (Amanatides and Woo), so the cost grows
 // with the distance, not the map; through a grid corner it also meets the
 // two cells beside the corner. Each entry is computed as RayBoxEntry
-// computes it for that cell, so the two agree bit for bit.
+// computes it for that cell, so the two agree bit for bit. (The lidar
+// casts the other way round, cells over beams: src/sim/lidar_scan.cc.)
 RayEntry RayCellsEntry(const Vec2& origin, const Vec2& direction, double max_distance, const ArenaDef& arena);
 
 // Where the ray from a point of [0, width] x [0, height] leaves it.

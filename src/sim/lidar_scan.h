@@ -25,6 +25,16 @@ struct LidarScan {
   std::vector<double> ranges;
   std::vector<std::uint8_t> foreground;
   std::vector<int> hit;
+  // The beams' unit directions, and those of the last few headings (the
+  // trigonometry was a fifth of a scan's cost).
+  std::vector<Vec2> directions;
+  struct Directions {
+    double first_angle = 0.0;
+    double spacing = 0.0;
+    std::vector<Vec2> directions;
+  };
+  std::vector<Directions> direction_cache;  // the last few headings'
+  std::vector<double> map_ranges;  // scratch: the map's own range per beam
 
   int beams() const { return static_cast<int>(ranges.size()); }
   double Angle(int beam) const { return first_angle + spacing * beam; }

@@ -1,2 +1,2 @@
-# expect: :2:24: error: robot.sensor.type: unknown value 'lidar' (expected one of: disk, fov)
-robot: {sensor: {type: lidar}}
+# expect: :2:24: error: robot.sensor.type: unknown value 'sonar' (expected one of: disk, fov, lidar)
+robot: {sensor: {type: sonar}}
