@@ -21,12 +21,15 @@ inline const std::vector<std::string> kRobotKeys = {"start",     "goal",      "m
 inline const std::vector<std::string> kRobotModels = {"grid", "holonomic", "unicycle"};
 inline const std::vector<std::string> kContinuousRobotKeys = {"max_accel"};
 inline const std::vector<std::string> kUnicycleRobotKeys = {"max_omega", "max_alpha", "heading"};
-inline const std::vector<std::string> kSensorKeys = {"type", "radius", "fov", "noise", "dropout", "latency"};
-// Keys of robot.sensor that only a type reads: errors beside another type.
-inline const std::vector<std::string> kFovSensorKeys = {"fov"};
+inline const std::vector<std::string> kSensorKeys = {"type",  "radius", "range",   "fov",
+                                                     "beams", "noise",  "dropout", "latency"};
+// Keys of robot.sensor that only some types read: errors beside another
+// type. A lidar's range is `range`, the other types' `radius`.
+inline const std::vector<std::string> kFovSensorKeys = {"fov"};      // fov, lidar
+inline const std::vector<std::string> kLidarSensorKeys = {"range", "beams"};
 inline const std::vector<std::string> kSensorNoiseKeys = {"position", "velocity"};
 // The values of robot.sensor.type, in SensorType's order.
-inline const std::vector<std::string> kSensorTypes = {"disk", "fov"};
+inline const std::vector<std::string> kSensorTypes = {"disk", "fov", "lidar"};
 inline const std::vector<std::string> kObstaclesKeys = {"count", "radius", "max_speed", "speed", "spawn_clearance",
                                                         "list",  "behaviour", "crowd"};
 // The values of obstacles.behaviour, in ObstacleBehaviour's order.

@@ -22,6 +22,7 @@ constexpr double kMaxRobotAccel = 20.0;
 constexpr double kMaxRobotOmega = 3.141592653589793;
 constexpr double kMaxRobotAlpha = 6.283185307179586;
 constexpr int kMaxSensorLatency = 1000;    // ticks
+constexpr int kMaxLidarBeams = 4096;       // a lidar's rays per tick
 constexpr int kMaxObstacleCount = 100'000;
 // A world's seed: the range of --seed (a signed 64-bit integer's).
 constexpr long long kMaxSeed = 9'223'372'036'854'775'807;
