@@ -58,7 +58,8 @@ def main():
            "worlds/sensing/; every cell keeps the world's seed, so each planner of a world",
            "meets the same %s runs in every cell). Crash rates with 95 %% Wilson" % runs,
            "intervals; O plans against the true future and ignores the sensor, so its",
-           "line is flat. The sensor models are docs/MODEL.md's, \"Sensing\".", ""]
+           "line is flat; where A and B both crash in every run, B's line hides A's.",
+           "The sensor models are docs/MODEL.md's, \"Sensing\".", ""]
     for world, title in WORLDS:
         # A sweep not (yet) run is left out of the figure and the table.
         sweeps = {name: read_sweep(os.path.join(out, "%s-%s" % (world, name), "sweep.csv"), key)
@@ -77,7 +78,7 @@ def main():
                 hi = [float(rows[(v, planner)]["crash_hi"]) - y for v, y in zip(values, ys)]
                 ax.errorbar(xs, ys, yerr=[lo, hi], marker="o", capsize=3, label=planner,
                             linestyle="--" if planner == "O" else "-")
-            ax.set_xlabel(label)
+            ax.set_xlabel(label + HELD[world][name])
             ax.set_xticks(xs)
             ax.grid(alpha=0.3)
         axes[0].set_ylabel("crash rate")

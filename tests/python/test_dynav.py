@@ -86,6 +86,9 @@ def test_a_python_planner_through_run_equals_stepping_by_hand():
 
 
 TABLE1_WORLDS = sorted(glob.glob(os.path.join(ROOT, "worlds", "**", "table1*.yaml"), recursive=True))
+# What each robot model says of the move (3, 3) at max_speed 1; the grid's otherwise.
+OVER_LIMIT = {"table1-holonomic.yaml": "commanded speed 4.242640687119285 above max_speed 1",
+              "table1-unicycle.yaml": "commanded an integer move, not a (speed, omega) twist, for a unicycle"}
 
 
 @pytest.mark.parametrize("path", TABLE1_WORLDS, ids=os.path.basename)
@@ -99,8 +102,8 @@ def test_an_over_limit_move_through_run_ends_every_run_invalid(path):
         assert (row["outcome"], row["crashed"], row["moves"], row["distance"], row["ticks"],
                 row["iterations"], row["hit"], row["spl"], row["ticks_to_goal"]) == \
             ("invalid", 0, 0, 0.0, 1, 1, None, 0.0, -1), row
-        assert row["message"] == ("planner '<lambda>' at run %d, tick 0 commanded (3, 3), outside the "
-                                  "robot's max_speed 1; the run ends invalid" % run)
+        what = OVER_LIMIT.get(os.path.basename(path), "commanded (3, 3), outside the robot's max_speed 1")
+        assert row["message"] == "planner '<lambda>' at run %d, tick 0 %s; the run ends invalid" % (run, what)
 
 
 def test_an_over_limit_move_after_honest_ones_keeps_their_moves():
