@@ -83,6 +83,11 @@ void FillRect(int x0, int y0, int x1, int y1, Rgba colour, Image* image) {
 
 // Draws the swatch into the box [x, x + side) x [top, top + side); lines are
 // twice as wide. Returns the swatch's width.
+// The width DrawSwatch takes: lines are twice as long as the rest.
+int SwatchWidth(Swatch swatch, int side) {
+  return swatch == Swatch::kLine || swatch == Swatch::kDashedLine ? 2 * side : side;
+}
+
 int DrawSwatch(Swatch swatch, Rgba colour, int x, int top, int side, Image* image) {
   const int thick = std::max(2, side / 4);
   const int mid = top + side / 2;
@@ -119,6 +124,32 @@ int DrawSwatch(Swatch swatch, Rgba colour, int x, int top, int side, Image* imag
       break;
   }
   return side;
+}
+
+int LegendSwatchSide(const FrameLayout& layout) { return std::max(5, layout.legend_font_px * 3 / 4); }
+
+// Where each legend entry starts: left to right, and on the next line where
+// an entry would pass the right edge (a lidar's or a crowd's frame lists more
+// than one line holds).
+struct LegendSpot {
+  int line;
+  int x;
+};
+std::vector<LegendSpot> PlaceLegend(const std::vector<std::pair<LegendEntry, std::string>>& entries,
+                                    const FrameLayout& layout, TextDrawer* legend) {
+  const int left = layout.padding * 2;
+  const int right = layout.size - layout.padding * 2;
+  const int side = LegendSwatchSide(layout);
+  const int swatch_gap = std::max(2, side / 2);
+  std::vector<LegendSpot> spots;
+  int line = 0, x = left;
+  for (const auto& [entry, label] : entries) {
+    const int width = SwatchWidth(entry.swatch, side) + swatch_gap + legend->Measure(label);
+    if (x > left && x + width > right) ++line, x = left;
+    spots.push_back({line, x});
+    x += width + side;
+  }
+  return spots;
 }
 
 }  // namespace
@@ -170,16 +201,24 @@ void DrawLabels(const FrameSnapshot& frame, const FrameLayout& layout, TextDrawe
   title->Draw(outcome, std::max(x, right - title->Measure(outcome)), title_baseline,
               OutcomeColour(outcome), image);
 
-  // Second line: the legend.
-  const int legend_baseline =
+  // Then the legend, on as many lines as LegendLines counts.
+  const int first_baseline =
       title_baseline + (title->line_height() - title->ascender()) + layout.padding + legend->ascender();
-  const int side = std::max(5, layout.legend_font_px * 3 / 4);
+  const int side = LegendSwatchSide(layout);
   const int swatch_gap = std::max(2, side / 2);
-  x = left;
-  for (const auto& [entry, label] : LegendOf(frame)) {
-    x += DrawSwatch(entry.swatch, entry.colour, x, legend_baseline - side, side, image);
-    x = legend->Draw(label, x + swatch_gap, legend_baseline, kTextColour, image) + side;
+  const auto legend_entries = LegendOf(frame);
+  const std::vector<LegendSpot> spots = PlaceLegend(legend_entries, layout, legend);
+  for (size_t i = 0; i < legend_entries.size(); ++i) {
+    const auto& [entry, label] = legend_entries[i];
+    const int baseline = first_baseline + spots[i].line * (legend->line_height() + layout.padding / 2);
+    const int x_label = spots[i].x + DrawSwatch(entry.swatch, entry.colour, spots[i].x, baseline - side, side, image);
+    legend->Draw(label, x_label + swatch_gap, baseline, kTextColour, image);
   }
+}
+
+int LegendLines(const FrameSnapshot& frame, const FrameLayout& layout, TextDrawer* legend) {
+  const std::vector<LegendSpot> spots = PlaceLegend(LegendOf(frame), layout, legend);
+  return spots.empty() ? 1 : spots.back().line + 1;
 }
 
 std::vector<std::string> FrameLegend(const FrameSnapshot& frame) {

@@ -17,6 +17,10 @@ Rgba OutcomeColour(const std::string& outcome);
 // the n-th colour of its kind's list (dynav/render.h), cycling.
 Rgba OverlayColour(const FrameSnapshot& frame, const Overlay& overlay);
 
+// How many lines the frame's legend takes in layout's width: the layout's
+// legend_lines for that frame (LayOutFrame).
+int LegendLines(const FrameSnapshot& frame, const FrameLayout& layout, TextDrawer* legend);
+
 void DrawLabels(const FrameSnapshot& frame, const FrameLayout& layout, TextDrawer* title,
                 TextDrawer* legend, Image* image);
 

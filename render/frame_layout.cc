@@ -5,15 +5,18 @@
 
 namespace dynav {
 
-FrameLayout LayOutFrame(int size, int arena_width, int arena_height) {
+FrameLayout LayOutFrame(int size, int arena_width, int arena_height, int legend_lines) {
   FrameLayout layout;
   layout.size = size;
   layout.unit_px = size / 800.0;
   layout.title_font_px = std::max(8, static_cast<int>(std::lround(18 * layout.unit_px)));
   layout.legend_font_px = std::max(7, static_cast<int>(std::lround(14 * layout.unit_px)));
-  // Two text lines with padding; the font's line height is about 1.2 em.
+  // The title and the legend's lines with padding; the font's line height
+  // is about 1.2 em.
   layout.padding = std::max(2, static_cast<int>(std::lround(8 * layout.unit_px)));
-  layout.strip_height = layout.padding * 3 + (layout.title_font_px + layout.legend_font_px) * 6 / 5;
+  const int lines = std::max(1, legend_lines);
+  layout.strip_height = layout.padding * 3 + (lines - 1) * layout.padding / 2 +
+                        (layout.title_font_px + layout.legend_font_px * lines) * 6 / 5;
   layout.wall_px = std::max(2, static_cast<int>(std::lround(3 * layout.unit_px)));
 
   const int margin = std::max(layout.wall_px + 2, static_cast<int>(std::lround(16 * layout.unit_px)));

@@ -26,7 +26,8 @@ struct FrameLayout {
   double Y(double arena_y) const { return origin_y + arena_y * cell_px; }
 };
 
-FrameLayout LayOutFrame(int size, int arena_width, int arena_height);
+// legend_lines: the legend's lines in the label strip (LegendLines).
+FrameLayout LayOutFrame(int size, int arena_width, int arena_height, int legend_lines = 1);
 
 // The image pixel (top row first) that holds GL point (x, y).
 Pixel ImagePixel(const FrameLayout& layout, double gl_x, double gl_y);

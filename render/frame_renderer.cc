@@ -309,10 +309,14 @@ class FigurePainter {
   }
 
   // The sensor's cone (a circle at 360 degrees), translucent, clipped to
-  // nothing: it may reach past the border.
+  // the arena: the sensor sees nothing past the border.
   void PaintFieldOfView() const {
     const FrameSensor& sensor = frame_.sensor;
     if (!sensor.shown) return;
+    Gl().Enable(GL_SCISSOR_TEST);
+    Gl().Scissor(static_cast<GLint>(std::floor(layout_.X(0))), static_cast<GLint>(std::floor(layout_.Y(0))),
+                 static_cast<GLsizei>(std::ceil(layout_.arena_width_px)),
+                 static_cast<GLsizei>(std::ceil(layout_.arena_height_px)));
     const double r = sensor.range * layout_.cell_px;
     const double cx = layout_.X(sensor.centre.x()), cy = layout_.Y(sensor.centre.y());
     const int steps = std::max(8, static_cast<int>(std::ceil(sensor.half_angle * 32)));
@@ -326,6 +330,7 @@ class FigurePainter {
       Gl().Vertex2d(cx + r * std::cos(a1), cy + r * std::sin(a1));
     }
     Gl().End();
+    Gl().Disable(GL_SCISSOR_TEST);
   }
 
   // A lidar's beams, thin, from the robot to each return: grey to the map
@@ -393,8 +398,14 @@ class FrameRenderer::Impl {
         title_(kLabelFontPath, LayOutFrame(size, 1, 1).title_font_px),
         legend_(kLabelFontPath, LayOutFrame(size, 1, 1).legend_font_px) {}
 
+  // The frame's layout, its label strip as tall as its legend needs.
+  FrameLayout LayoutOf(const FrameSnapshot& frame) {
+    const FrameLayout one_line = LayOutFrame(size_, frame.width, frame.height);
+    return LayOutFrame(size_, frame.width, frame.height, LegendLines(frame, one_line, &legend_));
+  }
+
   void Render(const FrameSnapshot& frame, Image* image) {
-    const FrameLayout layout = LayOutFrame(size_, frame.width, frame.height);
+    const FrameLayout layout = LayoutOf(frame);
     context_.MakeCurrent();
     FigurePainter(frame, layout).Paint();
     image->width = size_;
@@ -434,7 +445,7 @@ Image FrameRenderer::Render(const FrameSnapshot& frame) {
 void FrameRenderer::Render(const FrameSnapshot& frame, Image* image) { impl_->Render(frame, image); }
 
 Pixel FrameRenderer::PixelAt(const FrameSnapshot& frame, const Vec2& p) const {
-  const FrameLayout layout = LayOutFrame(impl_->size(), frame.width, frame.height);
+  const FrameLayout layout = impl_->LayoutOf(frame);
   return ImagePixel(layout, layout.X(p.x()), layout.Y(p.y()));
 }
 

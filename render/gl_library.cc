@@ -48,6 +48,7 @@ GlLibrary Load() {
   Resolve(handle, library, "glLoadIdentity", &gl.LoadIdentity);
   Resolve(handle, library, "glOrtho", &gl.Ortho);
   Resolve(handle, library, "glViewport", &gl.Viewport);
+  Resolve(handle, library, "glScissor", &gl.Scissor);
   Resolve(handle, library, "glShadeModel", &gl.ShadeModel);
   Resolve(handle, library, "glClearColor", &gl.ClearColor);
   Resolve(handle, library, "glClear", &gl.Clear);

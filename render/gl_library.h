@@ -28,6 +28,7 @@ struct GlLibrary {
   decltype(&::glLoadIdentity) LoadIdentity;
   decltype(&::glOrtho) Ortho;
   decltype(&::glViewport) Viewport;
+  decltype(&::glScissor) Scissor;
   decltype(&::glShadeModel) ShadeModel;
   decltype(&::glClearColor) ClearColor;
   decltype(&::glClear) Clear;

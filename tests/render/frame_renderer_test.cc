@@ -201,6 +201,26 @@ TEST(FrameRendererTest, OverlaysOfEachKindAreDrawnInTheirColours) {
   EXPECT_EQ(FrameLegend(frame).back(), "line");
 }
 
+// A legend longer than the image is wide (a lidar's frame, many overlays)
+// goes on as many lines as it needs, and the arena moves down to make room;
+// before, the entries past the right edge were cut off.
+TEST(FrameRendererTest, ALegendTooLongForOneLineWrapsAndTheArenaMakesRoom) {
+  FrameRenderer renderer(800);
+  const FrameSnapshot one = KnownFrame();
+  FrameSnapshot many = KnownFrame();
+  for (int i = 0; i < 12; ++i) many.overlays.push_back(Overlay{"overlay number " + std::to_string(i), OverlayKind::kPaths});
+  const int margin = 16;  // between the strip and the arena at 800 px (frame_layout.cc)
+  const int top_one = renderer.PixelAt(one, Vec2(0.0, one.height)).y;
+  const int top_many = renderer.PixelAt(many, Vec2(0.0, many.height)).y;
+  EXPECT_GT(top_many, top_one + 20);  // at least one more line of legend text
+  const Image image = renderer.Render(many);
+  const Rgba background = image.At(1, 1);
+  int ink = 0;  // in the rows the one-line strip did not have
+  for (int y = top_one - margin; y < top_many - margin; ++y)
+    for (int x = 0; x < image.width; ++x) ink += image.At(x, y) != background;
+  EXPECT_GT(ink, 200);
+}
+
 TEST(FrameRendererTest, EveryPixelIsOpaque) {
   FrameRenderer renderer(256);
   const Image image = renderer.Render(examples::MovingObstaclesFrame(60, 10));
