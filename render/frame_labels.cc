@@ -217,7 +217,15 @@ void DrawLabels(const FrameSnapshot& frame, const FrameLayout& layout, TextDrawe
 }
 
 int LegendLines(const FrameSnapshot& frame, const FrameLayout& layout, TextDrawer* legend) {
-  const std::vector<LegendSpot> spots = PlaceLegend(LegendOf(frame), layout, legend);
+  // Counted with the longer of each common entry's labels (the final frame's
+  // or the others'), so that every frame of a run, and of its GIF, has one
+  // layout.
+  std::vector<std::pair<LegendEntry, std::string>> widest = LegendOf(frame);
+  for (size_t i = 0; i < std::size(kCommonLegend); ++i)
+    if (kCommonLegend[i].final_label != nullptr &&
+        legend->Measure(kCommonLegend[i].final_label) > legend->Measure(widest[i].second))
+      widest[i].second = kCommonLegend[i].final_label;
+  const std::vector<LegendSpot> spots = PlaceLegend(widest, layout, legend);
   return spots.empty() ? 1 : spots.back().line + 1;
 }
 
