@@ -41,13 +41,18 @@ def wilson(k, n, z=1.959963984540054):
     return max(0.0, centre - half), min(1.0, centre + half)
 
 
+# The tables' order: the paper's planners, then the baselines.
+ORDER = ["A", "B", "C", "O", "ORCA", "SF", "APF", "DWA"]
+
+
 def read_runs(path):
-    """{planner: {run: row}}, planners in file order."""
+    """{planner: {run: row}}, planners in ORDER (others after them)."""
     planners = {}
     with open(path, newline="") as f:
         for row in csv.DictReader(f):
             planners.setdefault(row["planner"], {})[int(row["run"])] = row
-    return planners
+    rank = {name: i for i, name in enumerate(ORDER)}
+    return dict(sorted(planners.items(), key=lambda item: (rank.get(item[0], len(ORDER)), item[0])))
 
 
 def mean(values):
