@@ -105,7 +105,15 @@ def main():
            "ticks (one a second), mean over reached runs, and the longest; *discomfort*,",
            "ticks in which the robot came within the personal distance (0.2) of an",
            "agent, mean over all runs; *clearance*, the smallest robot-to-agent surface",
-           "distance of a run, mean over reached runs.", ""]
+           "distance of a run, mean over reached runs.", "",
+           "The ORCA paper's circle of 250 agents (worlds/crowd/orca-circle-250.yaml) is",
+           "not in the study: one robot run of it, `dynav run worlds/crowd/orca-circle-250.yaml",
+           "--runs 1 -p P`, took 4.6 to 5.0 s of CPU for each of A, ORCA and O (20 to 23 s",
+           "of wall time on the shared 2-core machine; the crowd's own figures, 714 ticks of",
+           "the crowd alone, included), where a run of the small worlds takes milliseconds:",
+           "500 runs of its three planners are one to two hours of CPU, more than the",
+           "study's budget. Its single run: A, ORCA and O all reached the goal (479, 511",
+           "and 478 iterations).", ""]
     outcomes = {}
     for folder, world_file, title in WORLDS:
         path = os.path.join(out, folder, "runs.csv")
