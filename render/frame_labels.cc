@@ -10,7 +10,7 @@
 namespace dynav {
 namespace {
 
-enum class Swatch { kDisk, kLine, kDashedLine, kSquare, kOutline, kShade };
+enum class Swatch { kDisk, kLine, kDashedLine, kSquare, kOutline, kShade, kCross };
 
 struct LegendEntry {
   Swatch swatch;
@@ -42,7 +42,7 @@ Swatch OverlaySwatch(OverlayKind kind) {
   return Swatch::kShade;
 }
 
-// The frame's legend: the common entries, then the planner's overlays in the
+// The frame's legend: the common entries, a crowd's agent goals, then the planner's overlays in the
 // order it hands them out, each with the label it has in this frame.
 std::vector<std::pair<LegendEntry, std::string>> LegendOf(const FrameSnapshot& frame) {
   // The final frame draws the obstacles where the run ended, after the
@@ -51,6 +51,9 @@ std::vector<std::pair<LegendEntry, std::string>> LegendOf(const FrameSnapshot& f
   std::vector<std::pair<LegendEntry, std::string>> legend;
   for (const LegendEntry& entry : kCommonLegend)
     legend.emplace_back(entry, final_frame && entry.final_label != nullptr ? entry.final_label : entry.label);
+  // A crowd's agents head for goals (docs/MODEL.md, "Crowds").
+  if (std::any_of(frame.obstacles.begin(), frame.obstacles.end(), [](const FrameObstacle& o) { return o.has_goal; }))
+    legend.emplace_back(LegendEntry{Swatch::kCross, kObstacleColour, ""}, "agent goal");
   for (const Overlay& overlay : frame.overlays)
     legend.emplace_back(LegendEntry{OverlaySwatch(overlay.kind), OverlayColour(frame, overlay), ""}, overlay.label);
   // The sensor's, short: the line has no room to spare (beams that hit an
@@ -121,6 +124,10 @@ int DrawSwatch(Swatch swatch, Rgba colour, int x, int top, int side, Image* imag
       break;
     case Swatch::kShade:
       FillRect(x, top, x + side, top + side, BlendOver(colour, kBackgroundColour), image);
+      break;
+    case Swatch::kCross:
+      FillRect(x, mid - thick / 2, x + side, mid - thick / 2 + thick, colour, image);
+      FillRect(x + side / 2 - thick / 2, top, x + side / 2 - thick / 2 + thick, top + side, colour, image);
       break;
   }
   return side;

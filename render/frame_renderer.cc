@@ -90,6 +90,7 @@ class FigurePainter {
     PaintPathOverlays();
     PaintRobotPath();
     PaintStartAndGoal();
+    PaintAgentGoals();
     PaintObstacles();
     PaintBeams();
     PaintEstimates();
@@ -294,6 +295,32 @@ class FigurePainter {
                  layout_.X(start.x()) + half, layout_.Y(start.y()) + half);
     SetColour(kGoalColour);
     StarVertices(layout_.X(goal.x()), layout_.Y(goal.y()), std::max(layout_.cell_px * 1.6, Px(9)));
+    Gl().End();
+  }
+
+  // A crowd agent's goal: a cross in the agent's colour, its arms longer
+  // than the agent's disk so that they show round an agent standing on it,
+  // and a faint line from the agent to it.
+  void PaintAgentGoals() const {
+    Gl().LineWidth(static_cast<float>(std::max(1.0, Px(1))));
+    SetColour(kAgentGoalLineColour);
+    Gl().Begin(GL_LINES);
+    for (const FrameObstacle& agent : frame_.obstacles) {
+      if (!agent.has_goal) continue;
+      Gl().Vertex2d(layout_.X(agent.position.x()), layout_.Y(agent.position.y()));
+      Gl().Vertex2d(layout_.X(agent.goal.x()), layout_.Y(agent.goal.y()));
+    }
+    Gl().End();
+    SetColour(kObstacleColour);
+    Gl().Begin(GL_QUADS);
+    for (const FrameObstacle& agent : frame_.obstacles) {
+      if (!agent.has_goal) continue;
+      const double arm = std::max(agent.radius * layout_.cell_px * 1.6, Px(6));
+      const double half = std::max(1.0, Px(1.25));
+      const double x = layout_.X(agent.goal.x()), y = layout_.Y(agent.goal.y());
+      RectVertices(x - arm, y - half, x + arm, y + half);
+      RectVertices(x - half, y - arm, x + half, y + arm);
+    }
     Gl().End();
   }
 

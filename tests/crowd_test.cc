@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -233,6 +234,110 @@ obstacles:
   ObstacleCourse again(back, 0);
   again.StatesAt(4 * 14, &s);
   EXPECT_LT(s[0].velocity.x(), 0.0) << "heading back to its start";
+}
+
+// One agent on its way from (5, y0) to (26, y0) past a robot of radius 0.5
+// standing at `robot`, in a 60 x 30 arena whose walls stay out of reach:
+// ORCA's half-plane of a wall, n . v >= -(d - r) / tau_obst with tau_obst
+// 10, holds the agent below speed 1 only within 10.5 of it (in a 30-wide
+// arena it slowed the agent from x = 19.5 on), and social force's walls
+// reach 6.5. Its centre at every step boundary of `ticks` ticks, the course
+// told each tick where the robot stands, as the tick loop tells it.
+std::vector<Vec2> AgentPast(const char* behaviour, bool sees_robot, double y0, const Vec2& robot, int ticks) {
+  const std::string y = std::to_string(y0);
+  const WorldDef w = LoadWorldFromString(std::string("arena: {width: 60, height: 30}\n"
+                                                     "robot: {start: [1, 1], goal: [28, 1]}\n"
+                                                     "obstacles:\n  behaviour: ") +
+                                             behaviour + "\n  radius: 0.5\n  max_speed: 1\n  crowd:\n"
+                                             "    sees_robot: " + (sees_robot ? "true" : "false") + "\n"
+                                             "    agents: [{start: [5, " + y + "], goal: [26, " + y + "]}]\n",
+                                         "w.yaml");
+  ObstacleCourse course(w, 0);
+  std::vector<Vec2> path;
+  std::vector<ObstacleState> s;
+  for (int t = 0; t < ticks; ++t) {
+    course.SetRobotMotion(t, robot, Vec2::Zero(), 0.5);
+    for (int k = t == 0 ? 0 : 1; k <= 4; ++k) {
+      course.StatesAt(4 * t + k, &s);
+      path.push_back(s[0].position);
+    }
+  }
+  return path;
+}
+
+double ClosestApproach(const std::vector<Vec2>& path, const Vec2& to, Vec2* where = nullptr) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const Vec2& p : path)
+    if ((p - to).norm() < best) {
+      best = (p - to).norm();
+      if (where != nullptr) *where = p;
+    }
+  return best;
+}
+
+// sees_robot false: the robot is not there for the agent. Worked by hand:
+// ORCA with no neighbour and no wall in reach takes v_pref = (1, 0) from the
+// first step, so after k steps of 0.25 it is at x = 5 + k / 4; social force
+// from rest with tau 0.5 has v_k = v_{k-1} + (1 - v_{k-1}) / 0.5 * 0.25, so
+// v_k = 1 - 2^-k and x = 5 + (k - 1 + 2^-k) / 4. Both keep y = 15.1 and so
+// run through the robot's disk at (15.5, 15.5): their centres come within
+// 0.4 of its centre (x = 15.5 at k = 42 for ORCA, and within 2^-43 / 4 of
+// it at k = 43 for social force), where touching is 1.
+TEST(CrowdSeesRobot, AnInvisibleRobotIsPassedThroughOnTheStraightLine) {
+  const Vec2 robot(15.5, 15.5);
+  for (const char* behaviour : {"orca", "social-force"}) {
+    SCOPED_TRACE(behaviour);
+    const bool orca = std::string(behaviour) == "orca";
+    const std::vector<Vec2> path = AgentPast(behaviour, false, 15.1, robot, 18);
+    for (size_t k = 0; k < path.size(); ++k) {
+      const double steps = static_cast<double>(k);
+      const double x = orca ? 5 + steps / 4 : 5 + (steps - 1 + std::pow(2.0, -steps)) / 4;
+      EXPECT_NEAR(path[k].x(), x, 1e-4) << "step " << k;
+      EXPECT_NEAR(path[k].y(), 15.1, 1e-5) << "step " << k;
+    }
+    EXPECT_NEAR(ClosestApproach(path, robot), 0.4, 1e-4);
+    // Where the robot stands changes nothing, bit for bit.
+    EXPECT_EQ(path, AgentPast(behaviour, false, 15.1, Vec2(1.5, 1.5), 18));
+  }
+}
+
+// sees_robot true, the same agent. ORCA treats the robot as a passive
+// neighbour and takes the whole avoidance, so the agent keeps the disks
+// apart (within the discretisation of a 0.25 step) and goes round on its
+// own side, below the robot (it comes from 0.4 below its centre), then on to
+// its goal. Social force: the standing robot's ellipse is a circle, its push
+// at contact V0 / sigma = 7 units per tick squared while the driving term
+// is at most (v0 + |v|) / tau = 4, and the potential at contact (V0 = 2.1)
+// exceeds the agent's kinetic energy (1/2) plus the driving term's work
+// over the potential's range of about a unit: the agent is turned away
+// before touching, and deflected below as well.
+TEST(CrowdSeesRobot, AgentsThatSeeTheRobotGoRoundIt) {
+  const Vec2 robot(15.5, 15.5);
+  for (const char* behaviour : {"orca", "social-force"}) {
+    SCOPED_TRACE(behaviour);
+    const std::vector<Vec2> path = AgentPast(behaviour, true, 15.1, robot, 60);
+    Vec2 closest;
+    const double approach = ClosestApproach(path, robot, &closest);
+    EXPECT_GT(approach, 1.0 - 0.01) << "the disks stay apart";
+    EXPECT_LT(closest.y(), 15.1) << "it passes below, further from the robot than its straight line";
+    double lowest = 15.1;
+    for (const Vec2& p : path) lowest = std::min(lowest, p.y());
+    EXPECT_LT(lowest, 15.5 - 0.9) << "it went round the robot's disk, not through it";
+    EXPECT_NEAR((path.back() - Vec2(26, 15.1)).norm(), 0.0, 0.5) << "and it arrives";
+  }
+}
+
+// Exactly head-on ORCA's nearest way out of the robot's velocity obstacle is
+// its cutoff arc straight ahead (docs/MODEL.md, "orca"), so by symmetry the
+// agent slows on its line, y = 15.5, and stops short of the standing robot:
+// its centre never passes x = 15.5 - 1.
+TEST(CrowdSeesRobot, AnOrcaAgentHeadOnStopsShortOfTheRobot) {
+  const std::vector<Vec2> path = AgentPast("orca", true, 15.5, Vec2(15.5, 15.5), 60);
+  for (const Vec2& p : path) {
+    EXPECT_NEAR(p.y(), 15.5, 1e-5);
+    EXPECT_LE(p.x(), 14.5 + 0.01);
+  }
+  EXPECT_GT(path.back().x(), 14.0) << "it came close and waits there";
 }
 
 // Obstacle samples of one planner's run, tick by tick.

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "dynav/world_loader.h"
 #include "sim_fixtures.h"
 #include "plan/apf_planner.h"
 
@@ -71,6 +72,38 @@ TEST(FrameRecorderTest, FramesCarryThePlannersOwnOverlays) {
     for (const Overlay& overlay : frames.back().overlays)
       EXPECT_TRUE(overlay.cells.empty() && overlay.paths.empty() && overlay.disks.empty());
   }
+}
+
+// A crowd agent's frame carries its goal: the listed goal until it arrives,
+// and under on_arrival new-goal its start after that (it is 10 from its goal
+// at speed 1, so it arrives within one radius after 9.5 ticks).
+TEST(FrameRecorderTest, CrowdFramesCarryEachAgentsGoalNow) {
+  const std::string yaml = R"(arena: {width: 30, height: 30}
+robot: {start: [1, 1], goal: [28, 28]}
+obstacles:
+  behaviour: orca
+  radius: 0.5
+  crowd:
+    agents: [{start: [5, 15], goal: [15, 15]}]
+    on_arrival: new-goal
+planners:
+  A: {type: astar}
+)";
+  const WorldDef world = LoadWorldFromString(yaml, "w.yaml");
+  std::vector<FrameSnapshot> frames;
+  FrameRecorder recorder(world, world.planners[0], 0, 1, [&](const FrameSnapshot& f) { frames.push_back(f); });
+  SimulateRun(world, world.planners[0], 0, &recorder);
+  ASSERT_GT(frames.size(), 12u);
+  for (const FrameSnapshot& f : frames) ASSERT_EQ(f.obstacles.size(), 1u);
+  EXPECT_TRUE(frames[5].obstacles[0].has_goal);
+  EXPECT_EQ(frames[5].obstacles[0].goal, Vec2(15, 15));
+  EXPECT_EQ(frames[12].obstacles[0].goal, Vec2(5, 15)) << "turned back to its start";
+  // Ballistic obstacles have none.
+  const WorldDef paper = testing::OpenArena(1);
+  std::vector<FrameSnapshot> plain;
+  FrameRecorder plain_recorder(paper, paper.planners[0], 0, 0, [&](const FrameSnapshot& f) { plain.push_back(f); });
+  SimulateRun(paper, paper.planners[0], 0, &plain_recorder);
+  for (const FrameObstacle& o : plain.back().obstacles) EXPECT_FALSE(o.has_goal);
 }
 
 }  // namespace

@@ -16,6 +16,10 @@ struct FrameObstacle {
   Vec2 position = Vec2::Zero();
   double radius = 1.5;
   std::vector<Vec2> trail;  // earlier centres, oldest first
+  // A crowd agent's goal now (docs/MODEL.md, "Crowds"); ballistic obstacles
+  // have none.
+  bool has_goal = false;
+  Vec2 goal = Vec2::Zero();
 };
 
 // What the robot's sensor covered this tick (docs/MODEL.md, "Sensing"):

@@ -42,6 +42,7 @@ inline constexpr Rgba kStaticCellColour{85, 85, 85, 255};     // blocked map cel
 inline constexpr Rgba kObstacleColour{214, 39, 40, 255};      // obstacle disks
 inline constexpr Rgba kObstacleAlertColour{120, 0, 0, 255};   // ring: on collision course
 inline constexpr Rgba kTrailColour{214, 39, 40, 150};         // newest trail segment
+inline constexpr Rgba kAgentGoalLineColour{214, 39, 40, 60};  // a crowd agent to its goal (cross: kObstacleColour)
 inline constexpr Rgba kRobotPathColour{31, 119, 180, 255};    // path so far
 inline constexpr Rgba kRobotColour{0, 60, 170, 255};          // robot disk
 inline constexpr Rgba kStartColour{44, 160, 44, 255};         // start square

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/crowd_placement.h"
+#include "world/world_limits.h"
+
 namespace dynav {
 
 FrameSnapshot StartingFrame(const WorldDef& world, const PlannerDef& planner, int run) {
@@ -71,16 +74,31 @@ struct FrameRecorder::State {
   std::vector<BodySample> last_samples;
   int substeps;
   bool continuous;  // a holonomic or unicycle robot: its path is its samples
+  // A crowd's agents (their starts and first goals) and the goal each heads
+  // for now; both empty for ballistic obstacles.
+  std::vector<AgentSpec> agents;
+  std::vector<Vec2> goals;
+  CrowdDef crowd;
 
   // Moves the obstacles to where they are at `fraction` of the tick whose
   // samples are given (linear within a substep), extending their trails.
   void MoveObstacles(const std::vector<BodySample>& samples, double fraction);
+  // Turns the goals of agents that arrived at a sample of substeps
+  // [first, last] round, as the crowd does under on_arrival new-goal
+  // (CrowdSteering::Observe); under stop the goal stays.
+  void UpdateGoals(const std::vector<BodySample>& samples, int first, int last);
 };
 
 FrameRecorder::FrameRecorder(const WorldDef& world, const PlannerDef& planner, int run, int every,
                              FrameSink sink)
     : state_(new State{StartingFrame(world, planner, run), every, std::move(sink), {},
-                       world.physics.substeps, world.robot.kinematics.continuous()}) {}
+                       world.physics.substeps, world.robot.kinematics.continuous(), {}, {}, {}}) {
+  if (!world.obstacles.IsCrowd()) return;
+  // The agents the run's course places: a function of (world, seed, run).
+  state_->agents = PlaceAgents(world, run);
+  for (const AgentSpec& agent : state_->agents) state_->goals.push_back(agent.goal);
+  state_->crowd = world.obstacles.crowd;
+}
 
 FrameRecorder::~FrameRecorder() = default;
 
@@ -96,11 +114,26 @@ void FrameRecorder::State::MoveObstacles(const std::vector<BodySample>& samples,
     if (o.trail.size() > static_cast<size_t>(FrameRecorder::kTrailLength)) o.trail.erase(o.trail.begin());
     o.position = PositionAt(samples, false, b.id, substeps, fraction);
     o.radius = b.radius;
+    o.has_goal = static_cast<size_t>(b.id) < goals.size();
+    if (o.has_goal) o.goal = goals[static_cast<size_t>(b.id)];
+  }
+}
+
+void FrameRecorder::State::UpdateGoals(const std::vector<BodySample>& samples, int first, int last) {
+  if (crowd.on_arrival != ArrivalRule::kNewGoal) return;
+  for (const BodySample& b : samples) {
+    if (b.is_robot || b.substep < first || b.substep > last) continue;
+    const size_t i = static_cast<size_t>(b.id);
+    if (i >= goals.size() || (goals[i] - b.position).norm() >= ArrivalDistance(crowd, b.radius)) continue;
+    goals[i] = goals[i] == agents[i].goal ? agents[i].start : agents[i].goal;
   }
 }
 
 void FrameRecorder::OnTick(const TickView& view) {
   State& s = *state_;
+  // The tick's start is the last tick's end: an agent that arrived there
+  // has turned round already (its second look changes nothing).
+  s.UpdateGoals(*view.samples, 0, 0);
   s.MoveObstacles(*view.samples, 0.0);
   s.frame.tick = view.tick;
   s.frame.robot_position = CellCentre(view.robot_cell);
@@ -113,6 +146,7 @@ void FrameRecorder::OnTick(const TickView& view) {
   if (s.every > 0 && view.tick % s.every == 0) s.sink(s.frame);
 
   // Remember the end of this tick for the next tick or the final frame.
+  s.UpdateGoals(*view.samples, 1, s.substeps);
   s.last_samples = *view.samples;
   if (s.continuous) {
     // The robot where it was at each substep's end: a turning unicycle's

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
+#include "dynav/frame_recorder.h"
 #include "dynav/render.h"
+#include "dynav/world_loader.h"
 #include "example_frames.h"
 
 namespace dynav {
@@ -139,6 +142,53 @@ TEST(FrameRendererTest, LegendNamesThePlannersOverlays) {
   EXPECT_FALSE(has(final_c, "repulsion"));
   EXPECT_TRUE(has(final_c, "obstacle at the end + trail"));
   EXPECT_FALSE(has(final_c, "obstacle + trail"));
+}
+
+// A crowd's frame, built by the recorder from a run: two listed agents
+// crossing the arena, whose goals (17.5, 8.5) and (3.5, 12.5) are in the
+// world file, so their pixels follow from the frame's layout alone.
+TEST(FrameRendererTest, ACrowdFrameDrawsEachAgentsGoalAsACross) {
+  const WorldDef world = LoadWorldFromString(R"(name: goals
+arena: {width: 21, height: 21}
+robot: {start: [10, 2], goal: [10, 18], radius: 0.3}
+obstacles:
+  behaviour: orca
+  radius: 0.3
+  crowd:
+    agents: [{start: [3.5, 8.5], goal: [17.5, 8.5]}, {start: [17.5, 12.5], goal: [3.5, 12.5]}]
+planners:
+  A: {type: astar}
+)",
+                                             "goals.yaml");
+  std::vector<FrameSnapshot> frames;
+  FrameRecorder recorder(world, world.planners[0], 0, 1, [&](const FrameSnapshot& f) { frames.push_back(f); });
+  SimulateRun(world, world.planners[0], 0, &recorder);
+  ASSERT_GE(frames.size(), 2u);
+  const FrameSnapshot& frame = frames[0];
+  ASSERT_EQ(frame.obstacles.size(), 2u);
+  FrameRenderer renderer(800);
+  const Image image = renderer.Render(frame);
+  for (const Vec2 goal : {Vec2(17.5, 8.5), Vec2(3.5, 12.5)}) {
+    SCOPED_TRACE(goal.transpose());
+    const Pixel centre = renderer.PixelAt(frame, goal);
+    // One arena unit in pixels, and the cross's arm: 1.6 agent radii.
+    const int unit = renderer.PixelAt(frame, goal + Vec2(1, 0)).x - centre.x;
+    const int arm = static_cast<int>(0.3 * 1.6 * unit);
+    ASSERT_GT(arm, 8);
+    EXPECT_TRUE(Near(image.At(centre.x, centre.y), kObstacleColour, 0));
+    for (int d : {-arm + 2, arm / 2, arm - 2}) {
+      EXPECT_TRUE(Near(image.At(centre.x + d, centre.y), kObstacleColour, 0)) << "horizontal arm at " << d;
+      EXPECT_TRUE(Near(image.At(centre.x, centre.y + d), kObstacleColour, 0)) << "vertical arm at " << d;
+    }
+    // A cross, not a disk: nothing red off its arms, nor past their ends.
+    EXPECT_FALSE(Near(image.At(centre.x + arm / 2, centre.y + arm / 2), kObstacleColour, 40));
+    EXPECT_FALSE(Near(image.At(centre.x, centre.y - arm - 3), kObstacleColour, 40));
+  }
+  const std::vector<std::string> legend = FrameLegend(frame);
+  EXPECT_NE(std::find(legend.begin(), legend.end(), "agent goal"), legend.end());
+  // Ballistic obstacles have no goal, and the paper's frames say nothing of one.
+  const std::vector<std::string> paper = FrameLegend(KnownFrame());
+  EXPECT_EQ(std::find(paper.begin(), paper.end(), "agent goal"), paper.end());
 }
 
 // What the legend says is what the strip shows: no shading swatch without a
