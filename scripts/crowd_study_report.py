@@ -146,6 +146,19 @@ def main():
                 doc.append("- run %d: %s reached, O %s" % (run, ", ".join(names),
                                                            outcomes[grid]["O"][run]["outcome"]))
             doc.append("")
+    doc += ["## Reading the tables", "",
+            "The agents stop at their goals (`on_arrival: stop`, CrowdNav's), so after",
+            "about 16 ticks the square crossing's 20 agents stand across the robot's way",
+            "for good; the planners that steer straight at the robot's goal (ORCA and SF",
+            "with `toward: goal`, APF, DWA) stop or oscillate in front of them and time",
+            "out, and their discomfort counts those ticks (SF's in particular). These are",
+            "local minima, not runs cut short: with max_ticks 1000 instead of 200, runs",
+            "0-231 of the grid robot's B, SF, ORCA and APF in the square ended exactly as",
+            "at 200 (docs/MODEL.md, \"The shipped crowds\"; the holonomic worlds were",
+            "not checked so). O, with no margin, reaches every goal and passes closest to",
+            "the agents: the smallest mean clearance of any planner, and more discomfort",
+            "than any but SF. It is a bound on reaching the goal, not a model of polite",
+            "passing.", ""]
     with open(os.path.join(root, "docs", "CROWDS.md"), "w") as f:
         f.write("\n".join(doc))
     print("wrote docs/CROWDS.md")
