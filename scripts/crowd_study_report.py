@@ -154,8 +154,9 @@ def main():
             "out, and their discomfort counts those ticks (SF's in particular). These are",
             "local minima, not runs cut short: with max_ticks 1000 instead of 200, runs",
             "0-231 of the grid robot's B, SF, ORCA and APF in the square ended exactly as",
-            "at 200 (docs/MODEL.md, \"The shipped crowds\"; the holonomic worlds were",
-            "not checked so). O, with no margin, reaches every goal and passes closest to",
+            "at 200, and runs 0-99 of the holonomic robot's B, SF and DWA as well, but for",
+            "one SF run that crashed after tick 200; none reached the goal after 200",
+            "(docs/MODEL.md, \"The shipped crowds\"). O, with no margin, reaches every goal and passes closest to",
             "the agents: the smallest mean clearance of any planner, and more discomfort",
             "than any but SF. It is a bound on reaching the goal, not a model of polite",
             "passing.", ""]
