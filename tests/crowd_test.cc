@@ -305,12 +305,13 @@ TEST(CrowdSeesRobot, AnInvisibleRobotIsPassedThroughOnTheStraightLine) {
 // neighbour and takes the whole avoidance, so the agent keeps the disks
 // apart (within the discretisation of a 0.25 step) and goes round on its
 // own side, below the robot (it comes from 0.4 below its centre), then on to
-// its goal. Social force: the standing robot's ellipse is a circle, its push
-// at contact V0 / sigma = 7 units per tick squared while the driving term
-// is at most (v0 + |v|) / tau = 4, and the potential at contact (V0 = 2.1)
-// exceeds the agent's kinetic energy (1/2) plus the driving term's work
-// over the potential's range of about a unit: the agent is turned away
-// before touching, and deflected below as well.
+// its goal. Social force: the standing robot's ellipse is a circle, so the
+// push points from the robot's centre to the agent's, with a downward part
+// from the start (the agent is 0.4 below); at contact it is V0 / sigma = 7
+// units per tick squared while the driving term is at most (v0 + |v|) / tau
+// = 4, so the agent cannot be held against the robot: it is turned away
+// below, and expected to pass without touching (a gap at closest approach
+// of a few tenths: the push at a gap of 0.3 is still 7 / e = 2.6).
 TEST(CrowdSeesRobot, AgentsThatSeeTheRobotGoRoundIt) {
   const Vec2 robot(15.5, 15.5);
   for (const char* behaviour : {"orca", "social-force"}) {
