@@ -147,23 +147,34 @@ TEST(LidarScanTest, BeamsSpreadOverTheFieldOfView) {
 }
 
 // Every beam's range is the smallest of the closed-form entries into every
-// shape, and only an obstacle's return nearer than the map's is foreground.
+// shape, bit for bit (the scan skips cells and beams it can prove do not
+// matter, and that must change no range), and only an obstacle's return
+// nearer than the map's is foreground. Robots at cell centres and anywhere
+// in free space (a continuous robot's), cones from 10 to 360 degrees,
+// ranges from 1 to 60, one beam to 720.
 TEST(LidarScanTest, RangesAreTheNearestShapeAlongEachBeam) {
   std::mt19937_64 rng(77);
   std::uniform_int_distribution<int> cell(0, 39);
-  std::uniform_real_distribution<double> coordinate(2, 38), radius(0.3, 2), heading(-180, 180);
-  for (int scene = 0; scene < 60; ++scene) {
+  std::uniform_real_distribution<double> coordinate(2, 38), place(0, 40), radius(0.3, 2), heading(-180, 180);
+  const double fovs[] = {360, 120, 10, 359.5, 360, 90};
+  const double ranges[] = {20, 20, 60, 1, 7.3, 35};
+  const int beam_counts[] = {180, 180, 1, 720, 360, 33};
+  int scenes = 0;
+  for (int scene = 0; scene < 240; ++scene) {
     std::vector<Cell> cells;
     for (int i = 0; i < 80; ++i) cells.push_back(Cell{cell(rng), cell(rng)});
     const ArenaDef arena = ArenaWithCells(40, 40, cells);
-    Cell from{cell(rng), cell(rng)};
-    if (arena.IsBlocked(from)) continue;
+    const Vec2 centre = scene % 2 ? CellCentre(Cell{cell(rng), cell(rng)}) : Vec2(place(rng), place(rng));
+    const Cell under{static_cast<int>(std::floor(centre.x())), static_cast<int>(std::floor(centre.y()))};
+    if (under.x >= 40 || under.y >= 40 || arena.IsBlocked(under)) continue;
     std::vector<ObstacleState> obstacles;
     for (int i = 0; i < 10; ++i)
       obstacles.push_back(ObstacleState{Vec2(coordinate(rng), coordinate(rng)), Vec2::Zero(), radius(rng)});
-    const SensorPose pose = LidarPose(CellCentre(from), heading(rng), scene % 2 ? 360 : 120, 20);
+    const int variant = scene / 2 % 6;
+    const SensorPose pose = LidarPose(centre, heading(rng), fovs[variant], ranges[variant]);
     LidarScan scan;
-    CastLidar(pose, 180, arena, obstacles, &scan);
+    CastLidar(pose, beam_counts[variant], arena, obstacles, &scan);
+    ++scenes;
     for (int k = 0; k < scan.beams(); ++k) {
       const Vec2 u(std::cos(scan.Angle(k)), std::sin(scan.Angle(k)));
       double map = std::min(pose.range, RayBorderExit(pose.centre, u, 40, 40));
@@ -176,11 +187,12 @@ TEST(LidarScanTest, RangesAreTheNearestShapeAlongEachBeam) {
         const RayEntry e = RayDiskEntry(pose.centre, u, o.position, o.radius);
         if (e.hit) nearest = std::min(nearest, e.distance);
       }
-      EXPECT_NEAR(scan.ranges[k], std::min(map, nearest), 1e-12) << scene << " beam " << k;
+      EXPECT_EQ(scan.ranges[k], std::min(map, nearest)) << scene << " beam " << k;
       // Foreground: an obstacle's return nearer than the map's (away from ties).
       if (std::abs(nearest - map) > 1e-9) EXPECT_EQ(scan.foreground[k] != 0, nearest < map) << scene << " beam " << k;
     }
   }
+  EXPECT_GT(scenes, 150);  // most robots stood in free space
 }
 
 // --- The estimate -----------------------------------------------------------

@@ -12,8 +12,7 @@ constexpr double kBreakpointIncidence = 0.17453292519943295;  // 10 degrees
 constexpr double kBreakpointNoise = 0.05;                     // units
 
 Vec2 ReturnPoint(const SensorPose& pose, const LidarScan& scan, int beam) {
-  const double a = scan.Angle(beam);
-  return pose.centre + scan.ranges[beam] * Vec2(std::cos(a), std::sin(a));
+  return pose.centre + scan.ranges[beam] * scan.directions[beam];
 }
 
 // The largest gap between the return points of neighbouring beams of one
