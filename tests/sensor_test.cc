@@ -476,6 +476,47 @@ TEST(SensorHeadingTest, TheConeLooksTowardTheGoalThenAlongTheLastMove) {
   EXPECT_EQ(sense(5, Cell{20, 21}), 1);   // moved right
 }
 
+// A continuous robot senses from its exact centre and along its own
+// heading, not from its cell's centre. Robot at (20.9, 20.5), in cell
+// [20, 20] (centre (20.5, 20.5)); range 15: a disk of radius 0.5 centred at
+// (36.3, 20.5) is 14.9 from the robot (seen) and 15.3 from the cell's
+// centre (not seen).
+TEST(SensorHeadingTest, AContinuousRobotSensesFromItsExactPoseAndHeading) {
+  const WorldDef world = SensorWorld("{type: disk}");
+  ObstacleSensor sensor(world, world.planners[0]);
+  std::vector<SensedObstacle> out;
+  RobotState robot;
+  robot.kinematics.model = RobotModel::kHolonomic;
+  robot.cell = Cell{20, 20};
+  robot.position = Vec2(20.9, 20.5);
+  sensor.Sense(1, 0, robot, {StillDisk(36.3, 20.5, 0.5)}, &out);
+  EXPECT_EQ(out.size(), 1u);
+  EXPECT_EQ(sensor.pose().centre, robot.position);
+  sensor.Sense(1, 1, robot.cell, {StillDisk(36.3, 20.5, 0.5)}, &out);
+  EXPECT_TRUE(out.empty());  // from the cell's centre it is out of range
+
+  // A 90-degree cone: a unicycle looks along its heading (up, +y), a
+  // holonomic robot toward the goal (+x) before it moves, then along its
+  // last velocity, which a stop keeps.
+  const WorldDef cone = SensorWorld("{type: fov, fov: 90}");
+  const std::vector<ObstacleState> right_and_up = {StillDisk(26, 20.5, 0.5), StillDisk(20.9, 26, 0.5)};
+  const auto seen_id = [&](ObstacleSensor& s, int tick, const RobotState& r) {
+    s.Sense(1, tick, r, right_and_up, &out);
+    return out.size() == 1 ? out[0].id : -1;
+  };
+  RobotState unicycle = robot;
+  unicycle.kinematics.model = RobotModel::kUnicycle;
+  unicycle.heading = 1.5707963267948966;
+  ObstacleSensor unicycle_sensor(cone, cone.planners[0]);
+  EXPECT_EQ(seen_id(unicycle_sensor, 0, unicycle), 1);
+  ObstacleSensor holonomic_sensor(cone, cone.planners[0]);
+  EXPECT_EQ(seen_id(holonomic_sensor, 0, robot), 0);  // toward the goal
+  robot.velocity = Vec2(0, 0.7);
+  EXPECT_EQ(seen_id(holonomic_sensor, 1, robot), 1);  // along its velocity
+  robot.velocity = Vec2::Zero();
+  EXPECT_EQ(seen_id(holonomic_sensor, 2, robot), 1);  // a stop keeps the heading
+}
+
 // --- The world file -------------------------------------------------------
 
 TEST(SensorWorldTest, APlannersSensingRadiusOverridesTheRobotsRange) {

@@ -25,4 +25,11 @@ inline Cell CellAt(const Vec2& p) {
   return Cell{static_cast<int>(std::floor(p.x())), static_cast<int>(std::floor(p.y()))};
 }
 
+// An angle (radians) wrapped into (-pi, pi].
+inline double WrapAngle(double a) {
+  constexpr double kPi = 3.141592653589793;
+  a = std::remainder(a, 2 * kPi);
+  return a <= -kPi ? a + 2 * kPi : a;
+}
+
 }  // namespace dynav

@@ -8,11 +8,6 @@ namespace {
 
 constexpr double kTrackPi = 3.141592653589793;
 
-double WrapBearing(double a) {
-  a = std::remainder(a, 2 * kTrackPi);
-  return a <= -kTrackPi ? a + 2 * kTrackPi : a;
-}
-
 // The holonomic command: the velocity moved towards desired by at most
 // max_accel, then capped at max_speed (both convex, so the result keeps
 // both limits).
@@ -34,7 +29,7 @@ MoveCommand PursueTwist(const RobotState& robot, const Vec2& target) {
   const Vec2 to = target - robot.position;
   const double l = to.norm();
   if (l < 1e-9) return LimitedTwist(robot, 0.0, 0.0);
-  const double alpha = WrapBearing(std::atan2(to.y(), to.x()) - robot.heading);
+  const double alpha = WrapAngle(std::atan2(to.y(), to.x()) - robot.heading);
   if (std::abs(alpha) > kTrackPi / 2) return LimitedTwist(robot, 0.0, std::copysign(k.max_omega, alpha));
   const double curvature = 2.0 * std::sin(alpha) / l;
   double speed = std::min(k.max_speed, l);
@@ -137,7 +132,7 @@ MoveCommand CommandToward(const RobotState& robot, const Vec2& velocity) {
   if (robot.kinematics.model == RobotModel::kHolonomic) return LimitedVelocity(robot, velocity);
   const double speed = velocity.norm();
   if (speed < 1e-12) return LimitedTwist(robot, 0.0, 0.0);
-  const double error = WrapBearing(std::atan2(velocity.y(), velocity.x()) - robot.heading);
+  const double error = WrapAngle(std::atan2(velocity.y(), velocity.x()) - robot.heading);
   return LimitedTwist(robot, speed * std::max(0.0, std::cos(error)), error);
 }
 

@@ -24,11 +24,6 @@ Vec2 HolonomicVelocity(const MoveCommand& c) {
 
 }  // namespace
 
-double WrapAngle(double a) {
-  a = std::remainder(a, 2 * kMotionPi);
-  return a <= -kMotionPi ? a + 2 * kMotionPi : a;
-}
-
 std::string ContinuousCommandProblem(const RobotState& robot, const MoveCommand& command) {
   const KinematicsDef& k = robot.kinematics;
   if (k.model == RobotModel::kHolonomic) {

@@ -23,7 +23,4 @@ Arc ContinuousPath(const RobotState& robot, const MoveCommand& command);
 // cell.
 void FinishContinuousMove(const Arc& path, const MoveCommand& command, RobotState* robot);
 
-// A heading wrapped into (-pi, pi].
-double WrapAngle(double a);
-
 }  // namespace dynav

@@ -12,12 +12,6 @@ namespace {
 
 constexpr double kPi = 3.141592653589793;
 
-// a in (-pi, pi].
-double WrapToPi(double a) {
-  a = std::remainder(a, 2.0 * kPi);
-  return a <= -kPi ? a + 2.0 * kPi : a;
-}
-
 double AngleOf(const Vec2& v) { return std::atan2(v.y(), v.x()); }
 
 // The points where the circles (a, ra) and (b, rb) cross (none, or two that
@@ -98,10 +92,10 @@ bool ConeSees(const SensorPose& pose, const ArenaDef& arena, const std::vector<O
   const double theta0 = AngleOf(o.position - c);
   const double alpha = std::asin(o.radius / dist);
   // The open fan (-alpha, alpha) must meet the closed cone.
-  if (pose.half_angle < kPi && !(std::abs(WrapToPi(theta0 - pose.heading)) < pose.half_angle + alpha)) return false;
+  if (pose.half_angle < kPi && !(std::abs(WrapAngle(theta0 - pose.heading)) < pose.half_angle + alpha)) return false;
   std::vector<double> critical = {0.0};
   const auto add_angle = [&](double theta) {
-    const double phi = WrapToPi(theta - theta0);
+    const double phi = WrapAngle(theta - theta0);
     if (-alpha < phi && phi < alpha) critical.push_back(phi);
   };
   std::vector<Vec2> points;
@@ -151,7 +145,7 @@ bool ConeSees(const SensorPose& pose, const ArenaDef& arena, const std::vector<O
   rays.push_back(0.5 * (previous + alpha));
   for (const double phi : rays) {
     const double theta = theta0 + phi;
-    if (std::abs(WrapToPi(theta - pose.heading)) > pose.half_angle) continue;
+    if (std::abs(WrapAngle(theta - pose.heading)) > pose.half_angle) continue;
     const Vec2 u(std::cos(theta), std::sin(theta));
     const RayEntry entry = RayDiskEntry(c, u, o.position, o.radius);
     if (!entry.hit) continue;
@@ -242,7 +236,29 @@ void ObstacleSensor::Sense(std::uint64_t run_seed, int tick, Cell robot_cell, co
     heading_ = AngleOf(Vec2(robot_cell.x - last_cell_.x, robot_cell.y - last_cell_.y));
   }
   last_cell_ = robot_cell;
-  pose_.centre = CellCentre(robot_cell);
+  SenseFrom(run_seed, tick, CellCentre(robot_cell), truth, sensed);
+}
+
+void ObstacleSensor::Sense(std::uint64_t run_seed, int tick, const RobotState& robot,
+                           const std::vector<ObstacleState>& truth, std::vector<SensedObstacle>* sensed) {
+  if (!robot.kinematics.continuous()) {
+    Sense(run_seed, tick, robot.cell, truth, sensed);
+    return;
+  }
+  if (robot.kinematics.model == RobotModel::kUnicycle) {
+    heading_ = robot.heading;
+  } else if (!started_) {
+    heading_ = AngleOf(CellCentre(world_.robot.goal) - robot.position);
+  } else if (robot.velocity != Vec2::Zero()) {
+    heading_ = AngleOf(robot.velocity);
+  }
+  started_ = true;
+  SenseFrom(run_seed, tick, robot.position, truth, sensed);
+}
+
+void ObstacleSensor::SenseFrom(std::uint64_t run_seed, int tick, const Vec2& centre,
+                               const std::vector<ObstacleState>& truth, std::vector<SensedObstacle>* sensed) {
+  pose_.centre = centre;
   pose_.heading = heading_;
   pose_.half_angle = sensor_.type == SensorType::kDisk ? kPi : sensor_.fov * kPi / 360.0;
   pose_.range = sensor_.radius;

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "dynav/robot_state.h"
 #include "dynav/sensed_obstacle.h"
 #include "dynav/world_def.h"
 #include "physics/physics_world.h"
@@ -51,10 +52,17 @@ class ObstacleSensor {
  public:
   ObstacleSensor(const WorldDef& world, const PlannerDef& planner);
 
-  // Senses truth at tick for the robot on robot_cell; *sensed receives what
-  // the planner gets this tick: the reading of tick - latency, or nothing
-  // before that. Sensing one tick twice replaces its reading.
+  // Senses truth at tick for the grid robot on robot_cell; *sensed
+  // receives what the planner gets this tick: the reading of tick -
+  // latency, or nothing before that. Sensing one tick twice replaces its
+  // reading.
   void Sense(std::uint64_t run_seed, int tick, Cell robot_cell, const std::vector<ObstacleState>& truth,
+             std::vector<SensedObstacle>* sensed);
+  // The same for any robot: the grid robot as above; a continuous robot
+  // senses from its exact centre, a unicycle facing its heading, a
+  // holonomic robot its last velocity's direction (a stop keeps it, toward
+  // the goal before it first moves).
+  void Sense(std::uint64_t run_seed, int tick, const RobotState& robot, const std::vector<ObstacleState>& truth,
              std::vector<SensedObstacle>* sensed);
 
   const SensorDef& sensor() const { return sensor_; }
@@ -73,6 +81,9 @@ class ObstacleSensor {
     std::vector<SensedObstacle> obstacles;
     std::vector<double> ranges;
   };
+  // Senses from centre facing heading_ (set by the caller).
+  void SenseFrom(std::uint64_t run_seed, int tick, const Vec2& centre, const std::vector<ObstacleState>& truth,
+                 std::vector<SensedObstacle>* sensed);
   // The reading of this tick, before latency.
   void Read(std::uint64_t run_seed, int tick, const std::vector<ObstacleState>& truth, Reading* reading);
 

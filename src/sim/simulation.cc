@@ -216,7 +216,7 @@ void Simulation::Sense() {
   if (st.done) return;
   // Sense: the obstacles at the start of the tick.
   st.course.StatesAt(st.tick * st.course.substeps(), &st.before);
-  st.sensor.Sense(st.record.seed, st.tick, st.robot.cell, st.before, &st.sensed);
+  st.sensor.Sense(st.record.seed, st.tick, st.robot, st.before, &st.sensed);
   // Rasterize: static cells, then the sensed obstacles with their margins.
   // Only last tick's marks are cleared: a full reset costs O(cells).
   st.grid.ClearObstacles();
