@@ -2,12 +2,19 @@
 
 #include <stdexcept>
 
+#include "plan/lattice_planners.h"
+
 namespace dynav {
 
 void OraclePlanner::StartRun(const RunContext& context) {
   if (context.truth == nullptr)
     throw std::logic_error("the oracle needs its run's obstacle course (RunContext::truth; Simulation::run_context)");
   world_ = context.world;
+  continuous_.reset();
+  if (world_->robot.kinematics.continuous()) {
+    continuous_ = std::make_unique<LatticeOraclePlanner>(context);
+    return;
+  }
   search_ = SpaceTimeSearch::ForRun(context);
   truth_ = context.truth;
   path_ = SpaceTimePath{};
@@ -26,8 +33,9 @@ void OraclePlanner::SearchFrom(Cell cell) {
   path_start_ = tick_;
 }
 
-PlanOutput OraclePlanner::Plan(const PlanningGrid&, const RobotState& robot, const std::vector<SensedObstacle>&,
-                               Cell, CostLayer*) {
+PlanOutput OraclePlanner::Plan(const PlanningGrid& grid, const RobotState& robot,
+                               const std::vector<SensedObstacle>& obstacles, Cell goal, CostLayer* cost) {
+  if (continuous_) return continuous_->Plan(grid, robot, obstacles, goal, cost);
   if (!search_) throw std::logic_error("the oracle needs its run (Planner::StartRun) before it plans");
   // One search for the whole run; again only if the robot is not where the
   // plan put it (a caller that did not follow it).

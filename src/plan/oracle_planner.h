@@ -28,6 +28,7 @@ class OraclePlanner : public Planner {
   const WorldDef* world_ = nullptr;
   std::unique_ptr<SpaceTimeSearch> search_;
   ObstacleTruth* truth_ = nullptr;  // the run's own obstacle course
+  std::unique_ptr<Planner> continuous_;  // a holonomic or unicycle robot's (lattice_planners.h)
   SpaceTimePath path_;
   int path_start_ = 0;  // the tick at which path_ begins
   int tick_ = 0;

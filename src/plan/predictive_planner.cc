@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "plan/lattice_planners.h"
 #include "plan/obstacle_prediction.h"
 
 namespace dynav {
@@ -18,12 +19,18 @@ void PredictivePlanner::StartRun(const RunContext& context) {
   // Only the world's geometry, never the run index: C knows what it senses.
   world_ = *context.world;
   world_.planners.clear();
+  continuous_.reset();
+  if (world_.robot.kinematics.continuous()) {
+    continuous_ = std::make_unique<LatticePredictivePlanner>(world_, horizon_, margin_);
+    return;
+  }
   search_ = SpaceTimeSearch::ForRun(context);
   search_->CostToGo();  // before the first tick is timed (a copy of the model's has it)
 }
 
 PlanOutput PredictivePlanner::Plan(const PlanningGrid& grid, const RobotState& robot,
-                                   const std::vector<SensedObstacle>& obstacles, Cell goal, CostLayer*) {
+                                   const std::vector<SensedObstacle>& obstacles, Cell goal, CostLayer* cost) {
+  if (continuous_) return continuous_->Plan(grid, robot, obstacles, goal, cost);
   if (!search_) {
     // Called without StartRun (a caller's own loop): the grid's static
     // cells, the robot and the goal are all C needs, with default substeps.
@@ -37,6 +44,11 @@ PlanOutput PredictivePlanner::Plan(const PlanningGrid& grid, const RobotState& r
     world_.robot.max_speed = robot.max_speed;
     world_.robot.radius = robot.radius;
     world_.robot.goal = goal;
+    if (robot.kinematics.continuous()) {
+      world_.robot.kinematics = robot.kinematics;
+      continuous_ = std::make_unique<LatticePredictivePlanner>(world_, horizon_, margin_);
+      return continuous_->Plan(grid, robot, obstacles, goal, cost);
+    }
     search_ = std::make_unique<SpaceTimeSearch>(world_);
   }
   const ObstacleFuture future = PredictObstacles(obstacles, world_.arena, world_.physics.substeps, horizon_);

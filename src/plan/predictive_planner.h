@@ -31,6 +31,7 @@ class PredictivePlanner : public Planner {
   double margin_;
   WorldDef world_;  // the geometry C may know: arena, robot, substeps
   std::unique_ptr<SpaceTimeSearch> search_;
+  std::unique_ptr<Planner> continuous_;  // a holonomic or unicycle robot's (lattice_planners.h)
 };
 
 }  // namespace dynav

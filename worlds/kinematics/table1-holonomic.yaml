@@ -23,3 +23,7 @@ planners:
   orca: {type: orca, safety_margin: 0.0, sensing_radius: 15.0}
   sf: {type: social-force, safety_margin: 0.0, sensing_radius: 15.0}
   dwa: {type: dwa, safety_margin: 0.0, sensing_radius: 15.0}
+  # C and O search a state lattice of the model's motion primitives
+  # (docs/MODEL.md, "Planners C and O").
+  C: {type: predictive, safety_margin: 0.0, sensing_radius: 15.0, horizon: 20, margin: 0.5}
+  O: {type: oracle, safety_margin: 0.0, sensing_radius: 15.0}

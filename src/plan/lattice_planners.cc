@@ -1,0 +1,110 @@
+#include "plan/lattice_planners.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "plan/obstacle_prediction.h"
+
+namespace dynav {
+namespace {
+
+// Whether the robot is where a plan's pose put it (the same doubles when it
+// played the plan; anything else means a caller moved it).
+bool SamePose(const LatticePose& a, const LatticePose& b) {
+  const double e = 1e-9;
+  return (a.position - b.position).norm() < e && std::abs(a.heading - b.heading) < e &&
+         (a.velocity - b.velocity).norm() < e && std::abs(a.speed - b.speed) < e &&
+         std::abs(a.omega - b.omega) < e;
+}
+
+}  // namespace
+
+LatticeOptions PredictiveLatticeOptions() {
+  LatticeOptions o;
+  o.max_expansions = 1500;
+  return o;
+}
+
+LatticeOptions OracleLatticeOptions() {
+  LatticeOptions o;
+  o.max_expansions = 300000;
+  return o;
+}
+
+std::vector<Cell> LatticePlanCells(const LatticePlan& plan, int from) {
+  std::vector<Cell> cells;
+  for (size_t k = static_cast<size_t>(from); k < plan.poses.size(); ++k) {
+    const Cell c = CellAt(plan.poses[k].position);
+    if (cells.empty() || !(cells.back() == c)) cells.push_back(c);
+  }
+  return cells;
+}
+
+LatticePredictivePlanner::LatticePredictivePlanner(const WorldDef& world, int horizon, double margin)
+    : world_(world), horizon_(horizon), margin_(margin), lattice_(world, PredictiveLatticeOptions()) {}
+
+PlanOutput LatticePredictivePlanner::Plan(const PlanningGrid&, const RobotState& robot,
+                                          const std::vector<SensedObstacle>& obstacles, Cell, CostLayer*) {
+  const ObstacleFuture future = PredictObstacles(obstacles, world_.arena, world_.physics.substeps, horizon_);
+  LatticeQuery query;
+  query.start = StateLattice::PoseOf(robot);
+  query.horizon = horizon_;
+  query.margin = margin_;
+  query.exact = false;
+  LatticePlan plan = lattice_.Search(future, query);
+  int expanded = plan.expanded;
+  if (!plan.reached && plan.ticks < horizon_ && margin_ > 0.0) {
+    // Boxed in with the margin: without it there may still be a way out.
+    query.margin = 0.0;
+    LatticePlan bare = lattice_.Search(future, query);
+    expanded += bare.expanded;
+    if (bare.reached || bare.ticks > plan.ticks) plan = std::move(bare);
+  }
+  PlanOutput out;
+  out.command = plan.ticks > 0 ? plan.commands[0] : lattice_.BrakeCommand(query.start);
+  out.path = LatticePlanCells(plan, 0);
+  out.diagnostics.search =
+      SearchDiagnostics{plan.reached ? SearchStatus::kFound : SearchStatus::kPartial, expanded};
+  Overlay predicted{"predicted", OverlayKind::kPaths, {}, {}, {}};
+  predicted.paths.resize(obstacles.size());
+  for (int i = 0; i < future.count(); ++i) {
+    predicted.paths[i].end_radius = obstacles[i].radius;
+    for (int t = 0; t <= horizon_; ++t) predicted.paths[i].points.push_back(future.At(t * future.substeps, i));
+  }
+  out.diagnostics.overlays.push_back(std::move(predicted));
+  return out;
+}
+
+LatticeOraclePlanner::LatticeOraclePlanner(const RunContext& context)
+    : world_(context.world), truth_(context.truth), lattice_(*context.world, OracleLatticeOptions()) {
+  if (truth_ == nullptr)
+    throw std::logic_error("the oracle needs its run's obstacle course (RunContext::truth; Simulation::run_context)");
+}
+
+PlanOutput LatticeOraclePlanner::Plan(const PlanningGrid&, const RobotState& robot,
+                                      const std::vector<SensedObstacle>&, Cell, CostLayer*) {
+  const LatticePose pose = StateLattice::PoseOf(robot);
+  const int k = tick_ - plan_start_;
+  int expanded = 0;
+  if (plan_start_ < 0 || k >= plan_.ticks || !SamePose(plan_.poses[k], pose)) {
+    LatticeQuery query;
+    query.start = pose;
+    query.start_tick = tick_;
+    query.horizon = world_->max_ticks - tick_;
+    query.exact = true;
+    ObstacleTruth* truth = truth_;
+    plan_ = lattice_.Search(truth->Cover(tick_), query, [truth](int ticks) { truth->Cover(ticks); });
+    plan_start_ = tick_;
+    expanded = plan_.expanded;
+  }
+  const int at = tick_ - plan_start_;
+  PlanOutput out;
+  out.command = at < plan_.ticks ? plan_.commands[at] : lattice_.BrakeCommand(pose);
+  out.path = LatticePlanCells(plan_, at);
+  out.diagnostics.search =
+      SearchDiagnostics{plan_.reached ? SearchStatus::kFound : SearchStatus::kPartial, expanded};
+  ++tick_;
+  return out;
+}
+
+}  // namespace dynav

@@ -1,0 +1,59 @@
+// Planners C and O for continuous robots (robot.model holonomic or
+// unicycle): the same roles as src/plan/predictive_planner.h and
+// oracle_planner.h, searching the state lattice of the model's motion
+// primitives (plan/state_lattice.h) instead of integer moves. The grid
+// planners create these in StartRun when the world's robot is continuous.
+#pragma once
+
+#include <memory>
+
+#include "dynav/planner.h"
+#include "plan/state_lattice.h"
+
+namespace dynav {
+
+// The lattice's resolution and C's and O's expansion budgets.
+LatticeOptions PredictiveLatticeOptions();
+LatticeOptions OracleLatticeOptions();
+
+// C: every tick, the sensed obstacles predicted over `horizon` ticks
+// (PredictObstacles), a best-first search to the horizon or the goal with
+// `margin`, and without it when the margin leaves no way through; plays the
+// plan's first primitive from the robot's exact state.
+class LatticePredictivePlanner : public Planner {
+ public:
+  LatticePredictivePlanner(const WorldDef& world, int horizon, double margin);
+  PlanOutput Plan(const PlanningGrid& grid, const RobotState& robot,
+                  const std::vector<SensedObstacle>& obstacles, Cell goal,
+                  CostLayer* cost) override;
+
+ private:
+  WorldDef world_;
+  int horizon_;
+  double margin_;
+  StateLattice lattice_;
+};
+
+// O: one A* over the run's true obstacle course to max_ticks; follows the
+// plan while the robot is where the plan put it, searches again otherwise
+// or when the plan ends short of the goal.
+class LatticeOraclePlanner : public Planner {
+ public:
+  explicit LatticeOraclePlanner(const RunContext& context);
+  PlanOutput Plan(const PlanningGrid& grid, const RobotState& robot,
+                  const std::vector<SensedObstacle>& obstacles, Cell goal,
+                  CostLayer* cost) override;
+
+ private:
+  const WorldDef* world_;
+  ObstacleTruth* truth_;
+  StateLattice lattice_;
+  LatticePlan plan_;
+  int plan_start_ = -1;  // the tick at which plan_ begins
+  int tick_ = 0;
+};
+
+// The cells a plan's poses pass, the first pose's first, without repeats.
+std::vector<Cell> LatticePlanCells(const LatticePlan& plan, int from);
+
+}  // namespace dynav

@@ -1,0 +1,320 @@
+#include "plan/state_lattice.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <unordered_set>
+
+namespace dynav {
+namespace {
+
+constexpr double kLatticePi = 3.141592653589793;
+// Lattice controls keep the limits more tightly than the simulator asks
+// (1e-9 relative), so that the simulator accepts every one.
+constexpr double kLatticeSlack = 1e-10;
+// Culling keeps an obstacle whose centre could come within this of contact.
+constexpr double kCullSlack = 1e-6;
+
+bool WithinLimit(double value, double limit) { return value <= limit * (1 + kLatticeSlack); }
+
+// The simulator's wrap (src/sim/robot_motion.cc, WrapAngle), the same
+// operations, so a replayed plan's headings are the same doubles.
+double LatticeWrap(double a) {
+  a = std::remainder(a, 2 * kLatticePi);
+  return a <= -kLatticePi ? a + 2 * kLatticePi : a;
+}
+
+}  // namespace
+
+StateLattice::StateLattice(const WorldDef& world, const LatticeOptions& options)
+    : kinematics_(world.robot.kinematics),
+      arena_(world.arena),
+      radius_(world.robot.radius),
+      goal_centre_(CellCentre(world.robot.goal)),
+      goal_(world.robot.goal),
+      goal_tolerance_(world.robot.EffectiveGoalTolerance()),
+      options_(options) {
+  assert(kinematics_.continuous());
+  const KinematicsDef& k = kinematics_;
+  // Speeds 0, dv, ..., max_speed with dv <= max_accel.
+  const int speeds = std::max(1, static_cast<int>(std::ceil(k.max_speed / k.max_accel - 1e-9)));
+  const double dv = k.max_speed / speeds;
+  if (k.model == RobotModel::kHolonomic) {
+    controls_.push_back(LatticeControl{});
+    const int n = std::max(4, options.directions);
+    for (int j = 1; j <= speeds; ++j)
+      for (int d = 0; d < n; ++d) {
+        const double a = 2 * kLatticePi * d / n;
+        controls_.push_back(LatticeControl{j * dv * Vec2(std::cos(a), std::sin(a)), 0.0, 0.0});
+      }
+  } else {
+    // Heading bins no wider than one tick's turn-rate change or turn rate,
+    // and turn rates multiples of the bin: headings stay on their bins.
+    const double step = std::min(k.max_alpha, k.max_omega);
+    int n = std::max(4, options.directions);
+    while (2 * kLatticePi / n > step * (1 + 1e-12)) n += 4;
+    heading_bin_ = 2 * kLatticePi / n;
+    const int turns = static_cast<int>(std::floor(k.max_omega / heading_bin_ + 1e-9));
+    for (int j = 0; j <= speeds; ++j)
+      for (int w = -turns; w <= turns; ++w) controls_.push_back(LatticeControl{Vec2::Zero(), j * dv, w * heading_bin_});
+  }
+  successors_.resize(controls_.size());
+  for (size_t c = 0; c < controls_.size(); ++c) {
+    LatticePose after;
+    after.velocity = controls_[c].velocity;
+    after.speed = controls_[c].speed;
+    after.omega = controls_[c].omega;
+    successors_[c] = ControlsAfter(after);
+  }
+  is_static_ = [this](int x, int y) { return arena_.IsBlocked(Cell{x, y}); };
+  BuildCostToGo();
+}
+
+LatticePose StateLattice::PoseOf(const RobotState& robot) {
+  LatticePose pose;
+  pose.position = robot.position;
+  pose.velocity = robot.velocity;
+  if (robot.kinematics.model == RobotModel::kUnicycle) {
+    pose.heading = robot.heading;
+    pose.speed = robot.speed;
+    pose.omega = robot.omega;
+  }
+  return pose;
+}
+
+bool StateLattice::Keeps(const LatticePose& pose, const LatticeControl& next) const {
+  const KinematicsDef& k = kinematics_;
+  if (k.model == RobotModel::kHolonomic)
+    return WithinLimit(next.velocity.norm(), k.max_speed) &&
+           WithinLimit((next.velocity - pose.velocity).norm(), k.max_accel);
+  return WithinLimit(std::abs(next.speed), k.max_speed) && WithinLimit(std::abs(next.omega), k.max_omega) &&
+         WithinLimit(std::abs(next.speed - pose.speed), k.max_accel) &&
+         WithinLimit(std::abs(next.omega - pose.omega), k.max_alpha);
+}
+
+std::vector<int> StateLattice::ControlsAfter(const LatticePose& pose) const {
+  std::vector<int> out;
+  for (size_t c = 0; c < controls_.size(); ++c)
+    if (Keeps(pose, controls_[c])) out.push_back(static_cast<int>(c));
+  return out;
+}
+
+MoveCommand StateLattice::CommandOf(int c) const {
+  const LatticeControl& u = controls_[c];
+  return kinematics_.model == RobotModel::kHolonomic ? MoveCommand::Velocity(u.velocity)
+                                                     : MoveCommand::Twist(u.speed, u.omega);
+}
+
+MoveCommand StateLattice::BrakeCommand(const LatticePose& pose) const {
+  const KinematicsDef& k = kinematics_;
+  if (k.model == RobotModel::kHolonomic) {
+    const double s = pose.velocity.norm();
+    if (s <= k.max_accel) return MoveCommand::Velocity(Vec2::Zero());
+    return MoveCommand::Velocity(pose.velocity * ((s - k.max_accel) / s));
+  }
+  const auto toward_zero = [](double x, double by) { return x > 0 ? std::max(0.0, x - by) : std::min(0.0, x + by); };
+  return MoveCommand::Twist(toward_zero(pose.speed, k.max_accel), toward_zero(pose.omega, k.max_alpha));
+}
+
+Arc StateLattice::PathOf(const LatticePose& pose, const LatticeControl& u) const {
+  // The simulator's ContinuousPath, the same operations.
+  if (kinematics_.model == RobotModel::kHolonomic) {
+    const double heading = u.velocity.squaredNorm() > 0.0 ? std::atan2(u.velocity.y(), u.velocity.x()) : 0.0;
+    return Arc{pose.position, heading, u.velocity.norm(), 0.0};
+  }
+  return Arc{pose.position, pose.heading, u.speed, std::clamp(u.omega, -kLatticePi, kLatticePi)};
+}
+
+LatticePose StateLattice::EndOf(const Arc& path, const LatticeControl& u) const {
+  // The simulator's FinishContinuousMove.
+  LatticePose end;
+  end.position = path.At(1.0);
+  if (kinematics_.model == RobotModel::kHolonomic) {
+    end.velocity = u.velocity;
+    return end;
+  }
+  end.heading = LatticeWrap(path.HeadingAt(1.0));
+  end.speed = u.speed;
+  end.omega = u.omega;
+  end.velocity = path.VelocityAt(1.0);
+  return end;
+}
+
+bool StateLattice::StaticMoveIsFree(const Arc& path) const {
+  const double reach = std::abs(path.speed) + radius_;
+  const Vec2& p = path.start;
+  if (arena_.blocked.empty() && p.x() - reach > 0.0 && p.y() - reach > 0.0 && p.x() + reach < arena_.width &&
+      p.y() + reach < arena_.height)
+    return true;  // the disk stays inside the border by more than nothing
+  return !SweepArcStatic(path, radius_, arena_.width, arena_.height, is_static_).hit;
+}
+
+bool StateLattice::ObstacleMoveIsFree(const ObstacleFuture& future, const Arc& path, int tick,
+                                      double margin) const {
+  const int s_count = future.substeps;
+  const double reach = std::abs(path.speed);
+  for (int i = 0; i < future.count(); ++i) {
+    const double contact = future.radii[i] + radius_ + margin;
+    // Cull over the whole tick: the robot stays within reach of its start,
+    // the obstacle within its travel of its own.
+    const Vec2& b = future.At(tick * s_count, i);
+    double travel = 0.0;
+    for (int s = 0; s < s_count; ++s)
+      travel += (future.At(tick * s_count + s + 1, i) - future.At(tick * s_count + s, i)).norm();
+    if ((path.start - b).norm() >= contact + reach + travel + kCullSlack) continue;
+    for (int s = 0; s < s_count; ++s) {
+      // The simulator's arguments (src/sim/simulation.cc, AdvanceContinuous).
+      const Arc piece = path.Piece(double(s) / s_count, double(s + 1) / s_count);
+      const Vec2& b0 = future.At(tick * s_count + s, i);
+      const Vec2& b1 = future.At(tick * s_count + s + 1, i);
+      if ((piece.start - b0).norm() >= contact + std::abs(piece.speed) + (b1 - b0).norm() + kCullSlack) continue;
+      if (SweepArcCircle(piece, b0, b1, contact).hit) return false;
+    }
+  }
+  return true;
+}
+
+bool StateLattice::MoveIsFree(const ObstacleFuture& future, const Arc& path, int tick, double margin) const {
+  return StaticMoveIsFree(path) && ObstacleMoveIsFree(future, path, tick, margin);
+}
+
+bool StateLattice::IsGoal(const Vec2& position) const {
+  return CellAt(position) == goal_ || (position - goal_centre_).norm() < goal_tolerance_;
+}
+
+void StateLattice::BuildCostToGo() {
+  const int w = arena_.width, h = arena_.height;
+  const float inf = std::numeric_limits<float>::infinity();
+  cost_to_go_.assign(static_cast<size_t>(w) * h, inf);
+  using Entry = std::pair<float, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (!arena_.IsBlocked(Cell{x, y}) && IsGoal(CellCentre(Cell{x, y})))
+        cost_to_go_[y * w + x] = 0.0f, open.push({0.0f, y * w + x});
+  const auto free = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && !arena_.IsBlocked(Cell{x, y}); };
+  while (!open.empty()) {
+    const auto [d, index] = open.top();
+    open.pop();
+    if (d > cost_to_go_[index]) continue;
+    const int x = index % w, y = index / w;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        if ((dx == 0 && dy == 0) || !free(x + dx, y + dy)) continue;
+        if (dx != 0 && dy != 0 && (!free(x + dx, y) || !free(x, y + dy))) continue;  // no corner cutting
+        const float nd = d + (dx != 0 && dy != 0 ? 1.41421356f : 1.0f);
+        float& slot = cost_to_go_[(y + dy) * w + x + dx];
+        if (nd < slot) slot = nd, open.push({nd, (y + dy) * w + x + dx});
+      }
+  }
+}
+
+float StateLattice::CostToGo(const Vec2& position) const {
+  const Cell c = CellAt(position);
+  if (!arena_.Contains(c)) return std::numeric_limits<float>::infinity();
+  return cost_to_go_[static_cast<size_t>(c.y) * arena_.width + c.x];
+}
+
+double StateLattice::Heuristic(const Vec2& position, bool exact) const {
+  const double d = (position - goal_centre_).norm();
+  if (exact) {
+    // The goal region (the goal cell, and the open disk of the tolerance)
+    // lies within max(tolerance, sqrt(2) / 2) of the goal's centre, and the
+    // centre moves at most max_speed a tick: a lower bound on the ticks left.
+    const double rest = std::max(0.0, d - std::max(goal_tolerance_, 0.7071067811865476));
+    return std::ceil(rest / kinematics_.max_speed - 1e-9);
+  }
+  const float ctg = CostToGo(position);
+  return (std::isfinite(ctg) ? ctg : 1e6 + d) / kinematics_.max_speed;
+}
+
+std::uint64_t StateLattice::KeyOf(const LatticePose& pose, int control, int depth, double heading0) const {
+  const auto bin = [this](double v) {
+    return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v / options_.position_bin)) + 32768) &
+           0xFFFF;
+  };
+  std::uint64_t heading = 0;
+  if (kinematics_.model == RobotModel::kUnicycle) {
+    const int n = static_cast<int>(std::lround(2 * kLatticePi / heading_bin_));
+    heading = static_cast<std::uint64_t>(((std::lround(LatticeWrap(pose.heading - heading0) / heading_bin_) % n) + n) % n);
+  }
+  return bin(pose.position.x()) | bin(pose.position.y()) << 16 | (heading & 0xFF) << 32 |
+         (static_cast<std::uint64_t>(control) & 0xFF) << 40 | (static_cast<std::uint64_t>(depth) & 0xFFFF) << 48;
+}
+
+LatticePlan StateLattice::Search(const ObstacleFuture& future, const LatticeQuery& query,
+                                 const FutureExtender& extend) {
+  LatticePlan plan;
+  std::vector<Node> nodes;
+  nodes.push_back(Node{query.start, -1, -1, 0, 0.0, Heuristic(query.start.position, query.exact)});
+  nodes[0].f = nodes[0].h;
+  // Open list: least f first, then the deeper (the arrival is as early and
+  // the node nearer its end).
+  using Entry = std::pair<double, int>;
+  const auto worse = [&nodes](const Entry& a, const Entry& b) {
+    if (a.first != b.first) return a.first > b.first;
+    return nodes[a.second].depth < nodes[b.second].depth;
+  };
+  std::priority_queue<Entry, std::vector<Entry>, decltype(worse)> open(worse);
+  std::unordered_set<std::uint64_t> seen;
+  seen.reserve(4096);
+  int end = -1;            // the plan's last node, when a terminal one was taken
+  int best = 0;            // the deepest node, least cost-to-go among them
+  float best_ctg = CostToGo(query.start.position);
+  bool reached = IsGoal(query.start.position);
+  if (!reached) open.push({nodes[0].f, 0});
+  int covered = future.ticks();
+  while (!open.empty()) {
+    const int n = open.top().second;
+    open.pop();
+    const Node node = nodes[n];
+    const bool terminal = IsGoal(node.pose.position) || (!query.exact && node.depth == query.horizon);
+    if (n != 0 && terminal) {
+      reached = IsGoal(node.pose.position);
+      end = n;
+      break;
+    }
+    if (node.depth >= query.horizon) continue;
+    if (plan.expanded >= options_.max_expansions) {
+      plan.complete = false;
+      break;
+    }
+    ++plan.expanded;
+    const int tick = query.start_tick + node.depth;
+    if (covered < tick + 1 && extend) {
+      extend(tick + 1);
+      covered = future.ticks();
+    }
+    if (covered < tick + 1) continue;
+    const std::vector<int> root_controls = n == 0 ? ControlsAfter(node.pose) : std::vector<int>{};
+    const std::vector<int>& next = n == 0 ? root_controls : successors_[node.control];
+    for (int c : next) {
+      const Arc path = PathOf(node.pose, controls_[c]);
+      const LatticePose pose = EndOf(path, controls_[c]);
+      const std::uint64_t key = KeyOf(pose, c, node.depth + 1, query.start.heading);
+      if (seen.count(key) != 0 || !MoveIsFree(future, path, tick, query.margin)) continue;
+      seen.insert(key);
+      const double h = Heuristic(pose.position, query.exact);
+      nodes.push_back(Node{pose, n, c, node.depth + 1, node.depth + 1 + h, h});
+      const int m = static_cast<int>(nodes.size()) - 1;
+      const float ctg = CostToGo(pose.position);
+      if (nodes[m].depth > nodes[best].depth || (nodes[m].depth == nodes[best].depth && ctg < best_ctg))
+        best = m, best_ctg = ctg;
+      open.push({nodes[m].f, m});
+    }
+  }
+  if (end < 0) end = reached ? 0 : best;
+  plan.reached = reached;
+  plan.ticks = nodes[end].depth;
+  plan.poses.assign(plan.ticks + 1, LatticePose{});
+  plan.commands.assign(plan.ticks, MoveCommand{});
+  for (int n = end; n >= 0; n = nodes[n].parent) {
+    plan.poses[nodes[n].depth] = nodes[n].pose;
+    if (nodes[n].parent >= 0) plan.commands[nodes[n].depth - 1] = CommandOf(nodes[n].control);
+  }
+  return plan;
+}
+
+}  // namespace dynav

@@ -1,0 +1,142 @@
+// Space-time search over a state lattice of a continuous robot's motion
+// primitives (Pivtoraiko and Kelly's state lattices), for planners C and O
+// when robot.model is holonomic or unicycle. docs/MODEL.md, "Planners C and
+// O".
+//
+// A primitive is one command of a finite set (the lattice's controls) held
+// for one tick: a velocity vector for the holonomic robot, a twist (v, omega)
+// for the unicycle. From a state whose last command is c the primitives are
+// the controls c' that keep the model's limits after c (max_accel,
+// max_alpha), so every sequence the search returns is one the simulator
+// accepts. Each primitive is integrated exactly (the arc's closed form) from
+// the state's exact pose, and tested with the simulator's own swept tests
+// (SweepArcStatic, SweepArcCircle per substep) against the obstacle future
+// for that tick, with a margin added to the contact distance.
+//
+// States are merged by a key: the position's bin (`position_bin` units),
+// the heading's bin (unicycle; the turn rates are multiples of the bin, so
+// headings stay on it), the last control and the tick. The first state
+// generated with a key represents it (A* order); the states keep their exact
+// pose, so a returned plan, replayed from the start state, is the very
+// motion that was tested.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "collision/swept_arc.h"
+#include "dynav/kinematics.h"
+#include "dynav/obstacle_future.h"
+#include "dynav/robot_state.h"
+#include "dynav/world_def.h"
+
+namespace dynav {
+
+// One command of the lattice: velocity (holonomic) or (speed, omega)
+// (unicycle).
+struct LatticeControl {
+  Vec2 velocity = Vec2::Zero();  // holonomic
+  double speed = 0.0;            // unicycle
+  double omega = 0.0;            // unicycle
+};
+
+// A continuous robot's exact state: what a primitive starts from.
+struct LatticePose {
+  Vec2 position = Vec2::Zero();
+  double heading = 0.0;        // unicycle
+  Vec2 velocity = Vec2::Zero();  // holonomic: last velocity
+  double speed = 0.0;          // unicycle: last speed
+  double omega = 0.0;          // unicycle: last turn rate
+};
+
+struct LatticeOptions {
+  double position_bin = 0.25;  // units: side of a position bin
+  int directions = 16;         // holonomic velocity directions, unicycle heading bins (at least)
+  int max_expansions = 200000;
+};
+
+struct LatticeQuery {
+  LatticePose start;
+  int start_tick = 0;  // the future's tick at which the robot is at start
+  int horizon = 1;     // ticks searched
+  double margin = 0.0; // added to every obstacle contact distance
+  // true: A* towards the goal, h the Euclidean distance to the goal region
+  // over max_speed (admissible), so the first goal state taken off the open
+  // list arrives earliest among the lattice's plans. false (C): a state at
+  // depth horizon is a goal too, valued horizon + the static cost-to-go
+  // over max_speed (best-first towards the goal along the map).
+  bool exact = true;
+};
+
+struct LatticePlan {
+  bool reached = false;    // ends in the goal region
+  bool complete = true;    // false: max_expansions stopped the search
+  int ticks = 0;           // primitives in the plan
+  std::vector<MoveCommand> commands;
+  std::vector<LatticePose> poses;  // ticks + 1, start first
+  int expanded = 0;
+};
+
+class StateLattice {
+ public:
+  StateLattice(const WorldDef& world, const LatticeOptions& options);
+
+  // The earliest plan to the goal region within query.horizon ticks (see
+  // LatticeQuery::exact); when none is found, the deepest plan, ending
+  // where the static cost-to-go is least. extend, when set, is called before
+  // a tick is read so the future can be made longer.
+  LatticePlan Search(const ObstacleFuture& future, const LatticeQuery& query,
+                     const FutureExtender& extend = {});
+
+  // The path of the robot's centre over the tick under control from pose,
+  // the end pose, and whether that move is free at future tick `tick`.
+  Arc PathOf(const LatticePose& pose, const LatticeControl& control) const;
+  LatticePose EndOf(const Arc& path, const LatticeControl& control) const;
+  bool MoveIsFree(const ObstacleFuture& future, const Arc& path, int tick, double margin) const;
+  bool StaticMoveIsFree(const Arc& path) const;
+  bool ObstacleMoveIsFree(const ObstacleFuture& future, const Arc& path, int tick, double margin) const;
+  bool IsGoal(const Vec2& position) const;
+
+  // The controls that keep the limits after pose's last command.
+  std::vector<int> ControlsAfter(const LatticePose& pose) const;
+  // The command that slows the robot down the most within the limits (no
+  // lattice control needed): played when no primitive is free.
+  MoveCommand BrakeCommand(const LatticePose& pose) const;
+  static LatticePose PoseOf(const RobotState& robot);
+  int control_count() const { return static_cast<int>(controls_.size()); }
+  const LatticeControl& control(int c) const { return controls_[c]; }
+  MoveCommand CommandOf(int c) const;
+  // Static cost-to-go (8-connected cell moves, static cells only) of the
+  // position's cell, units; infinity where the goal cannot be reached.
+  float CostToGo(const Vec2& position) const;
+
+ private:
+  struct Node {
+    LatticePose pose;
+    int parent;
+    int control;
+    int depth;
+    double f;
+    double h;
+  };
+  bool Keeps(const LatticePose& pose, const LatticeControl& next) const;
+  std::uint64_t KeyOf(const LatticePose& pose, int control, int depth, double heading0) const;
+  double Heuristic(const Vec2& position, bool exact) const;
+  void BuildCostToGo();
+
+  KinematicsDef kinematics_;
+  ArenaDef arena_;
+  double radius_;
+  Vec2 goal_centre_;
+  Cell goal_;
+  double goal_tolerance_;
+  double heading_bin_ = 0.0;  // unicycle: radians
+  LatticeOptions options_;
+  std::vector<LatticeControl> controls_;
+  std::vector<std::vector<int>> successors_;  // per control: the controls allowed after it
+  std::vector<float> cost_to_go_;
+  std::function<bool(int, int)> is_static_;
+};
+
+}  // namespace dynav

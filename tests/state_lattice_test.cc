@@ -1,0 +1,224 @@
+// The state lattice of planners C and O for continuous robots
+// (src/plan/state_lattice.cc): its earliest arrival against a brute force
+// over every primitive sequence, its plans replayed through the simulator's
+// motion and sweeps, and O and C in small worlds (docs/MODEL.md, "Planners C
+// and O").
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "collision/swept_arc.h"
+#include "dynav/simulation.h"
+#include "dynav/world_loader.h"
+#include "plan/state_lattice.h"
+#include "sim/robot_motion.h"
+
+namespace dynav {
+namespace {
+
+constexpr int kLatticeDepth = 4;  // ticks the brute force enumerates
+
+// A small world: an 8 x 8 arena with a few static cells, two or three disks
+// moving in straight lines (the future given directly), the goal 2 to 3
+// cells from the start, goal tolerance 0.5.
+struct LatticeCase {
+  WorldDef world;
+  ObstacleFuture future;
+  RobotState robot;
+};
+
+LatticeCase MakeLatticeCase(RobotModel model, std::mt19937* rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  LatticeCase c;
+  WorldDef& w = c.world;
+  w.arena.width = w.arena.height = 8;
+  w.arena.blocked.assign(64, 0);
+  w.robot.kinematics.model = model;
+  w.robot.kinematics.max_speed = 1.0;
+  w.robot.kinematics.max_accel = 0.5;
+  w.robot.kinematics.max_omega = 1.0;
+  w.robot.kinematics.max_alpha = 0.5;
+  w.robot.radius = 0.4;
+  w.robot.goal_tolerance = 0.5;
+  w.robot.start = Cell{1 + static_cast<int>(unit(*rng) * 3), 1 + static_cast<int>(unit(*rng) * 3)};
+  do {
+    w.robot.goal = Cell{w.robot.start.x + static_cast<int>(unit(*rng) * 4), w.robot.start.y + static_cast<int>(unit(*rng) * 4)};
+    const double d = (CellCentre(w.robot.goal) - CellCentre(w.robot.start)).norm();
+    if (d >= 2.0 && d <= 3.2) break;
+  } while (true);
+  for (int k = 0; k < 3; ++k) {
+    const Cell s{static_cast<int>(unit(*rng) * 8), static_cast<int>(unit(*rng) * 8)};
+    if (!(s == w.robot.start) && !(s == w.robot.goal)) w.arena.blocked[s.y * 8 + s.x] = 1;
+  }
+  const int count = 2 + static_cast<int>(unit(*rng) * 2);
+  c.future.substeps = 4;
+  std::vector<Vec2> from(count), velocity(count);
+  for (int i = 0; i < count; ++i) {
+    c.future.radii.push_back(0.3 + 0.5 * unit(*rng));
+    from[i] = Vec2(8 * unit(*rng), 8 * unit(*rng));
+    velocity[i] = Vec2(2 * unit(*rng) - 1, 2 * unit(*rng) - 1);
+  }
+  for (int b = 0; b <= kLatticeDepth * c.future.substeps; ++b) {
+    std::vector<Vec2> at(count);
+    for (int i = 0; i < count; ++i) at[i] = from[i] + velocity[i] * (double(b) / c.future.substeps);
+    c.future.AddBoundary(at);
+  }
+  c.robot.cell = w.robot.start;
+  c.robot.radius = w.robot.radius;
+  c.robot.kinematics = w.robot.kinematics;
+  c.robot.position = CellCentre(w.robot.start);
+  c.robot.heading = 2 * M_PI * unit(*rng) - M_PI;
+  return c;
+}
+
+// One tick as the simulator plays it (src/sim/simulation.cc,
+// AdvanceContinuous): the limits, the exact path, the static sweep and the
+// per-substep sweep against every disk. False on an invalid command or a
+// contact; else robot moves on.
+bool PlayTick(const LatticeCase& c, int tick, const MoveCommand& command, RobotState* robot) {
+  if (!ContinuousCommandProblem(*robot, command).empty()) return false;
+  const Arc path = ContinuousPath(*robot, command);
+  const ArenaDef& arena = c.world.arena;
+  if (SweepArcStatic(path, robot->radius, arena.width, arena.height,
+                     [&arena](int x, int y) { return arena.IsBlocked(Cell{x, y}); })
+          .hit)
+    return false;
+  const int s_count = c.future.substeps;
+  for (int s = 0; s < s_count; ++s) {
+    const Arc piece = path.Piece(double(s) / s_count, double(s + 1) / s_count);
+    for (int i = 0; i < c.future.count(); ++i)
+      if (SweepArcCircle(piece, c.future.At(tick * s_count + s, i), c.future.At(tick * s_count + s + 1, i),
+                         c.future.radii[i] + robot->radius)
+              .hit)
+        return false;
+  }
+  FinishContinuousMove(path, command, robot);
+  return true;
+}
+
+bool AtLatticeGoal(const WorldDef& w, const RobotState& robot) {
+  return robot.cell == w.robot.goal ||
+         (robot.position - CellCentre(w.robot.goal)).norm() < w.robot.EffectiveGoalTolerance();
+}
+
+// The least arrival tick over every sequence of the lattice's controls of
+// at most `depth` ticks (the simulator judging each tick), or -1.
+int BruteForceArrival(const LatticeCase& c, const StateLattice& lattice, const RobotState& robot, int tick,
+                      int best) {
+  if (AtLatticeGoal(c.world, robot)) return tick;
+  if (tick + 1 >= (best < 0 ? kLatticeDepth + 1 : best)) return best;
+  for (int k = 0; k < lattice.control_count(); ++k) {
+    RobotState next = robot;
+    if (!PlayTick(c, tick, lattice.CommandOf(k), &next)) continue;
+    best = BruteForceArrival(c, lattice, next, tick + 1, best);
+  }
+  return best;
+}
+
+// Replays a plan through the simulator's tick: every command is accepted,
+// no tick has a contact, the poses are the plan's.
+void ExpectPlanReplays(const LatticeCase& c, const LatticePlan& plan) {
+  RobotState robot = c.robot;
+  for (int t = 0; t < plan.ticks; ++t) {
+    ASSERT_TRUE(PlayTick(c, t, plan.commands[t], &robot)) << "tick " << t;
+    EXPECT_EQ(robot.position, plan.poses[t + 1].position) << "tick " << t;
+    if (robot.kinematics.model == RobotModel::kUnicycle)
+      EXPECT_EQ(robot.heading, plan.poses[t + 1].heading) << "tick " << t;
+  }
+  if (plan.reached) EXPECT_TRUE(AtLatticeGoal(c.world, robot));
+}
+
+void CheckAgainstBruteForce(RobotModel model, int cases) {
+  std::mt19937 rng(model == RobotModel::kHolonomic ? 11 : 12);
+  int reached = 0, merged_equal = 0;
+  for (int k = 0; k < cases; ++k) {
+    const LatticeCase c = MakeLatticeCase(model, &rng);
+    LatticeQuery query;
+    query.start = StateLattice::PoseOf(c.robot);
+    query.horizon = kLatticeDepth;
+    // Bins far finer than any two distinct states: no merging, so A* must
+    // find the brute force's arrival exactly.
+    LatticeOptions fine;
+    fine.position_bin = 1e-7;
+    fine.max_expansions = 1 << 30;
+    StateLattice unmerged(c.world, fine);
+    const int expected = BruteForceArrival(c, unmerged, c.robot, 0, -1);
+    const LatticePlan plan = unmerged.Search(c.future, query);
+    ASSERT_EQ(plan.reached ? plan.ticks : -1, expected) << "case " << k;
+    ExpectPlanReplays(c, plan);
+    reached += expected >= 0;
+    // The shipped bins merge states: never earlier than the brute force (a
+    // theorem: its plans are sequences the brute force plays), and a plan
+    // that replays. On these cases also never later (observed, not a
+    // theorem: merging may drop the only earliest sequence).
+    StateLattice shipped(c.world, LatticeOptions{});
+    const LatticePlan merged = shipped.Search(c.future, query);
+    if (expected < 0) {
+      EXPECT_FALSE(merged.reached) << "case " << k;
+    } else if (merged.reached) {
+      EXPECT_GE(merged.ticks, expected) << "case " << k;
+      EXPECT_EQ(merged.ticks, expected) << "case " << k;
+      merged_equal += merged.ticks == expected;
+    }
+    ExpectPlanReplays(c, merged);
+  }
+  // Many cases reach the goal within the depth, so the comparison has teeth.
+  EXPECT_GT(reached, cases / 3);
+  std::printf("%d of %d cases reach within %d ticks; the shipped bins match the brute force in %d\n", reached,
+              cases, kLatticeDepth, merged_equal);
+}
+
+TEST(StateLatticeTest, HolonomicArrivalIsTheBruteForcesEarliest) { CheckAgainstBruteForce(RobotModel::kHolonomic, 40); }
+
+TEST(StateLatticeTest, UnicycleArrivalIsTheBruteForcesEarliest) { CheckAgainstBruteForce(RobotModel::kUnicycle, 60); }
+
+TEST(StateLatticeTest, ControlsKeepTheLimitsAndWaitingIsOneOfThem) {
+  for (RobotModel model : {RobotModel::kHolonomic, RobotModel::kUnicycle}) {
+    std::mt19937 rng(3);
+    const LatticeCase c = MakeLatticeCase(model, &rng);
+    const StateLattice lattice(c.world, LatticeOptions{});
+    bool wait = false;
+    for (int k = 0; k < lattice.control_count(); ++k) {
+      RobotState robot = c.robot;
+      const LatticeControl& u = lattice.control(k);
+      wait |= u.velocity.squaredNorm() == 0.0 && u.speed == 0.0 && u.omega == 0.0;
+      // From the state the control leaves, every successor keeps the limits.
+      FinishContinuousMove(ContinuousPath(robot, lattice.CommandOf(k)), lattice.CommandOf(k), &robot);
+      for (int next : lattice.ControlsAfter(StateLattice::PoseOf(robot)))
+        EXPECT_EQ(ContinuousCommandProblem(robot, lattice.CommandOf(next)), "");
+    }
+    EXPECT_TRUE(wait);
+  }
+}
+
+// A corridor 24 x 9: the robot drives right along y = 4.5, and a disk of
+// radius 1.5 bounces up and down across its path at x = 8.5, coming down
+// just when a robot at full speed would be there. Waiting, or slowing, lets
+// it pass; at either end of its travel a gap of 1 is left.
+std::string CrossingWorld(const std::string& model) {
+  return "name: crossing\nseed: 1\nmax_ticks: 80\narena: {width: 24, height: 9}\n"
+         "robot: {model: " + model + ", start: [1, 4], goal: [20, 4], max_speed: 1, max_accel: 0.5, radius: 0.5}\n"
+         "obstacles: {list: [{position: [8.5, 7.4], velocity: [0, -0.5], radius: 1.5}]}\n"
+         "physics: {substeps: 4}\n"
+         "planners:\n  O: {type: oracle}\n  C: {type: predictive, margin: 0.2}\n"
+         "  A: {type: astar, sensing_radius: 0.001}\n";
+}
+
+TEST(StateLatticeTest, OracleReachesTheGoalWhereAKnownPlanExists) {
+  for (const std::string model : {"holonomic", "unicycle"}) {
+    const WorldDef w = LoadWorldFromString(CrossingWorld(model), "crossing.yaml");
+    const RunRecord a = SimulateRun(w, w.planners[2], 0);
+    const RunRecord o = SimulateRun(w, w.planners[0], 0);
+    const RunRecord c = SimulateRun(w, w.planners[1], 0);
+    EXPECT_EQ(o.outcome, Outcome::kReached) << model << " " << o.message;
+    EXPECT_EQ(c.outcome, Outcome::kReached) << model << " " << c.message;
+    // Not a trivial world: blind A drives into the disk.
+    EXPECT_EQ(a.outcome, Outcome::kCrashed) << model;
+    EXPECT_GE(o.ticks, 19) << model;
+  }
+}
+
+}  // namespace
+}  // namespace dynav
