@@ -138,11 +138,11 @@ void CheckAgainstBruteForce(RobotModel model, int cases) {
     LatticeQuery query;
     query.start = StateLattice::PoseOf(c.robot);
     query.horizon = kLatticeDepth;
+    query.max_expansions = 1 << 30;
     // Bins far finer than any two distinct states: no merging, so A* must
     // find the brute force's arrival exactly.
     LatticeOptions fine;
     fine.position_bin = 1e-7;
-    fine.max_expansions = 1 << 30;
     StateLattice unmerged(c.world, fine);
     const int expected = BruteForceArrival(c, unmerged, c.robot, 0, -1);
     const LatticePlan plan = unmerged.Search(c.future, query);

@@ -10,6 +10,18 @@ namespace {
 
 // Whether the robot is where a plan's pose put it (the same doubles when it
 // played the plan; anything else means a caller moved it).
+// C: a best-first search with f = depth + 1.3 h, at most 1500 expansions a
+// search: its tick stays within the 5 ms on the unicycle Table IV
+// world (weight 1 took up to twice as long for paths a few ticks shorter;
+// 2 made them 10 % longer; 6 runs each, docs/MODEL.md).
+constexpr double kPredictiveWeight = 1.3;
+constexpr int kPredictiveExpansions = 1500;
+// O: A* (weight 1, the earliest arrival) while it needs at most 20000
+// expansions, else weight 3 with at most 100000.
+constexpr int kOracleExactExpansions = 20000;
+constexpr double kOracleGreedyWeight = 3.0;
+constexpr int kOracleGreedyExpansions = 100000;
+
 bool SamePose(const LatticePose& a, const LatticePose& b) {
   const double e = 1e-9;
   return (a.position - b.position).norm() < e && std::abs(a.heading - b.heading) < e &&
@@ -19,17 +31,9 @@ bool SamePose(const LatticePose& a, const LatticePose& b) {
 
 }  // namespace
 
-LatticeOptions PredictiveLatticeOptions() {
-  LatticeOptions o;
-  o.max_expansions = 1500;
-  return o;
-}
+LatticeOptions PredictiveLatticeOptions() { return LatticeOptions{}; }
 
-LatticeOptions OracleLatticeOptions() {
-  LatticeOptions o;
-  o.max_expansions = 300000;
-  return o;
-}
+LatticeOptions OracleLatticeOptions() { return LatticeOptions{}; }
 
 std::vector<Cell> LatticePlanCells(const LatticePlan& plan, int from) {
   std::vector<Cell> cells;
@@ -51,9 +55,11 @@ PlanOutput LatticePredictivePlanner::Plan(const PlanningGrid&, const RobotState&
   query.horizon = horizon_;
   query.margin = margin_;
   query.exact = false;
+  query.weight = kPredictiveWeight;
+  query.max_expansions = kPredictiveExpansions;
   LatticePlan plan = lattice_.Search(future, query);
   int expanded = plan.expanded;
-  if (!plan.reached && plan.ticks < horizon_ && margin_ > 0.0) {
+  if (plan.complete && !plan.reached && plan.ticks < horizon_ && margin_ > 0.0) {
     // Boxed in with the margin: without it there may still be a way out.
     query.margin = 0.0;
     LatticePlan bare = lattice_.Search(future, query);
@@ -92,10 +98,20 @@ PlanOutput LatticeOraclePlanner::Plan(const PlanningGrid&, const RobotState& rob
     query.start_tick = tick_;
     query.horizon = world_->max_ticks - tick_;
     query.exact = true;
+    query.max_expansions = kOracleExactExpansions;
     ObstacleTruth* truth = truth_;
-    plan_ = lattice_.Search(truth->Cover(tick_), query, [truth](int ticks) { truth->Cover(ticks); });
-    plan_start_ = tick_;
+    const FutureExtender extend = [truth](int ticks) { truth->Cover(ticks); };
+    plan_ = lattice_.Search(truth->Cover(tick_), query, extend);
     expanded = plan_.expanded;
+    if (!plan_.complete) {
+      // Too many states within the earliest arrival's reach: a greedier
+      // search for some plan.
+      query.weight = kOracleGreedyWeight;
+      query.max_expansions = kOracleGreedyExpansions;
+      plan_ = lattice_.Search(truth->Cover(tick_), query, extend);
+      expanded += plan_.expanded;
+    }
+    plan_start_ = tick_;
   }
   const int at = tick_ - plan_start_;
   PlanOutput out;

@@ -17,6 +17,14 @@ constexpr double kLatticeSlack = 1e-10;
 // Culling keeps an obstacle whose centre could come within this of contact.
 constexpr double kCullSlack = 1e-6;
 
+// The distance from p to the segment a-b.
+double DistanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 u = b - a;
+  const double l2 = u.squaredNorm();
+  const double t = l2 > 0.0 ? std::clamp((p - a).dot(u) / l2, 0.0, 1.0) : 0.0;
+  return (p - a - t * u).norm();
+}
+
 bool WithinLimit(double value, double limit) { return value <= limit * (1 + kLatticeSlack); }
 
 // The simulator's wrap (src/sim/robot_motion.cc, WrapAngle), the same
@@ -75,8 +83,9 @@ StateLattice::StateLattice(const WorldDef& world, const LatticeOptions& options)
 LatticePose StateLattice::PoseOf(const RobotState& robot) {
   LatticePose pose;
   pose.position = robot.position;
-  pose.velocity = robot.velocity;
-  if (robot.kinematics.model == RobotModel::kUnicycle) {
+  if (robot.kinematics.model == RobotModel::kHolonomic) {
+    pose.velocity = robot.velocity;
+  } else {
     pose.heading = robot.heading;
     pose.speed = robot.speed;
     pose.omega = robot.omega;
@@ -138,7 +147,6 @@ LatticePose StateLattice::EndOf(const Arc& path, const LatticeControl& u) const 
   end.heading = LatticeWrap(path.HeadingAt(1.0));
   end.speed = u.speed;
   end.omega = u.omega;
-  end.velocity = path.VelocityAt(1.0);
   return end;
 }
 
@@ -151,25 +159,55 @@ bool StateLattice::StaticMoveIsFree(const Arc& path) const {
   return !SweepArcStatic(path, radius_, arena_.width, arena_.height, is_static_).hit;
 }
 
-bool StateLattice::ObstacleMoveIsFree(const ObstacleFuture& future, const Arc& path, int tick,
-                                      double margin) const {
+void StateLattice::NearObstacles(const ObstacleFuture& future, const Vec2& from, int tick, double margin,
+                                 std::vector<int>* near) const {
+  // Over the whole tick the robot stays within max_speed of from (an arc is
+  // no longer than its speed), the obstacle within its travel of its start.
+  near->clear();
   const int s_count = future.substeps;
-  const double reach = std::abs(path.speed);
   for (int i = 0; i < future.count(); ++i) {
     const double contact = future.radii[i] + radius_ + margin;
-    // Cull over the whole tick: the robot stays within reach of its start,
-    // the obstacle within its travel of its own.
     const Vec2& b = future.At(tick * s_count, i);
     double travel = 0.0;
     for (int s = 0; s < s_count; ++s)
       travel += (future.At(tick * s_count + s + 1, i) - future.At(tick * s_count + s, i)).norm();
-    if ((path.start - b).norm() >= contact + reach + travel + kCullSlack) continue;
+    if ((from - b).norm() < contact + kinematics_.max_speed * (1 + kLatticeSlack) + travel + kCullSlack)
+      near->push_back(i);
+  }
+}
+
+bool StateLattice::ObstacleMoveIsFree(const ObstacleFuture& future, const Arc& path, int tick,
+                                      double margin) const {
+  std::vector<int> near;
+  NearObstacles(future, path.start, tick, margin, &near);
+  return ObstacleMoveIsFree(future, path, tick, margin, near);
+}
+
+bool StateLattice::ObstacleMoveIsFree(const ObstacleFuture& future, const Arc& path, int tick, double margin,
+                                      const std::vector<int>& near) const {
+  const int s_count = future.substeps;
+  // The simulator's pieces (src/sim/simulation.cc, AdvanceContinuous), made
+  // when an obstacle first needs them.
+  constexpr int kMaxPieces = 16;
+  Arc pieces[kMaxPieces];
+  bool made = false;
+  for (int i : near) {
+    const double contact = future.radii[i] + radius_ + margin;
+    if (!made) {
+      for (int s = 0; s < std::min(s_count, kMaxPieces); ++s)
+        pieces[s] = path.Piece(double(s) / s_count, double(s + 1) / s_count);
+      made = true;
+    }
     for (int s = 0; s < s_count; ++s) {
-      // The simulator's arguments (src/sim/simulation.cc, AdvanceContinuous).
-      const Arc piece = path.Piece(double(s) / s_count, double(s + 1) / s_count);
+      const Arc piece = s < kMaxPieces ? pieces[s] : path.Piece(double(s) / s_count, double(s + 1) / s_count);
       const Vec2& b0 = future.At(tick * s_count + s, i);
       const Vec2& b1 = future.At(tick * s_count + s + 1, i);
-      if ((piece.start - b0).norm() >= contact + std::abs(piece.speed) + (b1 - b0).norm() + kCullSlack) continue;
+      // The piece stays within its length of its start and the obstacle on
+      // its segment: farther apart than contact by that, no contact.
+      if (DistanceToSegment(piece.start, b0, b1) >= contact + std::abs(piece.speed) + kCullSlack) continue;
+      // Overlapping at the piece's start: SweepArcCircle's verdict too
+      // (its first sample is t = 0).
+      if ((piece.start - b0).squaredNorm() < contact * contact) return false;
       if (SweepArcCircle(piece, b0, b1, contact).hit) return false;
     }
   }
@@ -226,8 +264,12 @@ double StateLattice::Heuristic(const Vec2& position, bool exact) const {
     const double rest = std::max(0.0, d - std::max(goal_tolerance_, 0.7071067811865476));
     return std::ceil(rest / kinematics_.max_speed - 1e-9);
   }
+  // The 8-connected cost-to-go overstates a straight line by up to
+  // 1 / cos(pi / 8) (at 22.5 degrees); scaled down by that, the search does
+  // not prefer the grid's directions, and the map's walls still count.
   const float ctg = CostToGo(position);
-  return (std::isfinite(ctg) ? ctg : 1e6 + d) / kinematics_.max_speed;
+  if (!std::isfinite(ctg)) return (1e6 + d) / kinematics_.max_speed;
+  return std::max(d, ctg * 0.9238795325112867) / kinematics_.max_speed;
 }
 
 std::uint64_t StateLattice::KeyOf(const LatticePose& pose, int control, int depth, double heading0) const {
@@ -248,14 +290,20 @@ LatticePlan StateLattice::Search(const ObstacleFuture& future, const LatticeQuer
                                  const FutureExtender& extend) {
   LatticePlan plan;
   std::vector<Node> nodes;
+  nodes.reserve(static_cast<size_t>(std::min(query.max_expansions, 1 << 16)) * 4);
   nodes.push_back(Node{query.start, -1, -1, 0, 0.0, Heuristic(query.start.position, query.exact)});
-  nodes[0].f = nodes[0].h;
+  nodes[0].f = query.weight * nodes[0].h;
+  std::vector<int> near;
   // Open list: least f first, then the deeper (the arrival is as early and
   // the node nearer its end).
-  using Entry = std::pair<double, int>;
-  const auto worse = [&nodes](const Entry& a, const Entry& b) {
-    if (a.first != b.first) return a.first > b.first;
-    return nodes[a.second].depth < nodes[b.second].depth;
+  struct Entry {
+    double f;
+    int depth;
+    int node;
+  };
+  const auto worse = [](const Entry& a, const Entry& b) {
+    if (a.f != b.f) return a.f > b.f;
+    return a.depth < b.depth;
   };
   std::priority_queue<Entry, std::vector<Entry>, decltype(worse)> open(worse);
   std::unordered_set<std::uint64_t> seen;
@@ -264,10 +312,10 @@ LatticePlan StateLattice::Search(const ObstacleFuture& future, const LatticeQuer
   int best = 0;            // the deepest node, least cost-to-go among them
   float best_ctg = CostToGo(query.start.position);
   bool reached = IsGoal(query.start.position);
-  if (!reached) open.push({nodes[0].f, 0});
+  if (!reached) open.push({nodes[0].f, 0, 0});
   int covered = future.ticks();
   while (!open.empty()) {
-    const int n = open.top().second;
+    const int n = open.top().node;
     open.pop();
     const Node node = nodes[n];
     const bool terminal = IsGoal(node.pose.position) || (!query.exact && node.depth == query.horizon);
@@ -277,7 +325,7 @@ LatticePlan StateLattice::Search(const ObstacleFuture& future, const LatticeQuer
       break;
     }
     if (node.depth >= query.horizon) continue;
-    if (plan.expanded >= options_.max_expansions) {
+    if (plan.expanded >= query.max_expansions) {
       plan.complete = false;
       break;
     }
@@ -290,19 +338,22 @@ LatticePlan StateLattice::Search(const ObstacleFuture& future, const LatticeQuer
     if (covered < tick + 1) continue;
     const std::vector<int> root_controls = n == 0 ? ControlsAfter(node.pose) : std::vector<int>{};
     const std::vector<int>& next = n == 0 ? root_controls : successors_[node.control];
+    NearObstacles(future, node.pose.position, tick, query.margin, &near);
     for (int c : next) {
       const Arc path = PathOf(node.pose, controls_[c]);
       const LatticePose pose = EndOf(path, controls_[c]);
       const std::uint64_t key = KeyOf(pose, c, node.depth + 1, query.start.heading);
-      if (seen.count(key) != 0 || !MoveIsFree(future, path, tick, query.margin)) continue;
+      if (seen.count(key) != 0 || !StaticMoveIsFree(path) ||
+          !ObstacleMoveIsFree(future, path, tick, query.margin, near))
+        continue;
       seen.insert(key);
       const double h = Heuristic(pose.position, query.exact);
-      nodes.push_back(Node{pose, n, c, node.depth + 1, node.depth + 1 + h, h});
+      nodes.push_back(Node{pose, n, c, node.depth + 1, node.depth + 1 + query.weight * h, h});
       const int m = static_cast<int>(nodes.size()) - 1;
       const float ctg = CostToGo(pose.position);
       if (nodes[m].depth > nodes[best].depth || (nodes[m].depth == nodes[best].depth && ctg < best_ctg))
         best = m, best_ctg = ctg;
-      open.push({nodes[m].f, m});
+      open.push({nodes[m].f, nodes[m].depth, m});
     }
   }
   if (end < 0) end = reached ? 0 : best;

@@ -45,7 +45,7 @@ struct LatticeControl {
 struct LatticePose {
   Vec2 position = Vec2::Zero();
   double heading = 0.0;        // unicycle
-  Vec2 velocity = Vec2::Zero();  // holonomic: last velocity
+  Vec2 velocity = Vec2::Zero();  // holonomic: last velocity (the unicycle's is not kept)
   double speed = 0.0;          // unicycle: last speed
   double omega = 0.0;          // unicycle: last turn rate
 };
@@ -53,7 +53,6 @@ struct LatticePose {
 struct LatticeOptions {
   double position_bin = 0.25;  // units: side of a position bin
   int directions = 16;         // holonomic velocity directions, unicycle heading bins (at least)
-  int max_expansions = 200000;
 };
 
 struct LatticeQuery {
@@ -67,11 +66,15 @@ struct LatticeQuery {
   // depth horizon is a goal too, valued horizon + the static cost-to-go
   // over max_speed (best-first towards the goal along the map).
   bool exact = true;
+  // f = depth + weight h: above 1 the search is greedier (fewer expansions)
+  // and the first arrival found may be later than the earliest.
+  double weight = 1.0;
+  int max_expansions = 200000;  // then the search stops (LatticePlan::complete false)
 };
 
 struct LatticePlan {
   bool reached = false;    // ends in the goal region
-  bool complete = true;    // false: max_expansions stopped the search
+  bool complete = true;    // false: query.max_expansions stopped the search
   int ticks = 0;           // primitives in the plan
   std::vector<MoveCommand> commands;
   std::vector<LatticePose> poses;  // ticks + 1, start first
@@ -96,6 +99,13 @@ class StateLattice {
   bool MoveIsFree(const ObstacleFuture& future, const Arc& path, int tick, double margin) const;
   bool StaticMoveIsFree(const Arc& path) const;
   bool ObstacleMoveIsFree(const ObstacleFuture& future, const Arc& path, int tick, double margin) const;
+  // The same test against the obstacles of `near` only (NearObstacles: the
+  // others cannot come within contact of any move of at most max_speed from
+  // `from` during the tick).
+  bool ObstacleMoveIsFree(const ObstacleFuture& future, const Arc& path, int tick, double margin,
+                          const std::vector<int>& near) const;
+  void NearObstacles(const ObstacleFuture& future, const Vec2& from, int tick, double margin,
+                     std::vector<int>* near) const;
   bool IsGoal(const Vec2& position) const;
 
   // The controls that keep the limits after pose's last command.
