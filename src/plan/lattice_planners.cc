@@ -1,5 +1,6 @@
 #include "plan/lattice_planners.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -17,10 +18,11 @@ namespace {
 constexpr double kPredictiveWeight = 1.3;
 constexpr int kPredictiveExpansions = 1500;
 // O: A* (weight 1, the earliest arrival) while it needs at most 20000
-// expansions, else weight 3 with at most 100000.
+// expansions; else, every tick, C's search over the true course with C's
+// shipped horizon and margin.
 constexpr int kOracleExactExpansions = 20000;
-constexpr double kOracleGreedyWeight = 3.0;
-constexpr int kOracleGreedyExpansions = 100000;
+constexpr int kOracleRecedingHorizon = 20;
+constexpr double kOracleRecedingMargin = 0.5;
 
 bool SamePose(const LatticePose& a, const LatticePose& b) {
   const double e = 1e-9;
@@ -44,30 +46,39 @@ std::vector<Cell> LatticePlanCells(const LatticePlan& plan, int from) {
   return cells;
 }
 
+LatticePlan RecedingSearch(StateLattice* lattice, const ObstacleFuture& future, const FutureExtender& extend,
+                           const LatticePose& pose, int start_tick, int horizon, double margin, int* expanded) {
+  LatticeQuery query;
+  query.start = pose;
+  query.start_tick = start_tick;
+  query.horizon = horizon;
+  query.margin = margin;
+  query.exact = false;
+  query.weight = kPredictiveWeight;
+  query.max_expansions = kPredictiveExpansions;
+  LatticePlan plan = lattice->Search(future, query, extend);
+  *expanded += plan.expanded;
+  if (plan.complete && !plan.reached && plan.ticks < horizon && margin > 0.0) {
+    // Boxed in with the margin: without it there may still be a way out.
+    query.margin = 0.0;
+    LatticePlan bare = lattice->Search(future, query, extend);
+    *expanded += bare.expanded;
+    if (bare.reached || bare.ticks > plan.ticks) plan = std::move(bare);
+  }
+  return plan;
+}
+
 LatticePredictivePlanner::LatticePredictivePlanner(const WorldDef& world, int horizon, double margin)
     : world_(world), horizon_(horizon), margin_(margin), lattice_(world, PredictiveLatticeOptions()) {}
 
 PlanOutput LatticePredictivePlanner::Plan(const PlanningGrid&, const RobotState& robot,
                                           const std::vector<SensedObstacle>& obstacles, Cell, CostLayer*) {
   const ObstacleFuture future = PredictObstacles(obstacles, world_.arena, world_.physics.substeps, horizon_);
-  LatticeQuery query;
-  query.start = StateLattice::PoseOf(robot);
-  query.horizon = horizon_;
-  query.margin = margin_;
-  query.exact = false;
-  query.weight = kPredictiveWeight;
-  query.max_expansions = kPredictiveExpansions;
-  LatticePlan plan = lattice_.Search(future, query);
-  int expanded = plan.expanded;
-  if (plan.complete && !plan.reached && plan.ticks < horizon_ && margin_ > 0.0) {
-    // Boxed in with the margin: without it there may still be a way out.
-    query.margin = 0.0;
-    LatticePlan bare = lattice_.Search(future, query);
-    expanded += bare.expanded;
-    if (bare.reached || bare.ticks > plan.ticks) plan = std::move(bare);
-  }
+  int expanded = 0;
+  const LatticePose pose = StateLattice::PoseOf(robot);
+  const LatticePlan plan = RecedingSearch(&lattice_, future, {}, pose, 0, horizon_, margin_, &expanded);
   PlanOutput out;
-  out.command = plan.ticks > 0 ? plan.commands[0] : lattice_.BrakeCommand(query.start);
+  out.command = plan.ticks > 0 ? plan.commands[0] : lattice_.BrakeCommand(pose);
   out.path = LatticePlanCells(plan, 0);
   out.diagnostics.search =
       SearchDiagnostics{plan.reached ? SearchStatus::kFound : SearchStatus::kPartial, expanded};
@@ -92,7 +103,7 @@ PlanOutput LatticeOraclePlanner::Plan(const PlanningGrid&, const RobotState& rob
   const LatticePose pose = StateLattice::PoseOf(robot);
   const int k = tick_ - plan_start_;
   int expanded = 0;
-  if (plan_start_ < 0 || k >= plan_.ticks || !SamePose(plan_.poses[k], pose)) {
+  if (plan_start_ < 0 || k >= plan_.ticks || receding_ || !SamePose(plan_.poses[k], pose)) {
     LatticeQuery query;
     query.start = pose;
     query.start_tick = tick_;
@@ -101,16 +112,16 @@ PlanOutput LatticeOraclePlanner::Plan(const PlanningGrid&, const RobotState& rob
     query.max_expansions = kOracleExactExpansions;
     ObstacleTruth* truth = truth_;
     const FutureExtender extend = [truth](int ticks) { truth->Cover(ticks); };
-    plan_ = lattice_.Search(truth->Cover(tick_), query, extend);
-    expanded = plan_.expanded;
-    if (!plan_.complete) {
-      // Too many states within the earliest arrival's reach: a greedier
-      // search for some plan.
-      query.weight = kOracleGreedyWeight;
-      query.max_expansions = kOracleGreedyExpansions;
+    if (!receding_) {
       plan_ = lattice_.Search(truth->Cover(tick_), query, extend);
-      expanded += plan_.expanded;
+      expanded = plan_.expanded;
+      // Too many states within the earliest arrival's reach: from now on
+      // C's receding-horizon search, over the true course.
+      receding_ = !plan_.complete;
     }
+    if (receding_)
+      plan_ = RecedingSearch(&lattice_, truth->Cover(tick_), extend, pose, tick_,
+                             std::min(kOracleRecedingHorizon, query.horizon), kOracleRecedingMargin, &expanded);
     plan_start_ = tick_;
   }
   const int at = tick_ - plan_start_;

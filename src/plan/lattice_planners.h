@@ -34,9 +34,10 @@ class LatticePredictivePlanner : public Planner {
   StateLattice lattice_;
 };
 
-// O: one A* over the run's true obstacle course to max_ticks; follows the
-// plan while the robot is where the plan put it, searches again otherwise
-// or when the plan ends short of the goal.
+// O: one A* over the run's true obstacle course to max_ticks within a budget
+// of expansions; follows the plan while the robot is where the plan put it,
+// searches again otherwise or when the plan ends short of the goal. When the
+// budget runs out, C's search over the true course every tick instead.
 class LatticeOraclePlanner : public Planner {
  public:
   explicit LatticeOraclePlanner(const RunContext& context);
@@ -50,8 +51,15 @@ class LatticeOraclePlanner : public Planner {
   StateLattice lattice_;
   LatticePlan plan_;
   int plan_start_ = -1;  // the tick at which plan_ begins
+  bool receding_ = false;  // the exact search ran out of budget: C's search every tick
   int tick_ = 0;
 };
+
+// C's search of one tick: best-first to the horizon or the goal with margin,
+// and again without it when the margin leaves no way through (the search
+// ran out of states, not of budget). Adds the expansions to *expanded.
+LatticePlan RecedingSearch(StateLattice* lattice, const ObstacleFuture& future, const FutureExtender& extend,
+                           const LatticePose& pose, int start_tick, int horizon, double margin, int* expanded);
 
 // The cells a plan's poses pass, the first pose's first, without repeats.
 std::vector<Cell> LatticePlanCells(const LatticePlan& plan, int from);
