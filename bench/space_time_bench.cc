@@ -9,6 +9,9 @@
 // each tick's least CPU time of its three plays. BM_OracleSearch times O's one search of a run (its true
 // future simulated as far as the search reads it, and the sweep to the
 // goal or max_ticks): `mean_ms` and `worst_ms` over the runs.
+// BM_LatticePredictiveTick and BM_LatticeOracleRun do the same for C's tick
+// and O's whole run (every Plan call) with the unicycle of
+// worlds/kinematics/ in that world, runs 0-19.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -112,6 +115,83 @@ void BM_OracleSearch(benchmark::State& state) {
   state.counters["cpu_worst_ms"] = cpu_worst;
 }
 BENCHMARK(BM_OracleSearch)->Unit(benchmark::kMillisecond)->Iterations(100);
+
+// Table IV's world with the unicycle of worlds/kinematics/ (issue 23): C and
+// O search the state lattice (src/plan/state_lattice.cc).
+const WorldDef& TableFourUnicycle() {
+  static const WorldDef world = [] {
+    WorldDef w = TableFourWorld();
+    KinematicsDef& k = w.robot.kinematics;
+    k.model = RobotModel::kUnicycle;
+    k.max_speed = 1.0, k.max_accel = 0.5, k.max_omega = 1.0, k.max_alpha = 0.5;
+    return w;
+  }();
+  return world;
+}
+
+// Plays run `run` of def in world through the Simulation API; per Plan call
+// adds wall and CPU microseconds to the sums and keeps the worst.
+struct PlayTimes {
+  double wall = 0.0, wall_worst = 0.0, cpu = 0.0, cpu_worst = 0.0;
+  long ticks = 0;
+};
+PlayTimes PlayRun(const WorldDef& world, const PlannerDef& def, int run) {
+  PlayTimes t;
+  Simulation sim(world, def, run);
+  std::unique_ptr<Planner> planner = CreatePlanner(def);
+  planner->StartRun(sim.run_context());
+  CostLayer cost(sim.grid().size());
+  while (!sim.done()) {
+    const double cpu_start = ThreadCpuMicros();
+    const auto start = std::chrono::steady_clock::now();
+    const PlanOutput plan = planner->Plan(sim.grid(), sim.robot(), sim.sensed(), sim.goal(), &cost);
+    const double us = MicrosSince(start), cpu_us = ThreadCpuMicros() - cpu_start;
+    t.wall += us, t.wall_worst = std::max(t.wall_worst, us);
+    t.cpu += cpu_us, t.cpu_worst = std::max(t.cpu_worst, cpu_us);
+    ++t.ticks;
+    sim.Step(plan.command);
+  }
+  return t;
+}
+
+void BM_LatticePredictiveTick(benchmark::State& state) {
+  const WorldDef& world = TableFourUnicycle();
+  const PlannerDef& def = PlannerOfType(world, "predictive");
+  PlayTimes all;
+  int run = 0;
+  for (auto _ : state) {
+    const PlayTimes t = PlayRun(world, def, run++);
+    all.wall += t.wall, all.cpu += t.cpu, all.ticks += t.ticks;
+    all.wall_worst = std::max(all.wall_worst, t.wall_worst), all.cpu_worst = std::max(all.cpu_worst, t.cpu_worst);
+  }
+  state.counters["runs"] = run;
+  state.counters["ticks"] = static_cast<double>(all.ticks);
+  state.counters["mean_us"] = all.wall / std::max(1L, all.ticks);
+  state.counters["worst_us"] = all.wall_worst;
+  state.counters["cpu_mean_us"] = all.cpu / std::max(1L, all.ticks);
+  state.counters["cpu_worst_us"] = all.cpu_worst;
+}
+BENCHMARK(BM_LatticePredictiveTick)->Unit(benchmark::kMillisecond)->Iterations(20);
+
+// O's whole run: every Plan call of the run (its first search and, when
+// that runs out of budget, C's search every tick), summed.
+void BM_LatticeOracleRun(benchmark::State& state) {
+  const WorldDef& world = TableFourUnicycle();
+  const PlannerDef& def = PlannerOfType(world, "oracle");
+  double total = 0.0, worst = 0.0, cpu_total = 0.0, cpu_worst = 0.0;
+  int run = 0;
+  for (auto _ : state) {
+    const PlayTimes t = PlayRun(world, def, run++);
+    total += t.wall / 1000.0, worst = std::max(worst, t.wall / 1000.0);
+    cpu_total += t.cpu / 1000.0, cpu_worst = std::max(cpu_worst, t.cpu / 1000.0);
+  }
+  state.counters["runs"] = run;
+  state.counters["mean_ms"] = total / std::max(1, run);
+  state.counters["worst_ms"] = worst;
+  state.counters["cpu_mean_ms"] = cpu_total / std::max(1, run);
+  state.counters["cpu_worst_ms"] = cpu_worst;
+}
+BENCHMARK(BM_LatticeOracleRun)->Unit(benchmark::kMillisecond)->Iterations(20);
 
 }  // namespace
 }  // namespace dynav
