@@ -61,10 +61,11 @@ struct LatticeQuery {
   int horizon = 1;     // ticks searched
   double margin = 0.0; // added to every obstacle contact distance
   // true: A* towards the goal, h the Euclidean distance to the goal region
-  // over max_speed (admissible), so the first goal state taken off the open
-  // list arrives earliest among the lattice's plans. false (C): a state at
-  // depth horizon is a goal too, valued horizon + the static cost-to-go
-  // over max_speed (best-first towards the goal along the map).
+  // over max_speed (admissible), so with weight 1 the first goal state
+  // taken off the open list arrives earliest among the plans the keys keep.
+  // false (C): h is max(the Euclidean distance, 0.924 x the static
+  // 8-connected cost-to-go) over max_speed, a guide along the map, and a
+  // state at depth horizon is a goal too, valued horizon + weight h.
   bool exact = true;
   // f = depth + weight h: above 1 the search is greedier (fewer expansions)
   // and the first arrival found may be later than the earliest.
