@@ -1,0 +1,137 @@
+#include "plan/lattice_planners.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "plan/obstacle_prediction.h"
+
+namespace dynav {
+namespace {
+
+// Whether the robot is where a plan's pose put it (the same doubles when it
+// played the plan; anything else means a caller moved it).
+// C: a best-first search with f = depth + 1.3 h, at most 1500 expansions a
+// search: its tick stays within the 5 ms on the unicycle Table IV
+// world (weight 1 took up to twice as long for paths a few ticks shorter;
+// 2 made them 10 % longer; 6 runs each, docs/MODEL.md).
+constexpr double kPredictiveWeight = 1.3;
+constexpr int kPredictiveExpansions = 1500;
+// O: A* (weight 1, the earliest arrival) while it needs at most 20000
+// expansions; else, every tick, C's search over the true course with C's
+// shipped horizon and margin.
+constexpr int kOracleExactExpansions = 20000;
+constexpr int kOracleRecedingHorizon = 20;
+constexpr double kOracleRecedingMargin = 0.5;
+
+bool SamePose(const LatticePose& a, const LatticePose& b) {
+  const double e = 1e-9;
+  return (a.position - b.position).norm() < e && std::abs(a.heading - b.heading) < e &&
+         (a.velocity - b.velocity).norm() < e && std::abs(a.speed - b.speed) < e &&
+         std::abs(a.omega - b.omega) < e;
+}
+
+}  // namespace
+
+LatticeOptions PredictiveLatticeOptions() { return LatticeOptions{}; }
+
+LatticeOptions OracleLatticeOptions() { return LatticeOptions{}; }
+
+std::vector<Cell> LatticePlanCells(const LatticePlan& plan, int from) {
+  std::vector<Cell> cells;
+  for (size_t k = static_cast<size_t>(from); k < plan.poses.size(); ++k) {
+    const Cell c = CellAt(plan.poses[k].position);
+    if (cells.empty() || !(cells.back() == c)) cells.push_back(c);
+  }
+  return cells;
+}
+
+LatticePlan RecedingSearch(StateLattice* lattice, const ObstacleFuture& future, const FutureExtender& extend,
+                           const LatticePose& pose, int start_tick, int horizon, double margin, int* expanded) {
+  LatticeQuery query;
+  query.start = pose;
+  query.start_tick = start_tick;
+  query.horizon = horizon;
+  query.margin = margin;
+  query.exact = false;
+  query.weight = kPredictiveWeight;
+  query.max_expansions = kPredictiveExpansions;
+  LatticePlan plan = lattice->Search(future, query, extend);
+  *expanded += plan.expanded;
+  if (plan.complete && !plan.reached && plan.ticks < horizon && margin > 0.0) {
+    // Boxed in with the margin: without it there may still be a way out.
+    query.margin = 0.0;
+    LatticePlan bare = lattice->Search(future, query, extend);
+    *expanded += bare.expanded;
+    if (bare.reached || bare.ticks > plan.ticks) plan = std::move(bare);
+  }
+  return plan;
+}
+
+LatticePredictivePlanner::LatticePredictivePlanner(const WorldDef& world, int horizon, double margin)
+    : world_(world), horizon_(horizon), margin_(margin), lattice_(world, PredictiveLatticeOptions()) {}
+
+PlanOutput LatticePredictivePlanner::Plan(const PlanningGrid&, const RobotState& robot,
+                                          const std::vector<SensedObstacle>& obstacles, Cell, CostLayer*) {
+  const ObstacleFuture future = PredictObstacles(obstacles, world_.arena, world_.physics.substeps, horizon_);
+  int expanded = 0;
+  const LatticePose pose = StateLattice::PoseOf(robot);
+  const LatticePlan plan = RecedingSearch(&lattice_, future, {}, pose, 0, horizon_, margin_, &expanded);
+  PlanOutput out;
+  out.command = plan.ticks > 0 ? plan.commands[0] : lattice_.BrakeCommand(pose);
+  out.path = LatticePlanCells(plan, 0);
+  out.diagnostics.search =
+      SearchDiagnostics{plan.reached ? SearchStatus::kFound : SearchStatus::kPartial, expanded};
+  Overlay predicted{"predicted", OverlayKind::kPaths, {}, {}, {}};
+  predicted.paths.resize(obstacles.size());
+  for (int i = 0; i < future.count(); ++i) {
+    predicted.paths[i].end_radius = obstacles[i].radius;
+    for (int t = 0; t <= horizon_; ++t) predicted.paths[i].points.push_back(future.At(t * future.substeps, i));
+  }
+  out.diagnostics.overlays.push_back(std::move(predicted));
+  return out;
+}
+
+LatticeOraclePlanner::LatticeOraclePlanner(const RunContext& context)
+    : world_(context.world), truth_(context.truth), lattice_(*context.world, OracleLatticeOptions()) {
+  if (truth_ == nullptr)
+    throw std::logic_error("the oracle needs its run's obstacle course (RunContext::truth; Simulation::run_context)");
+}
+
+PlanOutput LatticeOraclePlanner::Plan(const PlanningGrid&, const RobotState& robot,
+                                      const std::vector<SensedObstacle>&, Cell, CostLayer*) {
+  const LatticePose pose = StateLattice::PoseOf(robot);
+  const int k = tick_ - plan_start_;
+  int expanded = 0;
+  if (plan_start_ < 0 || k >= plan_.ticks || receding_ || !SamePose(plan_.poses[k], pose)) {
+    LatticeQuery query;
+    query.start = pose;
+    query.start_tick = tick_;
+    query.horizon = world_->max_ticks - tick_;
+    query.exact = true;
+    query.max_expansions = kOracleExactExpansions;
+    ObstacleTruth* truth = truth_;
+    const FutureExtender extend = [truth](int ticks) { truth->Cover(ticks); };
+    if (!receding_) {
+      plan_ = lattice_.Search(truth->Cover(tick_), query, extend);
+      expanded = plan_.expanded;
+      // Too many states within the earliest arrival's reach: from now on
+      // C's receding-horizon search, over the true course.
+      receding_ = !plan_.complete;
+    }
+    if (receding_)
+      plan_ = RecedingSearch(&lattice_, truth->Cover(tick_), extend, pose, tick_,
+                             std::min(kOracleRecedingHorizon, query.horizon), kOracleRecedingMargin, &expanded);
+    plan_start_ = tick_;
+  }
+  const int at = tick_ - plan_start_;
+  PlanOutput out;
+  out.command = at < plan_.ticks ? plan_.commands[at] : lattice_.BrakeCommand(pose);
+  out.path = LatticePlanCells(plan_, at);
+  out.diagnostics.search =
+      SearchDiagnostics{plan_.reached ? SearchStatus::kFound : SearchStatus::kPartial, expanded};
+  ++tick_;
+  return out;
+}
+
+}  // namespace dynav
