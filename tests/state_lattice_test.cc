@@ -13,7 +13,7 @@
 #include "dynav/simulation.h"
 #include "dynav/world_loader.h"
 #include "plan/state_lattice.h"
-#include "sim/robot_motion.h"
+#include "collision/robot_motion.h"
 
 namespace dynav {
 namespace {

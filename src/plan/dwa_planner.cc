@@ -31,6 +31,7 @@
 #include "dynav/astar.h"
 #include "dynav/planner.h"
 #include "dynav/planner_registry.h"
+#include "plan/grid_robot.h"
 #include "plan/path_tracker.h"
 
 namespace dynav {
@@ -76,7 +77,7 @@ class DwaPlanner : public Planner {
  public:
   explicit DwaPlanner(const PlannerDef& def) : params_(def.Params<DwaParams>()) {}
 
-  void StartRun(const RunContext&) override { have_static_ = false; }
+  void StartRun(const RunContext&) override { static_path_.Reset(); }
 
   PlanOutput Plan(const PlanningGrid& grid, const RobotState& robot, const std::vector<SensedObstacle>& obstacles,
                   Cell goal, CostLayer* cost) override {
@@ -117,16 +118,7 @@ class DwaPlanner : public Planner {
   // reach (horizon max_speed plus the trackers' lookahead), so that no
   // predicted end passes it.
   Vec2 Aim(const PlanningGrid& grid, const RobotState& robot, Cell goal) {
-    if (!have_static_) {
-      // Static and inflated cells never change in a run; the obstacles' do.
-      static_grid_.Resize(grid.width(), grid.height());
-      for (int i = 0; i < grid.size(); ++i)
-        static_grid_.Set(i, grid.At(i) == CellState::kObstacle ? CellState::kFree : grid.At(i));
-      have_static_ = true;
-    }
-    SearchOptions options;
-    options.partial_when_unreachable = true;
-    const PathResult path = search_.Find(static_grid_, robot.cell, goal, options);
+    const PathResult path = static_path_.StaticPath(grid, robot.cell, goal);
     if (path.cells.size() < 2) return CellCentre(goal);
     const double reach = params_.horizon * robot.kinematics.max_speed + TrackingLookahead(robot);
     return LookaheadPoint(robot, path.cells, reach);
@@ -228,9 +220,7 @@ class DwaPlanner : public Planner {
   }
 
   const DwaParams params_;
-  bool have_static_ = false;
-  PlanningGrid static_grid_;  // the first tick's grid with the obstacles' cells free
-  AstarSearch search_;
+  AimPoint static_path_;  // A* over the static cells
 };
 
 const PlannerRegistrar kDwaRegistrar(RegistrationOf<DwaParams, DwaPlanner>("dwa"));

@@ -31,8 +31,7 @@ MoveCommand NearestLegalMove(const std::vector<MoveCommand>& moves, const Vec2& 
   return best;
 }
 
-Vec2 AimPoint::Aim(const PlanningGrid& grid, const RobotState& robot, Cell goal, Toward toward) {
-  if (toward == Toward::kGoal) return CellCentre(goal);
+PathResult AimPoint::StaticPath(const PlanningGrid& grid, Cell from, Cell goal) {
   if (!have_static_) {
     // Static and inflated cells never change in a run; the obstacles' do.
     static_grid_.Resize(grid.width(), grid.height());
@@ -42,7 +41,12 @@ Vec2 AimPoint::Aim(const PlanningGrid& grid, const RobotState& robot, Cell goal,
   }
   SearchOptions options;
   options.partial_when_unreachable = true;
-  const PathResult path = search_.Find(static_grid_, robot.cell, goal, options);
+  return search_.Find(static_grid_, from, goal, options);
+}
+
+Vec2 AimPoint::Aim(const PlanningGrid& grid, const RobotState& robot, Cell goal, Toward toward) {
+  if (toward == Toward::kGoal) return CellCentre(goal);
+  const PathResult path = StaticPath(grid, robot.cell, goal);
   if (path.cells.size() < 2) return CellCentre(goal);
   return CellCentre(path.cells[std::min(static_cast<size_t>(robot.max_speed), path.cells.size() - 1)]);
 }

@@ -51,6 +51,9 @@ class AimPoint {
  public:
   void Reset() { have_static_ = false; }
   Vec2 Aim(const PlanningGrid& grid, const RobotState& robot, Cell goal, Toward toward);
+  // A* over the static cells (this run's first grid with the obstacles'
+  // cells free) from `from` toward goal, partial when goal is unreachable.
+  PathResult StaticPath(const PlanningGrid& grid, Cell from, Cell goal);
 
  private:
   bool have_static_ = false;

@@ -7,6 +7,8 @@
 #include <queue>
 #include <unordered_set>
 
+#include "collision/robot_motion.h"
+
 namespace dynav {
 namespace {
 
@@ -26,13 +28,6 @@ double DistanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
 }
 
 bool WithinLimit(double value, double limit) { return value <= limit * (1 + kLatticeSlack); }
-
-// The simulator's wrap (src/sim/robot_motion.cc, WrapAngle), the same
-// operations, so a replayed plan's headings are the same doubles.
-double LatticeWrap(double a) {
-  a = std::remainder(a, 2 * kLatticePi);
-  return a <= -kLatticePi ? a + 2 * kLatticePi : a;
-}
 
 }  // namespace
 
@@ -110,8 +105,9 @@ std::vector<int> StateLattice::ControlsAfter(const LatticePose& pose) const {
   return out;
 }
 
-MoveCommand StateLattice::CommandOf(int c) const {
-  const LatticeControl& u = controls_[c];
+MoveCommand StateLattice::CommandOf(int c) const { return CommandFor(controls_[c]); }
+
+MoveCommand StateLattice::CommandFor(const LatticeControl& u) const {
   return kinematics_.model == RobotModel::kHolonomic ? MoveCommand::Velocity(u.velocity)
                                                      : MoveCommand::Twist(u.speed, u.omega);
 }
@@ -127,26 +123,36 @@ MoveCommand StateLattice::BrakeCommand(const LatticePose& pose) const {
   return MoveCommand::Twist(toward_zero(pose.speed, k.max_accel), toward_zero(pose.omega, k.max_alpha));
 }
 
+// A lattice pose as the simulator's robot state, so that primitives move
+// by the simulator's own motion (ContinuousPath, FinishContinuousMove) and
+// a replayed plan passes through the same doubles.
+RobotState StateLattice::RobotAt(const LatticePose& pose) const {
+  RobotState robot;
+  robot.kinematics = kinematics_;
+  robot.position = pose.position;
+  robot.heading = pose.heading;
+  robot.velocity = pose.velocity;
+  robot.speed = pose.speed;
+  robot.omega = pose.omega;
+  return robot;
+}
+
 Arc StateLattice::PathOf(const LatticePose& pose, const LatticeControl& u) const {
-  // The simulator's ContinuousPath, the same operations.
-  if (kinematics_.model == RobotModel::kHolonomic) {
-    const double heading = u.velocity.squaredNorm() > 0.0 ? std::atan2(u.velocity.y(), u.velocity.x()) : 0.0;
-    return Arc{pose.position, heading, u.velocity.norm(), 0.0};
-  }
-  return Arc{pose.position, pose.heading, u.speed, std::clamp(u.omega, -kLatticePi, kLatticePi)};
+  return ContinuousPath(RobotAt(pose), CommandFor(u));
 }
 
 LatticePose StateLattice::EndOf(const Arc& path, const LatticeControl& u) const {
-  // The simulator's FinishContinuousMove.
+  RobotState robot = RobotAt(LatticePose{});
+  FinishContinuousMove(path, CommandFor(u), &robot);
   LatticePose end;
-  end.position = path.At(1.0);
+  end.position = robot.position;
   if (kinematics_.model == RobotModel::kHolonomic) {
-    end.velocity = u.velocity;
-    return end;
+    end.velocity = robot.velocity;
+  } else {  // the unicycle's velocity is not part of its lattice pose
+    end.heading = robot.heading;
+    end.speed = robot.speed;
+    end.omega = robot.omega;
   }
-  end.heading = LatticeWrap(path.HeadingAt(1.0));
-  end.speed = u.speed;
-  end.omega = u.omega;
   return end;
 }
 
@@ -280,7 +286,7 @@ std::uint64_t StateLattice::KeyOf(const LatticePose& pose, int control, int dept
   std::uint64_t heading = 0;
   if (kinematics_.model == RobotModel::kUnicycle) {
     const int n = static_cast<int>(std::lround(2 * kLatticePi / heading_bin_));
-    heading = static_cast<std::uint64_t>(((std::lround(LatticeWrap(pose.heading - heading0) / heading_bin_) % n) + n) % n);
+    heading = static_cast<std::uint64_t>(((std::lround(WrapAngle(pose.heading - heading0) / heading_bin_) % n) + n) % n);
   }
   return bin(pose.position.x()) | bin(pose.position.y()) << 16 | (heading & 0xFF) << 32 |
          (static_cast<std::uint64_t>(control) & 0xFF) << 40 | (static_cast<std::uint64_t>(depth) & 0xFFFF) << 48;

@@ -93,8 +93,11 @@ class StateLattice {
   LatticePlan Search(const ObstacleFuture& future, const LatticeQuery& query,
                      const FutureExtender& extend = {});
 
-  // The path of the robot's centre over the tick under control from pose,
-  // the end pose, and whether that move is free at future tick `tick`.
+  // The simulator's robot state at pose, with the world's limits.
+  RobotState RobotAt(const LatticePose& pose) const;
+  // The path of the robot's centre over the tick under control from pose
+  // (the simulator's motion), the end pose, and whether that move is free
+  // at future tick `tick`.
   Arc PathOf(const LatticePose& pose, const LatticeControl& control) const;
   LatticePose EndOf(const Arc& path, const LatticeControl& control) const;
   bool MoveIsFree(const ObstacleFuture& future, const Arc& path, int tick, double margin) const;
@@ -118,6 +121,7 @@ class StateLattice {
   int control_count() const { return static_cast<int>(controls_.size()); }
   const LatticeControl& control(int c) const { return controls_[c]; }
   MoveCommand CommandOf(int c) const;
+  MoveCommand CommandFor(const LatticeControl& control) const;
   // Static cost-to-go (8-connected cell moves, static cells only) of the
   // position's cell, units; infinity where the goal cannot be reached.
   float CostToGo(const Vec2& position) const;

@@ -13,7 +13,7 @@
 #include "collision/swept_circle.h"
 #include "grid/rasterizer.h"
 #include "sim/obstacle_course.h"
-#include "sim/robot_motion.h"
+#include "collision/robot_motion.h"
 #include "sim/sensor.h"
 #include "base/random.h"
 
