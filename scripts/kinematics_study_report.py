@@ -191,6 +191,10 @@ def main():
                "`worlds/kinematics/%s.yaml`: %s's world (%s), %s robot; %d runs." % (world, paper, what, model, n)]
         if world in times:
             sec[-1] += " Wall time %.0f s (%d runs, `--jobs 2`, nice 10, shared 2-core machine)." % (times[world][1], times[world][0])
+        if table == "table3":
+            sec += ["", "orca and sf keep their default desired speed, 1 (`preferred_speed`, `v0`;",
+                    "docs/WORLD_FORMAT.md) as in the other worlds, so here they travel at half the",
+                    "robot's `max_speed` 2 and take about twice the time to goal of the others."]
         sec += ["", header, rule]
         sec += [planner_row(name, r, jerk) for name, r in planners.items()]
         sec.append("")
