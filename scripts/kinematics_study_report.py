@@ -173,6 +173,7 @@ def main():
                "| world | runs | runs O missed that another reached | C crash rate | O crash rate | 1.2 x O + 0.02 | C within |",
                "|---|---|---|---|---|---|---|"]
     sections = []
+    fails_o, fails_c, passes = [], [], []
     for world in WORLDS:
         table, model = world.split("-")
         paper, what = PAPER[table]
@@ -205,6 +206,8 @@ def main():
             for run, names in sorted(exceptions.items()):
                 sec.append("- run %d: %s reached, O %s" % (run, ", ".join(names), planners["O"][run]["outcome"]))
             row.append("%d" % len(exceptions))
+            if exceptions:
+                fails_o.append("%s (%d runs)" % (world, len(exceptions)))
         else:
             row.append("no O")
         if "C" in planners and "O" in planners:
@@ -216,9 +219,20 @@ def main():
             sec.append("C's crash rate %.3f against 1.2 x O's (%.3f) + 0.02 = %.3f: %s." %
                        (c, o, bound, "within" if ok else "**above**"))
             row += ["%.3f" % c, "%.3f" % o, "%.3f" % bound, "yes" if ok else "**no**"]
+            if not ok:
+                fails_c.append("%s (C %d of %d crashed, O %d)" % (world, cc, nc, co))
+            elif not oracle_exceptions(planners):
+                passes.append(world)
         sec.append("")
         summary.append("| " + " | ".join(row) + " |")
         sections += sec
+    ran = [w for w in WORLDS if w in results]
+    summary += ["", "**Against the issue's Done-when** (%d of 8 worlds run): both checks hold in %s." %
+                (len(ran), ", ".join(passes) if passes else "none")]
+    if fails_o:
+        summary.append("O does not reach the goal wherever another planner does in " + "; ".join(fails_o) + ".")
+    if fails_c:
+        summary.append("C's crash rate is above 1.2 x O's + 0.02 in " + "; ".join(fails_c) + ".")
     summary += ["", "O's bound here is the state lattice's (docs/MODEL.md, \"Continuous robots:",
                 "the state lattice\"): O plans only lattice controls, one per tick, and when",
                 "its exact search runs out of budget it plays C's search over the true",
