@@ -207,7 +207,7 @@ def main():
                 sec.append("- run %d: %s reached, O %s" % (run, ", ".join(names), planners["O"][run]["outcome"]))
             row.append("%d" % len(exceptions))
             if exceptions:
-                fails_o.append("%s (%d runs)" % (world, len(exceptions)))
+                fails_o.append("%s (%d run%s)" % (world, len(exceptions), "" if len(exceptions) == 1 else "s"))
         else:
             row.append("no O")
         if "C" in planners and "O" in planners:
