@@ -157,11 +157,12 @@ def main():
     doc += ["", "**Cost.** 20 runs of each world, `nice -n 10 dynav run WORLD --runs 20 --jobs 2`",
             "on the shared 2-core machine (wall seconds; table1's are a tenth of its 200-run",
             "times in docs/MODEL.md): " + ", ".join("%s %.1f" % (w, COST_20[w]) for w in sorted(COST_20, key=COST_20.get)) + ".",
-            "The unicycle worlds cost three to four times their holonomic twins (C and O's",
-            "lattice has headings); the study runs them cheapest first."]
+            "A unicycle world costs 1.6 to 4 times its holonomic twin (C and O's lattice",
+            "has headings; the most in the dense Table IV); the study runs them cheapest first."]
     if times:
         doc += ["Wall times at the study's runs: " +
-                ", ".join("%s %.0f s (%d runs)" % (w, t, n) for w, (n, t) in times.items()) + "."]
+                ", ".join("%s %.0f s (%d runs)" % (w, t, n) for w, (n, t) in times.items()) +
+                "; %.0f s in all." % sum(t for _, t in times.values())]
     doc.append("")
     if missing:
         doc += ["**Not yet run at %s runs**: %s. They have no section below;" % (runs, ", ".join(missing)),
