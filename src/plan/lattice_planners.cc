@@ -9,8 +9,6 @@
 namespace dynav {
 namespace {
 
-// Whether the robot is where a plan's pose put it (the same doubles when it
-// played the plan; anything else means a caller moved it).
 // C: a best-first search with f = depth + 1.3 h, at most 1500 expansions a
 // search: its tick stays within the 5 ms on the unicycle Table IV
 // world (weight 1 took up to twice as long for paths a few ticks shorter;
@@ -24,6 +22,8 @@ constexpr int kOracleExactExpansions = 20000;
 constexpr int kOracleRecedingHorizon = 20;
 constexpr double kOracleRecedingMargin = 0.5;
 
+// Whether the robot is where a plan's pose put it (the same doubles when it
+// played the plan; anything else means a caller moved it).
 bool SamePose(const LatticePose& a, const LatticePose& b) {
   const double e = 1e-9;
   return (a.position - b.position).norm() < e && std::abs(a.heading - b.heading) < e &&
@@ -32,10 +32,6 @@ bool SamePose(const LatticePose& a, const LatticePose& b) {
 }
 
 }  // namespace
-
-LatticeOptions PredictiveLatticeOptions() { return LatticeOptions{}; }
-
-LatticeOptions OracleLatticeOptions() { return LatticeOptions{}; }
 
 std::vector<Cell> LatticePlanCells(const LatticePlan& plan, int from) {
   std::vector<Cell> cells;
@@ -69,7 +65,7 @@ LatticePlan RecedingSearch(StateLattice* lattice, const ObstacleFuture& future, 
 }
 
 LatticePredictivePlanner::LatticePredictivePlanner(const WorldDef& world, int horizon, double margin)
-    : world_(world), horizon_(horizon), margin_(margin), lattice_(world, PredictiveLatticeOptions()) {}
+    : world_(world), horizon_(horizon), margin_(margin), lattice_(world, LatticeOptions{}) {}
 
 PlanOutput LatticePredictivePlanner::Plan(const PlanningGrid&, const RobotState& robot,
                                           const std::vector<SensedObstacle>& obstacles, Cell, CostLayer*) {
@@ -82,18 +78,12 @@ PlanOutput LatticePredictivePlanner::Plan(const PlanningGrid&, const RobotState&
   out.path = LatticePlanCells(plan, 0);
   out.diagnostics.search =
       SearchDiagnostics{plan.reached ? SearchStatus::kFound : SearchStatus::kPartial, expanded};
-  Overlay predicted{"predicted", OverlayKind::kPaths, {}, {}, {}};
-  predicted.paths.resize(obstacles.size());
-  for (int i = 0; i < future.count(); ++i) {
-    predicted.paths[i].end_radius = obstacles[i].radius;
-    for (int t = 0; t <= horizon_; ++t) predicted.paths[i].points.push_back(future.At(t * future.substeps, i));
-  }
-  out.diagnostics.overlays.push_back(std::move(predicted));
+  out.diagnostics.overlays.push_back(PredictedPathsOverlay(future, obstacles, horizon_));
   return out;
 }
 
 LatticeOraclePlanner::LatticeOraclePlanner(const RunContext& context)
-    : world_(context.world), truth_(context.truth), lattice_(*context.world, OracleLatticeOptions()) {
+    : world_(context.world), truth_(context.truth), lattice_(*context.world, LatticeOptions{}) {
   if (truth_ == nullptr)
     throw std::logic_error("the oracle needs its run's obstacle course (RunContext::truth; Simulation::run_context)");
 }

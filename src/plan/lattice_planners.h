@@ -12,10 +12,6 @@
 
 namespace dynav {
 
-// The lattice's resolution and C's and O's expansion budgets.
-LatticeOptions PredictiveLatticeOptions();
-LatticeOptions OracleLatticeOptions();
-
 // C: every tick, the sensed obstacles predicted over `horizon` ticks
 // (PredictObstacles), a best-first search to the horizon or the goal with
 // `margin`, and without it when the margin leaves no way through; plays the

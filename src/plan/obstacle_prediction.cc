@@ -75,4 +75,14 @@ ObstacleFuture PredictObstacles(const std::vector<SensedObstacle>& sensed, const
   return future;
 }
 
+Overlay PredictedPathsOverlay(const ObstacleFuture& future, const std::vector<SensedObstacle>& sensed, int horizon) {
+  Overlay predicted{"predicted", OverlayKind::kPaths};
+  predicted.paths.resize(sensed.size());
+  for (int i = 0; i < future.count(); ++i) {
+    predicted.paths[i].end_radius = sensed[i].radius;
+    for (int t = 0; t <= horizon; ++t) predicted.paths[i].points.push_back(future.At(t * future.substeps, i));
+  }
+  return predicted;
+}
+
 }  // namespace dynav

@@ -18,4 +18,8 @@ namespace dynav {
 ObstacleFuture PredictObstacles(const std::vector<SensedObstacle>& sensed, const ArenaDef& arena,
                                 int substeps, int ticks);
 
+// C's "predicted" overlay: each sensed obstacle's predicted centres over
+// ticks 0..horizon of future (PredictObstacles'), its disk at the end.
+Overlay PredictedPathsOverlay(const ObstacleFuture& future, const std::vector<SensedObstacle>& sensed, int horizon);
+
 }  // namespace dynav

@@ -70,13 +70,7 @@ PlanOutput PredictivePlanner::Plan(const PlanningGrid& grid, const RobotState& r
   out.diagnostics.search = SearchDiagnostics{path.reached ? SearchStatus::kFound : SearchStatus::kPartial,
                                              path.cells_swept};
   // Where it expects each sensed obstacle over the horizon, and its disk at the end.
-  Overlay predicted{"predicted", OverlayKind::kPaths};
-  predicted.paths.resize(obstacles.size());
-  for (int i = 0; i < future.count(); ++i) {
-    predicted.paths[i].end_radius = obstacles[i].radius;
-    for (int t = 0; t <= horizon_; ++t) predicted.paths[i].points.push_back(future.At(t * future.substeps, i));
-  }
-  out.diagnostics.overlays.push_back(std::move(predicted));
+  out.diagnostics.overlays.push_back(PredictedPathsOverlay(future, obstacles, horizon_));
   return out;
 }
 
