@@ -21,6 +21,7 @@ void EnvFrame::Update(const std::vector<dynav::BodySample>& samples, const dynav
     if (b.substep != last) continue;
     if (b.is_robot) {
       frame_.robot_position = b.position;  // at the end of the tick, or at the crash
+      frame_.robot_heading = b.heading;    // a continuous robot's (frame_.robot_heading_shown)
       continue;
     }
     if (b.id < 0 || b.id >= static_cast<int>(frame_.obstacles.size())) continue;

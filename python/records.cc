@@ -24,6 +24,11 @@ py::dict RecordDict(const RunRecord& r) {
   d["crash_time"] = r.crash_time;
   // The planner's own counters, each a runs.csv column (RunRecord::counters).
   for (const auto& [name, value] : r.counters) d[py::str(name)] = value;
+  // A continuous robot's motion columns (only its worlds' runs.csv has them).
+  if (r.has_motion) {
+    d["mean_abs_jerk"] = r.mean_abs_jerk;
+    d["angular_effort"] = r.angular_effort;
+  }
   if (r.hit == RunRecord::kHitNone)
     d["hit"] = py::none();
   else if (r.hit == RunRecord::kHitStatic)

@@ -17,6 +17,10 @@ namespace dynav {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+// A continuous robot's heading nose: its tip this many radii from the
+// centre, its base on the rim this far either side of the heading.
+constexpr double kNoseLength = 1.9;
+constexpr double kNoseHalfAngle = 0.55;  // radians
 
 void SetColour(Rgba c) { Gl().Color4ub(c.r, c.g, c.b, c.a); }
 
@@ -402,12 +406,38 @@ class FigurePainter {
     });
   }
 
-  // The true disk, but never smaller than a few pixels so it stays visible.
+  // The true disk, but never smaller than a few pixels so it stays visible;
+  // a continuous robot's heading as a pointed nose beyond the rim and a
+  // white line from the centre to it.
   void PaintRobot() const {
+    const double cx = layout_.X(frame_.robot_position.x()), cy = layout_.Y(frame_.robot_position.y());
+    const double radius = std::max(frame_.robot_radius * layout_.cell_px, Px(4));
     SetColour(kRobotColour);
     Gl().Begin(GL_QUADS);
-    AnnulusVertices(layout_.X(frame_.robot_position.x()), layout_.Y(frame_.robot_position.y()), 0,
-                    std::max(frame_.robot_radius * layout_.cell_px, Px(4)));
+    AnnulusVertices(cx, cy, 0, radius);
+    if (frame_.robot_heading_shown) {
+      // GL's y grows up, as the arena's does.
+      const double h = frame_.robot_heading;
+      const auto at = [&](double r, double angle) {
+        Gl().Vertex2d(cx + r * std::cos(angle), cy + r * std::sin(angle));
+      };
+      at(0.0, h);
+      at(radius, h - kNoseHalfAngle);
+      at(kNoseLength * radius, h);
+      at(radius, h + kNoseHalfAngle);
+    }
+    Gl().End();
+    if (!frame_.robot_heading_shown) return;
+    SetColour(kBackgroundColour);
+    Gl().Begin(GL_QUADS);
+    const double half = std::max(0.75, Px(0.75));
+    const Vec2 along(std::cos(frame_.robot_heading), std::sin(frame_.robot_heading));
+    const Vec2 side(-along.y() * half, along.x() * half);
+    const Vec2 tip = 0.85 * radius * along;
+    Gl().Vertex2d(cx + side.x(), cy + side.y());
+    Gl().Vertex2d(cx - side.x(), cy - side.y());
+    Gl().Vertex2d(cx + tip.x() - side.x(), cy + tip.y() - side.y());
+    Gl().Vertex2d(cx + tip.x() + side.x(), cy + tip.y() + side.y());
     Gl().End();
   }
 

@@ -8,6 +8,7 @@
 #include "collision/swept_arc.h"
 #include "dynav/input_error.h"
 #include "dynav/simulation.h"
+#include "dynav/trace_csv.h"
 #include "dynav/validate_world.h"
 #include "dynav/world_loader.h"
 #include "dynav/world_writer.h"
@@ -110,6 +111,134 @@ TEST(ContinuousRobotTest, UnicycleFollowsItsArcExactly) {
   // The default heading points at the goal.
   const WorldDef g = Load(World("{model: unicycle, start: [5, 5], goal: [15, 15]}"));
   EXPECT_NEAR(Simulation(g, g.planners[0], 0).robot().heading, M_PI / 4, 1e-12);
+}
+
+// Jerk and angular effort of commanded motions worked by hand
+// (docs/STATISTICS.md, "Motion of continuous robots").
+TEST(ContinuousRobotTest, JerkAndAngularEffortOfAHolonomicRun) {
+  const WorldDef h = Load(World("{model: holonomic, start: [5, 5], goal: [15, 15], max_speed: 1, max_accel: 0.5}"));
+  Simulation sim(h, h.planners[0], 0);
+  EXPECT_TRUE(sim.record().has_motion);
+  // Velocities u0..u4 = (.5, 0), (.5, .5), (0, .5), (0, 0) (a wait), (0, .5),
+  // each within max_accel 0.5 of the last; u-1 = u-2 = 0 (standing).
+  // j_k = u_k - 2 u_k-1 + u_k-2:
+  //   j0 = (.5, 0)                       |j0| = 0.5
+  //   j1 = (.5, .5) - (1, 0)  = (-.5, .5) |j1| = sqrt(.5)
+  //   j2 = (0, .5) - (1, 1) + (.5, 0) = (-.5, -.5)  sqrt(.5)
+  //   j3 = (0, 0) - (0, 1) + (.5, .5) = (.5, -.5)   sqrt(.5)
+  //   j4 = (0, .5) - (0, 0) + (0, .5) = (0, 1)      1
+  // mean |j| = (1.5 + 3 sqrt(.5)) / 5. The direction goes 0, pi/4, pi/2,
+  // (a stop keeps it), pi/2: an angular effort of pi/2.
+  for (const Vec2& u : {Vec2(0.5, 0), Vec2(0.5, 0.5), Vec2(0, 0.5), Vec2(0, 0), Vec2(0, 0.5)})
+    sim.Step(MoveCommand::Velocity(u));
+  ASSERT_FALSE(sim.done());
+  EXPECT_EQ(sim.record().moves, 5);
+  EXPECT_NEAR(sim.record().mean_abs_jerk, (1.5 + 3 * std::sqrt(0.5)) / 5, 1e-12);
+  EXPECT_NEAR(sim.record().angular_effort, M_PI / 2, 1e-12);
+  // A command beyond the limits ends the run and counts in neither.
+  sim.Step(MoveCommand::Velocity(Vec2(1, 0)));
+  EXPECT_EQ(sim.record().outcome, Outcome::kInvalid);
+  EXPECT_NEAR(sim.record().mean_abs_jerk, (1.5 + 3 * std::sqrt(0.5)) / 5, 1e-12);
+  EXPECT_NEAR(sim.record().angular_effort, M_PI / 2, 1e-12);
+}
+
+TEST(ContinuousRobotTest, JerkAndAngularEffortOfAUnicycleRun) {
+  const WorldDef w = Load(World("{model: unicycle, start: [5, 5], goal: [15, 15], max_speed: 1, max_accel: 0.5, "
+                                "max_omega: 1, max_alpha: 0.5, heading: 0}"));
+  Simulation sim(w, w.planners[0], 0);
+  // Turning in place by 0.5, 1 and 0.5 radians moves the centre nowhere (no
+  // jerk) but turns 2 radians; then the twist (0.5, 0.5) drives the chord
+  // of an arc, 2 sin(0.25) long (p(1) - p = v sinc(omega / 2) along
+  // theta + omega / 2), after three standing ticks: j3 = d3, so the mean
+  // |j| over four moves is 2 sin(0.25) / 4 and the effort 2.5 radians.
+  for (double omega : {0.5, 1.0, 0.5}) sim.Step(MoveCommand::Twist(0.0, omega));
+  EXPECT_EQ(sim.record().mean_abs_jerk, 0.0);
+  EXPECT_NEAR(sim.record().angular_effort, 2.0, 1e-12);
+  sim.Step(MoveCommand::Twist(0.5, 0.5));
+  ASSERT_FALSE(sim.done());
+  EXPECT_NEAR(sim.record().mean_abs_jerk, 2 * std::sin(0.25) / 4, 1e-12);
+  EXPECT_NEAR(sim.record().angular_effort, 2.5, 1e-12);
+  // Negative turns count by their size.
+  sim.Step(MoveCommand::Twist(0.5, 0.0));
+  EXPECT_NEAR(sim.record().angular_effort, 2.5, 1e-12);
+  sim.Step(MoveCommand::Twist(0.5, -0.5));
+  EXPECT_NEAR(sim.record().angular_effort, 3.0, 1e-12);
+  // The grid robot has no motion columns.
+  const WorldDef g = Load(World("{start: [5, 5], goal: [15, 15]}"));
+  EXPECT_FALSE(Simulation(g, g.planners[0], 0).record().has_motion);
+}
+
+// The rows of a trace.csv text, split at commas (empty fields kept).
+std::vector<std::vector<std::string>> TraceRows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  size_t start = 0;
+  for (size_t end; (end = text.find('\n', start)) != std::string::npos; start = end + 1) {
+    std::vector<std::string> fields;
+    const std::string line = text.substr(start, end - start);
+    size_t from = 0;
+    for (size_t comma; (comma = line.find(',', from)) != std::string::npos; from = comma + 1)
+      fields.push_back(line.substr(from, comma - from));
+    fields.push_back(line.substr(from));
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
+TEST(ContinuousRobotTest, TraceCarriesTheHeadingFromWhichTheMetricsFollow) {
+  // Heading away from the goal: pure pursuit first turns the robot round.
+  const WorldDef w = Load(World("{model: unicycle, start: [5, 5], goal: [15, 15], heading: 3}"));
+  BatchResult result;
+  result.observers.push_back(std::make_unique<TraceCsvWriter>("A", 0));
+  const RunRecord record = SimulateRun(w, w.planners[0], 0, result.observers.back().get());
+  ASSERT_EQ(record.outcome, Outcome::kReached);
+  const auto rows = TraceRows(TraceCsvText(result));
+  ASSERT_EQ(rows[0].size(), 12u);
+  EXPECT_EQ(rows[0].back(), "heading");
+  // Robot rows: the heading at every substep; the chord between two samples
+  // of an arc lies along their mean heading.
+  std::vector<Vec2> position;
+  std::vector<double> heading;
+  std::vector<Vec2> tick_end = {Vec2(5.5, 5.5)};
+  for (size_t i = 1; i < rows.size(); ++i) {
+    ASSERT_EQ(rows[i].size(), 12u) << i;
+    if (rows[i][4] != "robot") {
+      EXPECT_EQ(rows[i][11], "") << i;
+      continue;
+    }
+    const Vec2 p(std::stod(rows[i][6]), std::stod(rows[i][7]));
+    const double theta = std::stod(rows[i][11]);
+    if (rows[i][3] != "0") {
+      const Vec2 chord = p - position.back();
+      if (chord.norm() > 1e-3)
+        EXPECT_NEAR(WrapAngle(std::atan2(chord.y(), chord.x()) -
+                              (heading.back() + WrapAngle(theta - heading.back()) / 2)), 0.0, 1e-6) << i;
+      if (std::stoi(rows[i][3]) == w.physics.substeps) tick_end.push_back(p);
+    }
+    position.push_back(p);
+    heading.push_back(theta);
+  }
+  EXPECT_NEAR(heading.front(), 3.0, 1e-9);
+  // The angular effort is the heading's total turning, the jerk the third
+  // difference of the tick ends (docs/STATISTICS.md).
+  double effort = 0.0;
+  for (size_t i = 1; i < heading.size(); ++i) effort += std::abs(WrapAngle(heading[i] - heading[i - 1]));
+  EXPECT_GT(record.angular_effort, 2.0);
+  EXPECT_NEAR(effort, record.angular_effort, 1e-6);
+  ASSERT_EQ(tick_end.size(), static_cast<size_t>(record.moves) + 1);
+  double jerk = 0.0;
+  const auto at = [&](int k) { return tick_end[std::max(k, 0)]; };
+  for (int k = 0; k < record.moves; ++k) jerk += (at(k + 1) - 3 * at(k) + 3 * at(k - 1) - at(k - 2)).norm();
+  EXPECT_NEAR(jerk / record.moves, record.mean_abs_jerk, 1e-6);
+  // A grid robot's trace is the paper's: eleven columns.
+  const WorldDef g = Load(World("{start: [5, 5], goal: [15, 15]}"));
+  BatchResult grid;
+  grid.observers.push_back(std::make_unique<TraceCsvWriter>("A", 0));
+  SimulateRun(g, g.planners[0], 0, grid.observers.back().get());
+  const std::string grid_text = TraceCsvText(grid);
+  EXPECT_EQ(grid_text.substr(0, grid_text.find('\n') + 1), kTraceCsvHeader);
+  for (const auto& row : TraceRows(grid_text)) ASSERT_EQ(row.size(), 11u);
+  // Merged with a batch that ran nothing new, the heading header stays.
+  EXPECT_EQ(MergeTraceCsv(TraceCsvText(result), kTraceCsvHeader, {"A"}), TraceCsvText(result));
 }
 
 TEST(ContinuousRobotTest, CrashInsideTheArcThatTheEndsMiss) {

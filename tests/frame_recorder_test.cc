@@ -34,6 +34,33 @@ TEST(FrameRecorderTest, CrashFrameShowsTheDisksTouching) {
   EXPECT_EQ(last.obstacles[0].trail.size(), 15u);  // one centre per tick so far
 }
 
+TEST(FrameRecorderTest, ContinuousRobotsFramesCarryTheHeadingGridOnesNone) {
+  const WorldDef grid = testing::OpenArena(2);
+  EXPECT_FALSE(StartingFrame(grid, grid.planners[0], 0).robot_heading_shown);
+  const WorldDef w = LoadWorldFromString(
+      "name: k\nseed: 3\nmax_ticks: 60\narena: {width: 20, height: 20}\n"
+      "robot: {model: unicycle, start: [5, 5], goal: [15, 15], heading: 3}\nobstacles: {count: 0}\n"
+      "planners:\n  A: {type: astar}\n",
+      "k.yaml");
+  std::vector<FrameSnapshot> frames;
+  FrameRecorder recorder(w, w.planners[0], 0, 1, [&](const FrameSnapshot& f) { frames.push_back(f); });
+  const RunRecord record = SimulateRun(w, w.planners[0], 0, &recorder);
+  ASSERT_EQ(record.outcome, Outcome::kReached);
+  ASSERT_GE(frames.size(), 3u);
+  // The start heading, then each tick's start: the robot's own heading.
+  EXPECT_TRUE(StartingFrame(w, w.planners[0], 0).robot_heading_shown);
+  EXPECT_EQ(StartingFrame(w, w.planners[0], 0).robot_heading, 3.0);
+  for (const FrameSnapshot& f : frames) EXPECT_TRUE(f.robot_heading_shown);
+  EXPECT_NEAR(frames[0].robot_heading, 3.0, 1e-12);
+  // The final frame's heading is the robot's at the goal: its last chord
+  // (a substep's) lies along the mean of the headings at its ends, so within
+  // half a substep's turn of it.
+  const FrameSnapshot& last = frames.back();
+  const Vec2 chord = last.robot_path.back() - last.robot_path[last.robot_path.size() - 2];
+  EXPECT_LE(std::abs(WrapAngle(last.robot_heading - std::atan2(chord.y(), chord.x()))),
+            w.robot.kinematics.max_omega / w.physics.substeps / 2 + 1e-9);
+}
+
 TEST(FrameRecorderTest, ReachedFrameEndsOnTheGoalWithTheWholePath) {
   const WorldDef world = testing::OpenArena(2);
   std::vector<FrameSnapshot> frames;

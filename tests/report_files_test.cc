@@ -14,6 +14,7 @@
 #include <tuple>
 
 #include "dynav/input_error.h"
+#include "dynav/planner_registry.h"
 #include "report_test_data.h"
 
 namespace dynav {
@@ -270,6 +271,35 @@ TEST(RunsCsvTest, CounterColumnsAreEveryRecordsCountersByName) {
   EXPECT_EQ(FormatRunsCsv(parsed), FormatRunsCsv({x, a}));
 }
 
+TEST(RunsCsvTest, MotionColumnsFollowTheCountersOnlyForContinuousRobots) {
+  RunRecord a;
+  a.world = "w";
+  a.planner = "A";
+  a.counters = {{"zeta_count", 5}};
+  EXPECT_EQ(FormatRunsCsv({a}).find("jerk"), std::string::npos);  // a grid robot's record
+  a.has_motion = true;
+  a.mean_abs_jerk = 0.125;
+  a.angular_effort = 1.0 / 3.0;
+  const std::vector<std::string> lines = Lines(FormatRunsCsv({a}));
+  EXPECT_EQ(lines[0],
+            "world,planner,run,seed,outcome,crashed,iterations,moves,ticks,distance,min_clearance,crash_time,"
+            "zeta_count,mean_abs_jerk,angular_effort,hit,spl,ticks_to_goal");
+  EXPECT_EQ(lines[1], "w,A,0,0,timeout,0,0,0,0,0,inf,-1,5,0.125,0.3333333333,,0,-1");
+  const std::vector<RunRecord> parsed = ParseRunsCsv(FormatRunsCsv({a}), "runs.csv");
+  ASSERT_EQ(parsed.size(), 1u);
+  EXPECT_TRUE(parsed[0].has_motion);
+  EXPECT_EQ(parsed[0].mean_abs_jerk, 0.125);
+  EXPECT_EQ(parsed[0].angular_effort, AsStoredInRunsCsv(a).angular_effort);
+  EXPECT_EQ(parsed[0].counters, a.counters);  // the motion columns are not counters
+  EXPECT_EQ(FormatRunsCsv(parsed), FormatRunsCsv({a}));
+  // Negative jerk or effort is no measurement.
+  std::string bad = FormatRunsCsv({a});
+  bad.replace(bad.find("0.125"), 5, "-0.125");
+  EXPECT_EQ(ParseError(bad).line(), 2);
+  // A planner may not declare a counter of that name.
+  EXPECT_FALSE(IsCounterName("mean_abs_jerk"));
+}
+
 TEST(RunsCsvTest, CounterColumnsMustBeSnakeCaseAndUnique) {
   const std::string head =
       "world,planner,run,seed,outcome,crashed,iterations,moves,ticks,distance,min_clearance,crash_time,";
@@ -354,6 +384,32 @@ std::string RunPython(const std::string& json, const std::string& script) {
   }
   std::filesystem::remove(path);
   return out;
+}
+
+TEST(SummaryFilesTest, MotionMetricsOverReachedRunsOnlyWithAContinuousRobot) {
+  const WorldDef world = TableOneWorld();
+  std::vector<RunRecord> records = TableOneRecords();
+  const std::string plain = FormatSummaryJson(world, Summarize(world, records));
+  EXPECT_EQ(plain.find("jerk"), std::string::npos);
+  // Jerk 0.1 in reached runs and 9 in the others: the mean is 0.1.
+  for (RunRecord& r : records) {
+    r.has_motion = true;
+    r.mean_abs_jerk = r.outcome == Outcome::kReached ? 0.1 : 9.0;
+    r.angular_effort = r.outcome == Outcome::kReached ? 2.0 : 9.0;
+  }
+  const WorldSummary summary = Summarize(world, records);
+  for (const PlannerSummary& p : summary.planners) {
+    EXPECT_TRUE(p.has_motion);
+    EXPECT_EQ(p.mean_abs_jerk.n, p.reached);
+    if (p.reached > 0) EXPECT_NEAR(p.mean_abs_jerk.mean, 0.1, 1e-12);
+    if (p.reached > 0) EXPECT_NEAR(p.angular_effort.mean, 2.0, 1e-12);
+    for (const auto& counter : p.mean_counters) EXPECT_FALSE(IsMotionColumn(counter.first));
+  }
+  EXPECT_NE(FormatSummaryJson(world, summary).find("\"mean_abs_jerk\""), std::string::npos);
+  EXPECT_NE(FormatSummaryJson(world, summary).find("\"angular_effort\""), std::string::npos);
+  EXPECT_NE(FormatSummaryMarkdown(world, summary, records).find("| mean abs jerk, reached |"), std::string::npos);
+  EXPECT_EQ(FormatSummaryMarkdown(world, Summarize(world, TableOneRecords()), TableOneRecords()).find("jerk"),
+            std::string::npos);
 }
 
 TEST(SummaryJsonTest, ValidAndCarriesTheStatistics) {

@@ -49,6 +49,10 @@ struct FrameSnapshot {
   std::vector<Vec2> robot_path;
   Vec2 robot_position = Vec2::Zero();
   double robot_radius = 0.5;
+  // A continuous robot's heading (BodySample::heading), radians from +x,
+  // drawn as a pointer from its disk; the grid robot's frames have none.
+  bool robot_heading_shown = false;
+  double robot_heading = 0.0;
   Cell start;
   Cell goal;
 

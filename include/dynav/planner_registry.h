@@ -70,8 +70,9 @@ bool IsCounterName(const std::string& name);
 inline constexpr const char kDiscomfortCounter[] = "discomfort_ticks";
 
 // The counters of the world's planners, each once, by name, and a crowd
-// world's kDiscomfortCounter: the counter columns of its runs.csv. Types
-// nobody registered declare none.
+// world's kDiscomfortCounter, then a continuous robot's kRunsCsvMotionColumns:
+// the columns of its runs.csv between the head and the tail. Types nobody
+// registered declare none.
 std::vector<std::string> CounterNames(const WorldDef& world);
 
 // The keys a type's parameters name, in the order world.yaml writes them.

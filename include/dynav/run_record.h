@@ -27,10 +27,23 @@ inline constexpr const char* kRunsCsvHeadColumns[] = {
     "world", "planner", "run", "seed", "outcome", "crashed", "iterations", "moves", "ticks", "distance",
     "min_clearance", "crash_time"};
 inline constexpr const char* kRunsCsvTailColumns[] = {"hit", "spl", "ticks_to_goal"};
+// A continuous robot's motion columns (RunRecord::has_motion), after the
+// counters and before the tail; worlds with the grid robot have none, so
+// their runs.csv is the paper's.
+inline constexpr const char* kRunsCsvMotionColumns[] = {"mean_abs_jerk", "angular_effort"};
+// Whether name is one of kRunsCsvMotionColumns (inline: the world loader's
+// column checks sit below sim, which holds the rest of this header's code).
+inline bool IsMotionColumn(const std::string& name) {
+  for (const char* column : kRunsCsvMotionColumns)
+    if (name == column) return true;
+  return false;
+}
 
 struct RunRecord;
 // The value of record's counter `name`; 0 when the record has none of it.
 long long CounterValue(const RunRecord& record, const std::string& name);
+// The value of record's motion column `name` (kRunsCsvMotionColumns).
+double MotionValue(const RunRecord& record, const std::string& name);
 
 struct RunRecord {
   std::string world;    // WorldDef::name
@@ -52,6 +65,19 @@ struct RunRecord {
   // run's ticks, by name; runs.csv has a column for each counter of any
   // planner of the world, and a planner without it reads 0 there.
   std::vector<std::pair<std::string, long long>> counters;
+  // A continuous robot's motion over its completed moves (docs/STATISTICS.md,
+  // "Motion of continuous robots"); has_motion is set for every run of a
+  // world whose robot is holonomic or unicycle, and only then does runs.csv
+  // carry the two columns.
+  bool has_motion = false;
+  // Mean over the completed moves of |p[k+1] - 3 p[k] + 3 p[k-1] - p[k-2]|,
+  // the third difference of the centre sampled at tick ends, the robot
+  // standing before tick 0; units per tick^3; 0 without a completed move.
+  double mean_abs_jerk = 0.0;
+  // Radians turned: a unicycle's sum of |omega| over its completed ticks; a
+  // holonomic robot's sum of the turns of its velocity's direction between
+  // successive moving ticks.
+  double angular_effort = 0.0;
   // Success weighted by path length (dynav/spl.h): the obstacle-free
   // shortest distance over max(it, distance) when reached, else 0. Set by
   // RunBatch, which knows the world's shortest distance.

@@ -25,6 +25,10 @@ struct BodySample {
   Vec2 position = Vec2::Zero();
   Vec2 velocity = Vec2::Zero();  // units per tick
   double radius = 0.0;
+  // A continuous robot's heading, radians from +x (TickView::robot_heading):
+  // a unicycle's pose; a holonomic robot's velocity direction, kept through
+  // a stop and towards the goal before it moves. 0 otherwise.
+  double heading = 0.0;
 };
 
 // What one tick did, shown to a RunObserver once the tick is over. The
@@ -37,6 +41,8 @@ struct TickView {
   const CostLayer* cost = nullptr;
   // Robot then obstacles, for substeps 0..substeps.
   const std::vector<BodySample>* samples = nullptr;
+  // Whether the robot's samples carry a heading (a continuous robot's).
+  bool robot_heading = false;
   // The tick's sensing (dynav/sensor_view.h).
   const SensorView* sensor = nullptr;
 };

@@ -19,12 +19,14 @@ constexpr int kPaperTableMaxRows = 100;
 void SortRecords(std::vector<RunRecord>* records);
 
 // The counter columns of runs.csv for records: every counter any of them
-// has (RunRecord::counters), each once, by name.
+// has (RunRecord::counters), each once, by name, then kRunsCsvMotionColumns
+// when any of them has_motion.
 std::vector<std::string> CounterColumns(const std::vector<RunRecord>& records);
 
 // runs.csv: header world,planner,run,seed,outcome,crashed,iterations,moves,
 // ticks,distance,min_clearance,crash_time, a column per counter of
-// CounterColumns(records) (a record without it writes 0), then
+// CounterColumns(records) (a record without it writes 0; a motion column
+// writes the record's value), then
 // hit,spl,ticks_to_goal; rows sorted (the records may come in any order);
 // floats with %.10g, infinity as inf. Identical records give identical bytes.
 std::string FormatRunsCsv(const std::vector<RunRecord>& records);

@@ -81,7 +81,7 @@ std::vector<std::string> CounterColumnsOfHeader(const std::string& text, const s
   std::set<std::string> seen(head.begin(), head.end());
   seen.insert(tail.begin(), tail.end());
   for (const std::string& name : counters)
-    if (!IsCounterName(name) || !seen.insert(name).second) fail();
+    if (!(IsCounterName(name) || IsMotionColumn(name)) || !seen.insert(name).second) fail();
   return counters;
 }
 
@@ -103,9 +103,18 @@ RunRecord ParseRunRow(const CsvRow& row, const std::vector<std::string>& counter
   r.min_clearance = row.Double(10);
   r.crash_time = row.Double(11);
   size_t column = kHeadColumns;
-  for (const std::string& name : counter_columns)
+  for (const std::string& name : counter_columns) {
+    if (IsMotionColumn(name)) {
+      r.has_motion = true;
+      const double value = row.Double(column);
+      if (!(value >= 0.0)) row.Fail(column, name + " must be a number >= 0");
+      (name == kRunsCsvMotionColumns[0] ? r.mean_abs_jerk : r.angular_effort) = value;
+      ++column;
+      continue;
+    }
     r.counters.emplace_back(name, row.Int(column++, std::numeric_limits<std::int64_t>::min(),
                                           std::numeric_limits<std::int64_t>::max()));
+  }
   const size_t hit_column = column, spl_column = column + 1, ticks_column = column + 2;
   const std::string hit = row.Text(hit_column);
   if (hit.empty()) {
@@ -134,9 +143,14 @@ void SortRecords(std::vector<RunRecord>* records) {
 
 std::vector<std::string> CounterColumns(const std::vector<RunRecord>& records) {
   std::set<std::string> names;
-  for (const RunRecord& r : records)
+  bool motion = false;
+  for (const RunRecord& r : records) {
     for (const auto& counter : r.counters) names.insert(counter.first);
-  return {names.begin(), names.end()};
+    motion = motion || r.has_motion;
+  }
+  std::vector<std::string> columns(names.begin(), names.end());
+  if (motion) columns.insert(columns.end(), std::begin(kRunsCsvMotionColumns), std::end(kRunsCsvMotionColumns));
+  return columns;
 }
 
 std::string FormatRunsCsv(const std::vector<RunRecord>& records) {
@@ -151,7 +165,8 @@ std::string FormatRunsCsv(const std::vector<RunRecord>& records, const std::vect
            "," + std::to_string(r.iterations) + "," + std::to_string(r.moves) + "," +
            std::to_string(r.ticks) + "," + FormatG10(r.distance) + "," +
            FormatG10(r.min_clearance) + "," + FormatG10(r.crash_time) + ",";
-    for (const std::string& name : counter_columns) out += std::to_string(CounterValue(r, name)) + ",";
+    for (const std::string& name : counter_columns)
+      out += (IsMotionColumn(name) ? FormatG10(MotionValue(r, name)) : std::to_string(CounterValue(r, name))) + ",";
     out += HitText(r.hit) + "," + FormatG10(r.spl) + "," + std::to_string(TicksToGoal(r)) + "\n";
   }
   return out;
@@ -159,7 +174,8 @@ std::string FormatRunsCsv(const std::vector<RunRecord>& records, const std::vect
 
 RunRecord AsStoredInRunsCsv(const RunRecord& record) {
   RunRecord stored = record;
-  for (double* x : {&stored.distance, &stored.min_clearance, &stored.crash_time, &stored.spl})
+  for (double* x : {&stored.distance, &stored.min_clearance, &stored.crash_time, &stored.spl,
+                    &stored.mean_abs_jerk, &stored.angular_effort})
     *x = RoundG10(*x);
   return stored;
 }

@@ -52,7 +52,7 @@ PlannerSummary SummarizePlanner(const WorldDef& world, const std::string& planne
   s.planner = planner;
   s.runs = static_cast<std::int64_t>(records.size());
   std::vector<double> iterations_all, distance_all, iterations_reached, distance_reached, clearance, spl,
-      ticks_to_goal;
+      ticks_to_goal, jerk, effort;
   std::vector<double> counter_sums(counter_columns.size(), 0.0);
   for (const RunRecord* r : records) {
     switch (r->outcome) {
@@ -61,6 +61,10 @@ PlannerSummary SummarizePlanner(const WorldDef& world, const std::string& planne
         iterations_reached.push_back(r->iterations);
         distance_reached.push_back(r->distance);
         ticks_to_goal.push_back(r->ticks);
+        if (r->has_motion) {
+          jerk.push_back(r->mean_abs_jerk);
+          effort.push_back(r->angular_effort);
+        }
         break;
       case Outcome::kCrashed:
         ++s.crashed;
@@ -78,6 +82,7 @@ PlannerSummary SummarizePlanner(const WorldDef& world, const std::string& planne
     for (size_t i = 0; i < counter_columns.size(); ++i)
       counter_sums[i] += static_cast<double>(CounterValue(*r, counter_columns[i]));
     spl.push_back(r->spl);
+    s.has_motion = s.has_motion || r->has_motion;
   }
   const std::int64_t failures = s.crashed + s.invalid;
   s.failure_rate = s.runs > 0 ? static_cast<double>(failures) / s.runs : 0.0;
@@ -91,6 +96,8 @@ PlannerSummary SummarizePlanner(const WorldDef& world, const std::string& planne
     s.mean_counters.emplace_back(counter_columns[i], s.runs > 0 ? counter_sums[i] / s.runs : 0.0);
   s.spl = DescribeSample(spl);
   s.ticks_to_goal = DescribeSample(ticks_to_goal);
+  s.mean_abs_jerk = DescribeSample(jerk);
+  s.angular_effort = DescribeSample(effort);
   if (const ReferenceRow* row = FindReference(world, planner)) {
     s.has_paper = true;
     s.paper = ComparePaper(*row, s.failure_rate);
@@ -140,7 +147,10 @@ WorldSummary Summarize(const WorldDef& world, const std::vector<RunRecord>& reco
   summary.world = world.name;
   summary.reference_table = world.reference.table;
   const std::vector<std::string> order = PlannerOrder(world, records);
-  const std::vector<std::string> counter_columns = CounterColumns(records);
+  std::vector<std::string> counter_columns = CounterColumns(records);
+  // The motion columns are summarised on their own (PlannerSummary::has_motion).
+  counter_columns.erase(std::remove_if(counter_columns.begin(), counter_columns.end(), IsMotionColumn),
+                        counter_columns.end());
 
   // Group per planner in run order so sums do not depend on record order.
   std::map<std::string, std::vector<const RunRecord*>> by_planner;

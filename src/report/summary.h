@@ -43,6 +43,12 @@ struct PlannerSummary {
   std::vector<std::pair<std::string, double>> mean_counters;
   MeanSd spl;            // over all runs (0 for a run that did not reach)
   MeanSd ticks_to_goal;  // over reached runs
+  // A continuous robot's (RunRecord::has_motion, set when any run has it):
+  // over reached runs, as ticks_to_goal, so that a short crashed run does
+  // not read as a smooth one.
+  bool has_motion = false;
+  MeanSd mean_abs_jerk;
+  MeanSd angular_effort;
   // Against the world's oracle (the first planner of type oracle), over the
   // run indices both have: regret is this failure rate (crashed or
   // invalid) minus the oracle's, and

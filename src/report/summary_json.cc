@@ -55,6 +55,10 @@ void WritePlanner(JsonWriter* json, const PlannerSummary& p) {
   for (const auto& [counter, mean] : p.mean_counters) json->Field("mean_" + counter, mean);
   WriteSample(json, "spl", p.spl);
   WriteSample(json, "ticks_to_goal", p.ticks_to_goal);
+  if (p.has_motion) {
+    WriteSample(json, "mean_abs_jerk", p.mean_abs_jerk);
+    WriteSample(json, "angular_effort", p.angular_effort);
+  }
   if (p.has_oracle) {
     json->Field("regret", p.regret);
     json->Field("unavoidable_crashes", p.unavoidable_crashes);

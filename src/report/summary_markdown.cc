@@ -77,14 +77,19 @@ std::string McNemarSection(const WorldSummary& summary) {
 // SPL, ticks to the goal and, when the world has an oracle, regret and the
 // crashes no planner could have avoided (docs/STATISTICS.md).
 std::string BeyondSection(const WorldSummary& summary) {
-  bool oracle = false;
-  for (const PlannerSummary& p : summary.planners) oracle |= p.has_oracle;
+  bool oracle = false, motion = false;
+  for (const PlannerSummary& p : summary.planners) {
+    oracle |= p.has_oracle;
+    motion |= p.has_motion;
+  }
   std::string md = "## Path efficiency and the oracle bound\n\n";
   std::vector<std::string> head = {"planner", "SPL", "ticks to goal, reached"};
+  if (motion) head.insert(head.end(), {"mean abs jerk, reached", "angular effort, reached"});
   if (oracle) head.insert(head.end(), {"regret (crash rate - oracle's)", "unavoidable crashes"});
   md += TableHead(head);
   for (const PlannerSummary& p : summary.planners) {
     std::vector<std::string> row = {p.planner, MeanPlusSd(p.spl, 4), MeanPlusSd(p.ticks_to_goal, 2)};
+    if (motion) row.insert(row.end(), {MeanPlusSd(p.mean_abs_jerk, 4), MeanPlusSd(p.angular_effort, 3)});
     if (oracle) {
       row.push_back(p.has_oracle ? FormatFixed(p.regret, 4) : "-");
       row.push_back(p.has_oracle ? std::to_string(p.unavoidable_crashes) + " of " + std::to_string(p.crashed) : "-");
@@ -92,6 +97,9 @@ std::string BeyondSection(const WorldSummary& summary) {
     md += Row(row);
   }
   md += "\nSPL: success weighted by the obstacle-free shortest distance over the distance taken. ";
+  if (motion)
+    md += "Jerk: the mean over a run's ticks of the third difference of the robot's centre (units per tick^3); "
+          "angular effort: the radians it turned (docs/STATISTICS.md). ";
   if (oracle) md += "Unavoidable: crashes in runs the oracle did not finish, where no move sequence reaches the goal.";
   return md + "\n\n";
 }

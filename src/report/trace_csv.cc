@@ -10,6 +10,7 @@
 namespace dynav {
 
 void TraceCsvWriter::OnTick(const TickView& view) {
+  heading_ = heading_ || view.robot_heading;
   const std::string tick = "," + std::to_string(view.tick) + ",";
   for (const BodySample& b : *view.samples) {
     text_ += row_start_;
@@ -21,6 +22,10 @@ void TraceCsvWriter::OnTick(const TickView& view) {
       text_ += ',';
       AppendG10(x, &text_);
     }
+    if (view.robot_heading) {
+      text_ += ',';
+      if (b.is_robot) AppendG10(b.heading, &text_);
+    }
     text_ += '\n';
   }
 }
@@ -30,16 +35,25 @@ RunObserverFactory TraceCsvObservers() {
 }
 
 std::string TraceCsvText(const BatchResult& result) {
-  std::string text = kTraceCsvHeader;
+  std::string rows;
+  bool heading = false;
   for (const std::unique_ptr<RunObserver>& observer : result.observers)
-    if (auto* trace = dynamic_cast<TraceCsvWriter*>(observer.get())) text += trace->text();
-  return text;
+    if (auto* trace = dynamic_cast<TraceCsvWriter*>(observer.get())) {
+      rows += trace->text();
+      heading = heading || trace->heading();
+    }
+  return (heading ? kTraceCsvHeadingHeader : kTraceCsvHeader) + rows;
 }
 
 std::string MergeTraceCsv(const std::string& first, const std::string& second,
                           const std::vector<std::string>& planner_order) {
   // Rows of each run, keyed by (planner position, run).
   std::map<std::pair<long, int>, std::string> runs;
+  // A batch that ran nothing new writes the plain header; the heading one
+  // of either text wins.
+  std::string header = kTraceCsvHeader;
+  for (const std::string* text : {&first, &second})
+    if (text->rfind(kTraceCsvHeadingHeader, 0) == 0) header = kTraceCsvHeadingHeader;
   for (const std::string* text : {&first, &second}) {
     std::istringstream in(*text);
     std::string line;
@@ -52,7 +66,7 @@ std::string MergeTraceCsv(const std::string& first, const std::string& second,
       runs[{position, run}] += line + "\n";
     }
   }
-  std::string merged = kTraceCsvHeader;
+  std::string merged = header;
   for (const auto& [key, rows] : runs) merged += rows;
   return merged;
 }

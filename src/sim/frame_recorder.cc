@@ -23,6 +23,16 @@ FrameSnapshot StartingFrame(const WorldDef& world, const PlannerDef& planner, in
   frame.outcome = "running";
   frame.robot_position = CellCentre(world.robot.start);
   frame.robot_path = {frame.robot_position};
+  if (world.robot.kinematics.continuous()) {
+    // Before the first tick: a unicycle's start heading, else the goal's
+    // direction (as the simulation's samples have it).
+    const Vec2 to_goal = CellCentre(world.robot.goal) - frame.robot_position;
+    frame.robot_heading_shown = true;
+    frame.robot_heading = world.robot.kinematics.model == RobotModel::kUnicycle &&
+                                  !std::isnan(world.robot.kinematics.heading)
+                              ? WrapAngle(world.robot.kinematics.heading)
+                              : std::atan2(to_goal.y(), to_goal.x());
+  }
   return frame;
 }
 
@@ -41,6 +51,20 @@ Vec2 PositionAt(const std::vector<BodySample>& samples, bool is_robot, int id, i
     if (b.substep == before + 1) to = b.position;
   }
   return from + (at - before) * (to - from);
+}
+
+// The robot's heading at `fraction` of the tick, between its samples as
+// PositionAt (a unicycle's heading is linear in time over a substep).
+double RobotHeadingAt(const std::vector<BodySample>& samples, int substeps, double fraction) {
+  const double at = std::clamp(fraction, 0.0, 1.0) * substeps;
+  const int before = std::min(static_cast<int>(at), substeps - 1);
+  double from = 0.0, to = 0.0;
+  for (const BodySample& b : samples) {
+    if (!b.is_robot) continue;
+    if (b.substep == before) from = b.heading;
+    if (b.substep == before + 1) to = b.heading;
+  }
+  return WrapAngle(from + (at - before) * WrapAngle(to - from));
 }
 
 // The frame's picture of the tick's sensing: nothing for the noise-free
@@ -139,7 +163,10 @@ void FrameRecorder::OnTick(const TickView& view) {
   s.frame.robot_position = CellCentre(view.robot_cell);
   if (s.continuous)
     for (const BodySample& b : *view.samples)
-      if (b.is_robot && b.substep == 0) s.frame.robot_position = b.position;
+      if (b.is_robot && b.substep == 0) {
+        s.frame.robot_position = b.position;
+        s.frame.robot_heading = b.heading;
+      }
   s.frame.planned_path = view.plan->path;
   s.frame.overlays = view.plan->diagnostics.overlays;
   if (view.sensor != nullptr) s.frame.sensor = SensorOfFrame(*view.sensor);
@@ -175,6 +202,7 @@ void FrameRecorder::OnRunEnd(const RunRecord& record) {
                                                                   : 1.0;
     s.MoveObstacles(s.last_samples, fraction);
     s.frame.robot_position = PositionAt(s.last_samples, true, 0, s.substeps, fraction);
+    if (s.continuous) s.frame.robot_heading = RobotHeadingAt(s.last_samples, s.substeps, fraction);
     if (IsFailure(record.outcome)) s.frame.robot_path.back() = s.frame.robot_position;
   }
   s.sink(s.frame);

@@ -2,6 +2,8 @@
 // records, so that frames and reports above it can name outcomes.
 #include "dynav/run_record.h"
 
+#include <cassert>
+
 namespace dynav {
 
 const char* OutcomeName(Outcome outcome) {
@@ -34,6 +36,11 @@ long long CounterValue(const RunRecord& record, const std::string& name) {
   for (const auto& [counter, value] : record.counters)
     if (counter == name) return value;
   return 0;
+}
+
+double MotionValue(const RunRecord& record, const std::string& name) {
+  assert(IsMotionColumn(name));
+  return name == kRunsCsvMotionColumns[0] ? record.mean_abs_jerk : record.angular_effort;
 }
 
 }  // namespace dynav

@@ -56,11 +56,11 @@ RobotState StartingRobot(const RobotDef& def) {
 
 void AppendSamples(int substep, const Vec2& robot_position, const Vec2& robot_velocity,
                    double robot_radius, const std::vector<ObstacleState>& obstacles,
-                   std::vector<BodySample>* samples) {
-  samples->push_back(BodySample{substep, true, 0, robot_position, robot_velocity, robot_radius});
+                   std::vector<BodySample>* samples, double robot_heading = 0.0) {
+  samples->push_back(BodySample{substep, true, 0, robot_position, robot_velocity, robot_radius, robot_heading});
   for (size_t i = 0; i < obstacles.size(); ++i) {
     const ObstacleState& o = obstacles[i];
-    samples->push_back(BodySample{substep, false, static_cast<int>(i), o.position, o.velocity, o.radius});
+    samples->push_back(BodySample{substep, false, static_cast<int>(i), o.position, o.velocity, o.radius, 0.0});
   }
 }
 
@@ -113,6 +113,39 @@ class RunCounters {
   std::vector<std::pair<std::string, long long>> totals_;
 };
 
+// A continuous robot's jerk and angular effort (RunRecord::mean_abs_jerk and
+// angular_effort), kept move by move.
+class MotionMeter {
+ public:
+  // One completed move from `from` along path under command.
+  void AddMove(const Vec2& from, const Arc& path, const MoveCommand& command, RobotModel model, RunRecord* record) {
+    // The third difference of the centre: this tick's displacement minus
+    // twice the last one plus the one before (zero while it stood).
+    const Vec2 step = path.At(1.0) - from;
+    jerk_sum_ += (step - 2.0 * steps_[0] + steps_[1]).norm();
+    steps_[1] = steps_[0];
+    steps_[0] = step;
+    ++moves_;
+    record->mean_abs_jerk = jerk_sum_ / moves_;
+    if (model == RobotModel::kUnicycle) {
+      record->angular_effort += std::abs(command.omega);
+    } else if (step.squaredNorm() > 0.0) {
+      // The velocity's direction turns between moving ticks; a stop keeps it.
+      const double direction = std::atan2(step.y(), step.x());
+      if (has_direction_) record->angular_effort += std::abs(WrapAngle(direction - direction_));
+      direction_ = direction;
+      has_direction_ = true;
+    }
+  }
+
+ private:
+  Vec2 steps_[2] = {Vec2::Zero(), Vec2::Zero()};  // the last two displacements
+  double jerk_sum_ = 0.0;
+  int moves_ = 0;
+  double direction_ = 0.0;
+  bool has_direction_ = false;
+};
+
 }  // namespace
 
 struct Simulation::State {
@@ -130,7 +163,11 @@ struct Simulation::State {
   ObstacleCourse course;  // the run's obstacles, the same for every planner
   PlanningGrid grid;
   RobotState robot;
+  // A holonomic robot's heading for traces and frames (BodySample::heading):
+  // its last velocity's direction, towards the goal before it moves.
+  double holonomic_heading = 0.0;
   RunRecord record;
+  MotionMeter motion;  // continuous robots
   int tick = 0;
   bool done = false;
   std::vector<ObstacleState> before, after;
@@ -167,6 +204,9 @@ void Simulation::Start(std::shared_ptr<const Model> model, const PlannerDef& pla
   st.record.run = run_index;
   st.record.seed = RunSeed(world.seed, static_cast<std::uint64_t>(run_index));
   if (world.obstacles.IsCrowd()) st.record.counters.emplace_back(kDiscomfortCounter, 0);
+  st.record.has_motion = world.robot.kinematics.continuous();
+  const Vec2 to_goal = CellCentre(world.robot.goal) - st.robot.position;
+  st.holonomic_heading = std::atan2(to_goal.y(), to_goal.x());
   if (AtGoal(world, st.robot))
     st.Finish(Outcome::kReached);
   else if (world.max_ticks <= 0)
@@ -340,10 +380,12 @@ void Simulation::AdvanceContinuous(const MoveCommand& command, std::vector<BodyS
   RunRecord& record = st.record;
   const int substeps = world.physics.substeps;
   const int tick = st.tick;
+  const bool unicycle = robot.kinematics.model == RobotModel::kUnicycle;
   if (const std::string problem = ContinuousCommandProblem(robot, command); !problem.empty()) {
     if (samples != nullptr) {
       samples->clear();
-      AppendSamples(0, robot.position, Vec2::Zero(), robot.radius, st.before, samples);
+      AppendSamples(0, robot.position, Vec2::Zero(), robot.radius, st.before, samples,
+                    unicycle ? robot.heading : st.holonomic_heading);
     }
     record.message = "planner '" + record.planner + "' at run " + std::to_string(record.run) + ", tick " +
                      std::to_string(tick) + " commanded " + problem + "; the run ends invalid";
@@ -353,9 +395,14 @@ void Simulation::AdvanceContinuous(const MoveCommand& command, std::vector<BodyS
     return;
   }
   const Arc path = ContinuousPath(robot, command);
+  // The heading along the path (a standing holonomic robot keeps its own).
+  const auto heading_at = [&](double t) {
+    if (unicycle) return WrapAngle(path.HeadingAt(t));
+    return path.speed > 0.0 ? path.heading : st.holonomic_heading;
+  };
   if (samples != nullptr) {
     samples->clear();
-    AppendSamples(0, path.At(0.0), path.VelocityAt(0.0), robot.radius, st.before, samples);
+    AppendSamples(0, path.At(0.0), path.VelocityAt(0.0), robot.radius, st.before, samples, heading_at(0.0));
   }
   st.course.SetRobotMotion(tick, path.At(0.0), path.VelocityAt(0.0), robot.radius);  // agents that see it
   const SweptHit wall = SweepArcStatic(path, robot.radius, arena.width, arena.height,
@@ -391,7 +438,7 @@ void Simulation::AdvanceContinuous(const MoveCommand& command, std::vector<BodyS
     }
     if (samples != nullptr) {
       const double t = double(s + 1) / substeps;
-      AppendSamples(s + 1, path.At(t), path.VelocityAt(t), robot.radius, st.after, samples);
+      AppendSamples(s + 1, path.At(t), path.VelocityAt(t), robot.radius, st.after, samples, heading_at(t));
     }
     std::swap(st.before, st.after);
   }
@@ -407,6 +454,8 @@ void Simulation::AdvanceContinuous(const MoveCommand& command, std::vector<BodyS
   }
   ++record.moves;
   record.distance += std::abs(path.speed);  // the arc's length
+  st.motion.AddMove(robot.position, path, command, robot.kinematics.model, &record);
+  if (path.speed > 0.0) st.holonomic_heading = path.heading;
   FinishContinuousMove(path, command, &robot);
   if (AtGoal(world, robot))
     st.Finish(Outcome::kReached);
@@ -442,6 +491,7 @@ RunRecord SimulateRun(std::shared_ptr<const Model> model, const PlannerDef& plan
       view.grid = &sim.grid();
       view.cost = &cost;
       view.samples = &samples;
+      view.robot_heading = sim.robot().kinematics.continuous();
       const SensorView sensor = sim.sensor_view();
       view.sensor = &sensor;
       observer->OnTick(view);

@@ -36,6 +36,7 @@ bool IsCounterName(const std::string& name) {
     if (name == column) return false;
   for (const char* column : kRunsCsvTailColumns)
     if (name == column) return false;
+  if (IsMotionColumn(name)) return false;
   if (name.empty() || !(name[0] >= 'a' && name[0] <= 'z')) return false;
   return std::all_of(name.begin(), name.end(),
                      [](char c) { return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_'; });
@@ -81,7 +82,11 @@ std::vector<std::string> CounterNames(const WorldDef& world) {
   // A crowd's runs count the robot's discomfort (not a planner's counter,
   // but a column like one: only crowd worlds have it).
   if (world.obstacles.IsCrowd()) names.insert(kDiscomfortCounter);
-  return {names.begin(), names.end()};
+  std::vector<std::string> columns(names.begin(), names.end());
+  // A continuous robot's motion metrics, after the counters.
+  if (world.robot.kinematics.continuous())
+    columns.insert(columns.end(), std::begin(kRunsCsvMotionColumns), std::end(kRunsCsvMotionColumns));
+  return columns;
 }
 
 std::vector<std::string> ParamKeys(const PlannerRegistration& registration) {

@@ -102,6 +102,11 @@ def test_an_over_limit_move_through_run_ends_every_run_invalid(path):
         assert (row["outcome"], row["crashed"], row["moves"], row["distance"], row["ticks"],
                 row["iterations"], row["hit"], row["spl"], row["ticks_to_goal"]) == \
             ("invalid", 0, 0, 0.0, 1, 1, None, 0.0, -1), row
+        # A continuous robot's records have its motion metrics; nothing moved, so both are 0.
+        continuous = os.path.basename(path) in OVER_LIMIT
+        assert ("mean_abs_jerk" in row, "angular_effort" in row) == (continuous, continuous), row
+        if continuous:
+            assert (row["mean_abs_jerk"], row["angular_effort"]) == (0.0, 0.0)
         what = OVER_LIMIT.get(os.path.basename(path), "commanded (3, 3), outside the robot's max_speed 1")
         assert row["message"] == "planner '<lambda>' at run %d, tick 0 %s; the run ends invalid" % (run, what)
 

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -85,6 +86,40 @@ TEST(FrameRendererTest, ElementsHaveTheirExactColours) {
   // Repulsion is translucent green over the white arena.
   EXPECT_TRUE(Near(ColourAt(renderer, frame, image, Vec2(17.5, 16.5)),
                    BlendOver(kRepulsionColour, kBackgroundColour), 1));
+}
+
+TEST(FrameRendererTest, AContinuousRobotsHeadingIsANoseAndALine) {
+  FrameRenderer renderer(800);
+  FrameSnapshot frame;
+  frame.width = 40;
+  frame.height = 40;
+  frame.robot_position = Vec2(15.5, 15.5);
+  frame.robot_path = {frame.robot_position};
+  frame.robot_radius = 1.0;
+  frame.start = Cell{2, 2};
+  frame.goal = Cell{35, 35};
+  frame.outcome = "running";
+  const double h = M_PI / 3;
+  const Vec2 along(std::cos(h), std::sin(h)), side(-along.y(), along.x());
+  const Vec2 c = frame.robot_position;
+  // The grid robot: a plain disk.
+  Image image = renderer.Render(frame);
+  EXPECT_TRUE(Near(ColourAt(renderer, frame, image, c), kRobotColour, 0));
+  EXPECT_TRUE(Near(ColourAt(renderer, frame, image, c + 1.5 * along), kBackgroundColour, 0));
+  EXPECT_TRUE(Near(ColourAt(renderer, frame, image, c + 0.5 * along), kRobotColour, 0));
+  // Heading pi/3: the nose reaches 1.9 radii along it, the white line runs
+  // from the centre to 0.85 radii; across and behind, the disk as before.
+  frame.robot_heading_shown = true;
+  frame.robot_heading = h;
+  image = renderer.Render(frame);
+  EXPECT_TRUE(Near(ColourAt(renderer, frame, image, c + 1.5 * along), kRobotColour, 0));
+  EXPECT_TRUE(Near(ColourAt(renderer, frame, image, c + 1.8 * along), kRobotColour, 0));
+  EXPECT_TRUE(Near(ColourAt(renderer, frame, image, c + 2.1 * along), kBackgroundColour, 0));
+  EXPECT_TRUE(Near(ColourAt(renderer, frame, image, c + 0.5 * along), kBackgroundColour, 0));
+  EXPECT_TRUE(Near(ColourAt(renderer, frame, image, c + 0.5 * side), kRobotColour, 0));
+  EXPECT_TRUE(Near(ColourAt(renderer, frame, image, c - 0.5 * along), kRobotColour, 0));
+  EXPECT_TRUE(Near(ColourAt(renderer, frame, image, c - 1.5 * along), kBackgroundColour, 0));
+  EXPECT_TRUE(Near(ColourAt(renderer, frame, image, c + 1.3 * side), kBackgroundColour, 0));
 }
 
 TEST(FrameRendererTest, GridBorderAndScopeAreDrawn) {
