@@ -10,9 +10,10 @@ ticks (mean over all runs) and the smallest clearance; then, run by run,
 whether O reached the goal wherever another planner of the same run did.
 """
 import csv
-import math
 import os
 import sys
+
+from study_stats import wilson
 
 # (runs.csv folder, world file, what it is). A world not (yet) run is left
 # out of the document.
@@ -29,16 +30,6 @@ WORLDS = [
 # A holonomic world's runs are its grid world's runs (same seed, same crowd).
 GRID_OF = {"crowd-circle-crossing-5-holonomic": "crowd-circle-crossing-5",
            "crowd-square-crossing-20-holonomic": "crowd-square-crossing-20"}
-
-
-def wilson(k, n, z=1.959963984540054):
-    """95 % Wilson score interval of k successes in n trials."""
-    if n == 0:
-        return 0.0, 1.0
-    p = k / n
-    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
-    half = z / (1 + z * z / n) * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
-    return max(0.0, centre - half), min(1.0, centre + half)
 
 
 # The tables' order: the paper's planners, then the baselines.

@@ -17,6 +17,8 @@ import math
 import os
 import sys
 
+from study_stats import wilson
+
 # (name, paper world, what differs), in the study's order of cost.
 PAPER = {
     "table1": ("worlds/paper/table1-sparse.yaml", "5 obstacles at max speed 1, robot max_speed 1"),
@@ -34,16 +36,6 @@ ORDER = ["A", "B", "orca", "sf", "dwa", "C", "O"]
 COST_20 = {"table3-holonomic": 2.6, "table3-unicycle": 4.6, "table1-holonomic": 4.1,
            "table2-holonomic": 4.7, "table4-holonomic": 8.7, "table1-unicycle": 13.3,
            "table2-unicycle": 19.6, "table4-unicycle": 28.7}
-
-
-def wilson(k, n, z=1.959963984540054):
-    """95 % Wilson score interval of k successes in n trials."""
-    if n == 0:
-        return 0.0, 1.0
-    p = k / n
-    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
-    half = z / (1 + z * z / n) * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
-    return max(0.0, centre - half), min(1.0, centre + half)
 
 
 def mean(values):
