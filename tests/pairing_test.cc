@@ -17,11 +17,14 @@
 #include <string>
 #include <vector>
 
+#include "dynav/batch.h"
+#include "dynav/planner_registry.h"
 #include "dynav/simulation.h"
 #include "dynav/world_loader.h"
 #include "dynav/world_writer.h"
 #include "cli_runner.h"
 #include "physics/physics_world.h"
+#include "report/report_files.h"
 #include "trace_reader.h"
 
 namespace dynav {
@@ -213,6 +216,36 @@ TEST(PairingTest, TraceCsvShowsEveryPlannerTheSameObstacles) {
   EXPECT_GT(compared, 1000);
   EXPECT_EQ(differing, 0);
   std::filesystem::remove_all(dir);
+}
+
+// RunBatch plays a run's planners on one shared course (SharedCourse); each
+// planner batched alone simulates its own. Their runs.csv must agree byte
+// for byte: ballistic obstacles, a crowd that does not see the robot (shared),
+// and one that does (not shared; every planner moves its own crowd).
+TEST(PairingTest, ASharedCourseChangesNoRecord) {
+  struct Case {
+    const char* file;
+    bool sees_robot;
+  };
+  for (const Case& c : {Case{"worlds/paper/table4-dense.yaml", false},
+                        Case{"worlds/crowd/circle-crossing-5.yaml", false},
+                        Case{"worlds/crowd/circle-crossing-5.yaml", true}}) {
+    WorldDef world = LoadWorld(std::string(DYNAV_SOURCE_DIR) + "/" + c.file);
+    world.obstacles.crowd.sees_robot = c.sees_robot;
+    ASSERT_GT(world.planners.size(), 1u) << c.file;
+    BatchOptions together;
+    together.runs = 6;
+    const BatchResult shared = RunBatch(world, together);
+    std::vector<RunRecord> alone;
+    for (const PlannerDef& p : world.planners) {
+      BatchOptions one = together;
+      one.planners = {p.name};
+      const BatchResult result = RunBatch(world, one);
+      alone.insert(alone.end(), result.records.begin(), result.records.end());
+    }
+    EXPECT_EQ(FormatRunsCsv(shared.records, CounterNames(world)), FormatRunsCsv(alone, CounterNames(world)))
+        << c.file << (c.sees_robot ? " (agents see the robot)" : "");
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(AcceptedRange, PairingTest, ::testing::Range(0, static_cast<int>(Cases().size())));

@@ -55,6 +55,8 @@ class RunObserver {
   virtual void OnRunEnd(const RunRecord& /*record*/) {}
 };
 
+class ObstacleCourse;  // one run's obstacle motion (src/sim/obstacle_course.h)
+
 // The initial obstacles of run run_index: the world's explicit list, or
 // random placement seeded by RunSeed(world.seed, run_index) (SPEC section 1).
 // Throws InputError when random placement finds no room.
@@ -76,7 +78,10 @@ class Simulation {
   // Run run_index of the compiled world, sensed with planner's sensing
   // radius and marked with its safety margin; planner.name names the run in
   // its record. Throws InputError when random placement finds no room.
-  Simulation(std::shared_ptr<const Model> model, const PlannerDef& planner, int run_index);
+  // course, when given, is the run's course shared with the run's other
+  // planners (RunBatch's); by default the Simulation simulates its own.
+  Simulation(std::shared_ptr<const Model> model, const PlannerDef& planner, int run_index,
+             std::shared_ptr<ObstacleCourse> course = nullptr);
   // The same with world compiled for this Simulation alone (without the
   // space-time tables: Model::Compile(world, false)); world need not
   // outlive it. Many runs of one world share one Model instead.
@@ -126,7 +131,8 @@ class Simulation {
   void Sense();
 
  private:
-  void Start(std::shared_ptr<const Model> model, const PlannerDef& planner, int run_index);
+  void Start(std::shared_ptr<const Model> model, const PlannerDef& planner, int run_index,
+             std::shared_ptr<ObstacleCourse> course);
   void AdvanceContinuous(const MoveCommand& command, std::vector<BodySample>* samples);
   struct State;
   std::unique_ptr<State> state_;
@@ -140,10 +146,12 @@ RunRecord SimulateRun(const WorldDef& world, const PlannerDef& planner, int run_
 // The same with a planner the caller built (it is used for this run only).
 RunRecord SimulateRun(const WorldDef& world, const PlannerDef& planner_def, Planner* planner,
                       int run_index, RunObserver* observer = nullptr);
-// Both with the world compiled once (dynav/model.h): what RunBatch does.
+// Both with the world compiled once (dynav/model.h) and, optionally, the
+// run's course shared with its other planners: what RunBatch does.
 RunRecord SimulateRun(std::shared_ptr<const Model> model, const PlannerDef& planner, int run_index,
-                      RunObserver* observer = nullptr, const PlannerFactory& factory = {});
+                      RunObserver* observer = nullptr, const PlannerFactory& factory = {},
+                      std::shared_ptr<ObstacleCourse> course = nullptr);
 RunRecord SimulateRun(std::shared_ptr<const Model> model, const PlannerDef& planner_def, Planner* planner,
-                      int run_index, RunObserver* observer = nullptr);
+                      int run_index, RunObserver* observer = nullptr, std::shared_ptr<ObstacleCourse> course = nullptr);
 
 }  // namespace dynav

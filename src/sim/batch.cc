@@ -11,6 +11,7 @@
 #include "dynav/model.h"
 #include "dynav/spl.h"
 #include "sim/energy_guard.h"
+#include "sim/obstacle_course.h"
 
 namespace dynav {
 
@@ -58,11 +59,14 @@ BatchResult RunBatch(const WorldDef& world, const BatchOptions& options) {
   auto worker = [&] {
     for (size_t task = next++; task < run_indices.size() && !stopping(); task = next++) {
       try {
+        // The run's obstacles, simulated once for all its planners when they
+        // can share them (SharedCourse).
+        const std::shared_ptr<ObstacleCourse> course = np > 1 ? SharedCourse(model->world(), run_indices[task]) : nullptr;
         for (size_t p = 0; p < np; ++p) {
           const size_t slot = task * np + p;
           if (options.observer) observers[slot] = options.observer(planners[p], run_indices[task]);
           records[slot] = SimulateRun(model, planners[p], run_indices[task], observers[slot].get(),
-                                      options.factory);
+                                      options.factory, course);
           records[slot].spl = Spl(shortest, records[slot]);
         }
       } catch (const EnergyGuardFailure& e) {

@@ -27,11 +27,12 @@ std::unique_ptr<PhysicsWorld> MakePhysics(const WorldDef& world, int run_index, 
 
 }  // namespace
 
-ObstacleCourse::ObstacleCourse(const WorldDef& world, int run_index)
+ObstacleCourse::ObstacleCourse(const WorldDef& world, int run_index, bool keep_history)
     : crowd_(MakeCrowd(world, run_index)),
       physics_(MakePhysics(world, run_index, crowd_.get())),
       where_("world " + world.name + ", run " + std::to_string(run_index)),
-      substeps_(world.physics.substeps) {
+      substeps_(world.physics.substeps),
+      keep_history_(keep_history) {
   sees_robot_ = crowd_ && world.obstacles.crowd.sees_robot;
   // The energy guard is for ballistic obstacles only.
   if (!crowd_) initial_energy_ = GuardedStartingEnergy(physics_->ObstacleKineticEnergy(), run_index);
@@ -90,6 +91,7 @@ void ObstacleCourse::StatesAt(int boundary, std::vector<ObstacleState>* out) {
 }
 
 void ObstacleCourse::ForgetBefore(int boundary) {
+  if (keep_history_) return;
   // Erasing the front costs the whole buffer: only once the forgotten part
   // is at least as long as what is kept, so each boundary is moved O(1)
   // times however far ahead the oracle simulated.
@@ -110,6 +112,15 @@ void ObstacleCourse::SetRobotMotion(int tick, const Vec2& position, const Vec2& 
 const ObstacleFuture& ObstacleCourse::Cover(int ticks) {
   while (last_boundary_ < ticks * substeps_) SimulateOneStep();
   return future_;
+}
+
+std::shared_ptr<ObstacleCourse> SharedCourse(const WorldDef& world, int run_index) {
+  if (world.obstacles.IsCrowd() && world.obstacles.crowd.sees_robot) return nullptr;
+  // Centres and velocities of every boundary a run can reach.
+  const double boundaries = (static_cast<double>(world.max_ticks) + 1.0) * world.physics.substeps + 1.0;
+  const double bytes = boundaries * static_cast<double>(world.obstacles.AgentCount()) * 2.0 * sizeof(Vec2);
+  if (bytes > kSharedCourseBytes) return nullptr;
+  return std::make_shared<ObstacleCourse>(world, run_index, /*keep_history=*/true);
 }
 
 }  // namespace dynav

@@ -20,8 +20,10 @@ namespace dynav {
 class ObstacleCourse : public ObstacleTruth {
  public:
   // Run run_index of world, its obstacles placed as PlaceObstacles places
-  // them. Throws InputError when random placement finds no room.
-  ObstacleCourse(const WorldDef& world, int run_index);
+  // them. Throws InputError when random placement finds no room. A course
+  // that keeps its history ignores ForgetBefore, so that the run's planners
+  // can play it one after another (SharedCourse).
+  ObstacleCourse(const WorldDef& world, int run_index, bool keep_history = false);
   ~ObstacleCourse() override;
 
   int substeps() const { return substeps_; }
@@ -29,7 +31,8 @@ class ObstacleCourse : public ObstacleTruth {
   // needed. b must not precede the last ForgetBefore. Every tick the
   // simulation ends is checked by the energy guard (sim/energy_guard.h).
   void StatesAt(int boundary, std::vector<ObstacleState>* out);
-  // Boundaries before b will not be asked for again.
+  // Boundaries before b will not be asked for again (by this reader: a
+  // course that keeps its history keeps them for the next).
   void ForgetBefore(int boundary);
 
   // ObstacleTruth: centres from the last ForgetBefore on.
@@ -62,10 +65,21 @@ class ObstacleCourse : public ObstacleTruth {
   std::vector<ObstacleState> scratch_;
   std::vector<Vec2> centres_;
   std::vector<Vec2> steered_;  // a crowd's velocities for the next step
+  bool keep_history_;
   bool sees_robot_ = false;
   int robot_tick_ = -1;  // the tick of robot_from_, robot_velocity_
   Vec2 robot_from_ = Vec2::Zero(), robot_velocity_ = Vec2::Zero();
   double robot_radius_ = 0.0;
 };
+
+// The course of run run_index for every planner of the run to play in turn
+// (RunBatch does): the obstacles are simulated once for the run instead of
+// once per planner, and each planner reads the same boundaries it would have
+// simulated itself, so nothing in any record changes. nullptr where it
+// cannot be shared: a crowd that sees the robot moves with each planner's
+// robot, and a course longer than kSharedCourseBytes is simulated per
+// planner, which forgets what its run has passed.
+constexpr double kSharedCourseBytes = 256.0 * 1024 * 1024;
+std::shared_ptr<ObstacleCourse> SharedCourse(const WorldDef& world, int run_index);
 
 }  // namespace dynav

@@ -149,18 +149,20 @@ class MotionMeter {
 }  // namespace
 
 struct Simulation::State {
-  State(std::shared_ptr<const Model> m, const PlannerDef& p, int run_index)
+  State(std::shared_ptr<const Model> m, const PlannerDef& p, int run_index, std::shared_ptr<ObstacleCourse> shared)
       : model(std::move(m)),
         world(model->world()),
         planner(p),
-        course(world, run_index),
+        course(shared ? std::move(shared) : std::make_shared<ObstacleCourse>(world, run_index)),
         grid(model->static_grid()),
         robot(StartingRobot(world.robot)) {}
 
   std::shared_ptr<const Model> model;  // what no run changes
   const WorldDef& world;               // model's
   const PlannerDef planner;
-  ObstacleCourse course;  // the run's obstacles, the same for every planner
+  // The run's obstacles, the same for every planner: its own, or one the
+  // run's planners share (SharedCourse).
+  std::shared_ptr<ObstacleCourse> course;
   PlanningGrid grid;
   RobotState robot;
   // A holonomic robot's heading for traces and frames (BodySample::heading):
@@ -185,18 +187,20 @@ struct Simulation::State {
 Simulation::Simulation(const WorldDef& world, const PlannerDef& planner, int run_index)
     : Simulation(Model::Compile(world, /*space_time=*/false), planner, run_index) {}
 
-Simulation::Simulation(std::shared_ptr<const Model> model, const PlannerDef& planner, int run_index) {
-  Start(std::move(model), planner, run_index);
+Simulation::Simulation(std::shared_ptr<const Model> model, const PlannerDef& planner, int run_index,
+                       std::shared_ptr<ObstacleCourse> course) {
+  Start(std::move(model), planner, run_index, std::move(course));
 }
 
 void Simulation::Reset(int run_index) {
   std::shared_ptr<const Model> model = state_->model;
   const PlannerDef planner = state_->planner;
-  Start(std::move(model), planner, run_index);
+  Start(std::move(model), planner, run_index, nullptr);
 }
 
-void Simulation::Start(std::shared_ptr<const Model> model, const PlannerDef& planner, int run_index) {
-  state_ = std::make_unique<State>(std::move(model), planner, run_index);
+void Simulation::Start(std::shared_ptr<const Model> model, const PlannerDef& planner, int run_index,
+                       std::shared_ptr<ObstacleCourse> course) {
+  state_ = std::make_unique<State>(std::move(model), planner, run_index, std::move(course));
   State& st = *state_;
   const WorldDef& world = st.world;
   st.record.world = world.name;
@@ -248,14 +252,14 @@ const PlanningGrid& Simulation::grid() const { return state_->grid; }
 const RunRecord& Simulation::record() const { return state_->record; }
 const Model& Simulation::model() const { return *state_->model; }
 RunContext Simulation::run_context() {
-  return RunContext{&state_->world, state_->record.run, &state_->course, state_->model.get()};
+  return RunContext{&state_->world, state_->record.run, state_->course.get(), state_->model.get()};
 }
 
 void Simulation::Sense() {
   State& st = *state_;
   if (st.done) return;
   // Sense: the obstacles at the start of the tick.
-  st.course.StatesAt(st.tick * st.course.substeps(), &st.before);
+  st.course->StatesAt(st.tick * st.course->substeps(), &st.before);
   st.sensor.Sense(st.record.seed, st.tick, st.robot, st.before, &st.sensed);
   // Rasterize: static cells, then the sensed obstacles with their margins.
   // Only last tick's marks are cleared: a full reset costs O(cells).
@@ -309,7 +313,7 @@ void Simulation::Advance(MoveCommand command, std::vector<BodySample>* samples) 
     samples->clear();
     AppendSamples(0, p, v, robot.radius, st.before, samples);
   }
-  st.course.SetRobotMotion(tick, p, v, robot.radius);
+  st.course->SetRobotMotion(tick, p, v, robot.radius);
   const SweptHit wall = SweepDiskStatic(p, p + v, robot.radius, arena.width, arena.height, is_static);
   double first_contact = -1.0;  // ticks since the run began
   double tick_min_distance = std::numeric_limits<double>::infinity();
@@ -318,7 +322,7 @@ void Simulation::Advance(MoveCommand command, std::vector<BodySample>* samples) 
     int substep_hit = RunRecord::kHitNone;
     const Vec2 robot_from = p + v * (double(s) / substeps);
     const Vec2 robot_to = p + v * (double(s + 1) / substeps);
-    st.course.StatesAt(tick * substeps + s + 1, &st.after);
+    st.course->StatesAt(tick * substeps + s + 1, &st.after);
     double substep_min_distance = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < st.after.size() && first_contact < 0.0; ++i) {
       const double contact = st.after[i].radius + robot.radius;
@@ -345,7 +349,7 @@ void Simulation::Advance(MoveCommand command, std::vector<BodySample>* samples) 
     if (samples != nullptr) AppendSamples(s + 1, robot_to, v, robot.radius, st.after, samples);
     std::swap(st.before, st.after);
   }
-  st.course.ForgetBefore((tick + 1) * substeps);
+  st.course->ForgetBefore((tick + 1) * substeps);
   CountDiscomfort(world, tick_min_distance, &record);
   record.ticks = tick + 1;
   st.tick = tick + 1;
@@ -404,7 +408,7 @@ void Simulation::AdvanceContinuous(const MoveCommand& command, std::vector<BodyS
     samples->clear();
     AppendSamples(0, path.At(0.0), path.VelocityAt(0.0), robot.radius, st.before, samples, heading_at(0.0));
   }
-  st.course.SetRobotMotion(tick, path.At(0.0), path.VelocityAt(0.0), robot.radius);  // agents that see it
+  st.course->SetRobotMotion(tick, path.At(0.0), path.VelocityAt(0.0), robot.radius);  // agents that see it
   const SweptHit wall = SweepArcStatic(path, robot.radius, arena.width, arena.height,
                                        [&arena](int x, int y) { return arena.IsBlocked(Cell{x, y}); });
   double first_contact = -1.0;  // ticks since the run began
@@ -413,7 +417,7 @@ void Simulation::AdvanceContinuous(const MoveCommand& command, std::vector<BodyS
     double substep_contact = 2.0;  // fraction of the tick; > 1 means none
     int substep_hit = RunRecord::kHitNone;
     const Arc piece = path.Piece(double(s) / substeps, double(s + 1) / substeps);
-    st.course.StatesAt(tick * substeps + s + 1, &st.after);
+    st.course->StatesAt(tick * substeps + s + 1, &st.after);
     double substep_min_distance = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < st.after.size() && first_contact < 0.0; ++i) {
       const double contact = st.after[i].radius + robot.radius;
@@ -442,7 +446,7 @@ void Simulation::AdvanceContinuous(const MoveCommand& command, std::vector<BodyS
     }
     std::swap(st.before, st.after);
   }
-  st.course.ForgetBefore((tick + 1) * substeps);
+  st.course->ForgetBefore((tick + 1) * substeps);
   CountDiscomfort(world, tick_min_distance, &record);
   record.ticks = tick + 1;
   st.tick = tick + 1;
@@ -469,8 +473,8 @@ RunRecord SimulateRun(const WorldDef& world, const PlannerDef& planner_def, Plan
 }
 
 RunRecord SimulateRun(std::shared_ptr<const Model> model, const PlannerDef& planner_def, Planner* planner,
-                      int run_index, RunObserver* observer) {
-  Simulation sim(std::move(model), planner_def, run_index);
+                      int run_index, RunObserver* observer, std::shared_ptr<ObstacleCourse> course) {
+  Simulation sim(std::move(model), planner_def, run_index, std::move(course));
   planner->StartRun(sim.run_context());
   CostLayer cost(sim.grid().size());
   std::vector<BodySample> samples;
@@ -515,9 +519,9 @@ RunRecord SimulateRun(const WorldDef& world, const PlannerDef& planner_def, int 
 }
 
 RunRecord SimulateRun(std::shared_ptr<const Model> model, const PlannerDef& planner_def, int run_index,
-                      RunObserver* observer, const PlannerFactory& factory) {
+                      RunObserver* observer, const PlannerFactory& factory, std::shared_ptr<ObstacleCourse> course) {
   std::unique_ptr<Planner> planner = factory ? factory(planner_def) : CreatePlanner(planner_def);
-  return SimulateRun(std::move(model), planner_def, planner.get(), run_index, observer);
+  return SimulateRun(std::move(model), planner_def, planner.get(), run_index, observer, std::move(course));
 }
 
 }  // namespace dynav

@@ -30,6 +30,15 @@ obstacles:
     sees_robot: false
     orca: {neighbor_dist: 15, max_neighbors: 10, time_horizon: 10, time_horizon_obst: 10}
 physics: {substeps: 4}
+# Every planner of the small crowd worlds, with their keys; the robot's
+# sensing is the default radius. DWA needs a holonomic robot:
+# orca-circle-250-holonomic.yaml.
 planners:
   A: {type: astar, safety_margin: 0.0}
+  B: {type: astar-apf, safety_margin: 0.0, influence_radius: 16.0, repulsion_gain: 1.0, repulsion_radius: 8.0,
+      opposite_discount: 0.35}
+  C: {type: predictive, safety_margin: 0.0, horizon: 20, margin: 0.5}
+  O: {type: oracle, safety_margin: 0.0}
   ORCA: {type: orca, safety_margin: 0.0}
+  SF: {type: social-force, safety_margin: 0.0}
+  APF: {type: apf, safety_margin: 0.0}
