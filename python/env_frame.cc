@@ -1,40 +1,30 @@
 #include "env_frame.h"
 
-#include "dynav/frame_recorder.h"
-
 namespace dynav_python {
 
 void EnvFrame::Start(const dynav::WorldDef& world, const dynav::PlannerDef& planner, int run) {
-  frame_ = dynav::StartingFrame(world, planner, run);
-  for (const dynav::ObstacleSpec& o : dynav::PlaceObstacles(world, run)) {
-    dynav::FrameObstacle f;
-    f.position = o.position;
-    f.radius = o.radius;
-    frame_.obstacles.push_back(f);
-  }
+  // every = 0: the recorder hands out only the run's final frame (to frame_);
+  // between ticks frame_ is its Current().
+  recorder_ = std::make_unique<dynav::FrameRecorder>(world, planner, run, /*every=*/0,
+                                                     [this](const dynav::FrameSnapshot& f) { frame_ = f; });
+  frame_ = recorder_->Current();
 }
 
-void EnvFrame::Update(const std::vector<dynav::BodySample>& samples, const dynav::Simulation& sim) {
-  int last = 0;
-  for (const dynav::BodySample& b : samples) last = std::max(last, b.substep);
-  for (const dynav::BodySample& b : samples) {
-    if (b.substep != last) continue;
-    if (b.is_robot) {
-      frame_.robot_position = b.position;  // at the end of the tick, or at the crash
-      frame_.robot_heading = b.heading;    // a continuous robot's (frame_.robot_heading_shown)
-      continue;
-    }
-    if (b.id < 0 || b.id >= static_cast<int>(frame_.obstacles.size())) continue;
-    dynav::FrameObstacle& o = frame_.obstacles[static_cast<std::size_t>(b.id)];
-    o.trail.push_back(o.position);
-    if (o.trail.size() > static_cast<std::size_t>(kTrailLength)) o.trail.erase(o.trail.begin());
-    o.position = b.position;
-  }
-  if (!sim.done() || sim.record().outcome != dynav::Outcome::kCrashed)
-    frame_.robot_position = dynav::CellCentre(sim.robot().cell);
-  if (frame_.robot_path.back() != frame_.robot_position) frame_.robot_path.push_back(frame_.robot_position);
-  frame_.tick = sim.tick();
-  frame_.outcome = sim.done() ? dynav::OutcomeName(sim.record().outcome) : "running";
+void EnvFrame::Update(const dynav::Cell& robot_cell, const dynav::MoveCommand& command,
+                      const std::vector<dynav::BodySample>& samples, const dynav::Simulation& sim) {
+  dynav::PlanOutput plan;  // what the Env's caller commanded; it planned nothing the frame could show
+  plan.command = command;
+  dynav::TickView view;
+  view.tick = sim.tick() - 1;
+  view.robot_cell = robot_cell;
+  view.plan = &plan;
+  view.samples = &samples;
+  view.robot_heading = sim.robot().kinematics.continuous();
+  recorder_->OnTick(view);
+  if (sim.done())
+    recorder_->OnRunEnd(sim.record());
+  else
+    frame_ = recorder_->Current();
 }
 
 }  // namespace dynav_python

@@ -129,10 +129,11 @@ EnvStatus VectorSim::Play(int i, dynav::MoveCommand command, double* reward) {
   Slot& env = envs_[i];
   const double before = GoalDistance(*env.sim);
   if (frames_) {  // Step is Advance then Sense; the frame needs Advance's bodies
+    const dynav::Cell from = env.sim->robot().cell;
     env.samples.clear();
     env.sim->Advance(command, &env.samples);
     env.sim->Sense();
-    env.frame.Update(env.samples, *env.sim);
+    env.frame.Update(from, command, env.samples, *env.sim);
   } else {
     env.sim->Step(command);
   }

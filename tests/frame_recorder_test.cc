@@ -133,5 +133,49 @@ planners:
   for (const FrameObstacle& o : plain.back().obstacles) EXPECT_FALSE(o.has_goal);
 }
 
+// Current() between ticks (what Python's Env.render draws) is where the next
+// tick starts: the frame OnTick hands out for that tick, obstacles, trails,
+// agents' goals and robot alike. Before the first tick it places the
+// obstacles as the run does (Box2D's float positions aside).
+class CurrentChecker : public RunObserver {
+ public:
+  CurrentChecker(const WorldDef& world, const std::string& label)
+      : label_(label), recorder_(world, world.planners[0], 0, 1, [this](const FrameSnapshot& f) { emitted_ = f; }) {
+    current_ = recorder_.Current();
+  }
+  void OnTick(const TickView& view) override {
+    recorder_.OnTick(view);
+    const double tolerance = view.tick == 0 ? 1e-5 : 0.0;  // starts in doubles against Box2D's floats
+    ASSERT_EQ(current_.obstacles.size(), emitted_.obstacles.size()) << label_;
+    for (size_t i = 0; i < current_.obstacles.size(); ++i) {
+      const FrameObstacle &now = current_.obstacles[i], &next = emitted_.obstacles[i];
+      EXPECT_LE((now.position - next.position).norm(), tolerance) << label_ << " tick " << view.tick << " obstacle " << i;
+      EXPECT_EQ(now.trail.size(), next.trail.size()) << label_ << " tick " << view.tick;
+      EXPECT_EQ(now.has_goal, next.has_goal) << label_;
+      EXPECT_EQ(now.goal, next.goal) << label_ << " tick " << view.tick;
+    }
+    EXPECT_LE((current_.robot_position - emitted_.robot_position).norm(), 1e-12) << label_ << " tick " << view.tick;
+    EXPECT_NEAR(current_.robot_heading, emitted_.robot_heading, 1e-12) << label_;
+    current_ = recorder_.Current();
+    ++ticks;
+  }
+  int ticks = 0;
+
+ private:
+  std::string label_;
+  FrameSnapshot current_, emitted_;
+  FrameRecorder recorder_;
+};
+
+TEST(FrameRecorderTest, CurrentIsWhereTheNextTickStarts) {
+  for (const char* file : {"worlds/crowd/circle-crossing-5.yaml", "worlds/kinematics/table1-unicycle.yaml",
+                           "worlds/paper/table1-sparse.yaml"}) {
+    const WorldDef world = LoadWorld(std::string(DYNAV_SOURCE_DIR) + "/" + file);
+    CurrentChecker checker(world, file);
+    SimulateRun(world, world.planners[0], 0, &checker);
+    EXPECT_GT(checker.ticks, 3) << file;
+  }
+}
+
 }  // namespace
 }  // namespace dynav

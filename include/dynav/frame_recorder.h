@@ -33,6 +33,13 @@ class FrameRecorder : public RunObserver {
   void OnTick(const TickView& view) override;
   void OnRunEnd(const RunRecord& record) override;
 
+  // The run as it stands, for a caller that plays the run itself and draws
+  // it between ticks (Python's Env.render): before the first tick, the
+  // starting frame with the obstacles (a crowd's agents with their goals)
+  // where the run places them; after a tick, where that tick ended. Once
+  // the run has ended, OnRunEnd's frame is the one to draw.
+  FrameSnapshot Current() const;
+
   // Obstacle trails keep this many recent centres (one per tick).
   static constexpr int kTrailLength = 40;
 

@@ -103,10 +103,16 @@ struct FrameRecorder::State {
   std::vector<AgentSpec> agents;
   std::vector<Vec2> goals;
   CrowdDef crowd;
+  // The obstacles before the first tick (Current's; OnTick's samples
+  // replace them).
+  std::vector<FrameObstacle> starting_obstacles;
 
   // Moves the obstacles to where they are at `fraction` of the tick whose
   // samples are given (linear within a substep), extending their trails.
   void MoveObstacles(const std::vector<BodySample>& samples, double fraction);
+  // Moves the obstacles and the robot to `fraction` of the last tick played
+  // (last_samples): where the run stands after it, or where it ended.
+  void EndAt(double fraction);
   // Turns the goals of agents that arrived at a sample of substeps
   // [first, last] round, as the crowd does under on_arrival new-goal
   // (CrowdSteering::Observe); under stop the goal stays.
@@ -116,11 +122,18 @@ struct FrameRecorder::State {
 FrameRecorder::FrameRecorder(const WorldDef& world, const PlannerDef& planner, int run, int every,
                              FrameSink sink)
     : state_(new State{StartingFrame(world, planner, run), every, std::move(sink), {},
-                       world.physics.substeps, world.robot.kinematics.continuous(), {}, {}, {}}) {
-  if (!world.obstacles.IsCrowd()) return;
+                       world.physics.substeps, world.robot.kinematics.continuous(), {}, {}, {}, {}}) {
+  if (!world.obstacles.IsCrowd()) {
+    for (const ObstacleSpec& o : PlaceObstacles(world, run))
+      state_->starting_obstacles.push_back(FrameObstacle{o.position, o.radius, {}, false, Vec2::Zero()});
+    return;
+  }
   // The agents the run's course places: a function of (world, seed, run).
   state_->agents = PlaceAgents(world, run);
-  for (const AgentSpec& agent : state_->agents) state_->goals.push_back(agent.goal);
+  for (const AgentSpec& agent : state_->agents) {
+    state_->goals.push_back(agent.goal);
+    state_->starting_obstacles.push_back(FrameObstacle{agent.start, agent.radius, {}, true, agent.goal});
+  }
   state_->crowd = world.obstacles.crowd;
 }
 
@@ -141,6 +154,12 @@ void FrameRecorder::State::MoveObstacles(const std::vector<BodySample>& samples,
     o.has_goal = static_cast<size_t>(b.id) < goals.size();
     if (o.has_goal) o.goal = goals[static_cast<size_t>(b.id)];
   }
+}
+
+void FrameRecorder::State::EndAt(double fraction) {
+  MoveObstacles(last_samples, fraction);
+  frame.robot_position = PositionAt(last_samples, true, 0, substeps, fraction);
+  if (continuous) frame.robot_heading = RobotHeadingAt(last_samples, substeps, fraction);
 }
 
 void FrameRecorder::State::UpdateGoals(const std::vector<BodySample>& samples, int first, int last) {
@@ -200,12 +219,21 @@ void FrameRecorder::OnRunEnd(const RunRecord& record) {
     const double fraction = record.outcome == Outcome::kCrashed   ? record.crash_time - (record.ticks - 1)
                             : record.outcome == Outcome::kInvalid ? 0.0
                                                                   : 1.0;
-    s.MoveObstacles(s.last_samples, fraction);
-    s.frame.robot_position = PositionAt(s.last_samples, true, 0, s.substeps, fraction);
-    if (s.continuous) s.frame.robot_heading = RobotHeadingAt(s.last_samples, s.substeps, fraction);
+    s.EndAt(fraction);
     if (IsFailure(record.outcome)) s.frame.robot_path.back() = s.frame.robot_position;
   }
   s.sink(s.frame);
+}
+
+FrameSnapshot FrameRecorder::Current() const {
+  State now = *state_;
+  if (now.last_samples.empty()) {
+    now.frame.obstacles = now.starting_obstacles;
+  } else {
+    now.EndAt(1.0);
+    now.frame.planned_path.clear();
+  }
+  return now.frame;
 }
 
 }  // namespace dynav
