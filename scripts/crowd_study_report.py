@@ -26,10 +26,15 @@ WORLDS = [
      "the same circle crossing, holonomic robot"),
     ("crowd-square-crossing-20-holonomic", "worlds/crowd/square-crossing-20-holonomic.yaml",
      "the same square crossing, holonomic robot"),
+    ("crowd-orca-circle-250", "worlds/crowd/orca-circle-250.yaml",
+     "the ORCA paper's circle of 250 agents, grid robot"),
+    ("crowd-orca-circle-250-holonomic", "worlds/crowd/orca-circle-250-holonomic.yaml",
+     "the same circle of 250, holonomic robot"),
 ]
 # A holonomic world's runs are its grid world's runs (same seed, same crowd).
 GRID_OF = {"crowd-circle-crossing-5-holonomic": "crowd-circle-crossing-5",
-           "crowd-square-crossing-20-holonomic": "crowd-square-crossing-20"}
+           "crowd-square-crossing-20-holonomic": "crowd-square-crossing-20",
+           "crowd-orca-circle-250-holonomic": "crowd-orca-circle-250"}
 
 
 # The tables' order: the paper's planners, then the baselines.
@@ -97,14 +102,11 @@ def main():
            "ticks in which the robot came within the personal distance (0.2) of an",
            "agent, mean over all runs; *clearance*, the smallest robot-to-agent surface",
            "distance of a run, mean over reached runs.", "",
-           "The ORCA paper's circle of 250 agents (worlds/crowd/orca-circle-250.yaml) is",
-           "not in the study: one robot run of it, `dynav run worlds/crowd/orca-circle-250.yaml",
-           "--runs 1 -p P`, took 4.6 to 5.0 s of CPU for each of A, ORCA and O (20 to 23 s",
-           "of wall time on the shared 2-core machine; the crowd's own figures, 714 ticks of",
-           "the crowd alone, included), where a run of the small worlds takes milliseconds:",
-           "500 runs of its three planners are one to two hours of CPU, more than the",
-           "study's budget. Its single run: A, ORCA and O all reached the goal (479, 511",
-           "and 478 iterations).", ""]
+           "In the ORCA paper's circle of 250 agents the crowd costs seconds a run",
+           "where the small worlds' runs take milliseconds; RunBatch simulates each",
+           "run's crowd once for all its planners (docs/MODEL.md, \"Pairing\"), which",
+           "makes 500 runs of its seven planners fit the study. Each world's wall time",
+           "is in its section.", ""]
     outcomes = {}
     for folder, world_file, title in WORLDS:
         path = os.path.join(out, folder, "runs.csv")
@@ -113,8 +115,13 @@ def main():
         planners = read_runs(path)
         outcomes[folder] = planners
         n = len(next(iter(planners.values())))
+        timing = ""
+        time_file = os.path.join(out, os.path.basename(world_file)[:-len(".yaml")] + ".time")
+        if os.path.exists(time_file):
+            with open(time_file) as f:
+                timing = " Wall time %s s (`--jobs 2` on the shared 2-core machine, beside other work)." % f.read().strip()
         doc += ["## %s" % title, "",
-                "`%s`, %d runs." % (world_file, n), "",
+                "`%s`, %d runs.%s" % (world_file, n, timing), "",
                 "| planner | reached | crash rate [95 %] | timeouts | invalid | time to goal | longest | discomfort | clearance |",
                 "|---|---|---|---|---|---|---|---|---|"]
         doc += [planner_row(name, r) for name, r in planners.items()]
@@ -150,7 +157,17 @@ def main():
             "(docs/MODEL.md, \"The shipped crowds\"). O, with no margin, reaches every goal and passes closest to",
             "the agents: the smallest mean clearance of any planner, and more discomfort",
             "than any but SF. It is a bound on reaching the goal, not a model of polite",
-            "passing.", ""]
+            "passing.", "",
+            "In the circle of 250 the robot crosses the arena corner to corner and",
+            "reaches the circle's centre at about tick 300 at full speed, when the",
+            "agents, a little faster than it (preferred speed 1, max speed 2), pack",
+            "the centre; no agent sees it. The holonomic robot playing ORCA's velocity",
+            "(which takes the whole avoidance: the agents are marked as not avoiding)",
+            "crashed in all 500 runs, at tick 294 on average, and social force with",
+            "its paper parameters, which feels an agent only near contact, in 482 of",
+            "the grid robot's 500; why ORCA's velocity fails there has not been",
+            "analysed. O reached the goal in every run, and C, which predicts the",
+            "agents from two sightings, crashed in 10.", ""]
     with open(os.path.join(root, "docs", "CROWDS.md"), "w") as f:
         f.write("\n".join(doc))
     print("wrote docs/CROWDS.md")
