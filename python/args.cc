@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace dynav_python {
 
@@ -97,23 +98,37 @@ int Component(py::handle item, const char* axis, int max_speed, int bound, const
   return static_cast<int>(v);
 }
 
-dynav::MoveCommand Move(py::handle value, int max_speed, int bound, const char* bound_name,
-                        const std::string& context) {
-  // A str is a sequence too: "11" must not become (1, 1).
+// The two items of a pair, or TypeError naming what was expected. A str is
+// a sequence too: "11" must not become (1, 1).
+std::pair<py::object, py::object> Pair(py::handle value, const std::string& expected, const std::string& context) {
   const bool pair = !PyUnicode_Check(value.ptr()) && !PyBytes_Check(value.ptr()) &&
                     !PyDict_Check(value.ptr()) && PySequence_Check(value.ptr()) &&
                     PySequence_Size(value.ptr()) == 2;
   if (PyErr_Occurred()) PyErr_Clear();  // a sequence without a length
-  if (!pair)
-    throw py::type_error(context + ": expected a move (vx, vy) of two integers, got " + Describe(value));
-  const py::object vx = py::reinterpret_steal<py::object>(PySequence_GetItem(value.ptr(), 0));
-  const py::object vy = py::reinterpret_steal<py::object>(PySequence_GetItem(value.ptr(), 1));
-  if (!vx || !vy) throw py::error_already_set();
+  if (!pair) throw py::type_error(context + ": expected " + expected + ", got " + Describe(value));
+  py::object first = py::reinterpret_steal<py::object>(PySequence_GetItem(value.ptr(), 0));
+  py::object second = py::reinterpret_steal<py::object>(PySequence_GetItem(value.ptr(), 1));
+  if (!first || !second) throw py::error_already_set();
+  return {std::move(first), std::move(second)};
+}
+
+dynav::MoveCommand Move(py::handle value, int max_speed, int bound, const char* bound_name,
+                        const std::string& context) {
+  const auto [vx, vy] = Pair(value, "a move (vx, vy) of two integers", context);
   return {Component(vx, "vx", max_speed, bound, bound_name, context),
           Component(vy, "vy", max_speed, bound, bound_name, context)};
 }
 
 }  // namespace
+
+dynav::MoveCommand ContinuousCommandArg(py::handle value, dynav::RobotModel model, const std::string& context) {
+  const bool unicycle = model == dynav::RobotModel::kUnicycle;
+  const auto [a, b] = Pair(value, unicycle ? "a twist (speed, omega) of two numbers" : "a velocity (vx, vy) of two numbers",
+                           context);
+  const double first = FloatArg(a, context + ": " + (unicycle ? "speed" : "vx"));
+  const double second = FloatArg(b, context + ": " + (unicycle ? "omega" : "vy"));
+  return unicycle ? dynav::MoveCommand::Twist(first, second) : dynav::MoveCommand::Velocity(dynav::Vec2(first, second));
+}
 
 dynav::MoveCommand CommandArg(py::handle value, int max_speed, const std::string& context) {
   return Move(value, max_speed, max_speed, "the robot's max_speed", context);

@@ -33,5 +33,10 @@ dynav::MoveCommand CommandArg(py::handle value, int max_speed, const std::string
 // is taken as given: the simulator then ends the run invalid (a planner's
 // over-limit command is a recorded outcome, not an exception).
 dynav::MoveCommand MoveArg(py::handle value, int max_speed, const std::string& context);
+// A continuous robot's command, a sequence of two finite numbers: a
+// holonomic robot's velocity (vx, vy), a unicycle's twist (speed, omega),
+// both per tick (docs/MODEL.md, "Continuous robots"). Limits are the
+// Simulation's to check (Simulation::CommandProblem).
+dynav::MoveCommand ContinuousCommandArg(py::handle value, dynav::RobotModel model, const std::string& context);
 
 }  // namespace dynav_python

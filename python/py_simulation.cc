@@ -48,21 +48,35 @@ py::object GridArray(const Simulation& sim) {
   return ReadOnly(std::move(out));
 }
 
+// A move or a continuous command as Python sees it: (vx, vy) integers for
+// the grid robot, (vx, vy) or (speed, omega) floats for a continuous one.
+py::tuple CommandTuple(const dynav::MoveCommand& c, dynav::RobotModel model) {
+  if (model == dynav::RobotModel::kGrid || !c.continuous) return py::make_tuple(c.vx, c.vy);
+  if (model == dynav::RobotModel::kUnicycle) return py::make_tuple(c.speed, c.omega);
+  return py::make_tuple(c.velocity_x, c.velocity_y);
+}
+
 std::shared_ptr<PySimulation> Replay(WorldPtr world, const std::string& planner, int run,
-                                     const std::string& label, const std::vector<std::pair<int, int>>& moves) {
+                                     const std::string& label, const py::list& moves) {
   auto s = std::make_shared<PySimulation>(world, PlannerNamed(*world, py::str(planner)), run, label);
-  for (const auto& [vx, vy] : moves) {
+  const dynav::RobotModel model = world->robot.kinematics.model;
+  for (const py::handle move : moves) {
     if (s->sim.done()) throw py::value_error("Simulation state plays past the end of its run");
     // A move dynav.run played past max_speed replays as the invalid end it was.
-    s->Step(MoveArg(py::make_tuple(vx, vy), s->sim.robot().max_speed, "Simulation state"));
+    s->Step(model == dynav::RobotModel::kGrid ? MoveArg(move, s->sim.robot().max_speed, "Simulation state")
+                                              : ContinuousCommandArg(move, model, "Simulation state"));
   }
   return s;
 }
 
+py::list ListArg(py::handle value, const std::string& name) {
+  if (!PyList_Check(value.ptr())) throw py::type_error(name + " must be a list, got " + Describe(value));
+  return py::reinterpret_borrow<py::list>(value);
+}
+
 py::tuple State(const PySimulation& s) {
-  std::vector<std::pair<int, int>> moves;
-  moves.reserve(s.moves.size());
-  for (const dynav::MoveCommand& c : s.moves) moves.emplace_back(c.vx, c.vy);
+  py::list moves;
+  for (const dynav::MoveCommand& c : s.moves) moves.append(CommandTuple(c, s.world->robot.kinematics.model));
   return py::make_tuple(std::const_pointer_cast<dynav::WorldDef>(s.world), s.def.name, s.sim.record().run,
                         s.sim.planner().name, moves);
 }
@@ -116,7 +130,7 @@ py::dict Plan(PySimulation& s) {
   }
   const dynav::PlanOutput plan = s.planner->Plan(s.sim.grid(), s.sim.robot(), s.sim.sensed(), s.sim.goal(), s.cost.get());
   py::dict d;
-  d["command"] = py::make_tuple(plan.command.vx, plan.command.vy);
+  d["command"] = CommandTuple(plan.command, s.world->robot.kinematics.model);
   d["path"] = CellList(plan.path);
   py::list overlays;
   for (const dynav::Overlay& overlay : plan.diagnostics.overlays) overlays.append(OverlayDict(overlay));
@@ -160,6 +174,18 @@ void BindSimulation(py::module_& m) {
       .def_property_readonly("robot_cell", [](const PySimulation& s) {
         return std::make_pair(s.sim.robot().cell.x, s.sim.robot().cell.y);
       })
+      .def_property_readonly("pose", [](const PySimulation& s) {
+        const dynav::RobotState& r = s.sim.robot();
+        const dynav::Vec2 centre = dynav::RobotCentre(r);
+        const double heading = r.kinematics.model == dynav::RobotModel::kUnicycle ? r.heading : 0.0;
+        return py::make_tuple(centre.x(), centre.y(), heading);
+      }, "(x, y, heading): the robot's centre and, for a unicycle, its heading (radians from +x; 0 for the "
+         "other models); the grid robot's centre is its cell's")
+      .def_property_readonly("velocity", [](const PySimulation& s) {
+        const dynav::Vec2 v = s.sim.robot().velocity;
+        return py::make_tuple(v.x(), v.y());
+      }, "(vx, vy): a continuous robot's velocity, units per tick (a holonomic robot's last command, a "
+         "unicycle's at the tick's start); (0, 0) for the grid robot")
       .def_property_readonly("goal", [](const PySimulation& s) {
         return std::make_pair(s.sim.goal().x, s.sim.goal().y);
       })
@@ -186,9 +212,18 @@ void BindSimulation(py::module_& m) {
         return s.grid;
       }, "uint8 (height, width), [y, x]: 1 where the planners see a blocked cell (read-only)")
       .def("step", [](PySimulation& s, py::object velocity) {
-        return s.Step(CommandArg(velocity, s.sim.robot().max_speed, "Simulation.step"));
-      }, py::arg("velocity"), "Plays one tick; returns 'running', 'reached', 'crashed' or 'timeout'. A move outside max_speed "
-      "raises ValueError and plays nothing (dynav.run ends such a run 'invalid' instead).")
+        const dynav::RobotModel model = s.world->robot.kinematics.model;
+        if (model == dynav::RobotModel::kGrid)
+          return s.Step(CommandArg(velocity, s.sim.robot().max_speed, "Simulation.step"));
+        const dynav::MoveCommand command = ContinuousCommandArg(velocity, model, "Simulation.step");
+        if (const std::string problem = s.sim.CommandProblem(command); !problem.empty())
+          throw py::value_error("Simulation.step: " + problem + " (nothing played)");
+        return s.Step(command);
+      }, py::arg("velocity"), "Plays one tick with the robot model's command: a move (vx, vy) of integers for the grid "
+      "robot, a velocity (vx, vy) for a holonomic one, a twist (speed, omega) for a unicycle, per tick. Returns "
+      "'running', 'reached', 'crashed' or 'timeout'. A command outside the robot's limits (max_speed; a continuous "
+      "robot's max_accel, max_omega, max_alpha) raises ValueError and plays nothing (dynav.run ends such a run "
+      "'invalid' instead).")
       .def("plan", &Plan,
            "What the Simulation's planner (the world's planner named at construction) would command now, "
            "without playing it: a dict with 'command' (vx, vy), 'path' (the cells it means to cross, robot "
@@ -211,17 +246,15 @@ void BindSimulation(py::module_& m) {
         if (t.size() != 5) throw py::value_error("bad Simulation pickle state");
         const WorldPtr w = WorldArg(t[0]);
         return Replay(w, StrArg(t[1], "planner"), static_cast<int>(IntArg(t[2], "run", 0, INT_MAX)),
-                      StrArg(t[3], "label"), t[4].cast<std::vector<std::pair<int, int>>>());
+                      StrArg(t[3], "label"), ListArg(t[4], "moves"));
       }))
       .def("__copy__", [](const PySimulation& s) {
         const py::tuple t = State(s);
-        return Replay(s.world, s.def.name, s.sim.record().run, s.sim.planner().name,
-                      t[4].cast<std::vector<std::pair<int, int>>>());
+        return Replay(s.world, s.def.name, s.sim.record().run, s.sim.planner().name, t[4].cast<py::list>());
       })
       .def("__deepcopy__", [](const PySimulation& s, py::object) {
         const py::tuple t = State(s);
-        return Replay(s.world, s.def.name, s.sim.record().run, s.sim.planner().name,
-                      t[4].cast<std::vector<std::pair<int, int>>>());
+        return Replay(s.world, s.def.name, s.sim.record().run, s.sim.planner().name, t[4].cast<py::list>());
       }, py::arg("memo"));
 }
 

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "dynav/cost_layer.h"
@@ -121,6 +122,11 @@ class Simulation {
   // |vy| > max_speed) ends the run as Outcome::kInvalid without moving the
   // robot; record().message then names planner, run, tick and command.
   bool Step(MoveCommand command);
+  // Why command would end this tick's run invalid (outside the robot's
+  // limits: "speed 1.5 above max_speed 1", ...), or "" when it is within
+  // them: the check Advance makes, for callers that refuse a command
+  // instead of playing it (Python's Simulation.step).
+  std::string CommandProblem(const MoveCommand& command) const;
   // Step's first half: the move, the obstacles' motion and the collision
   // test. When samples is not null it receives the robot and the obstacles
   // at every substep (BodySample). grid() and sensed() still show the tick

@@ -102,7 +102,8 @@ class Env(_Base):
         reward = Reward() if reward is None else reward
         if not isinstance(reward, Reward):
             raise TypeError("reward must be a dynav.Reward, got %r" % (reward,))
-        if render_mode not in (None, "rgb_array"):
+        # `is None` and a str test first: `in` would compare an array elementwise.
+        if render_mode is not None and not (isinstance(render_mode, str) and render_mode == "rgb_array"):
             raise ValueError("render_mode must be None or 'rgb_array', got %r" % (render_mode,))
         self._core = _core.VectorSim(world, 1, planner, threads=1, frames=render_mode is not None,
                                      **reward.as_kwargs())

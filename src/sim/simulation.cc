@@ -267,6 +267,14 @@ void Simulation::Sense() {
   RasterizeObstacles(st.sensed, st.world.robot.radius + st.planner.sensing.safety_margin, &st.grid);
 }
 
+std::string Simulation::CommandProblem(const MoveCommand& command) const {
+  const RobotState& robot = state_->robot;
+  if (robot.kinematics.continuous()) return ContinuousCommandProblem(robot, command);
+  if (WithinLimits(command, robot.max_speed)) return "";
+  return "(" + std::to_string(command.vx) + ", " + std::to_string(command.vy) + "), outside the robot's max_speed " +
+         std::to_string(robot.max_speed);
+}
+
 bool Simulation::Step(MoveCommand command) {
   Advance(command);
   Sense();
