@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <random>
 #include <vector>
@@ -156,6 +157,33 @@ TEST(SweptArcTest, MovingDisksAgreeWithDenseSampling) {
   }
   EXPECT_GT(hits, cases / 10);
   EXPECT_LT(hits, cases - cases / 10);
+}
+
+// ArcProvablyClear is the lattice's shortcut: it may only say clear where
+// SweepArcCircle finds no contact, and on cases near a contact (as the
+// planner's are) it should often decide.
+TEST(SweptArcTest, ProvablyClearOnlyWhereTheSweepFindsNoContact) {
+  std::mt19937_64 rng(29);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int cases = RandomCases(20000);
+  int clear = 0, proven = 0;
+  for (int k = 0; k < cases; ++k) {
+    const Arc arc{Vec2(2 * u(rng), 2 * u(rng)), M_PI * u(rng), 0.5 + 0.5 * u(rng), 0.8 * u(rng)};
+    const Vec2 b0(4 * u(rng), 4 * u(rng));
+    const Vec2 b1 = b0 + Vec2(0.5 * u(rng), 0.5 * u(rng));
+    // Contact distances around the closest approach, some within 1e-8 of it.
+    const double least = SweepArcCircle(arc, b0, b1, 0.0).min_distance;
+    const double r = std::max(0.0, least + (k % 4 == 0 ? 1e-8 : 0.5) * u(rng));
+    const SweptContact c = SweepArcCircle(arc, b0, b1, r);
+    const bool shortcut = ArcProvablyClear(arc, b0, b1, r);
+    SCOPED_TRACE(k);
+    if (shortcut) ASSERT_FALSE(c.hit);
+    clear += !c.hit;
+    proven += shortcut;
+  }
+  EXPECT_GT(clear, cases / 4);
+  EXPECT_GT(proven, clear / 2);
+  std::printf("%d of %d cases clear, %d proven so\n", clear, cases, proven);
 }
 
 // Whether the disk at p of radius r overlaps the border of the arena

@@ -190,6 +190,37 @@ SweptContact SweepArcCircle(const Arc& arc, const Vec2& b0, const Vec2& b1, doub
   return result;
 }
 
+bool ArcProvablyClear(const Arc& arc, const Vec2& b0, const Vec2& b1, double contact_distance) {
+  // Branch and bound as in MinSquaredDistance, but to a fixed level: an
+  // interval is done once its lower bound is above it, and any sample below
+  // it ends the proof. Above that level SweepArcCircle's best sample, which
+  // is no less than the true minimum, leaves min_distance above the contact
+  // distance plus its tolerance (one tolerance spare for rounding).
+  if (arc.straight()) return false;  // SweepCircles' closed form is cheaper
+  const double level = std::pow(contact_distance + 2.0 * kArcContactTolerance, 2);
+  const double curvature = BoundFor(arc, b0, b1).curvature;
+  struct Interval {
+    double a, w;
+    ArcSample s;
+  };
+  const ArcSample s0 = SampleAt(arc, b0, b1, 0.0);
+  if (s0.h <= level || SampleAt(arc, b0, b1, 1.0).h <= level) return false;
+  Interval open[64];
+  int count = 0;
+  open[count++] = {0.0, 1.0, s0};
+  while (count > 0) {
+    const Interval i = open[--count];
+    if (std::min(i.s.h, i.s.h + i.s.dh * i.w - 0.5 * curvature * i.w * i.w) > level) continue;
+    if (i.w < 1e-6 || count + 2 > 64) return false;  // too close to call cheaply
+    const double m = i.a + 0.5 * i.w;
+    const ArcSample sm = SampleAt(arc, b0, b1, m);
+    if (sm.h <= level) return false;
+    open[count++] = {m, 0.5 * i.w, sm};
+    open[count++] = {i.a, 0.5 * i.w, i.s};
+  }
+  return true;
+}
+
 SweptHit SweepArcStatic(const Arc& arc, double r, int width, int height,
                         const std::function<bool(int, int)>& is_static) {
   if (arc.straight()) return SweepDiskStatic(arc.At(0.0), arc.At(1.0), r, width, height, is_static);

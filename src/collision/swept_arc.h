@@ -36,6 +36,13 @@ struct Arc {
 SweptContact SweepArcCircle(const Arc& arc, const Vec2& b0, const Vec2& b1, double contact_distance);
 constexpr double kArcContactTolerance = 1e-9;  // on the centre distance
 
+// True only when SweepArcCircle(arc, b0, b1, contact_distance) finds no
+// contact, and cheaply: the same bound proves the centre distance at least
+// contact_distance + 2 kArcContactTolerance over [0, 1], stopping as soon
+// as it can. False means "not proven" (ask SweepArcCircle), not a contact;
+// always false for a straight arc (SweepCircles' closed form is cheaper).
+bool ArcProvablyClear(const Arc& arc, const Vec2& b0, const Vec2& b1, double contact_distance);
+
 // The disk of radius r swept along arc against the outside of the arena and
 // the cells (x, y) with is_static(x, y): the first t of overlap (touching is
 // not overlapping). arc.omega must lie in [-pi, pi].

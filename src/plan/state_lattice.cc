@@ -214,7 +214,7 @@ bool StateLattice::ObstacleMoveIsFree(const ObstacleFuture& future, const Arc& p
       // Overlapping at the piece's start: SweepArcCircle's verdict too
       // (its first sample is t = 0).
       if ((piece.start - b0).squaredNorm() < contact * contact) return false;
-      if (SweepArcCircle(piece, b0, b1, contact).hit) return false;
+      if (!ArcProvablyClear(piece, b0, b1, contact) && SweepArcCircle(piece, b0, b1, contact).hit) return false;
     }
   }
   return true;
