@@ -18,6 +18,8 @@ constexpr double kLatticePi = 3.141592653589793;
 constexpr double kLatticeSlack = 1e-10;
 // Culling keeps an obstacle whose centre could come within this of contact.
 constexpr double kCullSlack = 1e-6;
+// A cell's points lie within this of its centre.
+constexpr double kHalfDiagonal = 0.7071067811865476;
 
 // The distance from p to the segment a-b.
 double DistanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
@@ -38,6 +40,7 @@ StateLattice::StateLattice(const WorldDef& world, const LatticeOptions& options)
       goal_centre_(CellCentre(world.robot.goal)),
       goal_(world.robot.goal),
       goal_tolerance_(world.robot.EffectiveGoalTolerance()),
+      geodesic_(world.arena, goal_centre_, std::max(goal_tolerance_, kHalfDiagonal)),
       options_(options) {
   assert(kinematics_.continuous());
   const KinematicsDef& k = kinematics_;
@@ -261,14 +264,46 @@ float StateLattice::CostToGo(const Vec2& position) const {
   return cost_to_go_[static_cast<size_t>(c.y) * arena_.width + c.x];
 }
 
-double StateLattice::Heuristic(const Vec2& position, bool exact) const {
+// The fewest ticks in which the centre can get `distance` nearer the goal
+// from pose: along the goal's direction e the progress of tick k = 1, 2, ...
+// is at most min(max_speed, s0 + k max_accel), with s0 the last velocity's
+// component along e (holonomic) or the last speed (unicycle; a chord is no
+// longer than its arc), since a tick's command changes by at most max_accel
+// and is no faster than max_speed (the limits' slack included).
+int StateLattice::RampTicks(const LatticePose& pose, double distance) const {
+  if (distance <= 0.0) return 0;
+  const double v_max = kinematics_.max_speed * (1 + 1e-9), a = kinematics_.max_accel * (1 + 1e-9);
+  double s = pose.speed;
+  if (kinematics_.model == RobotModel::kHolonomic) {
+    const Vec2 e = goal_centre_ - pose.position;
+    s = e.norm() > 0.0 ? pose.velocity.dot(e) / e.norm() : pose.velocity.norm();
+  }
+  int ticks = 0;
+  double progress = 0.0;
+  while (s + a < v_max) {  // still speeding up; a few ticks at most
+    s += a;
+    progress += s;
+    ++ticks;
+    if (progress >= distance) return ticks;
+  }
+  return ticks + static_cast<int>(std::ceil((distance - progress) / v_max - 1e-9));
+}
+
+double StateLattice::Heuristic(const LatticePose& pose, bool exact) {
+  const Vec2& position = pose.position;
   const double d = (position - goal_centre_).norm();
   if (exact) {
     // The goal region (the goal cell, and the open disk of the tolerance)
-    // lies within max(tolerance, sqrt(2) / 2) of the goal's centre, and the
-    // centre moves at most max_speed a tick: a lower bound on the ticks left.
-    const double rest = std::max(0.0, d - std::max(goal_tolerance_, 0.7071067811865476));
-    return std::ceil(rest / kinematics_.max_speed - 1e-9);
+    // lies within max(tolerance, sqrt(2) / 2) of the goal's centre, so the
+    // centre must get the straight line less that nearer the goal
+    // (RampTicks), and its path is at least the shortest path around the
+    // static cells (GeodesicBound: the centre keeps off the blocked squares,
+    // by its radius even, and any corner it cuts the any-angle path may cut
+    // too), at most max_speed a tick (an arc is no longer than its speed).
+    // Both are lower bounds on the ticks left.
+    const double straight = d - std::max(goal_tolerance_, kHalfDiagonal);
+    const double around = std::ceil(geodesic_.LowerBound(position) / kinematics_.max_speed - 1e-9);
+    return std::max<double>(RampTicks(pose, straight), around);
   }
   // The 8-connected cost-to-go overstates a straight line by up to
   // 1 / cos(pi / 8) (at 22.5 degrees); scaled down by that, the search does
@@ -297,7 +332,7 @@ LatticePlan StateLattice::Search(const ObstacleFuture& future, const LatticeQuer
   LatticePlan plan;
   std::vector<Node> nodes;
   nodes.reserve(static_cast<size_t>(std::min(query.max_expansions, 1 << 16)) * 4);
-  nodes.push_back(Node{query.start, -1, -1, 0, 0.0, Heuristic(query.start.position, query.exact)});
+  nodes.push_back(Node{query.start, -1, -1, 0, 0.0, Heuristic(query.start, query.exact)});
   nodes[0].f = query.weight * nodes[0].h;
   std::vector<int> near;
   // Open list: least f first, then the deeper (the arrival is as early and
@@ -353,7 +388,7 @@ LatticePlan StateLattice::Search(const ObstacleFuture& future, const LatticeQuer
           !ObstacleMoveIsFree(future, path, tick, query.margin, near))
         continue;
       seen.insert(key);
-      const double h = Heuristic(pose.position, query.exact);
+      const double h = Heuristic(pose, query.exact);
       nodes.push_back(Node{pose, n, c, node.depth + 1, node.depth + 1 + query.weight * h, h});
       const int m = static_cast<int>(nodes.size()) - 1;
       const float ctg = CostToGo(pose.position);

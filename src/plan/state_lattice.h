@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "collision/swept_arc.h"
+#include "plan/geodesic_bound.h"
 #include "dynav/kinematics.h"
 #include "dynav/obstacle_future.h"
 #include "dynav/robot_state.h"
@@ -60,8 +61,8 @@ struct LatticeQuery {
   int start_tick = 0;  // the future's tick at which the robot is at start
   int horizon = 1;     // ticks searched
   double margin = 0.0; // added to every obstacle contact distance
-  // true: A* towards the goal, h the Euclidean distance to the goal region
-  // over max_speed (admissible), so with weight 1 the first goal state
+  // true: A* towards the goal, h the shortest path to the goal region
+  // around the static cells over max_speed (admissible), so with weight 1 the first goal state
   // taken off the open list arrives earliest among the plans the keys keep.
   // false (C): h is max(the Euclidean distance, 0.924 x the static
   // 8-connected cost-to-go) over max_speed, a guide along the map, and a
@@ -137,7 +138,8 @@ class StateLattice {
   };
   bool Keeps(const LatticePose& pose, const LatticeControl& next) const;
   std::uint64_t KeyOf(const LatticePose& pose, int control, int depth, double heading0) const;
-  double Heuristic(const Vec2& position, bool exact) const;
+  double Heuristic(const LatticePose& pose, bool exact);
+  int RampTicks(const LatticePose& pose, double distance) const;
   void BuildCostToGo();
 
   KinematicsDef kinematics_;
@@ -146,6 +148,7 @@ class StateLattice {
   Vec2 goal_centre_;
   Cell goal_;
   double goal_tolerance_;
+  GeodesicBound geodesic_;  // O's bound around the static cells
   double heading_bin_ = 0.0;  // unicycle: radians
   LatticeOptions options_;
   std::vector<LatticeControl> controls_;
