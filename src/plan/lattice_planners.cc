@@ -16,9 +16,16 @@ namespace {
 constexpr double kPredictiveWeight = 1.3;
 constexpr int kPredictiveExpansions = 1500;
 // O: A* (weight 1, the earliest arrival) while it needs at most 20000
-// expansions; else, every tick, C's search over the true course with C's
-// shipped horizon and margin.
+// expansions. Else a weighted A* to the goal over the true course: any plan
+// it finds reaches the goal when played, earliest or not. While that finds
+// none, C's search over the true course every tick, with C's shipped
+// horizon and margin, and the weighted A* again every few ticks (nearer the
+// goal it needs fewer states).
 constexpr int kOracleExactExpansions = 20000;
+constexpr double kOracleGreedyWeight = 2.0;
+constexpr int kOracleGreedyExpansions = 20000;
+constexpr int kOracleRetryExpansions = 10000;
+constexpr int kOracleRetryTicks = 10;
 constexpr int kOracleRecedingHorizon = 20;
 constexpr double kOracleRecedingMargin = 0.5;
 
@@ -93,7 +100,8 @@ PlanOutput LatticeOraclePlanner::Plan(const PlanningGrid&, const RobotState& rob
   const LatticePose pose = StateLattice::PoseOf(robot);
   const int k = tick_ - plan_start_;
   int expanded = 0;
-  if (plan_start_ < 0 || k >= plan_.ticks || receding_ || !SamePose(plan_.poses[k], pose)) {
+  const bool on_plan = plan_start_ >= 0 && k < plan_.ticks && SamePose(plan_.poses[k], pose);
+  if (!on_plan || (receding_ && !plan_.reached)) {
     LatticeQuery query;
     query.start = pose;
     query.start_tick = tick_;
@@ -102,14 +110,23 @@ PlanOutput LatticeOraclePlanner::Plan(const PlanningGrid&, const RobotState& rob
     query.max_expansions = kOracleExactExpansions;
     ObstacleTruth* truth = truth_;
     const FutureExtender extend = [truth](int ticks) { truth->Cover(ticks); };
+    bool ran_out = false;  // the exact search ran out of budget just now
     if (!receding_) {
       plan_ = lattice_.Search(truth->Cover(tick_), query, extend);
       expanded = plan_.expanded;
       // Too many states within the earliest arrival's reach: from now on
-      // C's receding-horizon search, over the true course.
-      receding_ = !plan_.complete;
+      // any plan to the goal will do.
+      receding_ = ran_out = !plan_.complete;
+      next_try_ = tick_;
     }
-    if (receding_)
+    if (receding_ && tick_ >= next_try_) {
+      query.weight = kOracleGreedyWeight;
+      query.max_expansions = ran_out ? kOracleGreedyExpansions : kOracleRetryExpansions;
+      plan_ = lattice_.Search(truth->Cover(tick_), query, extend);
+      expanded += plan_.expanded;
+      next_try_ = tick_ + kOracleRetryTicks;
+    }
+    if (receding_ && !plan_.reached)
       plan_ = RecedingSearch(&lattice_, truth->Cover(tick_), extend, pose, tick_,
                              std::min(kOracleRecedingHorizon, query.horizon), kOracleRecedingMargin, &expanded);
     plan_start_ = tick_;

@@ -33,7 +33,9 @@ class LatticePredictivePlanner : public Planner {
 // O: one A* over the run's true obstacle course to max_ticks within a budget
 // of expansions; follows the plan while the robot is where the plan put it,
 // searches again otherwise or when the plan ends short of the goal. When the
-// budget runs out, C's search over the true course every tick instead.
+// budget runs out, a weighted A* to the goal, and while that finds no plan,
+// C's search over the true course every tick and the weighted A* again every
+// few ticks.
 class LatticeOraclePlanner : public Planner {
  public:
   explicit LatticeOraclePlanner(const RunContext& context);
@@ -47,7 +49,8 @@ class LatticeOraclePlanner : public Planner {
   StateLattice lattice_;
   LatticePlan plan_;
   int plan_start_ = -1;  // the tick at which plan_ begins
-  bool receding_ = false;  // the exact search ran out of budget: C's search every tick
+  bool receding_ = false;  // the exact search ran out of budget: any plan to the goal, else C's search
+  int next_try_ = 0;       // receding: the tick of the next weighted search to the goal
   int tick_ = 0;
 };
 
