@@ -36,15 +36,18 @@ bool SegmentMeetsBox(const Vec2& a, const Vec2& b, const Vec2& lo, const Vec2& h
 }  // namespace
 
 GeodesicBound::GeodesicBound(const ArenaDef& arena, const Vec2& goal, double goal_radius)
-    : width_(arena.width), height_(arena.height), goal_(goal), goal_radius_(goal_radius) {
-  if (arena.blocked.empty()) return;
+    : width_(arena.width), height_(arena.height), blocked_(arena.blocked), goal_(goal), goal_radius_(goal_radius) {}
+
+void GeodesicBound::Build() {
+  built_ = true;
+  if (blocked_.empty()) return;
+  const Vec2& goal = goal_;
   // Cells that meet the goal disk are dropped: the disk is then clear, so a
   // path ending in it extends to the goal's centre within goal_radius.
-  blocked_ = arena.blocked;
   for (int y = 0; y < height_; ++y)
     for (int x = 0; x < width_; ++x) {
       const Vec2 nearest(std::clamp(goal.x(), double(x), x + 1.0), std::clamp(goal.y(), double(y), y + 1.0));
-      if ((nearest - goal).norm() <= goal_radius) blocked_[static_cast<size_t>(y) * width_ + x] = 0;
+      if ((nearest - goal).norm() <= goal_radius_) blocked_[static_cast<size_t>(y) * width_ + x] = 0;
     }
   // Shortest paths among the squares bend only at their convex corners and
   // where two squares meet at a corner (a grid point with one blocked cell
@@ -126,6 +129,7 @@ double GeodesicBound::CentreDistance(int cell) {
 }
 
 double GeodesicBound::LowerBound(const Vec2& position) {
+  if (!built_) Build();
   const Cell c = CellAt(position);
   if (!active_ || IsBlocked(c.x, c.y)) return 0.0;
   // Within its (free, convex) cell the centre is at most sqrt(2) / 2 from

@@ -6,6 +6,7 @@
 // docs/MODEL.md, "Continuous robots: the state lattice".
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "dynav/geometry.h"
@@ -21,10 +22,12 @@ class GeodesicBound {
   // At most the length of every path from position that stays in the arena,
   // keeps off the blocked squares and ends within goal_radius of goal; 0 where
   // nothing is known (no static cells, a blocked cell, outside the arena).
-  // Caches one value per cell, computed on first use.
+  // Builds the visibility graph on first use (C never asks) and caches one
+  // value per cell, computed on first use.
   double LowerBound(const Vec2& position);
 
  private:
+  void Build();
   bool Visible(const Vec2& a, const Vec2& b) const;
   double CentreDistance(int cell);
   bool IsBlocked(int x, int y) const;
@@ -33,6 +36,7 @@ class GeodesicBound {
   std::vector<std::uint8_t> blocked_;  // the arena's, minus the cells that meet the goal disk
   Vec2 goal_;
   double goal_radius_;
+  bool built_ = false;
   bool active_ = false;
   std::vector<Vec2> corners_;        // where a shortest path may bend
   std::vector<double> corner_dist_;  // shortest path from each corner to goal
