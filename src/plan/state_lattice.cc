@@ -267,13 +267,13 @@ float StateLattice::CostToGo(const Vec2& position) const {
 // The fewest ticks in which the centre can get `distance` nearer the goal
 // from pose: along the goal's direction e the progress of tick k = 1, 2, ...
 // is at most min(max_speed, s0 + k max_accel), with s0 the last velocity's
-// component along e (holonomic) or the last speed (unicycle; a chord is no
+// component along e (holonomic) or the last speed's size (unicycle; a chord is no
 // longer than its arc), since a tick's command changes by at most max_accel
 // and is no faster than max_speed (the limits' slack included).
 int StateLattice::RampTicks(const LatticePose& pose, double distance) const {
   if (distance <= 0.0) return 0;
   const double v_max = kinematics_.max_speed * (1 + 1e-9), a = kinematics_.max_accel * (1 + 1e-9);
-  double s = pose.speed;
+  double s = std::abs(pose.speed);  // unicycle: |v_k| <= |v_0| + k max_accel
   if (kinematics_.model == RobotModel::kHolonomic) {
     const Vec2 e = goal_centre_ - pose.position;
     s = e.norm() > 0.0 ? pose.velocity.dot(e) / e.norm() : pose.velocity.norm();
