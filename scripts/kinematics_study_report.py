@@ -150,7 +150,9 @@ def main():
             "on the shared 2-core machine (wall seconds; table1's are a tenth of its 200-run",
             "times in docs/MODEL.md): " + ", ".join("%s %.1f" % (w, COST_20[w]) for w in sorted(COST_20, key=COST_20.get)) + ".",
             "A unicycle world costs 1.6 to 4 times its holonomic twin (C and O's lattice",
-            "has headings; the most in the dense Table IV); the study runs them cheapest first."]
+            "has headings; the most in the dense Table IV); the script runs them cheapest",
+            "first unless KINEMATICS_STUDY_WORLDS gives another order, and the wall times",
+            "below are in the order this study ran them."]
     if times:
         doc += ["Wall times at the study's runs: " +
                 ", ".join("%s %.0f s (%d runs)" % (w, t, n) for w, (n, t) in times.items()) +
