@@ -9,6 +9,7 @@
 // pairing_sweep.sh).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
@@ -232,6 +233,12 @@ TEST(PairingTest, ASharedCourseChangesNoRecord) {
                         Case{"worlds/crowd/circle-crossing-5.yaml", true}}) {
     WorldDef world = LoadWorld(std::string(DYNAV_SOURCE_DIR) + "/" + c.file);
     world.obstacles.crowd.sees_robot = c.sees_robot;
+    // The loader refuses the oracle beside a crowd that sees the robot
+    // (OracleUnavailable): its future depends on the robot.
+    if (c.sees_robot)
+      world.planners.erase(std::remove_if(world.planners.begin(), world.planners.end(),
+                                          [](const PlannerDef& p) { return p.type == "oracle"; }),
+                           world.planners.end());
     ASSERT_GT(world.planners.size(), 1u) << c.file;
     BatchOptions together;
     together.runs = 6;
