@@ -75,6 +75,21 @@ TEST_F(AtomicFileTest, WritesAndReplaces) {
   EXPECT_EQ(Entries(dir_), std::vector<std::string>{"runs.csv"});
 }
 
+// What writers killed before their rename leave beside a path (named as the
+// CI's kill-resume trial found one: ..table1-sparse.journal.tmp.KdELf8) is
+// removed; the path itself, other files' temporaries and other names stay.
+TEST_F(AtomicFileTest, LeftoverTemporariesOfAPathAreRemovedAndNothingElse) {
+  const fs::path path = dir_ / ".w.journal";
+  WriteFileAtomic(path.string(), "rows\n");
+  for (const char* name : {"..w.journal.tmp.Ab3dEf", "..w.journal.tmp.Zz9yX0", ".other.tmp.Ab3dEf",
+                           "..w.journal.tmp.short", "notes.txt"})
+    std::ofstream(dir_ / name) << "x";
+  RemoveLeftoverTemporaries(path.string());
+  EXPECT_EQ(Entries(dir_),
+            (std::vector<std::string>{"..w.journal.tmp.short", ".other.tmp.Ab3dEf", ".w.journal", "notes.txt"}));
+  EXPECT_EQ(Read(path), "rows\n");
+}
+
 TEST_F(AtomicFileTest, FailureInAnUnwritableFolderNamesThePath) {
   // Running as root ignores permission bits, so make the "folder" a file.
   WriteFileAtomic((dir_ / "plain").string(), "x");

@@ -40,6 +40,11 @@ class AtomicFile {
 // path and the system's reason.
 void WriteFileAtomic(const std::string& path, const std::string& content);
 
+// Removes the temporaries that writers of path killed mid-write (kill -9,
+// before their rename) left beside it. Only for a path that no live process
+// is writing: a run's journal, as that run starts writing it.
+void RemoveLeftoverTemporaries(const std::string& path);
+
 // A file to write, named relative to its output folder.
 struct NamedFile {
   std::string name;

@@ -33,9 +33,17 @@ void SyncFolder(const std::string& folder) {
 
 }  // namespace
 
+namespace {
+
+// The name every temporary of path starts with (mkstemp's six letters follow).
+std::string TemporaryPrefix(const std::string& path) {
+  return "." + std::filesystem::path(path).filename().string() + ".tmp.";
+}
+
+}  // namespace
+
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
-  const std::filesystem::path target(path_);
-  temp_path_ = (std::filesystem::path(FolderOf(path_)) / ("." + target.filename().string() + ".tmp.XXXXXX")).string();
+  temp_path_ = (std::filesystem::path(FolderOf(path_)) / (TemporaryPrefix(path_) + "XXXXXX")).string();
   const int fd = mkstemp(temp_path_.data());
   if (fd < 0) {
     temp_path_.clear();
@@ -98,6 +106,19 @@ void WriteFileAtomic(const std::string& path, const std::string& content) {
   AtomicFile file(path);
   WriteAll(&file, content);
   file.Commit();
+}
+
+void RemoveLeftoverTemporaries(const std::string& path) {
+  const std::string prefix = TemporaryPrefix(path);
+  const size_t length = prefix.size() + 6;  // mkstemp's XXXXXX
+  std::error_code ec;
+  for (const std::filesystem::directory_entry& entry : std::filesystem::directory_iterator(FolderOf(path), ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() == length && name.compare(0, prefix.size(), prefix) == 0) {
+      std::error_code ignored;
+      std::filesystem::remove(entry.path(), ignored);
+    }
+  }
 }
 
 }  // namespace dynav

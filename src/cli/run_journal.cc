@@ -88,6 +88,8 @@ void RunJournal::Open() {
   // carries over are on disk throughout.
   std::error_code ignored;
   fs::create_directories(fs::path(path_).parent_path(), ignored);
+  // A run killed while it wrote its first journal left the temporary.
+  RemoveLeftoverTemporaries(path_);
   WriteFileAtomic(path_, start_);
   fd_ = open(path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd_ < 0) throw std::runtime_error("cannot open the journal '" + path_ + "': " + std::strerror(errno));
