@@ -81,6 +81,13 @@ py::tuple State(const PySimulation& s) {
                         s.sim.planner().name, moves);
 }
 
+// A copy replays the moves as unpickling does (the world is shared: it is
+// read-only).
+std::shared_ptr<PySimulation> Copy(const PySimulation& s) {
+  const py::tuple t = State(s);
+  return Replay(s.world, s.def.name, s.sim.record().run, s.sim.planner().name, t[4].cast<py::list>());
+}
+
 py::list CellList(const std::vector<dynav::Cell>& cells) {
   py::list out;
   for (const dynav::Cell& c : cells) out.append(py::make_tuple(c.x, c.y));
@@ -248,14 +255,8 @@ void BindSimulation(py::module_& m) {
         return Replay(w, StrArg(t[1], "planner"), static_cast<int>(IntArg(t[2], "run", 0, INT_MAX)),
                       StrArg(t[3], "label"), ListArg(t[4], "moves"));
       }))
-      .def("__copy__", [](const PySimulation& s) {
-        const py::tuple t = State(s);
-        return Replay(s.world, s.def.name, s.sim.record().run, s.sim.planner().name, t[4].cast<py::list>());
-      })
-      .def("__deepcopy__", [](const PySimulation& s, py::object) {
-        const py::tuple t = State(s);
-        return Replay(s.world, s.def.name, s.sim.record().run, s.sim.planner().name, t[4].cast<py::list>());
-      }, py::arg("memo"));
+      .def("__copy__", &Copy)
+      .def("__deepcopy__", [](const PySimulation& s, py::object) { return Copy(s); }, py::arg("memo"));
 }
 
 }  // namespace dynav_python

@@ -47,22 +47,23 @@ ArcSample SampleAt(const Arc& arc, const Vec2& b0, const Vec2& b1, double t) {
 // M gives h >= min(h(a), h(a) + h'(a) w - M w^2 / 2) (a concave quadratic
 // below h is smallest at an end), so intervals whose bound is above the
 // best value seen are dropped.
+// An interval [a, a + w] of t with its sample at a, and the bound above on
+// h over it (MinSquaredDistance's and ArcProvablyClear's branch and bound).
+struct ArcInterval {
+  double a, w;
+  ArcSample s;
+  double LowerBound(double curvature) const { return std::min(s.h, s.h + s.dh * w - 0.5 * curvature * w * w); }
+};
+
 double MinSquaredDistance(const Arc& arc, const Vec2& b0, const Vec2& b1, double curvature) {
   constexpr double kTolerance = 1e-18;  // on h: 1e-9 on the distance near 0
-  struct Interval {
-    double a, w;
-    ArcSample s;
-  };
   const ArcSample s0 = SampleAt(arc, b0, b1, 0.0), s1 = SampleAt(arc, b0, b1, 1.0);
   double best = std::min(s0.h, s1.h);
-  std::vector<Interval> open{{0.0, 1.0, s0}};
-  const auto lower = [&](const Interval& i) {
-    return std::min(i.s.h, i.s.h + i.s.dh * i.w - 0.5 * curvature * i.w * i.w);
-  };
+  std::vector<ArcInterval> open{{0.0, 1.0, s0}};
   while (!open.empty()) {
-    const Interval i = open.back();
+    const ArcInterval i = open.back();
     open.pop_back();
-    if (lower(i) >= best - std::max(kTolerance, 2e-9 * std::sqrt(best)) || i.w < 1e-12) continue;
+    if (i.LowerBound(curvature) >= best - std::max(kTolerance, 2e-9 * std::sqrt(best)) || i.w < 1e-12) continue;
     const double m = i.a + 0.5 * i.w;
     const ArcSample sm = SampleAt(arc, b0, b1, m);
     best = std::min(best, sm.h);
@@ -199,18 +200,14 @@ bool ArcProvablyClear(const Arc& arc, const Vec2& b0, const Vec2& b1, double con
   if (arc.straight()) return false;  // SweepCircles' closed form is cheaper
   const double level = std::pow(contact_distance + 2.0 * kArcContactTolerance, 2);
   const double curvature = BoundFor(arc, b0, b1).curvature;
-  struct Interval {
-    double a, w;
-    ArcSample s;
-  };
   const ArcSample s0 = SampleAt(arc, b0, b1, 0.0);
   if (s0.h <= level || SampleAt(arc, b0, b1, 1.0).h <= level) return false;
-  Interval open[64];
+  ArcInterval open[64];
   int count = 0;
   open[count++] = {0.0, 1.0, s0};
   while (count > 0) {
-    const Interval i = open[--count];
-    if (std::min(i.s.h, i.s.h + i.s.dh * i.w - 0.5 * curvature * i.w * i.w) > level) continue;
+    const ArcInterval i = open[--count];
+    if (i.LowerBound(curvature) > level) continue;
     if (i.w < 1e-6 || count + 2 > 64) return false;  // too close to call cheaply
     const double m = i.a + 0.5 * i.w;
     const ArcSample sm = SampleAt(arc, b0, b1, m);

@@ -70,11 +70,11 @@ bool WithinLimits(MoveCommand command, int max_speed) {
          command.vy <= max_speed;
 }
 
-// What RunRecord::message says of an invalid run.
-std::string InvalidCommandMessage(const RunRecord& record, int tick, MoveCommand command, int max_speed) {
+// What RunRecord::message says of an invalid run; problem is
+// Simulation::CommandProblem's.
+std::string InvalidCommandMessage(const RunRecord& record, int tick, const std::string& problem) {
   return "planner '" + record.planner + "' at run " + std::to_string(record.run) + ", tick " +
-         std::to_string(tick) + " commanded (" + std::to_string(command.vx) + ", " + std::to_string(command.vy) +
-         "), outside the robot's max_speed " + std::to_string(max_speed) + "; the run ends invalid";
+         std::to_string(tick) + " commanded " + problem + "; the run ends invalid";
 }
 
 // Running mean and maximum of the planning time.
@@ -307,7 +307,7 @@ void Simulation::Advance(MoveCommand command, std::vector<BodySample>* samples) 
       samples->clear();
       AppendSamples(0, p, Vec2::Zero(), robot.radius, st.before, samples);
     }
-    record.message = InvalidCommandMessage(record, tick, command, robot.max_speed);
+    record.message = InvalidCommandMessage(record, tick, CommandProblem(command));
     record.ticks = tick + 1;
     st.tick = tick + 1;
     st.Finish(Outcome::kInvalid);
@@ -399,8 +399,7 @@ void Simulation::AdvanceContinuous(const MoveCommand& command, std::vector<BodyS
       AppendSamples(0, robot.position, Vec2::Zero(), robot.radius, st.before, samples,
                     unicycle ? robot.heading : st.holonomic_heading);
     }
-    record.message = "planner '" + record.planner + "' at run " + std::to_string(record.run) + ", tick " +
-                     std::to_string(tick) + " commanded " + problem + "; the run ends invalid";
+    record.message = InvalidCommandMessage(record, tick, problem);
     record.ticks = tick + 1;
     st.tick = tick + 1;
     st.Finish(Outcome::kInvalid);
