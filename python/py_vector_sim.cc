@@ -28,6 +28,11 @@ struct Outputs {
     grid = Make<std::uint8_t>({v.height(), v.width()});
     has_scan = v.scan_beams() > 0;
     if (has_scan) scan = Make<double>({v.scan_beams()});
+    continuous = v.continuous();
+    if (continuous) {
+      pose = Make<double>({3});
+      command = Make<double>({2});
+    }
   }
   template <typename T>
   py::array_t<T> Make(std::vector<py::ssize_t> shape) const {
@@ -35,8 +40,13 @@ struct Outputs {
     return py::array_t<T>(shape);
   }
   ObservationBuffers Buffers() {
-    return {robot.mutable_data(), goal.mutable_data(), obstacles.mutable_data(), grid.mutable_data(),
-            has_scan ? scan.mutable_data() : nullptr};
+    return {robot.mutable_data(),
+            goal.mutable_data(),
+            obstacles.mutable_data(),
+            grid.mutable_data(),
+            has_scan ? scan.mutable_data() : nullptr,
+            continuous ? pose.mutable_data() : nullptr,
+            continuous ? command.mutable_data() : nullptr};
   }
   py::dict Dict() const {
     py::dict d;
@@ -45,6 +55,10 @@ struct Outputs {
     d["obstacles"] = obstacles;
     d["grid"] = grid;
     if (has_scan) d["scan"] = scan;
+    if (continuous) {
+      d["pose"] = pose;
+      d["command"] = command;
+    }
     return d;
   }
   py::ssize_t n;
@@ -54,11 +68,40 @@ struct Outputs {
   py::array_t<std::uint8_t> grid;
   bool has_scan = false;
   py::array_t<double> scan;  // a lidar's ranges; only when has_scan
+  bool continuous = false;
+  py::array_t<double> pose, command;  // only for a continuous robot
 };
 
-// The batch of actions as int64 (N, 2), checked: integers (or integral
-// floats) within max_speed.
-py::array_t<std::int64_t> ActionsArg(py::handle value, int n, int max_speed) {
+// The largest |component| of a continuous robot's action: (max_speed,
+// max_speed) for a holonomic velocity, (max_speed, max_omega) for a
+// unicycle's twist (dynav/observation.py's action space).
+std::pair<double, double> CommandHigh(const VectorSim& v) {
+  const dynav::KinematicsDef& k = v.kinematics();
+  return {k.max_speed, k.model == dynav::RobotModel::kUnicycle ? k.max_omega : k.max_speed};
+}
+
+// A continuous action within the action space's box: finite and at most
+// its bound (with room for a float32 sample of it); what lies inside is
+// played as the reachable command (Simulation::ReachableCommand).
+dynav::MoveCommand ContinuousAction(const VectorSim& v, double first, double second, const std::string& where) {
+  const auto [high0, high1] = CommandHigh(v);
+  const bool unicycle = v.kinematics().model == dynav::RobotModel::kUnicycle;
+  const auto check = [&](double value, double high, const char* name) {
+    if (!std::isfinite(value) || std::abs(value) > high * (1 + 1e-6))
+      throw py::value_error(where + " holds " + name + " " + py::str(py::float_(value)).cast<std::string>() +
+                            ", outside the action space [-" + py::str(py::float_(high)).cast<std::string>() + ", " +
+                            py::str(py::float_(high)).cast<std::string>() + "]");
+  };
+  check(first, high0, unicycle ? "speed" : "vx");
+  check(second, high1, unicycle ? "omega" : "vy");
+  return unicycle ? dynav::MoveCommand::Twist(first, second) : dynav::MoveCommand::Velocity(dynav::Vec2(first, second));
+}
+
+// The batch of actions, (N, 2), checked against the action space: for the
+// grid robot integers (or integral floats) within max_speed, for a
+// continuous robot numbers within CommandHigh.
+std::vector<dynav::MoveCommand> ActionsArg(py::handle value, const VectorSim& v) {
+  const int n = v.num_envs(), max_speed = v.max_speed();
   py::array array = py::array::ensure(value);
   if (!array) {
     PyErr_Clear();
@@ -67,10 +110,19 @@ py::array_t<std::int64_t> ActionsArg(py::handle value, int n, int max_speed) {
   }
   const char kind = array.dtype().kind();
   if (kind != 'i' && kind != 'u' && kind != 'f')
-    throw py::type_error("actions must hold integers, got dtype " + py::str(array.dtype()).cast<std::string>());
+    throw py::type_error("actions must hold " + std::string(v.continuous() ? "numbers" : "integers") + ", got dtype " +
+                         py::str(array.dtype()).cast<std::string>());
   if (array.ndim() != 2 || array.shape(0) != n || array.shape(1) != 2)
     throw py::value_error("actions must have shape (" + std::to_string(n) + ", 2), got " +
                           py::str(array.attr("shape")).cast<std::string>());
+  std::vector<dynav::MoveCommand> commands(static_cast<size_t>(n));
+  if (v.continuous()) {
+    const auto floats = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(array);
+    const double* f = floats.data();
+    for (int i = 0; i < n; ++i)
+      commands[i] = ContinuousAction(v, f[2 * i], f[2 * i + 1], "actions[" + std::to_string(i) + "]");
+    return commands;
+  }
   if (kind == 'f') {
     const auto floats = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(array);
     const double* f = floats.data();
@@ -84,13 +136,17 @@ py::array_t<std::int64_t> ActionsArg(py::handle value, int n, int max_speed) {
     const py::object np = py::module_::import("numpy");
     array = np.attr("clip")(array, -max_speed - 1, max_speed + 1);
   }
-  auto ints = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(array);
+  const auto ints = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(array);
   const std::int64_t* a = ints.data();
   for (py::ssize_t k = 0; k < 2 * n; ++k)
     if (a[k] < -max_speed || a[k] > max_speed)
       throw py::value_error("actions[" + std::to_string(k / 2) + "] lies outside [-" + std::to_string(max_speed) +
                             ", " + std::to_string(max_speed) + "] (the robot's max_speed)");
-  return ints;
+  for (int i = 0; i < n; ++i) {
+    commands[i].vx = static_cast<int>(a[2 * i]);
+    commands[i].vy = static_cast<int>(a[2 * i + 1]);
+  }
+  return commands;
 }
 
 int DefaultThreads(int num_envs) {
@@ -100,7 +156,7 @@ int DefaultThreads(int num_envs) {
   return std::clamp(num_envs / 16, 1, cores);
 }
 
-py::tuple Step(VectorSim& v, const std::int64_t* actions, bool single) {
+py::tuple Step(VectorSim& v, const dynav::MoveCommand* commands, bool single) {
   if (!v.started()) throw py::value_error("call reset() before step()");
   Outputs out(v, single);
   const py::ssize_t n = v.num_envs();
@@ -112,7 +168,7 @@ py::tuple Step(VectorSim& v, const std::int64_t* actions, bool single) {
                             truncated.mutable_data(), run.mutable_data(), status.mutable_data()};
   {
     py::gil_scoped_release release;
-    v.Step(actions, buffers);
+    v.Step(commands, buffers);
   }
   return py::make_tuple(out.Dict(), reward, terminated, truncated, run, status);
 }
@@ -144,6 +200,11 @@ void BindVectorSim(py::module_& m) {
       .def_property_readonly("width", &VectorSim::width)
       .def_property_readonly("height", &VectorSim::height)
       .def_property_readonly("max_speed", &VectorSim::max_speed)
+      .def_property_readonly("model", [](const VectorSim& v) { return dynav::RobotModelName(v.kinematics().model); },
+                             "The robot's model: 'grid', 'holonomic' or 'unicycle'.")
+      .def_property_readonly("command_high", [](const VectorSim& v) { return CommandHigh(v); },
+                             "A continuous robot's largest |action| per component: (max_speed, max_speed) "
+                             "holonomic, (max_speed, max_omega) unicycle.")
       .def_property_readonly("max_ticks", [](const VectorSim& v) { return v.world().max_ticks; })
       .def_property_readonly("next_run", &VectorSim::next_run)
       .def("reset", [](VectorSim& v, py::object runs, bool single) {
@@ -166,17 +227,24 @@ void BindVectorSim(py::module_& m) {
       }, py::arg("runs"), py::arg("single") = false,
       "Starts env i on run runs[i]; returns (observations, runs).")
       .def("step", [](VectorSim& v, py::object actions) {
-        const auto checked = ActionsArg(actions, v.num_envs(), v.max_speed());
-        return Step(v, checked.data(), false);
+        const std::vector<dynav::MoveCommand> commands = ActionsArg(actions, v);
+        return Step(v, commands.data(), false);
       }, py::arg("actions"),
       "Plays a tick in every env (next-step autoreset); returns (observations, reward, terminated, "
       "truncated, run, status), status 0 running, 1 reached, 2 crashed, 3 timeout, 4 invalid (not from step, which refuses an action outside max_speed).")
       .def("step_one", [](VectorSim& v, py::object action) {
         if (v.num_envs() != 1) throw py::value_error("step_one needs num_envs == 1");
-        const dynav::MoveCommand c = CommandArg(action, v.max_speed(), "Env.step");
-        const std::int64_t a[2] = {c.vx, c.vy};
-        return Step(v, a, true);
-      }, py::arg("action"), "step for one env, with one (vx, vy) and unbatched observations.")
+        if (!v.continuous()) {
+          const dynav::MoveCommand c = CommandArg(action, v.max_speed(), "Env.step");
+          return Step(v, &c, true);
+        }
+        const dynav::MoveCommand request = ContinuousCommandArg(action, v.kinematics().model, "Env.step");
+        const bool unicycle = v.kinematics().model == dynav::RobotModel::kUnicycle;
+        const dynav::MoveCommand c =
+            ContinuousAction(v, unicycle ? request.speed : request.velocity_x,
+                             unicycle ? request.omega : request.velocity_y, "Env.step's action");
+        return Step(v, &c, true);
+      }, py::arg("action"), "step for one env, with one action and unbatched observations.")
       .def("ended", [](const VectorSim& v, py::object i) {
         return v.ended(static_cast<int>(IntArg(i, "env", 0, v.num_envs() - 1)));
       }, py::arg("env"))

@@ -89,6 +89,18 @@ py::dict Robot(const WorldDef& w) {
   d["max_speed"] = w.robot.max_speed;
   d["radius"] = w.robot.radius;
   d["goal_tolerance"] = w.robot.EffectiveGoalTolerance();
+  const dynav::KinematicsDef& k = w.robot.kinematics;
+  d["model"] = dynav::RobotModelName(k.model);
+  if (k.continuous()) {  // the continuous limits, floats (max_speed above is the grid's integer)
+    py::dict limits;
+    limits["max_speed"] = k.max_speed;
+    limits["max_accel"] = k.max_accel;
+    if (k.model == dynav::RobotModel::kUnicycle) {
+      limits["max_omega"] = k.max_omega;
+      limits["max_alpha"] = k.max_alpha;
+    }
+    d["kinematics"] = limits;
+  }
   return d;
 }
 
@@ -143,7 +155,7 @@ void BindWorld(py::module_& m) {
         return names;
       })
       .def_property_readonly("arena", &Arena, "width, height, map_path and blocked ([y, x] uint8 or None)")
-      .def_property_readonly("robot", &Robot, "start, goal, max_speed, radius, goal_tolerance")
+      .def_property_readonly("robot", &Robot, "start, goal, max_speed, radius, goal_tolerance, model and, for a continuous robot, kinematics (its limits)")
       .def_property_readonly("obstacles", &Obstacles,
                              "count, radius, max_speed, speed, spawn_clearance and list (rows x, y, vx, "
                              "vy, radius, id; None for random placement)")

@@ -13,9 +13,10 @@ using dynav::Outcome;
 
 namespace {
 
+// From the robot's centre to the goal cell's (cells apart, for the grid robot).
 double GoalDistance(const dynav::Simulation& sim) {
-  const dynav::Cell c = sim.robot().cell, g = sim.goal();
-  return std::hypot(static_cast<double>(c.x - g.x), static_cast<double>(c.y - g.y));
+  const dynav::Vec2 d = dynav::RobotCentre(sim.robot()) - dynav::CellCentre(sim.goal());
+  return std::hypot(d.x(), d.y());
 }
 
 EnvStatus StatusOf(const dynav::Simulation& sim) {
@@ -89,6 +90,18 @@ void VectorSim::Observe(int i, const ObservationBuffers& obs) const {
     row += kObstacleColumns;
   }
 
+  if (obs.pose != nullptr) {
+    const dynav::RobotState& r = sim.robot();
+    double* pose = obs.pose + 3 * static_cast<std::size_t>(i);
+    pose[0] = r.position.x();
+    pose[1] = r.position.y();
+    const bool unicycle = r.kinematics.model == dynav::RobotModel::kUnicycle;
+    pose[2] = unicycle ? r.heading : 0.0;  // as Simulation.pose
+    double* command = obs.command + 2 * static_cast<std::size_t>(i);
+    command[0] = unicycle ? r.speed : r.velocity.x();
+    command[1] = unicycle ? r.omega : r.velocity.y();
+  }
+
   // The scan reads the range on every beam until the first reading
   // arrives (latency): nothing seen yet.
   if (obs.scan != nullptr) {
@@ -127,6 +140,7 @@ double VectorSim::Shortest() {
 
 EnvStatus VectorSim::Play(int i, dynav::MoveCommand command, double* reward) {
   Slot& env = envs_[i];
+  if (continuous()) command = env.sim->ReachableCommand(command);
   const double before = GoalDistance(*env.sim);
   if (frames_) {  // Step is Advance then Sense; the frame needs Advance's bodies
     const dynav::Cell from = env.sim->robot().cell;
@@ -151,7 +165,7 @@ EnvStatus VectorSim::Play(int i, dynav::MoveCommand command, double* reward) {
   return status;
 }
 
-void VectorSim::Step(const std::int64_t* actions, const StepBuffers& out) {
+void VectorSim::Step(const dynav::MoveCommand* commands, const StepBuffers& out) {
   assert(started_);
   // Autoreset runs are handed out here, in env order, so that they do not
   // depend on which thread finishes first.
@@ -164,8 +178,7 @@ void VectorSim::Step(const std::int64_t* actions, const StepBuffers& out) {
     if (env.ended) {
       Start(i, env.pending_run);
     } else {
-      status = Play(i, {static_cast<int>(actions[2 * i]), static_cast<int>(actions[2 * i + 1])},
-                    &out.reward[i]);
+      status = Play(i, commands[i], &out.reward[i]);
     }
     out.terminated[i] = Terminated(status);
     out.truncated[i] = status == EnvStatus::kTimeout;

@@ -33,13 +33,16 @@ enum class EnvStatus : std::uint8_t { kRunning = 0, kReached, kCrashed, kTimeout
 
 // One observation per env, each a slice of these buffers (row-major):
 // robot and goal (2) int64, obstacles (K, 6) float64, grid (H, W) uint8,
-// and with a lidar scan (B) float64.
+// with a lidar scan (B) float64, and for a continuous robot pose (3) and
+// command (2) float64.
 struct ObservationBuffers {
   std::int64_t* robot = nullptr;
   std::int64_t* goal = nullptr;
   double* obstacles = nullptr;
   std::uint8_t* grid = nullptr;
-  double* scan = nullptr;  // null unless scan_beams() > 0
+  double* scan = nullptr;     // null unless scan_beams() > 0
+  double* pose = nullptr;     // x, y, heading; null unless continuous()
+  double* command = nullptr;  // the last command (the model's pair); null unless continuous()
 };
 
 struct StepBuffers {
@@ -74,6 +77,11 @@ class VectorSim {
   int width() const { return world_->arena.width; }
   int height() const { return world_->arena.height; }
   int max_speed() const { return world_->robot.max_speed; }
+  // Whether the robot moves continuously (robot.model holonomic or
+  // unicycle): its actions are then the model's command, (vx, vy) or
+  // (speed, omega), as floats, and its observation carries pose and command.
+  bool continuous() const { return world_->robot.kinematics.continuous(); }
+  const dynav::KinematicsDef& kinematics() const { return world_->robot.kinematics; }
   const dynav::WorldDef& world() const { return *world_; }
   const dynav::PlannerDef& planner() const { return planner_; }
   const RewardDef& reward() const { return reward_; }
@@ -81,11 +89,13 @@ class VectorSim {
   // Starts env i on run runs[i] and writes its observation and run. Throws
   // InputError when a run's random placement finds no room.
   void Reset(const std::vector<int>& runs, const ObservationBuffers& obs, std::int64_t* run_out);
-  // Plays one tick in every env: actions holds (vx, vy) per env, already
-  // checked against max_speed. An env whose episode ended on the previous
+  // Plays one tick in every env: commands holds one per env, already checked
+  // against the action space: a grid robot's within max_speed; a continuous
+  // robot's any request, of which the env plays the reachable command
+  // (Simulation::ReachableCommand). An env whose episode ended on the previous
   // step is reset instead (Gymnasium's next-step autoreset): its action is
   // ignored, it starts run next_run() and reports reward 0, not ended.
-  void Step(const std::int64_t* actions, const StepBuffers& out);
+  void Step(const dynav::MoveCommand* commands, const StepBuffers& out);
   // Whether Reset succeeded; Step needs it.
   bool started() const { return started_; }
   // Whether env i is waiting for that autoreset.

@@ -14,6 +14,16 @@ enum class RobotModel {
   kUnicycle,   // differential drive: (speed, turn rate) held over the tick
 };
 
+// The model's name in a world file (robot.model).
+inline const char* RobotModelName(RobotModel model) {
+  switch (model) {
+    case RobotModel::kHolonomic: return "holonomic";
+    case RobotModel::kUnicycle: return "unicycle";
+    case RobotModel::kGrid: break;
+  }
+  return "grid";
+}
+
 // Limits of a continuous robot; the grid robot reads none of them (its
 // limit is RobotDef::max_speed, cells per axis).
 struct KinematicsDef {

@@ -127,6 +127,12 @@ class Simulation {
   // them: the check Advance makes, for callers that refuse a command
   // instead of playing it (Python's Simulation.step).
   std::string CommandProblem(const MoveCommand& command) const;
+  // The command nearest wanted that keeps the robot's limits now (for a
+  // continuous robot: the last command moved towards it by at most
+  // max_accel, and max_alpha, then capped at max_speed, and max_omega;
+  // docs/EMBEDDING.md, "Env"), for callers that take any request and play
+  // what the robot can do.
+  MoveCommand ReachableCommand(const MoveCommand& wanted) const;
   // Step's first half: the move, the obstacles' motion and the collision
   // test. When samples is not null it receives the robot and the obstacles
   // at every substep (BodySample). grid() and sensed() still show the tick

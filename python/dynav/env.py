@@ -81,7 +81,20 @@ class Env(_Base):
                                   the range where nothing returned or before the
                                   first reading arrives); the obstacles are then its
                                   estimates, ids its tracks' (unbounded)
-    action: (vx, vy), integers in [-max_speed, max_speed] (MultiDiscrete with start).
+      pose      float64 (3,)      continuous robots only: x, y of its centre and a
+                                  unicycle's heading (radians, 0 for holonomic)
+      command   float64 (2,)      continuous robots only: the last command played,
+                                  the model's pair below ((0, 0) at the start)
+    action: the robot model's command (World.robot["model"]):
+      grid       (vx, vy), integers in [-max_speed, max_speed] (MultiDiscrete
+                 with start);
+      holonomic  a velocity (vx, vy), a Box of [-max_speed, max_speed] each;
+      unicycle   a twist (speed, omega), a Box of [-max_speed, max_speed] x
+                 [-max_omega, max_omega].
+      A continuous action is what the robot is asked for: the env plays the
+      reachable command nearest it (the last command moved towards it by at
+      most max_accel, and max_alpha, then capped at max_speed; the observed
+      `command` says what was played), so every action of the space is valid.
     reward: dynav.Reward (default +1 reaching the goal, -1 crashing, -0.001 a tick).
     render(): with render_mode="rgb_array", the frame `dynav render` would draw
     of the current state, an (H, W, 3) uint8 array; None without a render_mode.

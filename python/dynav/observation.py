@@ -29,9 +29,19 @@ def single_spaces(core):
         # One range per beam, in the beams' order (counter-clockwise from
         # beam 0); the range itself where nothing returned.
         spaces["scan"] = Box(0.0, core.scan_range, shape=(beams,), dtype=np.float64)
-    observation = Dict(spaces)
-    action = MultiDiscrete([2 * v + 1, 2 * v + 1], dtype=np.int64, start=[-v, -v])
-    return observation, action
+    if core.model == "grid":
+        observation = Dict(spaces)
+        action = MultiDiscrete([2 * v + 1, 2 * v + 1], dtype=np.int64, start=[-v, -v])
+        return observation, action
+    # A continuous robot: its pose (x, y inside the arena; heading in
+    # [-pi, pi], a unicycle's, 0 for a holonomic robot) and its last command,
+    # the model's pair, which bounds what the next can be (max_accel). The
+    # action is that pair; the env plays the reachable command nearest it.
+    high = np.array(core.command_high, dtype=np.float64)
+    spaces["pose"] = Box(np.array([0.0, 0.0, -np.pi]), np.array([float(w), float(h), np.pi]), shape=(3,),
+                         dtype=np.float64)
+    spaces["command"] = Box(-high, high, shape=(2,), dtype=np.float64)
+    return Dict(spaces), Box(-high, high, shape=(2,), dtype=np.float64)
 
 
 def batch_spaces(observation, action, n):
@@ -40,5 +50,7 @@ def batch_spaces(observation, action, n):
         return Box(np.broadcast_to(space.low, (n,) + space.shape), np.broadcast_to(space.high, (n,) + space.shape),
                    shape=(n,) + space.shape, dtype=space.dtype)
     batched = Dict({key: box(space) for key, space in observation.spaces.items()})
+    if isinstance(action, Box):
+        return batched, box(action)
     actions = MultiDiscrete(np.tile(action.nvec, (n, 1)), dtype=np.int64, start=np.tile(action.start, (n, 1)))
     return batched, actions

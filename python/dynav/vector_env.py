@@ -20,7 +20,8 @@ class VectorEnv(_Base):
     """num_envs runs of one world (docs/EMBEDDING.md, "VectorEnv").
 
     Observations are dynav.Env's stacked: robot (N, 2), goal (N, 2),
-    obstacles (N, K, 6), grid (N, h, w); step returns reward float64 (N,),
+    obstacles (N, K, 6), grid (N, h, w) (and pose (N, 3), command (N, 2) for a
+    continuous robot); actions are dynav.Env's stacked, (N, 2); step returns reward float64 (N,),
     terminated and truncated bool (N,) and info {"run": int64 (N,), "_run":
     all True} plus, for the envs whose episode ended on this step, "record"
     (an object array, None elsewhere) and its mask "_record".

@@ -45,6 +45,28 @@ std::string ContinuousCommandProblem(const RobotState& robot, const MoveCommand&
   return "";
 }
 
+MoveCommand ReachableCommand(const RobotState& robot, const MoveCommand& wanted) {
+  const KinematicsDef& k = robot.kinematics;
+  if (k.model == RobotModel::kGrid) {
+    MoveCommand c;
+    c.vx = std::clamp(wanted.vx, -robot.max_speed, robot.max_speed);
+    c.vy = std::clamp(wanted.vy, -robot.max_speed, robot.max_speed);
+    return c;
+  }
+  if (k.model == RobotModel::kHolonomic) {
+    Vec2 desired = HolonomicVelocity(wanted);
+    if (desired.norm() > k.max_speed) desired *= k.max_speed / desired.norm();
+    Vec2 change = desired - robot.velocity;
+    if (change.norm() > k.max_accel) change *= k.max_accel / change.norm();
+    Vec2 u = robot.velocity + change;
+    if (u.norm() > k.max_speed) u *= k.max_speed / u.norm();  // rounding only
+    return MoveCommand::Velocity(u);
+  }
+  const double speed = std::clamp(wanted.speed, robot.speed - k.max_accel, robot.speed + k.max_accel);
+  const double omega = std::clamp(wanted.omega, robot.omega - k.max_alpha, robot.omega + k.max_alpha);
+  return MoveCommand::Twist(std::clamp(speed, -k.max_speed, k.max_speed), std::clamp(omega, -k.max_omega, k.max_omega));
+}
+
 Arc ContinuousPath(const RobotState& robot, const MoveCommand& command) {
   if (robot.kinematics.model == RobotModel::kHolonomic) {
     const Vec2 u = HolonomicVelocity(command);

@@ -3,22 +3,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include "collision/robot_motion.h"
+
 namespace dynav {
 namespace {
 
 constexpr double kTrackPi = 3.141592653589793;
 
-// The holonomic command: the velocity moved towards desired by at most
-// max_accel, then capped at max_speed (both convex, so the result keeps
-// both limits).
-MoveCommand LimitedVelocity(const RobotState& robot, Vec2 desired) {
-  const KinematicsDef& k = robot.kinematics;
-  if (desired.norm() > k.max_speed) desired *= k.max_speed / desired.norm();
-  Vec2 change = desired - robot.velocity;
-  if (change.norm() > k.max_accel) change *= k.max_accel / change.norm();
-  Vec2 u = robot.velocity + change;
-  if (u.norm() > k.max_speed) u *= k.max_speed / u.norm();
-  return MoveCommand::Velocity(u);
+// The holonomic command: the velocity moved towards desired within the
+// limits (ReachableCommand).
+MoveCommand LimitedVelocity(const RobotState& robot, const Vec2& desired) {
+  return ReachableCommand(robot, MoveCommand::Velocity(desired));
 }
 
 // Pure pursuit (Coulter 1992) towards target: the arc through the robot's
@@ -137,11 +132,7 @@ MoveCommand CommandToward(const RobotState& robot, const Vec2& velocity) {
 }
 
 MoveCommand LimitedTwist(const RobotState& robot, double speed, double omega) {
-  const KinematicsDef& k = robot.kinematics;
-  speed = std::clamp(speed, robot.speed - k.max_accel, robot.speed + k.max_accel);
-  omega = std::clamp(omega, robot.omega - k.max_alpha, robot.omega + k.max_alpha);
-  return MoveCommand::Twist(std::clamp(speed, -k.max_speed, k.max_speed),
-                            std::clamp(omega, -k.max_omega, k.max_omega));
+  return ReachableCommand(robot, MoveCommand::Twist(speed, omega));
 }
 
 }  // namespace dynav

@@ -275,6 +275,10 @@ std::string Simulation::CommandProblem(const MoveCommand& command) const {
          std::to_string(robot.max_speed);
 }
 
+MoveCommand Simulation::ReachableCommand(const MoveCommand& wanted) const {
+  return dynav::ReachableCommand(state_->robot, wanted);
+}
+
 bool Simulation::Step(MoveCommand command) {
   Advance(command);
   Sense();

@@ -14,11 +14,14 @@ from dynav import spaces
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 TABLE1 = os.path.join(ROOT, "worlds", "paper", "table1-sparse.yaml")
+# The same checks for each robot model: the grid's MultiDiscrete action and
+# the continuous robots' Box (tests/python/test_continuous_env.py).
+WORLDS = [TABLE1] + [os.path.join(ROOT, "worlds", "kinematics", "table1-%s.yaml" % m) for m in ("holonomic", "unicycle")]
 
 
-@pytest.fixture(scope="module")
-def world():
-    return dynav.load_world(TABLE1)
+@pytest.fixture(scope="module", params=WORLDS, ids=["grid", "holonomic", "unicycle"])
+def world(request):
+    return dynav.load_world(request.param)
 
 
 def data_equivalence(a, b):
@@ -107,7 +110,8 @@ def test_env_passes_the_env_checker(world):
     obs_a, _ = env.reset(seed=3)
     kept = deep_copy(obs_a)
     for _ in range(5):
-        env.step((1, 1))
+        if any(env.step(env.action_space.sample())[2:4]):
+            break
     assert data_equivalence(obs_a, kept)
     # check_env's render and close checks.
     assert env.render() is None  # render_mode None (tests/python/test_render.py: "rgb_array")
