@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <string>
 
+#include "collision/robot_motion.h"
 #include "collision/swept_arc.h"
 #include "dynav/input_error.h"
 #include "dynav/simulation.h"
@@ -282,6 +284,52 @@ TEST(ContinuousRobotTest, StoppingSpeedStopsWithinTheGap) {
       while (v > 0) travelled += v, v -= a;
       EXPECT_LE(travelled, gap + 1e-9) << a << " " << gap;
     }
+}
+
+// A unicycle following a path that runs into the arena's bottom side and
+// along it (the shape B's repulsion gives paths near the border) never
+// touches the border from a state that can still brake to a stop short of
+// it: 2000 random starts, each followed for 80 ticks and swept exactly
+// against the border every tick. The cap it replaced (the per-axis
+// StoppingSpeed applied along the heading at the tick's start) hit the
+// border in trial 235 of them (and B in 49 to 76 runs of 500 of the
+// unicycle worlds).
+TEST(ContinuousRobotTest, UnicycleTrackingStopsShortOfTheBorder) {
+  constexpr int kSide = 30;
+  const PlanningGrid grid(kSide, kSide);
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int safe_starts = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    RobotState robot;
+    robot.radius = 0.5;
+    robot.kinematics.model = RobotModel::kUnicycle;
+    robot.kinematics.max_speed = 1.0 + unit(rng);
+    robot.kinematics.max_accel = 0.2 + 0.6 * unit(rng);
+    robot.kinematics.max_omega = 0.5 + 0.5 * unit(rng);
+    robot.kinematics.max_alpha = 0.2 + 0.4 * unit(rng);
+    robot.position = Vec2(5.0 + 5.0 * unit(rng), 1.2 + 6.0 * unit(rng));
+    robot.heading = -3.14159 * unit(rng);  // pointing down, somewhere
+    robot.speed = robot.kinematics.max_speed * unit(rng);
+    robot.omega = robot.kinematics.max_omega * (2.0 * unit(rng) - 1.0);
+    robot.cell = CellAt(robot.position);
+    if (!StopsShortOfTheBorder(grid, robot, LimitedTwist(robot, 0.0, 0.0))) continue;  // already doomed
+    ++safe_starts;
+    for (int tick = 0; tick < 80; ++tick) {
+      // Straight down to the bottom row, then along it to the right.
+      std::vector<Cell> path;
+      for (int y = robot.cell.y; y >= 0; --y) path.push_back(Cell{robot.cell.x, y});
+      for (int x = robot.cell.x + 1; x < kSide; ++x) path.push_back(Cell{x, 0});
+      const MoveCommand command = TrackPath(grid, robot, path);
+      ASSERT_EQ(ContinuousCommandProblem(robot, command), "") << trial << " " << tick;
+      const Arc arc = ContinuousPath(robot, command);
+      const SweptHit hit = SweepArcStatic(arc, robot.radius, kSide, kSide, [](int, int) { return false; });
+      ASSERT_FALSE(hit.hit) << "trial " << trial << " tick " << tick << " at (" << robot.position.x() << ", "
+                            << robot.position.y() << ") heading " << robot.heading << " speed " << robot.speed;
+      FinishContinuousMove(arc, command, &robot);
+    }
+  }
+  EXPECT_GT(safe_starts, 500);
 }
 
 }  // namespace

@@ -78,6 +78,21 @@ Vec2 BorderSpeedCap(const PlanningGrid& grid, const RobotState& robot, const Vec
   return v;
 }
 
+bool StopsShortOfTheBorder(const PlanningGrid& grid, RobotState robot, MoveCommand command) {
+  const auto no_cell = [](int, int) { return false; };
+  // Each tick slows by max_accel, so the stop takes at most
+  // max_speed / max_accel + 1 ticks; the loop's bound only guards
+  // against a limit of zero.
+  for (int tick = 0; tick < 1000; ++tick) {
+    const Arc arc = ContinuousPath(robot, command);
+    if (SweepArcStatic(arc, robot.radius, grid.width(), grid.height(), no_cell).hit) return false;
+    FinishContinuousMove(arc, command, &robot);
+    if (command.speed == 0.0) return true;
+    command = LimitedTwist(robot, 0.0, 0.0);
+  }
+  return false;
+}
+
 // The holonomic command towards desired that keeps the border caps
 // whenever max_accel allows: braking into the caps' box comes first (the
 // box's nearest point to the velocity), then the rest of the change goes
@@ -112,15 +127,26 @@ MoveCommand TrackPath(const PlanningGrid& grid, const RobotState& robot, const s
   if (path.size() < 2) return holonomic ? LimitedVelocity(robot, Vec2::Zero()) : LimitedTwist(robot, 0.0, 0.0);
   const Vec2 target = LookaheadPoint(robot, path, TrackingLookahead(robot));
   if (holonomic) return CappedVelocity(grid, robot, target - robot.position);
-  MoveCommand twist = PursueTwist(robot, target);
-  // Slow down along the heading where the border is near; the speed
-  // cannot drop below what max_accel allows.
-  const Vec2 along(std::cos(robot.heading), std::sin(robot.heading));
-  const Vec2 capped = BorderSpeedCap(grid, robot, along * twist.speed);
-  double speed = twist.speed;
-  if (speed > 0 && std::abs(along.x()) > 1e-9) speed = std::min(speed, std::abs(capped.x()) / std::abs(along.x()));
-  if (speed > 0 && std::abs(along.y()) > 1e-9) speed = std::min(speed, std::abs(capped.y()) / std::abs(along.y()));
-  return LimitedTwist(robot, speed, twist.omega);
+  // Pure pursuit, as fast as stopping short of the border afterwards
+  // allows; a state from which braking was safe keeps it safe, since
+  // braking on (the fallback) is the tail of the stop checked a tick ago.
+  const MoveCommand pursuit = PursueTwist(robot, target);
+  if (StopsShortOfTheBorder(grid, robot, pursuit)) return pursuit;
+  const MoveCommand brake = LimitedTwist(robot, 0.0, 0.0);
+  const MoveCommand slowest = LimitedTwist(robot, 0.0, pursuit.omega);
+  if (!StopsShortOfTheBorder(grid, robot, slowest)) return brake;
+  // The fastest safe speed on the pursuit's turn rate, to within 1e-3 of
+  // the speed range (safety is not monotone in the speed everywhere, but
+  // the lower end is safe and the search keeps a safe end).
+  double safe = slowest.speed, unsafe = pursuit.speed;
+  while (unsafe - safe > 1e-3 * robot.kinematics.max_speed) {
+    const double mid = 0.5 * (safe + unsafe);
+    if (StopsShortOfTheBorder(grid, robot, LimitedTwist(robot, mid, pursuit.omega)))
+      safe = mid;
+    else
+      unsafe = mid;
+  }
+  return LimitedTwist(robot, safe, pursuit.omega);
 }
 
 MoveCommand CommandToward(const RobotState& robot, const Vec2& velocity) {

@@ -37,6 +37,12 @@ double StoppingSpeed(double gap, double max_accel);
 // at StoppingSpeed of the robot disk's gap to that side.
 Vec2 BorderSpeedCap(const PlanningGrid& grid, const RobotState& robot, const Vec2& desired);
 
+// Whether a unicycle playing command this tick and then braking (speed and
+// turn rate towards 0 by max_accel and max_alpha a tick, LimitedTwist's
+// twist (0, 0)) keeps its disk off every side of the arena, each tick's arc
+// swept exactly as the simulator sweeps it (touching is not a hit).
+bool StopsShortOfTheBorder(const PlanningGrid& grid, RobotState robot, MoveCommand command);
+
 // The command nearest a desired velocity that keeps the robot's limits: a
 // holonomic robot's velocity moved at most max_accel towards it, a
 // unicycle's twist turning towards it and driving at its speed times the
