@@ -92,6 +92,20 @@ def planner_row(name, runs, jerk):
     return "| " + " | ".join(cells) + " |"
 
 
+def readme_row(world, planners, jerk):
+    """The README's row of world: crash rate / time to goal / jerk per planner."""
+    cells = [world]
+    for name in ORDER:
+        if name not in planners:
+            cells.append("-")
+            continue
+        n, crashed, reached, _ = stats(planners[name])
+        to_goal = "%.0f" % mean([float(r["ticks_to_goal"]) for r in reached]) if reached else "-"
+        values = [x for x in (number(r[jerk]) for r in reached) if x is not None] if jerk else []
+        cells.append("%.3f / %s / %s" % (crashed / n, to_goal, "%.4f" % mean(values) if values else "-"))
+    return "| " + " | ".join(cells) + " |"
+
+
 def oracle_exceptions(planners):
     """Runs in which some planner reached the goal and O did not: {run: [planners]}."""
     out = {}
@@ -157,6 +171,11 @@ def main():
         doc += ["Wall times at the study's runs: " +
                 ", ".join("%s %.0f s (%d runs)" % (w, t, n) for w, (n, t) in times.items()) +
                 "; %.0f s in all." % sum(t for _, t in times.values())]
+    notes = os.path.join(out, "notes.md")
+    if os.path.exists(notes):  # rows replaced since by scripts/study_splice.py
+        with open(notes) as f:
+            doc += ["", "**Rows rerun since** (scripts/study_splice.py; the wall times above are the",
+                    "whole study's first run):", ""] + f.read().rstrip("\n").split("\n")
     doc.append("")
     if missing:
         doc += ["**Not yet run at %s runs**: %s. They have no section below;" % (runs, ", ".join(missing)),
@@ -236,6 +255,10 @@ def main():
                 "is listed under its world. A crash rate of 0 for O makes the second check",
                 "C <= 0.02."]
     doc += summary + [""] + sections
+    # The README's table ("Continuous robots"), for pasting there.
+    print("README rows (world | " + " | ".join(ORDER) + "):")
+    for world, (planners, columns) in results.items():
+        print(readme_row(world, planners, jerk_column(columns)))
     with open(os.path.join(root, "docs", "KINEMATICS.md"), "w") as f:
         f.write("\n".join(doc))
     print("wrote docs/KINEMATICS.md")
