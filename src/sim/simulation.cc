@@ -182,6 +182,98 @@ struct Simulation::State {
     record.crashed = outcome == Outcome::kCrashed ? 1 : 0;
     record.iterations = record.moves + (outcome == Outcome::kReached ? 2 : 1);
   }
+
+  // Ends the run invalid before anything moves: a command outside the
+  // robot's limits (problem says which), in every build. The tick counts
+  // in ticks, as a crashing one does, and in neither moves nor distance;
+  // its samples are the start of the tick, the robot standing at position.
+  void EndInvalid(const std::string& problem, const Vec2& position, double heading,
+                  std::vector<BodySample>* samples) {
+    if (samples != nullptr) {
+      samples->clear();
+      AppendSamples(0, position, Vec2::Zero(), robot.radius, before, samples, heading);
+    }
+    record.message = InvalidCommandMessage(record, tick, problem);
+    record.ticks = tick + 1;
+    tick = tick + 1;
+    Finish(Outcome::kInvalid);
+  }
+
+  // Where the robot is at t in [0, 1] of the tick being played.
+  struct RobotAt {
+    Vec2 position, velocity;
+    double heading = 0.0;
+  };
+
+  // Plays the tick once the robot's motion over it is fixed, for either
+  // kind of robot: the obstacles follow their course substep by substep,
+  // sweep(s, from, to, contact) sweeps the robot's piece of substep s
+  // against an obstacle moving from `from` to `to` (SweptContact), and wall
+  // is the whole move's first contact with a static cell or the border.
+  // Records clearance, discomfort and the tick; the first contact ends the
+  // run crashed (returns false), else the move counts (returns true).
+  // robot_at(t) gives the robot's samples (when samples is not null) and
+  // its motion for agents that see it.
+  template <typename SweepPiece, typename RobotAtFn>
+  bool PlaySubsteps(const SweptHit& wall, const SweepPiece& sweep, const RobotAtFn& robot_at,
+                    std::vector<BodySample>* samples) {
+    const int substeps = world.physics.substeps;
+    const RobotAt start = robot_at(0.0);
+    if (samples != nullptr) {
+      samples->clear();
+      AppendSamples(0, start.position, start.velocity, robot.radius, before, samples, start.heading);
+    }
+    course->SetRobotMotion(tick, start.position, start.velocity, robot.radius);  // agents that see it
+    double first_contact = -1.0;  // ticks since the run began
+    double tick_min_distance = std::numeric_limits<double>::infinity();
+    for (int s = 0; s < substeps; ++s) {
+      double substep_contact = 2.0;  // fraction of the tick; > 1 means none
+      int substep_hit = RunRecord::kHitNone;
+      course->StatesAt(tick * substeps + s + 1, &after);
+      double substep_min_distance = std::numeric_limits<double>::infinity();
+      for (size_t i = 0; i < after.size() && first_contact < 0.0; ++i) {
+        const double contact = after[i].radius + robot.radius;
+        const SweptContact c = sweep(s, before[i].position, after[i].position, contact);
+        substep_min_distance = std::min(substep_min_distance, c.min_distance - contact);
+        if (c.hit && (s + c.time) / substeps < substep_contact) {
+          substep_contact = (s + c.time) / substeps;
+          substep_hit = static_cast<int>(i);
+        }
+      }
+      if (wall.hit && wall.time <= double(s + 1) / substeps && wall.time < substep_contact) {
+        substep_contact = wall.time;
+        substep_hit = RunRecord::kHitStatic;
+      }
+      if (first_contact < 0.0) {
+        record.min_clearance = std::min(record.min_clearance, substep_min_distance);
+        tick_min_distance = std::min(tick_min_distance, substep_min_distance);
+        if (substep_contact <= 1.0) {
+          first_contact = tick + substep_contact;
+          record.hit = substep_hit;
+        }
+      }
+      if (samples != nullptr) {
+        const RobotAt end = robot_at(double(s + 1) / substeps);
+        AppendSamples(s + 1, end.position, end.velocity, robot.radius, after, samples, end.heading);
+      }
+      std::swap(before, after);
+    }
+    course->ForgetBefore((tick + 1) * substeps);
+    CountDiscomfort(world, tick_min_distance, &record);
+    record.ticks = tick + 1;
+    tick = tick + 1;
+    if (first_contact >= 0.0) {
+      // The crashing move counts in neither moves nor distance.
+      record.crash_time = first_contact;
+      // The disks touch at an obstacle contact; after a static one the
+      // clearance stands as measured (to the end of the crashing substep).
+      if (record.hit != RunRecord::kHitStatic) record.min_clearance = 0.0;
+      Finish(Outcome::kCrashed);
+      return false;
+    }
+    ++record.moves;
+    return true;
+  }
 };
 
 Simulation::Simulation(const WorldDef& world, const PlannerDef& planner, int run_index)
@@ -295,88 +387,25 @@ void Simulation::Advance(MoveCommand command, std::vector<BodySample>* samples) 
   const WorldDef& world = st.world;
   const ArenaDef& arena = world.arena;
   RobotState& robot = st.robot;
-  RunRecord& record = st.record;
   const int substeps = world.physics.substeps;
-  const int tick = st.tick;
-  const auto is_static = [&arena](int x, int y) { return arena.IsBlocked(Cell{x, y}); };
   const Vec2 p = CellCentre(robot.cell);
   const Vec2 v(command.vx, command.vy);
-
-  // Enforce: a command outside the robot's limits ends the run before
-  // anything moves, in every build. The tick counts in ticks, as a crashing
-  // one does, and in neither moves nor distance; its samples are the start
-  // of the tick, the robot standing.
   if (!WithinLimits(command, robot.max_speed)) {
-    if (samples != nullptr) {
-      samples->clear();
-      AppendSamples(0, p, Vec2::Zero(), robot.radius, st.before, samples);
-    }
-    record.message = InvalidCommandMessage(record, tick, CommandProblem(command));
-    record.ticks = tick + 1;
-    st.tick = tick + 1;
-    st.Finish(Outcome::kInvalid);
+    st.EndInvalid(CommandProblem(command), p, 0.0, samples);
     return;
   }
 
   // Act and collide: the robot moves from p to p + v while the obstacles
   // follow their course; each substep is swept exactly against every
   // obstacle, and the whole move against the static cells and the border.
-  if (samples != nullptr) {
-    samples->clear();
-    AppendSamples(0, p, v, robot.radius, st.before, samples);
-  }
-  st.course->SetRobotMotion(tick, p, v, robot.radius);
-  const SweptHit wall = SweepDiskStatic(p, p + v, robot.radius, arena.width, arena.height, is_static);
-  double first_contact = -1.0;  // ticks since the run began
-  double tick_min_distance = std::numeric_limits<double>::infinity();
-  for (int s = 0; s < substeps; ++s) {
-    double substep_contact = 2.0;  // fraction of the tick; > 1 means none
-    int substep_hit = RunRecord::kHitNone;
-    const Vec2 robot_from = p + v * (double(s) / substeps);
-    const Vec2 robot_to = p + v * (double(s + 1) / substeps);
-    st.course->StatesAt(tick * substeps + s + 1, &st.after);
-    double substep_min_distance = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < st.after.size() && first_contact < 0.0; ++i) {
-      const double contact = st.after[i].radius + robot.radius;
-      const SweptContact c =
-          SweepCircles(robot_from, robot_to, st.before[i].position, st.after[i].position, contact);
-      substep_min_distance = std::min(substep_min_distance, c.min_distance - contact);
-      if (c.hit && (s + c.time) / substeps < substep_contact) {
-        substep_contact = (s + c.time) / substeps;
-        substep_hit = static_cast<int>(i);
-      }
-    }
-    if (wall.hit && wall.time <= double(s + 1) / substeps && wall.time < substep_contact) {
-      substep_contact = wall.time;
-      substep_hit = RunRecord::kHitStatic;
-    }
-    if (first_contact < 0.0) {
-      record.min_clearance = std::min(record.min_clearance, substep_min_distance);
-      tick_min_distance = std::min(tick_min_distance, substep_min_distance);
-      if (substep_contact <= 1.0) {
-        first_contact = tick + substep_contact;
-        record.hit = substep_hit;
-      }
-    }
-    if (samples != nullptr) AppendSamples(s + 1, robot_to, v, robot.radius, st.after, samples);
-    std::swap(st.before, st.after);
-  }
-  st.course->ForgetBefore((tick + 1) * substeps);
-  CountDiscomfort(world, tick_min_distance, &record);
-  record.ticks = tick + 1;
-  st.tick = tick + 1;
-
-  if (first_contact >= 0.0) {
-    // The crashing move counts in neither moves nor distance.
-    record.crash_time = first_contact;
-    // The disks touch at an obstacle contact; after a static one the
-    // clearance stands as measured (to the end of the crashing substep).
-    if (record.hit != RunRecord::kHitStatic) record.min_clearance = 0.0;
-    st.Finish(Outcome::kCrashed);
-    return;
-  }
-  ++record.moves;
-  record.distance += v.norm();
+  const SweptHit wall = SweepDiskStatic(p, p + v, robot.radius, arena.width, arena.height,
+                                        [&arena](int x, int y) { return arena.IsBlocked(Cell{x, y}); });
+  const auto sweep = [&](int s, const Vec2& from, const Vec2& to, double contact) {
+    return SweepCircles(p + v * (double(s) / substeps), p + v * (double(s + 1) / substeps), from, to, contact);
+  };
+  const auto robot_at = [&](double t) { return State::RobotAt{p + v * t, v, 0.0}; };
+  if (!st.PlaySubsteps(wall, sweep, robot_at, samples)) return;
+  st.record.distance += v.norm();
   robot.cell = Cell{robot.cell.x + command.vx, robot.cell.y + command.vy};
   if (AtGoal(world, robot.cell))
     st.Finish(Outcome::kReached);
@@ -393,83 +422,27 @@ void Simulation::AdvanceContinuous(const MoveCommand& command, std::vector<BodyS
   const WorldDef& world = st.world;
   const ArenaDef& arena = world.arena;
   RobotState& robot = st.robot;
-  RunRecord& record = st.record;
   const int substeps = world.physics.substeps;
-  const int tick = st.tick;
   const bool unicycle = robot.kinematics.model == RobotModel::kUnicycle;
   if (const std::string problem = ContinuousCommandProblem(robot, command); !problem.empty()) {
-    if (samples != nullptr) {
-      samples->clear();
-      AppendSamples(0, robot.position, Vec2::Zero(), robot.radius, st.before, samples,
-                    unicycle ? robot.heading : st.holonomic_heading);
-    }
-    record.message = InvalidCommandMessage(record, tick, problem);
-    record.ticks = tick + 1;
-    st.tick = tick + 1;
-    st.Finish(Outcome::kInvalid);
+    st.EndInvalid(problem, robot.position, unicycle ? robot.heading : st.holonomic_heading, samples);
     return;
   }
   const Arc path = ContinuousPath(robot, command);
-  // The heading along the path (a standing holonomic robot keeps its own).
-  const auto heading_at = [&](double t) {
-    if (unicycle) return WrapAngle(path.HeadingAt(t));
-    return path.speed > 0.0 ? path.heading : st.holonomic_heading;
-  };
-  if (samples != nullptr) {
-    samples->clear();
-    AppendSamples(0, path.At(0.0), path.VelocityAt(0.0), robot.radius, st.before, samples, heading_at(0.0));
-  }
-  st.course->SetRobotMotion(tick, path.At(0.0), path.VelocityAt(0.0), robot.radius);  // agents that see it
   const SweptHit wall = SweepArcStatic(path, robot.radius, arena.width, arena.height,
                                        [&arena](int x, int y) { return arena.IsBlocked(Cell{x, y}); });
-  double first_contact = -1.0;  // ticks since the run began
-  double tick_min_distance = std::numeric_limits<double>::infinity();
-  for (int s = 0; s < substeps; ++s) {
-    double substep_contact = 2.0;  // fraction of the tick; > 1 means none
-    int substep_hit = RunRecord::kHitNone;
-    const Arc piece = path.Piece(double(s) / substeps, double(s + 1) / substeps);
-    st.course->StatesAt(tick * substeps + s + 1, &st.after);
-    double substep_min_distance = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < st.after.size() && first_contact < 0.0; ++i) {
-      const double contact = st.after[i].radius + robot.radius;
-      const SweptContact c = SweepArcCircle(piece, st.before[i].position, st.after[i].position, contact);
-      substep_min_distance = std::min(substep_min_distance, c.min_distance - contact);
-      if (c.hit && (s + c.time) / substeps < substep_contact) {
-        substep_contact = (s + c.time) / substeps;
-        substep_hit = static_cast<int>(i);
-      }
-    }
-    if (wall.hit && wall.time <= double(s + 1) / substeps && wall.time < substep_contact) {
-      substep_contact = wall.time;
-      substep_hit = RunRecord::kHitStatic;
-    }
-    if (first_contact < 0.0) {
-      record.min_clearance = std::min(record.min_clearance, substep_min_distance);
-      tick_min_distance = std::min(tick_min_distance, substep_min_distance);
-      if (substep_contact <= 1.0) {
-        first_contact = tick + substep_contact;
-        record.hit = substep_hit;
-      }
-    }
-    if (samples != nullptr) {
-      const double t = double(s + 1) / substeps;
-      AppendSamples(s + 1, path.At(t), path.VelocityAt(t), robot.radius, st.after, samples, heading_at(t));
-    }
-    std::swap(st.before, st.after);
-  }
-  st.course->ForgetBefore((tick + 1) * substeps);
-  CountDiscomfort(world, tick_min_distance, &record);
-  record.ticks = tick + 1;
-  st.tick = tick + 1;
-  if (first_contact >= 0.0) {
-    record.crash_time = first_contact;
-    if (record.hit != RunRecord::kHitStatic) record.min_clearance = 0.0;
-    st.Finish(Outcome::kCrashed);
-    return;
-  }
-  ++record.moves;
-  record.distance += std::abs(path.speed);  // the arc's length
-  st.motion.AddMove(robot.position, path, command, robot.kinematics.model, &record);
+  const auto sweep = [&](int s, const Vec2& from, const Vec2& to, double contact) {
+    return SweepArcCircle(path.Piece(double(s) / substeps, double(s + 1) / substeps), from, to, contact);
+  };
+  // The heading along the path (a standing holonomic robot keeps its own).
+  const auto robot_at = [&](double t) {
+    const double heading = unicycle ? WrapAngle(path.HeadingAt(t)) : path.speed > 0.0 ? path.heading
+                                                                                      : st.holonomic_heading;
+    return State::RobotAt{path.At(t), path.VelocityAt(t), heading};
+  };
+  if (!st.PlaySubsteps(wall, sweep, robot_at, samples)) return;
+  st.record.distance += std::abs(path.speed);  // the arc's length
+  st.motion.AddMove(robot.position, path, command, robot.kinematics.model, &st.record);
   if (path.speed > 0.0) st.holonomic_heading = path.heading;
   FinishContinuousMove(path, command, &robot);
   if (AtGoal(world, robot))
