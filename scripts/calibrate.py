@@ -17,13 +17,14 @@ folder). Standard library only.
 """
 import argparse
 import json
-import math
 import os
 import random
 import re
 import subprocess
 import sys
 import tempfile
+
+from study_stats import wilson
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PAPER_DIR = os.path.join(ROOT, "worlds", "paper")
@@ -50,16 +51,6 @@ GRID = {
     "repulsion_radius": [2.0, 3.0, 4.0, 6.0, 8.0, 10.0],
     "opposite_discount": [0.15, 0.25, 0.35, 0.5, 0.75, 1.0],
 }
-
-
-def wilson(k, n, z=1.959963984540054):
-    if n == 0:
-        return (0.0, 1.0)
-    p = k / n
-    denom = 1 + z * z / n
-    centre = (p + z * z / (2 * n)) / denom
-    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / denom
-    return (max(0.0, centre - half), min(1.0, centre + half))
 
 
 TARGETS = {key: wilson(k, PAPER_RUNS) for key, k in PAPER_CRASHES.items()}

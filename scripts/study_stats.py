@@ -1,4 +1,5 @@
-"""Statistics shared by the study reports (crowd_study_report.py, kinematics_study_report.py)."""
+"""Statistics shared by the study scripts (calibrate.py, crowd_study_report.py,
+kinematics_study_report.py)."""
 import math
 
 
