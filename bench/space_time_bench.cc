@@ -49,42 +49,95 @@ double ThreadCpuMicros() {
   return t.tv_sec * 1e6 + t.tv_nsec / 1e3;
 }
 
+// Plays run `run` of def in world through the Simulation API, timing every
+// Plan call (wall clock and this thread's CPU); on_tick(tick, cpu_us) sees
+// each call's CPU time.
+struct PlayTimes {
+  double wall = 0.0, wall_worst = 0.0, cpu = 0.0, cpu_worst = 0.0;
+  long ticks = 0;
+
+  void Add(double us, double cpu_us) {
+    wall += us, wall_worst = std::max(wall_worst, us);
+    cpu += cpu_us, cpu_worst = std::max(cpu_worst, cpu_us);
+    ++ticks;
+  }
+  void Add(const PlayTimes& t) {
+    wall += t.wall, cpu += t.cpu, ticks += t.ticks;
+    wall_worst = std::max(wall_worst, t.wall_worst), cpu_worst = std::max(cpu_worst, t.cpu_worst);
+  }
+  // Per tick: mean_us, worst_us (wall clock), cpu_mean_us, cpu_worst_us.
+  void ReportTicks(benchmark::State& state, int runs) const {
+    state.counters["runs"] = runs;
+    state.counters["ticks"] = static_cast<double>(ticks);
+    state.counters["mean_us"] = wall / std::max(1L, ticks);
+    state.counters["worst_us"] = wall_worst;
+    state.counters["cpu_mean_us"] = cpu / std::max(1L, ticks);
+    state.counters["cpu_worst_us"] = cpu_worst;
+  }
+};
+
+template <typename OnTick>
+PlayTimes PlayRun(const WorldDef& world, const PlannerDef& def, int run, const OnTick& on_tick) {
+  PlayTimes t;
+  Simulation sim(world, def, run);
+  std::unique_ptr<Planner> planner = CreatePlanner(def);
+  planner->StartRun(sim.run_context());
+  CostLayer cost(sim.grid().size());
+  while (!sim.done()) {
+    const double cpu_start = ThreadCpuMicros();
+    const auto start = std::chrono::steady_clock::now();
+    const PlanOutput plan = planner->Plan(sim.grid(), sim.robot(), sim.sensed(), sim.goal(), &cost);
+    const double us = MicrosSince(start), cpu_us = ThreadCpuMicros() - cpu_start;
+    t.Add(us, cpu_us);
+    on_tick(sim.tick(), cpu_us);
+    sim.Step(plan.command);
+  }
+  return t;
+}
+
+PlayTimes PlayRun(const WorldDef& world, const PlannerDef& def, int run) {
+  return PlayRun(world, def, run, [](int, double) {});
+}
+
+// Whole runs (or searches) in milliseconds: mean_ms, worst_ms (wall clock),
+// cpu_mean_ms, cpu_worst_ms.
+struct RunTimes {
+  double total = 0.0, worst = 0.0, cpu_total = 0.0, cpu_worst = 0.0;
+  int runs = 0;
+
+  void Add(double ms, double cpu_ms) {
+    total += ms, worst = std::max(worst, ms);
+    cpu_total += cpu_ms, cpu_worst = std::max(cpu_worst, cpu_ms);
+    ++runs;
+  }
+  void Report(benchmark::State& state) const {
+    state.counters["runs"] = runs;
+    state.counters["mean_ms"] = total / std::max(1, runs);
+    state.counters["worst_ms"] = worst;
+    state.counters["cpu_mean_ms"] = cpu_total / std::max(1, runs);
+    state.counters["cpu_worst_ms"] = cpu_worst;
+  }
+};
+
 void BM_PredictiveTick(benchmark::State& state) {
   const WorldDef& world = TableFourWorld();
   const PlannerDef& def = PlannerOfType(world, "predictive");
   constexpr int kRuns = 100;
-  double total = 0.0, worst = 0.0, cpu_total = 0.0, cpu_worst = 0.0;
-  long ticks = 0;
+  PlayTimes all;
   int played = 0;
   // Each run is played three times; a tick's least CPU time of the three is
   // its cost with the scheduler's and the neighbours' share taken out.
   std::map<std::pair<int, int>, double> least_cpu;
   for (auto _ : state) {
     const int run = played++ % kRuns;
-    Simulation sim(world, def, run);
-    std::unique_ptr<Planner> planner = CreatePlanner(def);
-    planner->StartRun(sim.run_context());
-    CostLayer cost(sim.grid().size());
-    while (!sim.done()) {
-      const double cpu_start = ThreadCpuMicros();
-      const auto start = std::chrono::steady_clock::now();
-      const PlanOutput plan = planner->Plan(sim.grid(), sim.robot(), sim.sensed(), sim.goal(), &cost);
-      const double us = MicrosSince(start), cpu_us = ThreadCpuMicros() - cpu_start;
-      total += us, worst = std::max(worst, us), ++ticks;
-      cpu_total += cpu_us, cpu_worst = std::max(cpu_worst, cpu_us);
-      auto [slot, fresh] = least_cpu.emplace(std::make_pair(run, sim.tick()), cpu_us);
+    all.Add(PlayRun(world, def, run, [&](int tick, double cpu_us) {
+      auto [slot, fresh] = least_cpu.emplace(std::make_pair(run, tick), cpu_us);
       if (!fresh) slot->second = std::min(slot->second, cpu_us);
-      sim.Step(plan.command);
-    }
+    }));
   }
   double least_total = 0.0, least_worst = 0.0;
   for (const auto& [key, us] : least_cpu) least_total += us, least_worst = std::max(least_worst, us);
-  state.counters["runs"] = played;
-  state.counters["ticks"] = static_cast<double>(ticks);
-  state.counters["mean_us"] = total / std::max(1L, ticks);
-  state.counters["worst_us"] = worst;
-  state.counters["cpu_mean_us"] = cpu_total / std::max(1L, ticks);
-  state.counters["cpu_worst_us"] = cpu_worst;
+  all.ReportTicks(state, played);
   state.counters["least3_mean_us"] = least_total / std::max<size_t>(1, least_cpu.size());
   state.counters["least3_worst_us"] = least_worst;
 }
@@ -93,26 +146,18 @@ BENCHMARK(BM_PredictiveTick)->Unit(benchmark::kMillisecond)->Iterations(300);
 void BM_OracleSearch(benchmark::State& state) {
   const WorldDef& world = TableFourWorld();
   const PlannerDef& def = PlannerOfType(world, "oracle");
-  double total = 0.0, worst = 0.0, cpu_total = 0.0, cpu_worst = 0.0;
-  int run = 0;
+  RunTimes times;
   for (auto _ : state) {
-    Simulation sim(world, def, run);
+    Simulation sim(world, def, times.runs);
     std::unique_ptr<Planner> planner = CreatePlanner(def);
     CostLayer cost(sim.grid().size());
     const double cpu_start = ThreadCpuMicros();
     const auto start = std::chrono::steady_clock::now();
     planner->StartRun(sim.run_context());
     benchmark::DoNotOptimize(planner->Plan(sim.grid(), sim.robot(), sim.sensed(), sim.goal(), &cost));
-    const double ms = MicrosSince(start) / 1000.0, cpu_ms = (ThreadCpuMicros() - cpu_start) / 1000.0;
-    total += ms, worst = std::max(worst, ms);
-    cpu_total += cpu_ms, cpu_worst = std::max(cpu_worst, cpu_ms);
-    ++run;
+    times.Add(MicrosSince(start) / 1000.0, (ThreadCpuMicros() - cpu_start) / 1000.0);
   }
-  state.counters["runs"] = run;
-  state.counters["mean_ms"] = total / std::max(1, run);
-  state.counters["worst_ms"] = worst;
-  state.counters["cpu_mean_ms"] = cpu_total / std::max(1, run);
-  state.counters["cpu_worst_ms"] = cpu_worst;
+  times.Report(state);
 }
 BENCHMARK(BM_OracleSearch)->Unit(benchmark::kMillisecond)->Iterations(100);
 
@@ -129,47 +174,13 @@ const WorldDef& TableFourUnicycle() {
   return world;
 }
 
-// Plays run `run` of def in world through the Simulation API; per Plan call
-// adds wall and CPU microseconds to the sums and keeps the worst.
-struct PlayTimes {
-  double wall = 0.0, wall_worst = 0.0, cpu = 0.0, cpu_worst = 0.0;
-  long ticks = 0;
-};
-PlayTimes PlayRun(const WorldDef& world, const PlannerDef& def, int run) {
-  PlayTimes t;
-  Simulation sim(world, def, run);
-  std::unique_ptr<Planner> planner = CreatePlanner(def);
-  planner->StartRun(sim.run_context());
-  CostLayer cost(sim.grid().size());
-  while (!sim.done()) {
-    const double cpu_start = ThreadCpuMicros();
-    const auto start = std::chrono::steady_clock::now();
-    const PlanOutput plan = planner->Plan(sim.grid(), sim.robot(), sim.sensed(), sim.goal(), &cost);
-    const double us = MicrosSince(start), cpu_us = ThreadCpuMicros() - cpu_start;
-    t.wall += us, t.wall_worst = std::max(t.wall_worst, us);
-    t.cpu += cpu_us, t.cpu_worst = std::max(t.cpu_worst, cpu_us);
-    ++t.ticks;
-    sim.Step(plan.command);
-  }
-  return t;
-}
-
 void BM_LatticePredictiveTick(benchmark::State& state) {
   const WorldDef& world = TableFourUnicycle();
   const PlannerDef& def = PlannerOfType(world, "predictive");
   PlayTimes all;
   int run = 0;
-  for (auto _ : state) {
-    const PlayTimes t = PlayRun(world, def, run++);
-    all.wall += t.wall, all.cpu += t.cpu, all.ticks += t.ticks;
-    all.wall_worst = std::max(all.wall_worst, t.wall_worst), all.cpu_worst = std::max(all.cpu_worst, t.cpu_worst);
-  }
-  state.counters["runs"] = run;
-  state.counters["ticks"] = static_cast<double>(all.ticks);
-  state.counters["mean_us"] = all.wall / std::max(1L, all.ticks);
-  state.counters["worst_us"] = all.wall_worst;
-  state.counters["cpu_mean_us"] = all.cpu / std::max(1L, all.ticks);
-  state.counters["cpu_worst_us"] = all.cpu_worst;
+  for (auto _ : state) all.Add(PlayRun(world, def, run++));
+  all.ReportTicks(state, run);
 }
 BENCHMARK(BM_LatticePredictiveTick)->Unit(benchmark::kMillisecond)->Iterations(20);
 
@@ -178,18 +189,12 @@ BENCHMARK(BM_LatticePredictiveTick)->Unit(benchmark::kMillisecond)->Iterations(2
 void BM_LatticeOracleRun(benchmark::State& state) {
   const WorldDef& world = TableFourUnicycle();
   const PlannerDef& def = PlannerOfType(world, "oracle");
-  double total = 0.0, worst = 0.0, cpu_total = 0.0, cpu_worst = 0.0;
-  int run = 0;
+  RunTimes times;
   for (auto _ : state) {
-    const PlayTimes t = PlayRun(world, def, run++);
-    total += t.wall / 1000.0, worst = std::max(worst, t.wall / 1000.0);
-    cpu_total += t.cpu / 1000.0, cpu_worst = std::max(cpu_worst, t.cpu / 1000.0);
+    const PlayTimes t = PlayRun(world, def, times.runs);
+    times.Add(t.wall / 1000.0, t.cpu / 1000.0);
   }
-  state.counters["runs"] = run;
-  state.counters["mean_ms"] = total / std::max(1, run);
-  state.counters["worst_ms"] = worst;
-  state.counters["cpu_mean_ms"] = cpu_total / std::max(1, run);
-  state.counters["cpu_worst_ms"] = cpu_worst;
+  times.Report(state);
 }
 BENCHMARK(BM_LatticeOracleRun)->Unit(benchmark::kMillisecond)->Iterations(20);
 
