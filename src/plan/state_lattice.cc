@@ -195,18 +195,28 @@ bool StateLattice::ObstacleMoveIsFree(const ObstacleFuture& future, const Arc& p
 bool StateLattice::ObstacleMoveIsFree(const ObstacleFuture& future, const Arc& path, int tick, double margin,
                                       const std::vector<int>& near) const {
   const int s_count = future.substeps;
-  // The simulator's pieces (src/sim/simulation.cc, AdvanceContinuous), made
-  // when an obstacle first needs them.
+  // The simulator's pieces (src/sim/simulation.cc, AdvanceContinuous).
   constexpr int kMaxPieces = 16;
   Arc pieces[kMaxPieces];
-  bool made = false;
+  if (near.empty()) return true;
+  for (int s = 0; s < std::min(s_count, kMaxPieces); ++s)
+    pieces[s] = path.Piece(double(s) / s_count, double(s + 1) / s_count);
+  // Overlapping at a piece's start: SweepArcCircle's verdict too (its first
+  // sample is t = 0); at the move's end too (the last piece's sweep, whose
+  // conservative advancement cannot step past t = 1 while the distance
+  // there is below contact). Tested for every piece and obstacle before any
+  // sweep: most moves that hit overlap at some substep's boundary, and
+  // this halves C's tick.
+  const int last = std::min(s_count, kMaxPieces) - 1;
+  const Vec2 end = pieces[last].At(1.0);  // as the last piece's sweep samples it
+  for (int i : near) {
+    const double contact = future.radii[i] + radius_ + margin, contact2 = contact * contact;
+    for (int s = 0; s < std::min(s_count, kMaxPieces); ++s)
+      if ((pieces[s].start - future.At(tick * s_count + s, i)).squaredNorm() < contact2) return false;
+    if ((end - future.At(tick * s_count + last + 1, i)).squaredNorm() < contact2) return false;
+  }
   for (int i : near) {
     const double contact = future.radii[i] + radius_ + margin;
-    if (!made) {
-      for (int s = 0; s < std::min(s_count, kMaxPieces); ++s)
-        pieces[s] = path.Piece(double(s) / s_count, double(s + 1) / s_count);
-      made = true;
-    }
     for (int s = 0; s < s_count; ++s) {
       const Arc piece = s < kMaxPieces ? pieces[s] : path.Piece(double(s) / s_count, double(s + 1) / s_count);
       const Vec2& b0 = future.At(tick * s_count + s, i);
@@ -214,9 +224,7 @@ bool StateLattice::ObstacleMoveIsFree(const ObstacleFuture& future, const Arc& p
       // The piece stays within its length of its start and the obstacle on
       // its segment: farther apart than contact by that, no contact.
       if (DistanceToSegment(piece.start, b0, b1) >= contact + std::abs(piece.speed) + kCullSlack) continue;
-      // Overlapping at the piece's start: SweepArcCircle's verdict too
-      // (its first sample is t = 0).
-      if ((piece.start - b0).squaredNorm() < contact * contact) return false;
+      if (s >= kMaxPieces && (piece.start - b0).squaredNorm() < contact * contact) return false;
       if (!ArcProvablyClear(piece, b0, b1, contact) && SweepArcCircle(piece, b0, b1, contact).hit) return false;
     }
   }
