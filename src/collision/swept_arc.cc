@@ -145,6 +145,7 @@ std::vector<double> MonotoneCuts(const Arc& arc) {
 }  // namespace
 
 Vec2 Arc::At(double t) const {
+  if (t == 0.0) return start;  // what the formula gives, without its sine and cosine
   // Chord length speed t sinc(omega t / 2) along the mean heading.
   const double half = 0.5 * omega * t;
   const double chord = speed * t * ArcSinc(half);

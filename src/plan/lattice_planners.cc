@@ -9,12 +9,14 @@
 namespace dynav {
 namespace {
 
-// C: a best-first search with f = depth + 1.3 h, at most 1500 expansions a
-// search: its tick stays within the 5 ms on the unicycle Table IV
-// world (weight 1 took up to twice as long for paths a few ticks shorter;
-// 2 made them 10 % longer; 6 runs each, docs/MODEL.md).
+// C: a best-first search with f = depth + 1.3 h (weight 1 took up to twice
+// as long for paths a few ticks shorter; 2 made them 10 % longer; 6 runs
+// each, docs/MODEL.md). A tick's two searches share 400 expansions,
+// counted rather than timed so that runs stay reproducible: the worst tick
+// of the unicycle Table IV world then stays within the 5 ms
+// (docs/PERFORMANCE.md). More expansions crash less (docs/CALIBRATION.md).
 constexpr double kPredictiveWeight = 1.3;
-constexpr int kPredictiveExpansions = 1500;
+constexpr int kPredictiveTickExpansions = 400;
 // O: A* (weight 1, the earliest arrival) while it needs at most 20000
 // expansions. Else a weighted A* to the goal over the true course: any plan
 // it finds reaches the goal when played, earliest or not. While that finds
@@ -28,6 +30,7 @@ constexpr int kOracleRetryExpansions = 10000;
 constexpr int kOracleRetryTicks = 10;
 constexpr int kOracleRecedingHorizon = 20;
 constexpr double kOracleRecedingMargin = 0.5;
+constexpr int kOracleRecedingExpansions = 1500;  // each of its two searches
 
 // Whether the robot is where a plan's pose put it (the same doubles when it
 // played the plan; anything else means a caller moved it).
@@ -50,22 +53,26 @@ std::vector<Cell> LatticePlanCells(const LatticePlan& plan, int from) {
 }
 
 LatticePlan RecedingSearch(StateLattice* lattice, const ObstacleFuture& future, const FutureExtender& extend,
-                           const LatticePose& pose, int start_tick, int horizon, double margin, int* expanded) {
+                           const RecedingQuery& receding, int* expanded) {
   LatticeQuery query;
-  query.start = pose;
-  query.start_tick = start_tick;
-  query.horizon = horizon;
-  query.margin = margin;
+  query.start = receding.pose;
+  query.start_tick = receding.start_tick;
+  query.horizon = receding.horizon;
   query.exact = false;
   query.weight = kPredictiveWeight;
-  query.max_expansions = kPredictiveExpansions;
-  LatticePlan plan = lattice->Search(future, query, extend);
-  *expanded += plan.expanded;
-  if (plan.complete && !plan.reached && plan.ticks < horizon && margin > 0.0) {
+  int left = receding.tick_expansions;
+  const auto search = [&](double margin) {
+    query.margin = margin;
+    query.max_expansions = std::min(receding.search_expansions, left);
+    LatticePlan plan = lattice->Search(future, query, extend);
+    *expanded += plan.expanded;
+    left -= plan.expanded;
+    return plan;
+  };
+  LatticePlan plan = search(receding.margin);
+  if (plan.complete && !plan.reached && plan.ticks < receding.horizon && receding.margin > 0.0 && left > 0) {
     // Boxed in with the margin: without it there may still be a way out.
-    query.margin = 0.0;
-    LatticePlan bare = lattice->Search(future, query, extend);
-    *expanded += bare.expanded;
+    LatticePlan bare = search(0.0);
     if (bare.reached || bare.ticks > plan.ticks) plan = std::move(bare);
   }
   return plan;
@@ -79,7 +86,12 @@ PlanOutput LatticePredictivePlanner::Plan(const PlanningGrid&, const RobotState&
   const ObstacleFuture future = PredictObstacles(obstacles, world_.arena, world_.physics.substeps, horizon_);
   int expanded = 0;
   const LatticePose pose = StateLattice::PoseOf(robot);
-  const LatticePlan plan = RecedingSearch(&lattice_, future, {}, pose, 0, horizon_, margin_, &expanded);
+  RecedingQuery query;
+  query.pose = pose;
+  query.horizon = horizon_;
+  query.margin = margin_;
+  query.search_expansions = query.tick_expansions = kPredictiveTickExpansions;
+  const LatticePlan plan = RecedingSearch(&lattice_, future, {}, query, &expanded);
   PlanOutput out;
   out.command = plan.ticks > 0 ? plan.commands[0] : lattice_.BrakeCommand(pose);
   out.path = LatticePlanCells(plan, 0);
@@ -126,9 +138,16 @@ PlanOutput LatticeOraclePlanner::Plan(const PlanningGrid&, const RobotState& rob
       expanded += plan_.expanded;
       next_try_ = tick_ + kOracleRetryTicks;
     }
-    if (receding_ && !plan_.reached)
-      plan_ = RecedingSearch(&lattice_, truth->Cover(tick_), extend, pose, tick_,
-                             std::min(kOracleRecedingHorizon, query.horizon), kOracleRecedingMargin, &expanded);
+    if (receding_ && !plan_.reached) {
+      RecedingQuery receding;
+      receding.pose = pose;
+      receding.start_tick = tick_;
+      receding.horizon = std::min(kOracleRecedingHorizon, query.horizon);
+      receding.margin = kOracleRecedingMargin;
+      receding.search_expansions = kOracleRecedingExpansions;
+      receding.tick_expansions = 2 * kOracleRecedingExpansions;
+      plan_ = RecedingSearch(&lattice_, truth->Cover(tick_), extend, receding, &expanded);
+    }
     plan_start_ = tick_;
   }
   const int at = tick_ - plan_start_;

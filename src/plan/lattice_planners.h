@@ -54,11 +54,22 @@ class LatticeOraclePlanner : public Planner {
   int tick_ = 0;
 };
 
-// C's search of one tick: best-first to the horizon or the goal with margin,
-// and again without it when the margin leaves no way through (the search
-// ran out of states, not of budget). Adds the expansions to *expanded.
+// C's search of one tick, within a budget of expansions: best-first to the
+// horizon or the goal with margin, and again without it when the margin
+// leaves no way through (the search ran out of states, not of budget). A
+// search that runs out of budget gives its deepest plan, ending where the
+// static cost-to-go is least (StateLattice::Search).
+struct RecedingQuery {
+  LatticePose pose;
+  int start_tick = 0;  // the future's tick at which the robot is at pose
+  int horizon = 1;     // ticks
+  double margin = 0.0;
+  int search_expansions = 1;  // at most this many in each search
+  int tick_expansions = 1;    // and this many in both together
+};
+// Adds the expansions to *expanded.
 LatticePlan RecedingSearch(StateLattice* lattice, const ObstacleFuture& future, const FutureExtender& extend,
-                           const LatticePose& pose, int start_tick, int horizon, double margin, int* expanded);
+                           const RecedingQuery& query, int* expanded);
 
 // The cells a plan's poses pass, the first pose's first, without repeats.
 std::vector<Cell> LatticePlanCells(const LatticePlan& plan, int from);
