@@ -11,12 +11,22 @@ namespace {
 
 // C: a best-first search with f = depth + 1.3 h (weight 1 took up to twice
 // as long for paths a few ticks shorter; 2 made them 10 % longer; 6 runs
-// each, docs/MODEL.md). A tick's two searches share 400 expansions,
+// each, docs/MODEL.md). A tick's two searches share 450 expansions,
 // counted rather than timed so that runs stay reproducible: the worst tick
 // of the unicycle Table IV world then stays within the 5 ms
 // (docs/PERFORMANCE.md). More expansions crash less (docs/CALIBRATION.md).
 constexpr double kPredictiveWeight = 1.3;
-constexpr int kPredictiveTickExpansions = 400;
+constexpr int kPredictiveTickExpansions = 450;
+// C merges states in position bins of 0.5 (O keeps LatticeOptions' 0.25):
+// fewer states, so a search within the budget reaches the horizon or the
+// goal more often (docs/CALIBRATION.md).
+constexpr double kPredictivePositionBin = 0.5;
+
+LatticeOptions PredictiveLatticeOptions() {
+  LatticeOptions options;
+  options.position_bin = kPredictivePositionBin;
+  return options;
+}
 // O: A* (weight 1, the earliest arrival) while it needs at most 20000
 // expansions. Else a weighted A* to the goal over the true course: any plan
 // it finds reaches the goal when played, earliest or not. While that finds
@@ -79,7 +89,7 @@ LatticePlan RecedingSearch(StateLattice* lattice, const ObstacleFuture& future, 
 }
 
 LatticePredictivePlanner::LatticePredictivePlanner(const WorldDef& world, int horizon, double margin)
-    : world_(world), horizon_(horizon), margin_(margin), lattice_(world, LatticeOptions{}) {}
+    : world_(world), horizon_(horizon), margin_(margin), lattice_(world, PredictiveLatticeOptions()) {}
 
 PlanOutput LatticePredictivePlanner::Plan(const PlanningGrid&, const RobotState& robot,
                                           const std::vector<SensedObstacle>& obstacles, Cell, CostLayer*) {
