@@ -22,6 +22,7 @@
 #include "dynav/planner.h"
 #include "dynav/simulation.h"
 #include "dynav/world_loader.h"
+#include "plan/predictive_planner.h"
 
 namespace dynav {
 namespace {
@@ -174,15 +175,18 @@ const WorldDef& TableFourUnicycle() {
   return world;
 }
 
+// C's `expansions` a tick is the argument: its default, 3000, and 400, a
+// budget that bounds the worst tick (docs/PERFORMANCE.md).
 void BM_LatticePredictiveTick(benchmark::State& state) {
   const WorldDef& world = TableFourUnicycle();
-  const PlannerDef& def = PlannerOfType(world, "predictive");
+  PlannerDef def = PlannerOfType(world, "predictive");
+  def.MutableParams<PredictiveParams>().expansions = static_cast<int>(state.range(0));
   PlayTimes all;
   int run = 0;
   for (auto _ : state) all.Add(PlayRun(world, def, run++));
   all.ReportTicks(state, run);
 }
-BENCHMARK(BM_LatticePredictiveTick)->Unit(benchmark::kMillisecond)->Iterations(20);
+BENCHMARK(BM_LatticePredictiveTick)->Arg(3000)->Arg(400)->Unit(benchmark::kMillisecond)->Iterations(20);
 
 // O's whole run: every Plan call of the run (its first search and, when
 // that runs out of budget, C's search every tick), summed.

@@ -10,7 +10,9 @@ they are, and so does the file's row order. This is sound because a run's
 record does not depend on which other planners share the batch (the
 obstacle course is the run's own: PairingTest.ASharedCourseChangesNoRecord),
 so rerunning only the planners a change touched gives the rows a full rerun
-would. NEWER must hold the same runs of those planners as STUDY. NOTE (one
+would. NEWER must hold the same runs of those planners as STUDY; a
+counter column it lacks (no planner of its batch counts it) is 0 there, as
+runs.csv writes it for a planner that does not count it. NOTE (one
 line: the change and the command that made NEWER) is appended to
 STUDY/notes.md, which the study reports print under their header.
 """
@@ -37,8 +39,15 @@ def splice(study, newer, planners):
             sys.exit("study_splice: %s has no runs.csv for world %s" % (study, world))
         columns, rows = read(target)
         new_columns, new_rows = read(source)
-        if new_columns != columns:
-            sys.exit("study_splice: %s and %s have different columns" % (source, target))
+        # A planner's counter column (e.g. B's repulsion_ticks) is written
+        # only when a planner of the batch counts it, as 0 for the others.
+        missing = [c for c in columns if c not in new_columns]
+        if [c for c in new_columns if c not in columns] or [c for c in new_columns if c in columns] != \
+                [c for c in columns if c in new_columns]:
+            sys.exit("study_splice: %s has columns %s does not have, or in another order" % (source, target))
+        for r in new_rows:
+            for c in missing:
+                r[c] = "0"
         fresh = {(r["planner"], r["run"]): r for r in new_rows if r["planner"] in planners}
         old = {(r["planner"], r["run"]) for r in rows if r["planner"] in planners}
         if set(fresh) != old:

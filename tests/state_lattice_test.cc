@@ -5,13 +5,16 @@
 // and O").
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <random>
 #include <string>
 
 #include "collision/swept_arc.h"
 #include "dynav/simulation.h"
 #include "dynav/world_loader.h"
+#include "plan/predictive_planner.h"
 #include "plan/state_lattice.h"
 #include "collision/robot_motion.h"
 
@@ -217,6 +220,35 @@ TEST(StateLatticeTest, OracleReachesTheGoalWhereAKnownPlanExists) {
     // Not a trivial world: blind A drives into the disk.
     EXPECT_EQ(a.outcome, Outcome::kCrashed) << model;
     EXPECT_GE(o.ticks, 19) << model;
+  }
+}
+
+// C's `expansions` bounds what a tick's two searches expand together (the
+// budget that bounds its worst tick), and its default leaves Table IV's
+// unicycle room for more in some tick.
+TEST(StateLatticeTest, PredictiveExpansionsBoundEveryTick) {
+  WorldDef w = LoadWorld(DYNAV_SOURCE_DIR "/worlds/kinematics/table4-unicycle.yaml");
+  for (PlannerDef& def : w.planners) {
+    if (def.type != "predictive") continue;
+    for (const int budget : {100, 3000}) {
+      def.MutableParams<PredictiveParams>().expansions = budget;
+      int most = 0;
+      for (int run = 0; run < 3; ++run) {
+        Simulation sim(w, def, run);
+        std::unique_ptr<Planner> planner = CreatePlanner(def);
+        planner->StartRun(sim.run_context());
+        CostLayer cost(sim.grid().size());
+        while (!sim.done()) {
+          const PlanOutput plan = planner->Plan(sim.grid(), sim.robot(), sim.sensed(), sim.goal(), &cost);
+          ASSERT_TRUE(plan.diagnostics.search.has_value());
+          most = std::max(most, plan.diagnostics.search->expanded);
+          sim.Step(plan.command);
+        }
+      }
+      EXPECT_LE(most, budget);
+      if (budget == 100) EXPECT_EQ(most, 100);  // the budget binds
+      if (budget == 3000) EXPECT_GT(most, 100);
+    }
   }
 }
 

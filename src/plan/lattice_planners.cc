@@ -11,22 +11,11 @@ namespace {
 
 // C: a best-first search with f = depth + 1.3 h (weight 1 took up to twice
 // as long for paths a few ticks shorter; 2 made them 10 % longer; 6 runs
-// each, docs/MODEL.md). A tick's two searches share 450 expansions,
-// counted rather than timed so that runs stay reproducible: the worst tick
-// of the unicycle Table IV world then stays within the 5 ms
-// (docs/PERFORMANCE.md). More expansions crash less (docs/CALIBRATION.md).
+// each, docs/MODEL.md), at most 1500 expansions a search and the world's
+// `expansions` (PredictiveParams, default 3000) for a tick's two searches
+// together: counted rather than timed so that runs stay reproducible.
 constexpr double kPredictiveWeight = 1.3;
-constexpr int kPredictiveTickExpansions = 450;
-// C merges states in position bins of 0.5 (O keeps LatticeOptions' 0.25):
-// fewer states, so a search within the budget reaches the horizon or the
-// goal more often (docs/CALIBRATION.md).
-constexpr double kPredictivePositionBin = 0.5;
-
-LatticeOptions PredictiveLatticeOptions() {
-  LatticeOptions options;
-  options.position_bin = kPredictivePositionBin;
-  return options;
-}
+constexpr int kPredictiveSearchExpansions = 1500;
 // O: A* (weight 1, the earliest arrival) while it needs at most 20000
 // expansions. Else a weighted A* to the goal over the true course: any plan
 // it finds reaches the goal when played, earliest or not. While that finds
@@ -88,8 +77,13 @@ LatticePlan RecedingSearch(StateLattice* lattice, const ObstacleFuture& future, 
   return plan;
 }
 
-LatticePredictivePlanner::LatticePredictivePlanner(const WorldDef& world, int horizon, double margin)
-    : world_(world), horizon_(horizon), margin_(margin), lattice_(world, PredictiveLatticeOptions()) {}
+LatticePredictivePlanner::LatticePredictivePlanner(const WorldDef& world, int horizon, double margin,
+                                                   int tick_expansions)
+    : world_(world),
+      horizon_(horizon),
+      margin_(margin),
+      tick_expansions_(tick_expansions),
+      lattice_(world, LatticeOptions{}) {}
 
 PlanOutput LatticePredictivePlanner::Plan(const PlanningGrid&, const RobotState& robot,
                                           const std::vector<SensedObstacle>& obstacles, Cell, CostLayer*) {
@@ -100,7 +94,8 @@ PlanOutput LatticePredictivePlanner::Plan(const PlanningGrid&, const RobotState&
   query.pose = pose;
   query.horizon = horizon_;
   query.margin = margin_;
-  query.search_expansions = query.tick_expansions = kPredictiveTickExpansions;
+  query.search_expansions = std::min(kPredictiveSearchExpansions, tick_expansions_);
+  query.tick_expansions = tick_expansions_;
   const LatticePlan plan = RecedingSearch(&lattice_, future, {}, query, &expanded);
   PlanOutput out;
   out.command = plan.ticks > 0 ? plan.commands[0] : lattice_.BrakeCommand(pose);

@@ -15,10 +15,11 @@ namespace dynav {
 // C: every tick, the sensed obstacles predicted over `horizon` ticks
 // (PredictObstacles), a best-first search to the horizon or the goal with
 // `margin`, and without it when the margin leaves no way through; plays the
-// plan's first primitive from the robot's exact state.
+// plan's first primitive from the robot's exact state. The two searches of
+// a tick expand at most tick_expansions states together.
 class LatticePredictivePlanner : public Planner {
  public:
-  LatticePredictivePlanner(const WorldDef& world, int horizon, double margin);
+  LatticePredictivePlanner(const WorldDef& world, int horizon, double margin, int tick_expansions);
   PlanOutput Plan(const PlanningGrid& grid, const RobotState& robot,
                   const std::vector<SensedObstacle>& obstacles, Cell goal,
                   CostLayer* cost) override;
@@ -27,6 +28,7 @@ class LatticePredictivePlanner : public Planner {
   WorldDef world_;
   int horizon_;
   double margin_;
+  int tick_expansions_;
   StateLattice lattice_;
 };
 

@@ -8,11 +8,14 @@
 namespace dynav {
 
 PredictivePlanner::PredictivePlanner(const PlannerDef& def)
-    : horizon_(def.Params<PredictiveParams>().horizon), margin_(def.Params<PredictiveParams>().margin) {}
+    : horizon_(def.Params<PredictiveParams>().horizon),
+      margin_(def.Params<PredictiveParams>().margin),
+      expansions_(def.Params<PredictiveParams>().expansions) {}
 
 void PredictiveParams::Visit(ParamVisitor& v) {
   v.Integer("horizon", &horizon, 1, 1000);
   v.Number("margin", &margin, 0, 100);
+  v.Integer("expansions", &expansions, 1, 100000000);
 }
 
 void PredictivePlanner::StartRun(const RunContext& context) {
@@ -21,7 +24,7 @@ void PredictivePlanner::StartRun(const RunContext& context) {
   world_.planners.clear();
   continuous_.reset();
   if (world_.robot.kinematics.continuous()) {
-    continuous_ = std::make_unique<LatticePredictivePlanner>(world_, horizon_, margin_);
+    continuous_ = std::make_unique<LatticePredictivePlanner>(world_, horizon_, margin_, expansions_);
     return;
   }
   search_ = SpaceTimeSearch::ForRun(context);
@@ -46,7 +49,7 @@ PlanOutput PredictivePlanner::Plan(const PlanningGrid& grid, const RobotState& r
     world_.robot.goal = goal;
     if (robot.kinematics.continuous()) {
       world_.robot.kinematics = robot.kinematics;
-      continuous_ = std::make_unique<LatticePredictivePlanner>(world_, horizon_, margin_);
+      continuous_ = std::make_unique<LatticePredictivePlanner>(world_, horizon_, margin_, expansions_);
       return continuous_->Plan(grid, robot, obstacles, goal, cost);
     }
     search_ = std::make_unique<SpaceTimeSearch>(world_);

@@ -15,6 +15,10 @@ namespace dynav {
 struct PredictiveParams final : PlannerParamsOf<PredictiveParams> {
   int horizon = 20;     // ticks searched ahead
   double margin = 0.5;  // added to r_o + r_r around each predicted obstacle
+  // Continuous robots: lattice states expanded a tick, both searches
+  // together (each at most 1500); fewer bound the worst tick, and crash
+  // more (docs/CALIBRATION.md, "Planner C on continuous robots").
+  int expansions = 3000;
   void Visit(ParamVisitor& v) override;
 };
 
@@ -29,6 +33,7 @@ class PredictivePlanner : public Planner {
  private:
   int horizon_;
   double margin_;
+  int expansions_;  // PredictiveParams::expansions
   WorldDef world_;  // the geometry C may know: arena, robot, substeps
   std::unique_ptr<SpaceTimeSearch> search_;
   std::unique_ptr<Planner> continuous_;  // a holonomic or unicycle robot's (lattice_planners.h)
