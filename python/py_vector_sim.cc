@@ -80,10 +80,11 @@ std::pair<double, double> CommandHigh(const VectorSim& v) {
   return {k.max_speed, k.model == dynav::RobotModel::kUnicycle ? k.max_omega : k.max_speed};
 }
 
-// A continuous action within the action space's box: finite and at most
-// its bound (with room for a float32 sample of it); what lies inside is
-// played as the reachable command (Simulation::ReachableCommand).
-dynav::MoveCommand ContinuousAction(const VectorSim& v, double first, double second, const std::string& where) {
+// Throws unless a continuous robot's command lies within the action space's
+// box: finite and at most its bound (with room for a float32 sample of it).
+// What lies inside is played as the reachable command
+// (Simulation::ReachableCommand).
+void CheckInActionSpace(const VectorSim& v, const dynav::MoveCommand& command, const std::string& where) {
   const auto [high0, high1] = CommandHigh(v);
   const bool unicycle = v.kinematics().model == dynav::RobotModel::kUnicycle;
   const auto check = [&](double value, double high, const char* name) {
@@ -92,9 +93,8 @@ dynav::MoveCommand ContinuousAction(const VectorSim& v, double first, double sec
                             ", outside the action space [-" + py::str(py::float_(high)).cast<std::string>() + ", " +
                             py::str(py::float_(high)).cast<std::string>() + "]");
   };
-  check(first, high0, unicycle ? "speed" : "vx");
-  check(second, high1, unicycle ? "omega" : "vy");
-  return unicycle ? dynav::MoveCommand::Twist(first, second) : dynav::MoveCommand::Velocity(dynav::Vec2(first, second));
+  check(unicycle ? command.speed : command.velocity_x, high0, unicycle ? "speed" : "vx");
+  check(unicycle ? command.omega : command.velocity_y, high1, unicycle ? "omega" : "vy");
 }
 
 // The batch of actions, (N, 2), checked against the action space: for the
@@ -119,8 +119,13 @@ std::vector<dynav::MoveCommand> ActionsArg(py::handle value, const VectorSim& v)
   if (v.continuous()) {
     const auto floats = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(array);
     const double* f = floats.data();
-    for (int i = 0; i < n; ++i)
-      commands[i] = ContinuousAction(v, f[2 * i], f[2 * i + 1], "actions[" + std::to_string(i) + "]");
+    const bool unicycle = v.kinematics().model == dynav::RobotModel::kUnicycle;
+    for (int i = 0; i < n; ++i) {
+      const double first = f[2 * i], second = f[2 * i + 1];
+      commands[i] = unicycle ? dynav::MoveCommand::Twist(first, second)
+                             : dynav::MoveCommand::Velocity(dynav::Vec2(first, second));
+      CheckInActionSpace(v, commands[i], "actions[" + std::to_string(i) + "]");
+    }
     return commands;
   }
   if (kind == 'f') {
@@ -238,11 +243,8 @@ void BindVectorSim(py::module_& m) {
           const dynav::MoveCommand c = CommandArg(action, v.max_speed(), "Env.step");
           return Step(v, &c, true);
         }
-        const dynav::MoveCommand request = ContinuousCommandArg(action, v.kinematics().model, "Env.step");
-        const bool unicycle = v.kinematics().model == dynav::RobotModel::kUnicycle;
-        const dynav::MoveCommand c =
-            ContinuousAction(v, unicycle ? request.speed : request.velocity_x,
-                             unicycle ? request.omega : request.velocity_y, "Env.step's action");
+        const dynav::MoveCommand c = ContinuousCommandArg(action, v.kinematics().model, "Env.step");
+        CheckInActionSpace(v, c, "Env.step's action");
         return Step(v, &c, true);
       }, py::arg("action"), "step for one env, with one action and unbatched observations.")
       .def("ended", [](const VectorSim& v, py::object i) {

@@ -29,7 +29,6 @@ constexpr int kOracleRetryExpansions = 10000;
 constexpr int kOracleRetryTicks = 10;
 constexpr int kOracleRecedingHorizon = 20;
 constexpr double kOracleRecedingMargin = 0.5;
-constexpr int kOracleRecedingExpansions = 1500;  // each of its two searches
 
 // Whether the robot is where a plan's pose put it (the same doubles when it
 // played the plan; anything else means a caller moved it).
@@ -149,8 +148,8 @@ PlanOutput LatticeOraclePlanner::Plan(const PlanningGrid&, const RobotState& rob
       receding.start_tick = tick_;
       receding.horizon = std::min(kOracleRecedingHorizon, query.horizon);
       receding.margin = kOracleRecedingMargin;
-      receding.search_expansions = kOracleRecedingExpansions;
-      receding.tick_expansions = 2 * kOracleRecedingExpansions;
+      receding.search_expansions = kPredictiveSearchExpansions;  // C's search, as C's default plays it
+      receding.tick_expansions = 2 * kPredictiveSearchExpansions;
       plan_ = RecedingSearch(&lattice_, truth->Cover(tick_), extend, receding, &expanded);
     }
     plan_start_ = tick_;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "dynav/kinematics.h"
+
 namespace dynav {
 
 inline const std::vector<std::string> kTopLevelKeys = {"name",  "seed",    "runs",      "max_ticks",
@@ -16,9 +18,12 @@ inline const std::vector<std::string> kArenaKeys = {"width", "height", "map"};
 inline const std::vector<std::string> kRobotKeys = {"start",     "goal",      "max_speed", "radius",
                                                     "goal_tolerance", "sensor", "model", "max_accel",
                                                     "max_omega", "max_alpha", "heading"};
-// The values of robot.model, in RobotModel's order, and the keys only some
-// models read (errors beside another model).
-inline const std::vector<std::string> kRobotModels = {"grid", "holonomic", "unicycle"};
+// The values of robot.model, in RobotModel's order (RobotModelName's
+// spellings), and the keys only some models read (errors beside another
+// model).
+inline const std::vector<std::string> kRobotModels = {RobotModelName(RobotModel::kGrid),
+                                                      RobotModelName(RobotModel::kHolonomic),
+                                                      RobotModelName(RobotModel::kUnicycle)};
 inline const std::vector<std::string> kContinuousRobotKeys = {"max_accel"};
 inline const std::vector<std::string> kUnicycleRobotKeys = {"max_omega", "max_alpha", "heading"};
 inline const std::vector<std::string> kSensorKeys = {"type",  "radius", "range",   "fov",
