@@ -43,7 +43,8 @@ double ObstacleSpeedBound(const ObstaclesDef& obstacles) {
 std::string CrowdSpeedProblem(const ObstaclesDef& obstacles, const PhysicsDef& physics) {
   const double clamp = kMaxUnitsPerStep * physics.substeps;
   if (kSpeedHeadroom * obstacles.max_speed <= clamp) return "";
-  const int needed = static_cast<int>(std::ceil(kSpeedHeadroom * obstacles.max_speed / kMaxUnitsPerStep));
+  // Capped before the cast: a fuzzed speed of 1e53 must not overflow int.
+  const int needed = static_cast<int>(std::min(1e9, std::ceil(kSpeedHeadroom * obstacles.max_speed / kMaxUnitsPerStep)));
   return "agents at max_speed " + yaml::FormatNumber(obstacles.max_speed) +
          " would reach Box2D's clamp of 2 units per step with physics.substeps " +
          std::to_string(physics.substeps) + " (the speed plus 5 % must stay within " +
@@ -56,7 +57,7 @@ std::string SpeedProblem(const ObstaclesDef& obstacles, const PhysicsDef& physic
   const double bound = ObstacleSpeedBound(obstacles);
   const double clamp = kMaxUnitsPerStep * physics.substeps;
   if (kSpeedHeadroom * bound <= clamp) return "";
-  const int needed = static_cast<int>(std::ceil(kSpeedHeadroom * bound / kMaxUnitsPerStep));
+  const int needed = static_cast<int>(std::min(1e9, std::ceil(kSpeedHeadroom * bound / kMaxUnitsPerStep)));
   const std::string how =
       obstacles.has_list ? "the listed obstacles"
                          : std::to_string(obstacles.count) + " obstacles at speed " +
