@@ -23,6 +23,18 @@ namespace {
 
 constexpr int kLatticeDepth = 4;  // ticks the brute force enumerates
 
+// The limits of every world here: max_speed 1, max_accel 0.5, max_omega 1,
+// max_alpha 0.5 (worlds/kinematics/'s).
+KinematicsDef TestKinematics(RobotModel model) {
+  KinematicsDef k;
+  k.model = model;
+  k.max_speed = 1.0;
+  k.max_accel = 0.5;
+  k.max_omega = 1.0;
+  k.max_alpha = 0.5;
+  return k;
+}
+
 // A small world: an 8 x 8 arena with a few static cells, two or three disks
 // moving in straight lines (the future given directly), the goal 2 to 3
 // cells from the start, goal tolerance 0.5.
@@ -38,11 +50,7 @@ LatticeCase MakeLatticeCase(RobotModel model, std::mt19937* rng) {
   WorldDef& w = c.world;
   w.arena.width = w.arena.height = 8;
   w.arena.blocked.assign(64, 0);
-  w.robot.kinematics.model = model;
-  w.robot.kinematics.max_speed = 1.0;
-  w.robot.kinematics.max_accel = 0.5;
-  w.robot.kinematics.max_omega = 1.0;
-  w.robot.kinematics.max_alpha = 0.5;
+  w.robot.kinematics = TestKinematics(model);
   w.robot.radius = 0.4;
   w.robot.goal_tolerance = 0.5;
   w.robot.start = Cell{1 + static_cast<int>(unit(*rng) * 3), 1 + static_cast<int>(unit(*rng) * 3)};
@@ -176,6 +184,122 @@ void CheckAgainstBruteForce(RobotModel model, int cases) {
 TEST(StateLatticeTest, HolonomicArrivalIsTheBruteForcesEarliest) { CheckAgainstBruteForce(RobotModel::kHolonomic, 40); }
 
 TEST(StateLatticeTest, UnicycleArrivalIsTheBruteForcesEarliest) { CheckAgainstBruteForce(RobotModel::kUnicycle, 60); }
+
+// The deepest tick (at most kLatticeDepth) to which some sequence of the
+// lattice's controls stays contact-free, the simulator judging each tick;
+// a sequence that reaches the goal counts as surviving them all.
+int BruteForceSurvival(const LatticeCase& c, const StateLattice& lattice, const RobotState& robot, int tick) {
+  if (tick == kLatticeDepth || AtLatticeGoal(c.world, robot)) return kLatticeDepth;
+  int deepest = tick;
+  for (int k = 0; k < lattice.control_count() && deepest < kLatticeDepth; ++k) {
+    RobotState next = robot;
+    if (PlayTick(c, tick, lattice.CommandOf(k), &next))
+      deepest = std::max(deepest, BruteForceSurvival(c, lattice, next, tick + 1));
+  }
+  return deepest;
+}
+
+// MakeLatticeCase's world with its disks replaced by four larger ones
+// coming at the robot from 1.5 to 3 beyond contact at up to 1.5 a tick, so
+// that in many cases no sequence survives the brute force's ticks.
+LatticeCase MakeCrowdedCase(RobotModel model, std::mt19937* rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  LatticeCase c = MakeLatticeCase(model, rng);
+  c.future = ObstacleFuture{};
+  c.future.substeps = 4;
+  std::vector<Vec2> from, velocity;
+  for (int i = 0; i < 4; ++i) {
+    const double radius = 0.5 + 0.5 * unit(*rng), a = 2 * M_PI * unit(*rng);
+    const Vec2 out(std::cos(a), std::sin(a));
+    c.future.radii.push_back(radius);
+    from.push_back(c.robot.position + out * (radius + c.robot.radius + 1.5 + 1.5 * unit(*rng)));
+    velocity.push_back(-out * (0.5 + unit(*rng)) + Vec2(0.4 * unit(*rng) - 0.2, 0.4 * unit(*rng) - 0.2));
+  }
+  for (int b = 0; b <= kLatticeDepth * c.future.substeps; ++b) {
+    std::vector<Vec2> at(from.size());
+    for (size_t i = 0; i < from.size(); ++i) at[i] = from[i] + velocity[i] * (double(b) / c.future.substeps);
+    c.future.AddBoundary(at);
+  }
+  return c;
+}
+
+// O's escape (LatticeQuery::deepest_first) with an unbounded budget finds
+// the brute force's longest survival exactly (nothing merged), and with
+// the shipped bins never a longer one than there is; its plans replay.
+void CheckDeepestFirstAgainstBruteForce(RobotModel model, int cases) {
+  std::mt19937 rng(model == RobotModel::kHolonomic ? 21 : 22);
+  int boxed_in = 0;
+  for (int k = 0; k < cases; ++k) {
+    const LatticeCase c = MakeCrowdedCase(model, &rng);
+    LatticeQuery query;
+    query.start = StateLattice::PoseOf(c.robot);
+    query.horizon = kLatticeDepth;
+    query.exact = false;
+    query.weight = 1.3;
+    query.deepest_first = true;
+    query.max_expansions = 1 << 30;
+    LatticeOptions fine;
+    fine.position_bin = 1e-7;
+    StateLattice unmerged(c.world, fine);
+    const int expected = BruteForceSurvival(c, unmerged, c.robot, 0);
+    const LatticePlan plan = unmerged.Search(c.future, query);
+    EXPECT_EQ(plan.reached ? kLatticeDepth : plan.ticks, expected) << "case " << k;
+    ExpectPlanReplays(c, plan);
+    StateLattice shipped(c.world, LatticeOptions{});
+    const LatticePlan merged = shipped.Search(c.future, query);
+    EXPECT_LE(merged.reached ? kLatticeDepth : merged.ticks, expected) << "case " << k;
+    ExpectPlanReplays(c, merged);
+    boxed_in += expected < kLatticeDepth;
+  }
+  // Cases with no way to survive make the comparison bite.
+  EXPECT_GT(boxed_in, cases / 5);
+  std::printf("%d of %d cases cannot survive %d ticks\n", boxed_in, cases, kLatticeDepth);
+}
+
+TEST(StateLatticeTest, HolonomicDeepestFirstFindsTheBruteForcesLongestSurvival) {
+  CheckDeepestFirstAgainstBruteForce(RobotModel::kHolonomic, 40);
+}
+
+TEST(StateLatticeTest, UnicycleDeepestFirstFindsTheBruteForcesLongestSurvival) {
+  CheckDeepestFirstAgainstBruteForce(RobotModel::kUnicycle, 40);
+}
+
+// Behind a wall of standing disks across its way (which the static
+// cost-to-go guiding the search does not know), best-first spends its
+// budget along the wall; deepest-first reaches the horizon within twice the
+// horizon's expansions: why O's escape uses it.
+TEST(StateLatticeTest, DeepestFirstReachesTheHorizonWhereBestFirstSpreads) {
+  for (RobotModel model : {RobotModel::kHolonomic, RobotModel::kUnicycle}) {
+    WorldDef w;
+    w.arena.width = w.arena.height = 40;
+    w.robot.kinematics = TestKinematics(model);
+    w.robot.radius = 0.5;
+    w.robot.start = Cell{5, 5};
+    w.robot.goal = Cell{20, 5};
+    RobotState robot;
+    robot.kinematics = w.robot.kinematics;
+    robot.radius = w.robot.radius;
+    robot.position = CellCentre(w.robot.start);
+    ObstacleFuture wall;  // disks of radius 1 at x = 10, y = 0, 1.5, ..., 30, standing still
+    std::vector<Vec2> centres;
+    for (double y = 0.0; y <= 30.0; y += 1.5) centres.push_back(Vec2(10.0, y)), wall.radii.push_back(1.0);
+    const int horizon = 30;
+    for (int b = 0; b <= horizon * wall.substeps; ++b) wall.AddBoundary(centres);
+    StateLattice lattice(w, LatticeOptions{});
+    LatticeQuery query;
+    query.start = StateLattice::PoseOf(robot);
+    query.horizon = horizon;
+    query.exact = false;
+    query.weight = 1.3;
+    query.max_expansions = 2 * horizon;
+    const LatticePlan best_first = lattice.Search(wall, query);
+    query.deepest_first = true;
+    const LatticePlan deepest = lattice.Search(wall, query);
+    EXPECT_EQ(deepest.ticks, horizon) << RobotModelName(model);
+    EXPECT_TRUE(deepest.complete) << RobotModelName(model);
+    EXPECT_LT(best_first.ticks, horizon) << RobotModelName(model);
+  }
+}
 
 TEST(StateLatticeTest, ControlsKeepTheLimitsAndWaitingIsOneOfThem) {
   for (RobotModel model : {RobotModel::kHolonomic, RobotModel::kUnicycle}) {

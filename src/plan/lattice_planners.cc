@@ -29,6 +29,11 @@ constexpr int kOracleRetryExpansions = 10000;
 constexpr int kOracleRetryTicks = 10;
 constexpr int kOracleRecedingHorizon = 20;
 constexpr double kOracleRecedingMargin = 0.5;
+// When C's search ends short of its horizon, the robot may be heading into a
+// dead end it cannot see: a deepest-first search without the margin over a
+// longer horizon looks for a way to stay free that long.
+constexpr int kOracleEscapeHorizon = 40;
+constexpr int kOracleEscapeExpansions = 5000;
 
 // Whether the robot is where a plan's pose put it (the same doubles when it
 // played the plan; anything else means a caller moved it).
@@ -151,6 +156,17 @@ PlanOutput LatticeOraclePlanner::Plan(const PlanningGrid&, const RobotState& rob
       receding.search_expansions = kPredictiveSearchExpansions;  // C's search, as C's default plays it
       receding.tick_expansions = 2 * kPredictiveSearchExpansions;
       plan_ = RecedingSearch(&lattice_, truth->Cover(tick_), extend, receding, &expanded);
+      if (!plan_.reached && plan_.ticks < receding.horizon) {
+        LatticeQuery escape = query;
+        escape.horizon = std::min(kOracleEscapeHorizon, query.horizon);
+        escape.exact = false;
+        escape.weight = kPredictiveWeight;
+        escape.deepest_first = true;
+        escape.max_expansions = kOracleEscapeExpansions;
+        LatticePlan out = lattice_.Search(truth->Cover(tick_), escape, extend);
+        expanded += out.expanded;
+        if (out.reached || out.ticks > plan_.ticks) plan_ = std::move(out);
+      }
     }
     plan_start_ = tick_;
   }

@@ -344,13 +344,15 @@ LatticePlan StateLattice::Search(const ObstacleFuture& future, const LatticeQuer
   nodes[0].f = query.weight * nodes[0].h;
   std::vector<int> near;
   // Open list: least f first, then the deeper (the arrival is as early and
-  // the node nearer its end).
+  // the node nearer its end); or the deeper first (LatticeQuery::deepest_first).
   struct Entry {
     double f;
     int depth;
     int node;
   };
-  const auto worse = [](const Entry& a, const Entry& b) {
+  const bool deepest_first = query.deepest_first;
+  const auto worse = [deepest_first](const Entry& a, const Entry& b) {
+    if (deepest_first && a.depth != b.depth) return a.depth < b.depth;
     if (a.f != b.f) return a.f > b.f;
     return a.depth < b.depth;
   };

@@ -71,6 +71,10 @@ struct LatticeQuery {
   // f = depth + weight h: above 1 the search is greedier (fewer expansions)
   // and the first arrival found may be later than the earliest.
   double weight = 1.0;
+  // true: the deepest state is expanded first (least f among equals), so
+  // the search finds a plan to the horizon, if one is there, long before
+  // best-first would: O's escape when its receding plans end short.
+  bool deepest_first = false;
   int max_expansions = 200000;  // then the search stops (LatticePlan::complete false)
 };
 
