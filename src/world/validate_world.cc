@@ -40,16 +40,24 @@ double ObstacleSpeedBound(const ObstaclesDef& obstacles) {
   return r_min > 0.0 ? std::sqrt(sum) / r_min : 0.0;
 }
 
+// What to do about a speed bound of per_tick units a tick: the substeps it
+// needs, or, beyond the most the loader accepts, what lowering is left.
+std::string SubstepsAdvice(double per_tick, const std::string& lower) {
+  const double needed = std::ceil(kSpeedHeadroom * per_tick / kMaxUnitsPerStep);
+  if (needed <= kMaxSubsteps)
+    return "raise physics.substeps to " + std::to_string(static_cast<int>(needed)) + " or more, or " + lower;
+  return lower + ": even physics.substeps " + std::to_string(kMaxSubsteps) + ", the most allowed, keeps only " +
+         yaml::FormatNumber(kMaxUnitsPerStep * kMaxSubsteps / kSpeedHeadroom) + " units per tick";
+}
+
 std::string CrowdSpeedProblem(const ObstaclesDef& obstacles, const PhysicsDef& physics) {
   const double clamp = kMaxUnitsPerStep * physics.substeps;
   if (kSpeedHeadroom * obstacles.max_speed <= clamp) return "";
-  // Capped before the cast: a fuzzed speed of 1e53 must not overflow int.
-  const int needed = static_cast<int>(std::min(1e9, std::ceil(kSpeedHeadroom * obstacles.max_speed / kMaxUnitsPerStep)));
   return "agents at max_speed " + yaml::FormatNumber(obstacles.max_speed) +
          " would reach Box2D's clamp of 2 units per step with physics.substeps " +
          std::to_string(physics.substeps) + " (the speed plus 5 % must stay within " +
-         yaml::FormatNumber(clamp) + " units per tick): raise physics.substeps to " + std::to_string(needed) +
-         " or more (docs/MODEL.md, \"Speed\")";
+         yaml::FormatNumber(clamp) + " units per tick): " + SubstepsAdvice(obstacles.max_speed, "lower max_speed") +
+         " (docs/MODEL.md, \"Speed\")";
 }
 
 std::string SpeedProblem(const ObstaclesDef& obstacles, const PhysicsDef& physics) {
@@ -57,7 +65,6 @@ std::string SpeedProblem(const ObstaclesDef& obstacles, const PhysicsDef& physic
   const double bound = ObstacleSpeedBound(obstacles);
   const double clamp = kMaxUnitsPerStep * physics.substeps;
   if (kSpeedHeadroom * bound <= clamp) return "";
-  const int needed = static_cast<int>(std::min(1e9, std::ceil(kSpeedHeadroom * bound / kMaxUnitsPerStep)));
   const std::string how =
       obstacles.has_list ? "the listed obstacles"
                          : std::to_string(obstacles.count) + " obstacles at speed " +
@@ -66,8 +73,8 @@ std::string SpeedProblem(const ObstaclesDef& obstacles, const PhysicsDef& physic
          " units per tick between them (the kinetic-energy bound sqrt(sum m v^2 / m_min)); Box2D "
          "clamps a body to 2 units per step for good, and with physics.substeps " +
          std::to_string(physics.substeps) + " the bound plus 5 % must stay within " +
-         yaml::FormatNumber(clamp / kSpeedHeadroom) + ": raise physics.substeps to " + std::to_string(needed) +
-         " or more, or lower the speeds or the count (docs/MODEL.md, \"Speed\")";
+         yaml::FormatNumber(clamp / kSpeedHeadroom) + ": " + SubstepsAdvice(bound, "lower the speeds or the count") +
+         " (docs/MODEL.md, \"Speed\")";
 }
 
 std::string CrowdLayoutProblem(const WorldDef& world, int* agent) {
