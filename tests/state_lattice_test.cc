@@ -347,6 +347,39 @@ TEST(StateLatticeTest, OracleReachesTheGoalWhereAKnownPlanExists) {
   }
 }
 
+// At the far ends of the limits the loader accepts (a robot 1000 times
+// faster than its acceleration; a unicycle that may change its turn rate by
+// 1e-6 a tick, or turn half a turn a tick) the lattice stays at most a few
+// hundred controls, every one keeping the limits after its predecessors,
+// and C and O still cross a small empty arena: the goal lies straight
+// ahead, which needs no turn.
+TEST(StateLatticeTest, ExtremeLimitsKeepTheLatticeSmall) {
+  for (const std::string model : {"holonomic", "unicycle"}) {
+    for (const std::string limits : {"max_speed: 10, max_accel: 0.01", "max_speed: 0.1, max_accel: 20"}) {
+      for (const std::string turning : {"max_omega: 3.141592653589793, max_alpha: 0.000001",
+                                        "max_omega: 3.141592653589793, max_alpha: 6.283185307179586"}) {
+        const std::string label = model + " " + limits + " " + turning;
+        std::string text = "name: extreme\nseed: 1\nmax_ticks: 400\narena: {width: 6, height: 3}\n"
+                           "robot: {model: " + model + ", start: [0, 1], goal: [5, 1], radius: 0.4, " + limits;
+        if (model == "unicycle") text += ", " + turning + ", heading: 0";
+        text += "}\nobstacles: {count: 0}\nplanners:\n  C: {type: predictive}\n  O: {type: oracle}\n";
+        const WorldDef w = LoadWorldFromString(text, "extreme.yaml");
+        const StateLattice lattice(w, LatticeOptions{});
+        EXPECT_LE(lattice.control_count(), 256) << label;
+        RobotState rest;
+        rest.kinematics = w.robot.kinematics;
+        for (int next : lattice.ControlsAfter(StateLattice::PoseOf(rest)))
+          EXPECT_EQ(ContinuousCommandProblem(rest, lattice.CommandOf(next)), "") << label;
+        for (const PlannerDef& def : w.planners) {
+          const RunRecord record = SimulateRun(w, def, 0);
+          EXPECT_EQ(record.outcome, Outcome::kReached) << label << " " << def.name << " " << record.message;
+        }
+        if (model == "holonomic") break;  // the turning keys are the unicycle's
+      }
+    }
+  }
+}
+
 // C's `expansions` bounds what a tick's two searches expand together (the
 // budget that bounds its worst tick), and its default leaves Table IV's
 // unicycle room for more in some tick.

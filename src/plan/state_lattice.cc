@@ -20,6 +20,12 @@ constexpr double kLatticeSlack = 1e-10;
 constexpr double kCullSlack = 1e-6;
 // A cell's points lie within this of its centre.
 constexpr double kHalfDiagonal = 0.7071067811865476;
+// The lattice's size, whatever the limits: at most 15 speeds above 0 (times
+// 16 directions, holonomic; times 15 turn rates, unicycle), so a state has
+// at most a few hundred controls to try.
+constexpr int kMaxSpeedLevels = 15;
+constexpr int kMaxTurnLevels = 7;
+constexpr int kMaxHeadingBins = 256;
 
 // The distance from p to the segment a-b.
 double DistanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
@@ -44,9 +50,13 @@ StateLattice::StateLattice(const WorldDef& world, const LatticeOptions& options)
       options_(options) {
   assert(kinematics_.continuous());
   const KinematicsDef& k = kinematics_;
-  // Speeds 0, dv, ..., max_speed with dv <= max_accel.
-  const int speeds = std::max(1, static_cast<int>(std::ceil(k.max_speed / k.max_accel - 1e-9)));
-  const double dv = k.max_speed / speeds;
+  // Speeds 0, dv, ..., max_speed with dv <= max_accel, but at most
+  // kMaxSpeedLevels of them above 0: a robot far faster than its
+  // acceleration (max_speed 10, max_accel 0.01) plans only up to
+  // kMaxSpeedLevels dv, so that the controls stay few enough to search.
+  const int levels = std::max(1, static_cast<int>(std::min(1e6, std::ceil(k.max_speed / k.max_accel - 1e-9))));
+  const double dv = k.max_speed / levels;
+  const int speeds = std::min(levels, kMaxSpeedLevels);
   if (k.model == RobotModel::kHolonomic) {
     controls_.push_back(LatticeControl{});
     const int n = std::max(4, options.directions);
@@ -57,15 +67,27 @@ StateLattice::StateLattice(const WorldDef& world, const LatticeOptions& options)
       }
   } else {
     // Heading bins no wider than one tick's turn-rate change or turn rate,
-    // and turn rates multiples of the bin: headings stay on their bins.
+    // and turn rates multiples of the bin: headings stay on their bins. At
+    // most kMaxHeadingBins bins and kMaxTurnLevels turn rates each way: below
+    // a max_alpha of 2 pi / kMaxHeadingBins the lattice cannot turn (no
+    // turn rate but 0 is reachable from 0), above kMaxTurnLevels bins a tick
+    // it turns no faster than that.
     const double step = std::min(k.max_alpha, k.max_omega);
     int n = std::max(4, options.directions);
-    while (2 * kLatticePi / n > step * (1 + 1e-12)) n += 4;
+    while (n + 4 <= kMaxHeadingBins && 2 * kLatticePi / n > step * (1 + 1e-12)) n += 4;
     heading_bin_ = 2 * kLatticePi / n;
-    const int turns = static_cast<int>(std::floor(k.max_omega / heading_bin_ + 1e-9));
+    const int turns = std::min(kMaxTurnLevels, static_cast<int>(std::floor(k.max_omega / heading_bin_ + 1e-9)));
     for (int j = 0; j <= speeds; ++j)
       for (int w = -turns; w <= turns; ++w) controls_.push_back(LatticeControl{Vec2::Zero(), j * dv, w * heading_bin_});
   }
+  // Bins narrower than the shortest move over sqrt 2 (a move of dv; the
+  // unicycle's chord at its sharpest turn is dv sinc(max_omega / 2)): a
+  // state that moved never shares its bins with one that waited where it
+  // started. With moves of 0.1 in bins of 0.25, C's plans began with a
+  // wait, and a robot at rest waited for good, replanning the same plan.
+  double shortest = dv;
+  if (k.model == RobotModel::kUnicycle) shortest *= std::sin(0.5 * k.max_omega) / (0.5 * k.max_omega);
+  position_bin_ = std::min(options.position_bin, shortest / std::sqrt(2.0));
   successors_.resize(controls_.size());
   for (size_t c = 0; c < controls_.size(); ++c) {
     LatticePose after;
@@ -321,18 +343,26 @@ double StateLattice::Heuristic(const LatticePose& pose, bool exact) {
   return std::max(d, ctg * 0.9238795325112867) / kinematics_.max_speed;
 }
 
-std::uint64_t StateLattice::KeyOf(const LatticePose& pose, int control, int depth, double heading0) const {
-  const auto bin = [this](double v) {
-    return static_cast<std::uint64_t>(static_cast<std::int64_t>(std::floor(v / options_.position_bin)) + 32768) &
-           0xFFFF;
-  };
-  std::uint64_t heading = 0;
+StateLattice::Key StateLattice::KeyOf(const LatticePose& pose, int control, int depth, double heading0) const {
+  Key key{static_cast<std::int64_t>(std::floor(pose.position.x() / position_bin_)),
+          static_cast<std::int64_t>(std::floor(pose.position.y() / position_bin_)), 0, control, depth};
   if (kinematics_.model == RobotModel::kUnicycle) {
     const int n = static_cast<int>(std::lround(2 * kLatticePi / heading_bin_));
-    heading = static_cast<std::uint64_t>(((std::lround(WrapAngle(pose.heading - heading0) / heading_bin_) % n) + n) % n);
+    key.heading = static_cast<std::int32_t>(((std::lround(WrapAngle(pose.heading - heading0) / heading_bin_) % n) + n) % n);
   }
-  return bin(pose.position.x()) | bin(pose.position.y()) << 16 | (heading & 0xFF) << 32 |
-         (static_cast<std::uint64_t>(control) & 0xFF) << 40 | (static_cast<std::uint64_t>(depth) & 0xFFFF) << 48;
+  return key;
+}
+
+std::size_t StateLattice::KeyHash::operator()(const Key& k) const {
+  // The fields folded together, then splitmix64's finaliser.
+  std::uint64_t h = static_cast<std::uint64_t>(k.x) * 0x9E3779B97F4A7C15ull;
+  for (const std::uint64_t v : {static_cast<std::uint64_t>(k.y), static_cast<std::uint64_t>(k.heading),
+                                static_cast<std::uint64_t>(k.control), static_cast<std::uint64_t>(k.depth)}) {
+    h ^= v + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+  }
+  h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
+  h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
+  return static_cast<std::size_t>(h ^ (h >> 31));
 }
 
 LatticePlan StateLattice::Search(const ObstacleFuture& future, const LatticeQuery& query,
@@ -357,7 +387,7 @@ LatticePlan StateLattice::Search(const ObstacleFuture& future, const LatticeQuer
     return a.depth < b.depth;
   };
   std::priority_queue<Entry, std::vector<Entry>, decltype(worse)> open(worse);
-  std::unordered_set<std::uint64_t> seen;
+  std::unordered_set<Key, KeyHash> seen;
   seen.reserve(4096);
   int end = -1;            // the plan's last node, when a terminal one was taken
   int best = 0;            // the deepest node, least cost-to-go among them
@@ -393,7 +423,7 @@ LatticePlan StateLattice::Search(const ObstacleFuture& future, const LatticeQuer
     for (int c : next) {
       const Arc path = PathOf(node.pose, controls_[c]);
       const LatticePose pose = EndOf(path, controls_[c]);
-      const std::uint64_t key = KeyOf(pose, c, node.depth + 1, query.start.heading);
+      const Key key = KeyOf(pose, c, node.depth + 1, query.start.heading);
       if (seen.count(key) != 0 || !StaticMoveIsFree(path) ||
           !ObstacleMoveIsFree(future, path, tick, query.margin, near))
         continue;

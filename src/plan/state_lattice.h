@@ -13,7 +13,8 @@
 // (SweepArcStatic, SweepArcCircle per substep) against the obstacle future
 // for that tick, with a margin added to the contact distance.
 //
-// States are merged by a key: the position's bin (`position_bin` units),
+// States are merged by a key: the position's bin (`position_bin` units, or
+// narrower for a robot whose slowest move is shorter),
 // the heading's bin (unicycle; the turn rates are multiples of the bin, so
 // headings stay on it), the last control and the tick. The first state
 // generated with a key represents it (A* order); the states keep their exact
@@ -141,7 +142,19 @@ class StateLattice {
     double h;
   };
   bool Keeps(const LatticePose& pose, const LatticeControl& next) const;
-  std::uint64_t KeyOf(const LatticePose& pose, int control, int depth, double heading0) const;
+  // A state's merge key: position bins, heading bin, last control, depth,
+  // each whole (no field can spill into another's bits).
+  struct Key {
+    std::int64_t x, y;
+    std::int32_t heading, control, depth;
+    bool operator==(const Key& o) const {
+      return x == o.x && y == o.y && heading == o.heading && control == o.control && depth == o.depth;
+    }
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const;
+  };
+  Key KeyOf(const LatticePose& pose, int control, int depth, double heading0) const;
   double Heuristic(const LatticePose& pose, bool exact);
   int RampTicks(const LatticePose& pose, double distance) const;
   void BuildCostToGo();
@@ -154,6 +167,7 @@ class StateLattice {
   double goal_tolerance_;
   GeodesicBound geodesic_;  // O's bound around the static cells
   double heading_bin_ = 0.0;  // unicycle: radians
+  double position_bin_ = 0.25;  // units: options_.position_bin, or narrower for slow moves
   LatticeOptions options_;
   std::vector<LatticeControl> controls_;
   std::vector<std::vector<int>> successors_;  // per control: the controls allowed after it
