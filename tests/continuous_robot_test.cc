@@ -24,7 +24,7 @@ std::string World(const std::string& robot, const std::string& obstacles = "{cou
   return "name: k\nseed: 3\nmax_ticks: 50\narena: {width: 20, height: 20}\n"
          "robot: " + robot + "\nobstacles: " + obstacles +
          "\nplanners:\n  A: {type: astar}\n  B: {type: astar-apf}\n  orca: {type: orca}\n  sf: {type: social-force}\n"
-         "  dwa: {type: dwa}\n";
+         "  dwa: {type: dwa}\n  apf: {type: apf}\n";
 }
 
 WorldDef Load(const std::string& text) { return LoadWorldFromString(text, "k.yaml"); }

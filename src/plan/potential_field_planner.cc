@@ -12,12 +12,17 @@
 // exactly, so the command is the reachable move of greatest progress along
 // it (d . F / |F|); of equal progress the one nearest its line; no move of
 // positive progress: the robot waits, in a local minimum of the field.
+// A continuous robot (robot.model holonomic or unicycle) follows the force
+// itself: the field at its true centre, a desired velocity along the force
+// at max_speed (no faster than reaches the goal's centre in one tick), and
+// the command nearest it within the limits (CommandToward, as ORCA's).
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "dynav/planner.h"
 #include "dynav/planner_registry.h"
+#include "plan/path_tracker.h"
 
 namespace dynav {
 namespace {
@@ -53,9 +58,15 @@ class PotentialFieldPlanner : public Planner {
   PlanOutput Plan(const PlanningGrid& grid, const RobotState& robot, const std::vector<SensedObstacle>& obstacles,
                   Cell goal, CostLayer* cost) override {
     cost->Reset();
-    const Vec2 q = CellCentre(robot.cell);
+    const Vec2 q = RobotCentre(robot);
     const Vec2 force = Force(grid, robot, obstacles, q, CellCentre(goal));
     PlanOutput out;
+    if (robot.kinematics.continuous()) {
+      const double speed = std::min(robot.kinematics.max_speed, (CellCentre(goal) - q).norm());
+      out.command = CommandToward(robot, force.norm() > 0.0 ? Vec2(force.normalized() * speed) : Vec2::Zero());
+      out.path = {robot.cell};
+      return out;
+    }
     out.command = FollowForce(grid, robot, force);
     out.path = {robot.cell, Cell{robot.cell.x + out.command.vx, robot.cell.y + out.command.vy}};
     return out;
