@@ -301,6 +301,46 @@ TEST(StateLatticeTest, DeepestFirstReachesTheHorizonWhereBestFirstSpreads) {
   }
 }
 
+// The lattice's static test (with its shortcuts) gives SweepArcStatic's
+// verdict on 40,000 random moves of fast unicycles and holonomic robots in
+// a 4 x 6 arena with two blocked cells, where most moves leave it.
+TEST(StateLatticeTest, StaticTestIsTheSweepsVerdict) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int hits = 0, frees = 0;
+  for (RobotModel model : {RobotModel::kHolonomic, RobotModel::kUnicycle}) {
+    WorldDef w;
+    w.arena.width = 4;
+    w.arena.height = 6;
+    w.arena.blocked.assign(24, 0);
+    w.arena.blocked[2 * 4 + 1] = w.arena.blocked[4 * 4 + 2] = 1;
+    w.robot.kinematics = TestKinematics(model);
+    w.robot.kinematics.max_speed = 10.0;
+    w.robot.kinematics.max_accel = 20.0;
+    w.robot.kinematics.max_omega = M_PI;
+    w.robot.kinematics.max_alpha = 2 * M_PI;
+    w.robot.radius = 0.3 + 0.2 * unit(rng);
+    w.robot.start = Cell{0, 0};
+    w.robot.goal = Cell{3, 5};
+    const StateLattice lattice(w, LatticeOptions{});
+    const ArenaDef& arena = w.arena;
+    for (int k = 0; k < 20000; ++k) {
+      LatticePose pose;
+      pose.position = Vec2(0.3 + 3.4 * unit(rng), 0.3 + 5.4 * unit(rng));
+      pose.heading = 2 * M_PI * unit(rng);
+      const LatticeControl& u = lattice.control(static_cast<int>(unit(rng) * lattice.control_count()));
+      const Arc path = lattice.PathOf(pose, u);
+      const bool hit = SweepArcStatic(path, w.robot.radius, 4, 6, [&arena](int x, int y) {
+                         return arena.IsBlocked(Cell{x, y});
+                       }).hit;
+      ASSERT_EQ(lattice.StaticMoveIsFree(path), !hit) << "case " << k;
+      hits += hit, frees += !hit;
+    }
+  }
+  EXPECT_GT(hits, 1000);
+  EXPECT_GT(frees, 1000);  // both verdicts are common
+}
+
 TEST(StateLatticeTest, ControlsKeepTheLimitsAndWaitingIsOneOfThem) {
   for (RobotModel model : {RobotModel::kHolonomic, RobotModel::kUnicycle}) {
     std::mt19937 rng(3);

@@ -187,6 +187,12 @@ bool StateLattice::StaticMoveIsFree(const Arc& path) const {
   if (arena_.blocked.empty() && p.x() - reach > 0.0 && p.y() - reach > 0.0 && p.x() + reach < arena_.width &&
       p.y() + reach < arena_.height)
     return true;  // the disk stays inside the border by more than nothing
+  // A move that ends with the centre in one of SweepArcStatic's open border
+  // boxes hits the border (the sweep's verdict, found with one point: fast
+  // robots in small arenas make most moves such).
+  const Vec2 end = path.At(1.0);
+  if (end.x() < radius_ || end.y() < radius_ || end.x() > arena_.width - radius_ || end.y() > arena_.height - radius_)
+    return false;
   return !SweepArcStatic(path, radius_, arena_.width, arena_.height, is_static_).hit;
 }
 
