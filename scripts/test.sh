@@ -34,6 +34,10 @@ if compgen -G "build/python/dynav/_core*.so" >/dev/null; then
   PYTHONPATH=build/python /usr/bin/python3 -m pytest -q -p no:cacheprovider tests/python
 fi
 step_done "install, plugin and Python"
+# Worlds at the ends of the accepted ranges with every planner type: the
+# first 8 of the 200-world sweep of docs/ROBUSTNESS.md ("Edge worlds").
+python3 scripts/edge_worlds.py build/dynav 8 11 "$(mktemp -d)" 2>/dev/null
+step_done "edge worlds"
 # --- end install and plugin
 # --- sweeps (issue 16): report.html in headless Chromium, and a real
 # single-node Slurm cluster running `dynav sweep --slurm` (docs/SWEEPS.md).
