@@ -53,7 +53,7 @@ struct LatticePose {
 };
 
 struct LatticeOptions {
-  double position_bin = 0.25;  // units: side of a position bin
+  double position_bin = 0.25;  // units: side of a position bin (narrower for robots whose moves are shorter)
   int directions = 16;         // holonomic velocity directions, unicycle heading bins (at least)
 };
 
