@@ -18,6 +18,8 @@
 #include <chrono>
 #include <ctime>
 #include <map>
+#include <memory>
+#include <string>
 
 #include "dynav/planner.h"
 #include "dynav/simulation.h"
@@ -50,33 +52,41 @@ double ThreadCpuMicros() {
   return t.tv_sec * 1e6 + t.tv_nsec / 1e3;
 }
 
-// Plays run `run` of def in world through the Simulation API, timing every
-// Plan call (wall clock and this thread's CPU); on_tick(tick, cpu_us) sees
-// each call's CPU time.
-struct PlayTimes {
+// Wall-clock and CPU times of a number of calls or runs: totals and worsts.
+struct Timings {
   double wall = 0.0, wall_worst = 0.0, cpu = 0.0, cpu_worst = 0.0;
-  long ticks = 0;
+  long count = 0;
 
-  void Add(double us, double cpu_us) {
-    wall += us, wall_worst = std::max(wall_worst, us);
-    cpu += cpu_us, cpu_worst = std::max(cpu_worst, cpu_us);
-    ++ticks;
+  void Add(double wall_time, double cpu_time) {
+    wall += wall_time, wall_worst = std::max(wall_worst, wall_time);
+    cpu += cpu_time, cpu_worst = std::max(cpu_worst, cpu_time);
+    ++count;
   }
-  void Add(const PlayTimes& t) {
-    wall += t.wall, cpu += t.cpu, ticks += t.ticks;
+  void Add(const Timings& t) {
+    wall += t.wall, cpu += t.cpu, count += t.count;
     wall_worst = std::max(wall_worst, t.wall_worst), cpu_worst = std::max(cpu_worst, t.cpu_worst);
   }
-  // Per tick: mean_us, worst_us (wall clock), cpu_mean_us, cpu_worst_us.
-  void ReportTicks(benchmark::State& state, int runs) const {
-    state.counters["runs"] = runs;
-    state.counters["ticks"] = static_cast<double>(ticks);
-    state.counters["mean_us"] = wall / std::max(1L, ticks);
-    state.counters["worst_us"] = wall_worst;
-    state.counters["cpu_mean_us"] = cpu / std::max(1L, ticks);
-    state.counters["cpu_worst_us"] = cpu_worst;
+  // mean_UNIT, worst_UNIT (wall clock), cpu_mean_UNIT, cpu_worst_UNIT.
+  void Report(benchmark::State& state, const std::string& unit) const {
+    state.counters["mean_" + unit] = wall / std::max(1L, count);
+    state.counters["worst_" + unit] = wall_worst;
+    state.counters["cpu_mean_" + unit] = cpu / std::max(1L, count);
+    state.counters["cpu_worst_" + unit] = cpu_worst;
   }
 };
 
+// Plan calls in microseconds, over `runs` runs.
+struct PlayTimes : Timings {
+  void ReportTicks(benchmark::State& state, int runs) const {
+    state.counters["runs"] = runs;
+    state.counters["ticks"] = static_cast<double>(count);
+    Report(state, "us");
+  }
+};
+
+// Plays run `run` of def in world through the Simulation API, timing every
+// Plan call (wall clock and this thread's CPU); on_tick(tick, cpu_us) sees
+// each call's CPU time.
 template <typename OnTick>
 PlayTimes PlayRun(const WorldDef& world, const PlannerDef& def, int run, const OnTick& on_tick) {
   PlayTimes t;
@@ -100,23 +110,11 @@ PlayTimes PlayRun(const WorldDef& world, const PlannerDef& def, int run) {
   return PlayRun(world, def, run, [](int, double) {});
 }
 
-// Whole runs (or searches) in milliseconds: mean_ms, worst_ms (wall clock),
-// cpu_mean_ms, cpu_worst_ms.
-struct RunTimes {
-  double total = 0.0, worst = 0.0, cpu_total = 0.0, cpu_worst = 0.0;
-  int runs = 0;
-
-  void Add(double ms, double cpu_ms) {
-    total += ms, worst = std::max(worst, ms);
-    cpu_total += cpu_ms, cpu_worst = std::max(cpu_worst, cpu_ms);
-    ++runs;
-  }
+// Whole runs (or searches) in milliseconds.
+struct RunTimes : Timings {
   void Report(benchmark::State& state) const {
-    state.counters["runs"] = runs;
-    state.counters["mean_ms"] = total / std::max(1, runs);
-    state.counters["worst_ms"] = worst;
-    state.counters["cpu_mean_ms"] = cpu_total / std::max(1, runs);
-    state.counters["cpu_worst_ms"] = cpu_worst;
+    state.counters["runs"] = static_cast<double>(count);
+    Timings::Report(state, "ms");
   }
 };
 
@@ -149,7 +147,7 @@ void BM_OracleSearch(benchmark::State& state) {
   const PlannerDef& def = PlannerOfType(world, "oracle");
   RunTimes times;
   for (auto _ : state) {
-    Simulation sim(world, def, times.runs);
+    Simulation sim(world, def, static_cast<int>(times.count));
     std::unique_ptr<Planner> planner = CreatePlanner(def);
     CostLayer cost(sim.grid().size());
     const double cpu_start = ThreadCpuMicros();
@@ -195,7 +193,7 @@ void BM_LatticeOracleRun(benchmark::State& state) {
   const PlannerDef& def = PlannerOfType(world, "oracle");
   RunTimes times;
   for (auto _ : state) {
-    const PlayTimes t = PlayRun(world, def, times.runs);
+    const PlayTimes t = PlayRun(world, def, static_cast<int>(times.count));
     times.Add(t.wall / 1000.0, t.cpu / 1000.0);
   }
   times.Report(state);

@@ -67,7 +67,9 @@ source .ci/sanitizer_env.sh
 # - five property sweeps over hundreds of runs (walls, the oracle's bound,
 #   energy on maps, one world of the pairing family, the pinned digests),
 #   whose physics, planners and collision code every SimulationTest,
-#   PairingTest and MapWorldTest run covers.
+#   PairingTest and MapWorldTest run covers;
+# - the lattice at extreme limits (25 s under ASan, 2026-12-18), whose
+#   search code the other StateLatticeTest cases run.
 # The first five were a third of the sanitized suite's minutes; the other
 # five took 182 of the remaining 639 s of test time (build-asan's
 # Testing/Temporary/CTestCostData.txt, 2026-12-17).
@@ -82,6 +84,7 @@ sanitized_skip_tests=(
   'EnergyTest\.MapWorldsKeepTheirEnergyOverMaxTicks'
   'AcceptedRange/PairingTest\.EveryPlannerMeetsTheSameObstacles/2'
   'RunsDigests\.PaperWorldsAt50Runs'
+  'StateLatticeTest\.ExtremeLimitsKeepTheLatticeSmall'
 )
 sanitized_skip="^($(IFS='|'; echo "${sanitized_skip_tests[*]}"))\$"
 sanitized_build() {  # FOLDER SANITIZERS [CMAKE OPTIONS...]

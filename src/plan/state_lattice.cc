@@ -181,7 +181,9 @@ LatticePose StateLattice::EndOf(const Arc& path, const LatticeControl& u) const 
   return end;
 }
 
-bool StateLattice::StaticMoveIsFree(const Arc& path) const {
+bool StateLattice::StaticMoveIsFree(const Arc& path) const { return StaticMoveIsFree(path, path.At(1.0)); }
+
+bool StateLattice::StaticMoveIsFree(const Arc& path, const Vec2& end) const {
   const double reach = std::abs(path.speed) + radius_;
   const Vec2& p = path.start;
   if (arena_.blocked.empty() && p.x() - reach > 0.0 && p.y() - reach > 0.0 && p.x() + reach < arena_.width &&
@@ -190,7 +192,6 @@ bool StateLattice::StaticMoveIsFree(const Arc& path) const {
   // A move that ends with the centre in one of SweepArcStatic's open border
   // boxes hits the border (the sweep's verdict, found with one point: fast
   // robots in small arenas make most moves such).
-  const Vec2 end = path.At(1.0);
   if (end.x() < radius_ || end.y() < radius_ || end.x() > arena_.width - radius_ || end.y() > arena_.height - radius_)
     return false;
   return !SweepArcStatic(path, radius_, arena_.width, arena_.height, is_static_).hit;
@@ -430,7 +431,7 @@ LatticePlan StateLattice::Search(const ObstacleFuture& future, const LatticeQuer
       const Arc path = PathOf(node.pose, controls_[c]);
       const LatticePose pose = EndOf(path, controls_[c]);
       const Key key = KeyOf(pose, c, node.depth + 1, query.start.heading);
-      if (seen.count(key) != 0 || !StaticMoveIsFree(path) ||
+      if (seen.count(key) != 0 || !StaticMoveIsFree(path, pose.position) ||
           !ObstacleMoveIsFree(future, path, tick, query.margin, near))
         continue;
       seen.insert(key);

@@ -108,6 +108,8 @@ class StateLattice {
   LatticePose EndOf(const Arc& path, const LatticeControl& control) const;
   bool MoveIsFree(const ObstacleFuture& future, const Arc& path, int tick, double margin) const;
   bool StaticMoveIsFree(const Arc& path) const;
+  // The same, given the move's end (path.At(1.0), which EndOf has already).
+  bool StaticMoveIsFree(const Arc& path, const Vec2& end) const;
   bool ObstacleMoveIsFree(const ObstacleFuture& future, const Arc& path, int tick, double margin) const;
   // The same test against the obstacles of `near` only (NearObstacles: the
   // others cannot come within contact of any move of at most max_speed from
